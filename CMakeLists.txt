@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(topocover VERSION 0.1.0 LANGUAGES CXX)
+
+# Every option here has its default in place; see docs/building.md.
+option(TOPOCOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TOPOCOVER_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
+option(TOPOCOVER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TOPOCOVER_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TopocoverWarnings)
+
+if(TOPOCOVER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Third-party packages, all from Debian 12 (scripts/debian-packages.txt).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Where the project's datasets live, compiled into tests and tools that need them.
+set(TOPOCOVER_DATASETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/datasets)
+
+add_subdirectory(core)
+add_subdirectory(controller)
+add_subdirectory(robots/gridworld)
+add_subdirectory(apps)
+
+if(TOPOCOVER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(TOPOCOVER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

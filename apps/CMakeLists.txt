@@ -1,0 +1,8 @@
+add_executable(topocover
+  main.cc
+  sim_command.cc
+  run_json.cc
+)
+target_link_libraries(topocover PRIVATE topocover_gridworld topocover_controller topocover_core
+                                        CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+topocover_set_warnings(topocover)

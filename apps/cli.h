@@ -1,0 +1,18 @@
+// Shared conventions of the topocover subcommands.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace topocover::cli {
+
+// Exit codes of every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   // the job ran but failed, or output could not be written
+inline constexpr int kExitBadInput = 2;  // bad usage, or an input file that is wrong
+
+// Each subcommand registers itself on `app` and returns a runner, called after
+// parsing when the subcommand was chosen; the runner returns the exit code.
+using Runner = std::function<int()>;
+Runner AddSimCommand(CLI::App& app);
+
+}  // namespace topocover::cli

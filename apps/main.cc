@@ -1,0 +1,28 @@
+// topocover: one binary, one subcommand per job. Each subcommand only maps flags
+// onto a library's options and prints its summary.
+#include <cstdio>
+
+#include "cli.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "topocover: complete-coverage robotics experiments (simulate, run a Khepera, "
+      "track video, calibrate, compute coverage metrics)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "topocover 0.1.0");
+  const topocover::cli::Runner sim = topocover::cli::AddSimCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return topocover::cli::kExitBadInput;
+  }
+  if (app.got_subcommand("sim")) return sim();
+  return topocover::cli::kExitBadInput;
+}

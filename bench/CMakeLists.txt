@@ -1,0 +1,3 @@
+add_executable(bench_gridworld gridworld_bench.cc)
+target_link_libraries(bench_gridworld PRIVATE topocover_gridworld benchmark::benchmark)
+topocover_set_warnings(bench_gridworld)

@@ -1,0 +1,69 @@
+// The robot interface: everything a controller knows of the world comes through
+// here. The grid simulator and the Khepera driver implement it; the controller
+// never includes either. Lengths are in the robot's own length unit (cells on the
+// grid, millimetres on a Khepera), angles in radians counter-clockwise, and poses
+// in the robot's start frame (x forward at the start, y to its left).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "topocover/core/geometry.h"
+
+namespace topocover {
+
+// Where one range sensor looks. Its field is the sector of bearings
+// [bearing - half_width, bearing + half_width) relative to the robot's heading.
+struct RangeSensorSpec {
+  double bearing_rad = 0.0;
+  double half_width_rad = 0.0;
+  // The farthest distance it reports, from the robot's centre, in length units.
+  double max_range = 0.0;
+};
+
+struct RobotDescription {
+  // "cell" or "mm": the unit of every length crossing this interface.
+  std::string length_unit = "cell";
+  // Body diameter in length units (1 cell on the grid, 55 mm on a Khepera).
+  double body_diameter = 1.0;
+  std::vector<RangeSensorSpec> sensors;
+};
+
+struct RangeReading {
+  // Distance from the robot's centre to the nearest obstacle in the sensor's field,
+  // in length units; nullopt when nothing is within max_range.
+  std::optional<double> distance;
+};
+
+struct MotionOutcome {
+  // How far the robot actually went (length units) or turned (radians).
+  double achieved = 0.0;
+  // True when the motion was stopped by contact (a bump) before completion.
+  bool bumped = false;
+};
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+
+  virtual const RobotDescription& Description() const = 0;
+
+  // One reading per sensor of Description().sensors, in the same order. `readings`
+  // is resized as needed; passing the same vector again avoids allocation.
+  virtual void Sense(std::vector<RangeReading>* readings) = 0;
+
+  // Dead-reckoned pose in the start frame.
+  virtual Pose2d Odometry() const = 0;
+
+  // Moves forward by `distance` length units (> 0) along the heading.
+  virtual MotionOutcome Forward(double distance) = 0;
+  // Turns in place by 90 degrees.
+  virtual MotionOutcome TurnLeft() = 0;
+  virtual MotionOutcome TurnRight() = 0;
+
+  // Whether the last motion command ended in a bump.
+  virtual bool LastMoveBumped() const = 0;
+};
+
+}  // namespace topocover

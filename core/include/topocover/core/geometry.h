@@ -1,0 +1,48 @@
+// Plain geometric value types shared by every module. The frame and unit of a
+// value are in the variable's name at the point of use (`robot_in_start`,
+// `point_in_floor_mm`), not in the type.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace topocover {
+
+struct Point2d {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Point2d&, const Point2d&) = default;
+};
+
+// A planar pose: position and heading theta in radians, counter-clockwise from +x.
+struct Pose2d {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+  friend bool operator==(const Pose2d&, const Pose2d&) = default;
+};
+
+// An integer grid cell: cell (i, j) spans [i, i+1) x [j, j+1) in cell units, x east,
+// y north, origin at the grid's south-west corner.
+struct CellIndex {
+  int i = 0;
+  int j = 0;
+  friend bool operator==(const CellIndex&, const CellIndex&) = default;
+  friend auto operator<=>(const CellIndex&, const CellIndex&) = default;
+};
+
+inline double Distance(const Point2d& a, const Point2d& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+// Wraps an angle to (-pi, pi].
+inline double WrapAngle(double angle_rad) {
+  angle_rad = std::remainder(angle_rad, 2.0 * std::numbers::pi);
+  if (angle_rad <= -std::numbers::pi) angle_rad += 2.0 * std::numbers::pi;
+  return angle_rad;
+}
+
+inline double DegToRad(double deg) { return deg * std::numbers::pi / 180.0; }
+inline double RadToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+}  // namespace topocover

@@ -1,0 +1,17 @@
+topocover_add_library(topocover_gridworld SOURCES
+  src/environment_parser.cc
+  src/environment_writer.cc
+  src/occupancy_image.cc
+  src/rasterize.cc
+  src/grid_world.cc
+  src/sector_stencil.cc
+  src/sim_robot.cc
+  src/coverage_stats.cc
+  src/simulation.cc
+  src/world_image.cc
+  src/default_environment.cc
+)
+target_link_libraries(topocover_gridworld
+  PUBLIC topocover_core topocover_controller
+  PRIVATE ${OpenCV_LIBS} yaml-cpp)
+target_include_directories(topocover_gridworld SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,23 @@
+// Reads the plain-text environment format (docs/environment-format.md). Every
+// error names the source, the 1-based line and column, and what was expected.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "topocover/core/error.h"
+#include "topocover/gridworld/environment.h"
+
+namespace topocover {
+
+// `source` names the text in errors (a path, or "embedded:default").
+Result<Environment> ParseEnvironment(std::string_view text, const std::string& source);
+
+// Reads and parses a file; an unreadable file is an Error naming it.
+Result<Environment> LoadEnvironmentFile(const std::string& path);
+
+// Writes the text format. ParseEnvironment(WriteEnvironment(env)) == env: numbers
+// are written in their shortest exact (round-trip) decimal form.
+std::string WriteEnvironment(const Environment& env);
+
+}  // namespace topocover

@@ -1,0 +1,47 @@
+#include <array>
+#include <charconv>
+#include <string>
+
+#include "topocover/gridworld/environment_format.h"
+
+namespace topocover {
+namespace {
+
+// Shortest decimal that reads back to exactly `v`.
+std::string Num(double v) {
+  std::array<char, 64> buf;
+  auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), ptr);
+}
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+
+}  // namespace
+
+std::string WriteEnvironment(const Environment& env) {
+  std::string out = "# topocover environment (docs/environment-format.md)\n";
+  if (env.unit == LengthUnit::kMillimetres) out += "units mm\n";
+  out += "size " + Num(env.width) + " " + Num(env.height) + "\n";
+  for (const Shape& shape : env.shapes) {
+    std::visit(Overloaded{
+                   [&](const LineShape& l) {
+                     out += "line " + Num(l.x0) + " " + Num(l.y0) + " " + Num(l.x1) + " " +
+                            Num(l.y1) + "\n";
+                   },
+                   [&](const CircleShape& c) {
+                     out += "circle " + Num(c.cx) + " " + Num(c.cy) + " " + Num(c.r) + "\n";
+                   },
+               },
+               shape);
+  }
+  if (env.start) {
+    out += "start " + Num(env.start->x) + " " + Num(env.start->y) + " " +
+           std::string(ToString(env.start->heading)) + "\n";
+  }
+  return out;
+}
+
+}  // namespace topocover

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs whatever Debian packages are missing, configures (once) and builds.
+# Idempotent: when nothing changed it checks the package list and runs an
+# incremental build, which takes a few seconds.
+#
+#   scripts/setup.sh            # Release build in build/
+#   BUILD_DIR=build-asan CMAKE_ARGS=-DTOPOCOVER_SANITIZE=ON scripts/setup.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$root/build}"
+
+missing=()
+while read -r pkg; do
+  [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+  status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
+done < "$root/scripts/debian-packages.txt"
+
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "setup: installing ${#missing[@]} missing Debian packages: ${missing[*]}" >&2
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup: need root to install packages (run as root or install them by hand)" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} >/dev/null
+fi
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake --build "$build_dir" -j "$jobs"

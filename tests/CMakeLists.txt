@@ -1,0 +1,37 @@
+# One test program per source file, named after it; CTest names mirror the
+# modules (core/..., gridworld/..., apps/...).
+function(topocover_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  string(REPLACE "/" "_" target "test_${name}")
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}"
+    TOPOCOVER_BINARY="$<TARGET_FILE:topocover>"
+    TOPOCOVER_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  topocover_set_warnings(${target})
+  add_test(NAME ${name} COMMAND ${target})
+  if(ARG_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
+endfunction()
+
+topocover_add_test(core/coverage_metrics core/coverage_metrics_test.cc LIBS topocover_core)
+topocover_add_test(core/heading core/heading_test.cc LIBS topocover_core)
+topocover_add_test(controller/random_bounce controller/random_bounce_test.cc
+                   LIBS topocover_gridworld topocover_controller)
+topocover_add_test(gridworld/environment_parser gridworld/environment_parser_test.cc
+                   LIBS topocover_gridworld)
+topocover_add_test(gridworld/environment_writer gridworld/environment_writer_test.cc
+                   LIBS topocover_gridworld)
+topocover_add_test(gridworld/rasterize gridworld/rasterize_test.cc LIBS topocover_gridworld)
+topocover_add_test(gridworld/occupancy_image gridworld/occupancy_image_test.cc
+                   LIBS topocover_gridworld ${OpenCV_LIBS})
+topocover_add_test(gridworld/grid_world gridworld/grid_world_test.cc LIBS topocover_gridworld)
+topocover_add_test(gridworld/sector_stencil gridworld/sector_stencil_test.cc
+                   LIBS topocover_gridworld)
+topocover_add_test(gridworld/sim_robot gridworld/sim_robot_test.cc LIBS topocover_gridworld)
+topocover_add_test(gridworld/coverage_stats gridworld/coverage_stats_test.cc
+                   LIBS topocover_gridworld)
+topocover_add_test(gridworld/datasets gridworld/datasets_test.cc LIBS topocover_gridworld)
+topocover_add_test(apps/sim_cli apps/sim_cli_test.cc LIBS nlohmann_json::nlohmann_json)
