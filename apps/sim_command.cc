@@ -10,7 +10,9 @@
 
 #include "cli.h"
 #include "run_json.h"
+#include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/controller/random_bounce.h"
+#include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/default_environment.h"
 #include "topocover/gridworld/environment_format.h"
 #include "topocover/gridworld/occupancy_image.h"
@@ -25,7 +27,7 @@ struct SimArgs {
   std::string map_file;
   double resolution_m = 0.05;
   double cell_size_m = 0.055;
-  std::string planner = "random-bounce";
+  std::string planner = "topological";
   std::uint64_t seed = 1;
   double sensor_range = 10.0;
   long long max_steps = 0;
@@ -59,13 +61,22 @@ Result<WorldMap> LoadWorld(const SimArgs& a, std::string* source) {
   return Rasterize(*env, r);
 }
 
-Result<std::unique_ptr<CoveragePlanner>> MakePlanner(const SimArgs& a) {
+Result<std::unique_ptr<CoveragePlanner>> MakePlanner(const SimArgs& a, const GridWorld& world) {
+  if (a.planner == "topological") {
+    return std::unique_ptr<CoveragePlanner>(std::make_unique<TopologicalCoverage>());
+  }
+  if (a.planner == "boustrophedon-oracle") {
+    return std::unique_ptr<CoveragePlanner>(std::make_unique<BoustrophedonOracle>(
+        world.obstacles(), world.start().cell, world.start().heading));
+  }
   if (a.planner == "random-bounce") {
     RandomBounceOptions o;
     o.seed = a.seed;
     return std::unique_ptr<CoveragePlanner>(std::make_unique<RandomBounce>(o));
   }
-  return Error{"unknown planner '" + a.planner + "' (expected random-bounce)", "--planner"};
+  return Error{"unknown planner '" + a.planner +
+                   "' (expected topological, boustrophedon-oracle or random-bounce)",
+               "--planner"};
 }
 
 std::string Ratio(const std::optional<double>& v) {
@@ -132,7 +143,7 @@ int RunSim(const SimArgs& a) {
   sim_options.max_steps = a.max_steps;
   sim_options.record_trace = !a.out_dir.empty();
   if (!sim_options.IsValid(&why)) return Fail(kExitBadInput, why);
-  Result<std::unique_ptr<CoveragePlanner>> planner = MakePlanner(a);
+  Result<std::unique_ptr<CoveragePlanner>> planner = MakePlanner(a, *world);
   if (!planner) return Fail(kExitBadInput, planner.error().ToString());
 
   SimRobot robot(*world, robot_options);
@@ -172,7 +183,7 @@ Runner AddSimCommand(CLI::App& app) {
   sim->add_option("--cell-size", args->cell_size_m,
                   "Metres per simulator cell, for --map and for `units mm` environments")
       ->capture_default_str();
-  sim->add_option("--planner", args->planner, "Coverage planner: random-bounce")
+  sim->add_option("--planner", args->planner, "Coverage planner: topological, boustrophedon-oracle (reads the known grid: the reference for L) or random-bounce")
       ->capture_default_str();
   sim->add_option("--seed", args->seed, "Seed of randomised planners")->capture_default_str();
   sim->add_option("--sensor-range", args->sensor_range, "Range of the 8 sensors, in cells")

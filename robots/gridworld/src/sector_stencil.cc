@@ -4,14 +4,24 @@
 #include <cmath>
 
 #include "topocover/core/geometry.h"
+#include "topocover/core/sensor_stencil.h"
 
 namespace topocover {
 
 
+namespace {
+
+SectorField Field(int sector, double range_cells) {
+  return {WrapAngle(DegToRad(45.0 * sector)), DegToRad(22.5), range_cells};
+}
+
+}  // namespace
+
 int SectorStencil::SectorOf(double forward, double left) {
-  const double bearing_deg = RadToDeg(std::atan2(left, forward));  // (-180, 180]
-  int k = static_cast<int>(std::floor((bearing_deg + 22.5) / 45.0));
-  return ((k % kGridSensorCount) + kGridSensorCount) % kGridSensorCount;
+  for (int k = 0; k < kGridSensorCount; ++k) {
+    if (InSector(Field(k, 0.0), forward, left)) return k;
+  }
+  return 0;  // unreachable: the sectors tile the circle
 }
 
 SectorStencil::SectorStencil(double range_cells)
@@ -19,21 +29,11 @@ SectorStencil::SectorStencil(double range_cells)
   for (int h = 0; h < 4; ++h) {
     const CellIndex fwd = HeadingStep(static_cast<Heading>(h));
     const CellIndex lft = HeadingStep(TurnedLeft(static_cast<Heading>(h)));
-    for (int f = -reach_; f <= reach_; ++f) {
-      for (int l = -reach_; l <= reach_; ++l) {
-        if (f == 0 && l == 0) continue;
-        const double d = std::sqrt(static_cast<double>(f * f + l * l));
-        if (d > range_cells) continue;
-        const int dx = f * fwd.i + l * lft.i;
-        const int dy = f * fwd.j + l * lft.j;
-        entries_[h][SectorOf(f, l)].push_back({dx, dy, d});
+    for (int k = 0; k < kGridSensorCount; ++k) {
+      for (const StencilCell& c : SectorCells(Field(k, range_cells))) {
+        entries_[h][k].push_back({c.forward * fwd.i + c.left * lft.i,
+                                  c.forward * fwd.j + c.left * lft.j, c.distance});
       }
-    }
-    for (auto& sector : entries_[h]) {
-      std::stable_sort(sector.begin(), sector.end(),
-                       [](const StencilEntry& a, const StencilEntry& b) {
-                         return a.distance < b.distance;
-                       });
     }
   }
 }
@@ -41,7 +41,8 @@ SectorStencil::SectorStencil(double range_cells)
 std::vector<RangeSensorSpec> SectorStencil::Specs() const {
   std::vector<RangeSensorSpec> specs;
   for (int k = 0; k < kGridSensorCount; ++k) {
-    specs.push_back({WrapAngle(DegToRad(45.0 * k)), DegToRad(22.5), range_});
+    const SectorField f = Field(k, range_);
+    specs.push_back({f.bearing_rad, f.half_width_rad, f.range_cells});
   }
   return specs;
 }

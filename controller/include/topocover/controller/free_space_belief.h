@@ -1,0 +1,120 @@
+// What the controller knows of the floor: a grid of map cells one strip step dx
+// across, in the robot's start frame (cell (u, v): u strips forward of the start,
+// v to its left), each unknown, free or obstacle, built from range readings alone,
+// plus how often the robot has stood on each. The controller's perception; the
+// topological map is built on top of it (docs/topological-controller.md).
+//
+// A reading of sensor k at distance d says: every cell centre of k's field nearer
+// than d is free, and at least one at distance d is an obstacle. When several
+// centres tie at d, the obstacle is pinned down later, when all but one of them
+// are seen free (the constraint is kept until then). No reading: the whole field
+// is free up to the sensor's range.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "topocover/controller/robot.h"
+#include "topocover/core/grid.h"
+#include "topocover/core/sensor_stencil.h"
+
+namespace topocover {
+
+// A pose on the map grid: a cell and one of four directions, 0 = +u (the start
+// heading), 1 = +v (its left), 2 = -u, 3 = -v.
+struct MapPose {
+  CellIndex cell;
+  int dir = 0;
+  friend bool operator==(const MapPose&, const MapPose&) = default;
+};
+
+inline CellIndex DirStep(int dir) {
+  static constexpr CellIndex kSteps[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  return kSteps[((dir % 4) + 4) % 4];
+}
+
+enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
+
+struct FreeSpaceBeliefOptions {
+  // Size of one map cell in robot length units (the strip step dx).
+  double cell_size = 1.0;
+  // Cells of clearance the robot keeps from obstacles: a cell is safe to stand on
+  // when every cell within this Chebyshev distance is known free.
+  int clearance_cells = 1;
+  // How close (length units) a reading must be to a cell centre's distance to
+  // name that cell as the obstacle.
+  double range_tolerance = 1e-6;
+  // When a reading ties several cells, none known, presume the ones touching a
+  // known obstacle are it and the others free (obstacles are continuous). Without
+  // this, a robot beside a wall cannot prove the next cell along the wall safe:
+  // the wall cell and that cell tie in one sector at every position.
+  bool presume_continuity = true;
+
+  bool IsValid(std::string* error) const;
+};
+
+class FreeSpaceBelief {
+ public:
+  FreeSpaceBelief(const RobotDescription& robot, const FreeSpaceBeliefOptions& options);
+
+  // Marks the cells within clearance of `cell` free: where the robot stands is safe.
+  void AssumeSafe(CellIndex cell);
+  // Folds one reading per sensor, taken at `pose`, into the belief.
+  void Integrate(const MapPose& pose, const std::vector<RangeReading>& readings);
+
+  CellState State(CellIndex c) const;
+  bool IsFree(CellIndex c) const { return State(c) == CellState::kFree; }
+  bool IsSafe(CellIndex c) const;
+  std::uint32_t Visits(CellIndex c) const;
+  void AddVisit(CellIndex c);
+  bool IsSafeUnvisited(CellIndex c) const { return Visits(c) == 0 && IsSafe(c); }
+
+  // Whether the cell's state is a presumption (see presume_continuity), not proof.
+  bool IsPresumed(CellIndex c) const;
+  std::size_t presumptions() const { return presumptions_; }
+
+  // Test and tool hooks: set a cell's state directly.
+  void SetState(CellIndex c, CellState s);
+
+  int width() const { return state_.width(); }
+  int height() const { return state_.height(); }
+  CellIndex origin() const { return {origin_u_, origin_v_}; }
+  std::size_t pending_constraints() const { return live_constraints_; }
+
+ private:
+  struct Entry {
+    int du, dv;
+    double distance;
+  };
+  void EnsureContains(CellIndex c);
+  void MarkFree(CellIndex c);
+  void MarkObstacle(CellIndex c);
+  void Resolve(std::size_t constraint);
+  void Presume(CellIndex c, CellState s);
+  void ReleaseConstraintsOf(CellIndex c);
+  static std::uint64_t Key(CellIndex c) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i)) << 32) |
+           static_cast<std::uint32_t>(c.j);
+  }
+
+  FreeSpaceBeliefOptions options_;
+  // stencils_[sensor][dir]: the field's cells in map offsets, nearest first.
+  std::vector<std::array<std::vector<Entry>, 4>> stencils_;
+  std::vector<double> max_range_cells_;
+  // Cell (u, v) is stored at (u + origin_u_, v + origin_v_).
+  int origin_u_ = 0, origin_v_ = 0;
+  Grid<CellState> state_;
+  Grid<std::uint32_t> visits_;
+  Grid<std::uint8_t> presumed_;
+  std::size_t presumptions_ = 0;
+  // Readings whose obstacle is one of several tied cells, not yet pinned down.
+  std::vector<std::vector<CellIndex>> constraints_;
+  std::vector<bool> alive_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> constraints_of_cell_;
+  std::size_t live_constraints_ = 0;
+};
+
+}  // namespace topocover

@@ -1,0 +1,170 @@
+// The topological coverage controller of the source thesis (Wong 2006, chapters 4
+// and 6.4): online coverage of an unknown environment by slice decomposition, with
+// landmarks at the topology changes of the sweep, a topological map, and a state
+// machine of three states, each a state machine of behaviours:
+//   boundary (the start state): forward, wall follow, turn around;
+//   normal: forward, next strip;
+//   travel: face direction, choose, wall follow, forward.
+// It sees the world only through Robot (range readings, odometry, motion) and works
+// in the robot's length unit. docs/topological-controller.md says how each part is
+// read and built.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "topocover/controller/free_space_belief.h"
+#include "topocover/controller/landmark_detection.h"
+#include "topocover/controller/planner.h"
+#include "topocover/controller/topological_map.h"
+
+namespace topocover {
+
+struct TopologicalCoverageOptions {
+  // The zigzag's inter-strip distance dx, in robot length units; 0 = the robot's
+  // body diameter (one cell on the grid: strips touch, the clearance rule keeps the
+  // robot off obstacles).
+  double strip_step = 0.0;
+  // Map cells of clearance kept from every obstacle.
+  int clearance_cells = 1;
+  // Tolerance matching a range reading to a cell distance, in length units;
+  // 0 = 1e-6 strip steps (exact sensors).
+  double range_tolerance = 0.0;
+  // Sweep towards the right of the start heading (true) or its left.
+  bool sweep_right = true;
+
+  bool IsValid(std::string* error) const;
+};
+
+enum class ControllerState { kBoundary, kNormal, kTravel, kDone };
+enum class ControllerBehaviour {
+  kForward,
+  kNextStrip,
+  kWallFollow,
+  kTurnAround,
+  kFaceDirection,
+  kChoose,
+  kNone,
+};
+std::string_view ToString(ControllerState state);
+std::string_view ToString(ControllerBehaviour behaviour);
+
+struct ControllerLogEntry {
+  long long step = 0;  // motion commands issued before this change
+  ControllerState state = ControllerState::kBoundary;
+  ControllerBehaviour behaviour = ControllerBehaviour::kNone;
+  std::string note;    // why (a landmark, a goal, ...); may be empty
+};
+
+struct TopologicalCoverageSummary {
+  int cells = 0;              // decomposition cells opened
+  int splits = 0, merges = 0; // landmark events detected
+  int travels = 0;            // travel-state episodes
+  int frontier_recoveries = 0;  // uncovered cells found by the final sweep of the belief
+};
+
+class TopologicalCoverage final : public CoveragePlanner {
+ public:
+  explicit TopologicalCoverage(const TopologicalCoverageOptions& options = {});
+  ~TopologicalCoverage() override;
+
+  std::string_view Name() const override { return "topological"; }
+  PlannerStatus Step(Robot& robot) override;
+  std::string_view State() const override { return ToString(state_); }
+  std::string_view Behaviour() const override { return ToString(behaviour_); }
+  std::string FailureReason() const override { return failure_; }
+
+  const TopologicalMap& map() const { return map_; }
+  // Null before the first Step.
+  const FreeSpaceBelief* belief() const { return belief_.get(); }
+  const std::vector<ControllerLogEntry>& log() const { return log_; }
+  const TopologicalCoverageSummary& summary() const { return summary_; }
+
+  // For a planner that knows the world (the oracle): replaces perception by a
+  // complete belief. Call before the first Step; the belief must mark the start
+  // cell safe. Range readings are then not used.
+  void UseKnownWorld(std::unique_ptr<FreeSpaceBelief> belief);
+
+ private:
+  enum class Act { kForward, kLeft, kRight };
+  struct Action {
+    Act act;
+    ControllerBehaviour behaviour;
+  };
+  struct CellRecord {
+    int id = 0;
+    int sweep = -1;
+    NodeId first_lo = 0, first_hi = 0;
+    int first_column = 0;
+  };
+  struct Strip {
+    CellRun run;        // cells of this strip covered so far
+    int dir = 1;        // +1 along +u, -1 along -u
+    bool turned = false;  // the turn around at the first end is done
+    bool lateral = false; // entered from the previous strip by a next-strip move
+  };
+
+  void Start(Robot& robot);
+  PlannerStatus Execute(Robot& robot, const Action& action);
+  void Sense(Robot& robot);
+  MapPose PoseFromOdometry(const Robot& robot) const;
+  void Decide();
+  void SetState(ControllerState state, ControllerBehaviour behaviour, std::string note = {});
+  void SetBehaviour(ControllerBehaviour behaviour);
+
+  // Strips.
+  void EnterStrip();
+  void ContinueStrip();
+  void OnStripComplete();
+  void QueueFace(int dir, ControllerBehaviour behaviour);
+  void QueueMoves(const std::vector<CellIndex>& cells, ControllerBehaviour behaviour);
+
+  // Map building.
+  NodeId NodeAtOrNew(CellIndex cell, NodeKind kind);
+  void Connect(NodeId a, NodeId b, EdgeKind kind);
+  void RegisterUncovered(const CellRun& run, const CellRun& strip);
+  void OpenCell(const CellRun& first_strip);
+  void CloseCell();
+  void RefreshUncovered();
+  int ChooseSweep(const CellRun& strip) const;
+
+  // Travel.
+  void BeginTravel();
+  void ContinueTravel();
+
+  TopologicalCoverageOptions options_;
+  double dx_ = 1.0;
+  bool started_ = false;
+  bool known_world_ = false;
+  std::unique_ptr<FreeSpaceBelief> belief_;
+  TopologicalMap map_;
+  std::unordered_map<std::uint64_t, NodeId> node_at_;
+  MapPose pose_;
+  MapPose planned_;  // the pose once the queued actions have run
+  std::vector<RangeReading> readings_;
+  std::deque<Action> queue_;
+  ControllerState state_ = ControllerState::kBoundary;
+  ControllerBehaviour behaviour_ = ControllerBehaviour::kNone;
+  long long commands_ = 0;
+  std::string failure_;
+  std::vector<ControllerLogEntry> log_;
+  TopologicalCoverageSummary summary_;
+
+  int default_sweep_ = -1;
+  std::optional<CellRecord> cell_;
+  Strip strip_;
+  bool pending_enter_ = false;  // the next decision starts a strip where the robot is
+  bool enter_lateral_ = false;  // ... which it reached by a next-strip move
+  std::vector<NodeId> uncovered_nodes_;
+  NodeId last_node_ = 0;
+  // Travel: the node path and the index of the node being driven to.
+  std::vector<NodeId> travel_path_;
+  std::size_t travel_index_ = 0;
+  int replans_ = 0;
+};
+
+}  // namespace topocover

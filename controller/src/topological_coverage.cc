@@ -1,0 +1,510 @@
+#include "topocover/controller/topological_coverage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include "topocover/controller/safe_path.h"
+
+namespace topocover {
+namespace {
+
+std::uint64_t CellKey(CellIndex c) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i)) << 32) |
+         static_cast<std::uint32_t>(c.j);
+}
+
+// Map directions: 0 = +u, 1 = +v, 2 = -u, 3 = -v.
+int AlongDir(int sign) { return sign > 0 ? 0 : 2; }
+int SideDir(int sign) { return sign > 0 ? 1 : 3; }
+
+int DirBetween(CellIndex from, CellIndex to) {
+  if (to.i > from.i) return 0;
+  if (to.j > from.j) return 1;
+  if (to.i < from.i) return 2;
+  return 3;
+}
+
+int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign) {
+  int n = 0;
+  for (CellIndex c{from.i + sign, from.j}; belief.IsSafeUnvisited(c); c.i += sign) ++n;
+  return n;
+}
+
+}  // namespace
+
+std::string_view ToString(ControllerState state) {
+  switch (state) {
+    case ControllerState::kBoundary: return "boundary";
+    case ControllerState::kNormal: return "normal";
+    case ControllerState::kTravel: return "travel";
+    case ControllerState::kDone: return "done";
+  }
+  return "?";
+}
+
+std::string_view ToString(ControllerBehaviour behaviour) {
+  switch (behaviour) {
+    case ControllerBehaviour::kForward: return "forward";
+    case ControllerBehaviour::kNextStrip: return "next strip";
+    case ControllerBehaviour::kWallFollow: return "wall follow";
+    case ControllerBehaviour::kTurnAround: return "turn around";
+    case ControllerBehaviour::kFaceDirection: return "face direction";
+    case ControllerBehaviour::kChoose: return "choose";
+    case ControllerBehaviour::kNone: return "none";
+  }
+  return "?";
+}
+
+bool TopologicalCoverageOptions::IsValid(std::string* error) const {
+  if (!(strip_step >= 0.0) || !std::isfinite(strip_step)) {
+    if (error) *error = "strip step must be a non-negative length (0 = body diameter)";
+    return false;
+  }
+  if (clearance_cells < 0 || clearance_cells > 10) {
+    if (error) *error = "clearance must be 0 to 10 cells";
+    return false;
+  }
+  if (!(range_tolerance >= 0.0)) {
+    if (error) *error = "range tolerance must not be negative";
+    return false;
+  }
+  return true;
+}
+
+TopologicalCoverage::TopologicalCoverage(const TopologicalCoverageOptions& options)
+    : options_(options) {}
+TopologicalCoverage::~TopologicalCoverage() = default;
+
+void TopologicalCoverage::UseKnownWorld(std::unique_ptr<FreeSpaceBelief> belief) {
+  belief_ = std::move(belief);
+  known_world_ = true;
+}
+
+PlannerStatus TopologicalCoverage::Step(Robot& robot) {
+  if (!failure_.empty()) return PlannerStatus::kFailed;
+  if (state_ == ControllerState::kDone) return PlannerStatus::kFinished;
+  if (!started_) {
+    Start(robot);
+    if (!failure_.empty()) return PlannerStatus::kFailed;
+  }
+  for (int guard = 0; queue_.empty(); ++guard) {
+    if (!failure_.empty()) return PlannerStatus::kFailed;
+    if (state_ == ControllerState::kDone) return PlannerStatus::kFinished;
+    if (guard > 1000) {
+      failure_ = "the controller made no decision in 1000 rounds (internal error)";
+      return PlannerStatus::kFailed;
+    }
+    Decide();
+  }
+  const Action action = queue_.front();
+  queue_.pop_front();
+  SetBehaviour(action.behaviour);
+  return Execute(robot, action);
+}
+
+void TopologicalCoverage::Start(Robot& robot) {
+  started_ = true;
+  const RobotDescription& d = robot.Description();
+  dx_ = options_.strip_step > 0.0 ? options_.strip_step : d.body_diameter;
+  std::string why;
+  if (!options_.IsValid(&why) || !(dx_ > 0.0)) {
+    failure_ = why.empty() ? "the robot reports no body diameter" : why;
+    return;
+  }
+  if (!belief_) {
+    FreeSpaceBeliefOptions b;
+    b.cell_size = dx_;
+    b.clearance_cells = options_.clearance_cells;
+    b.range_tolerance = options_.range_tolerance > 0.0 ? options_.range_tolerance : 1e-6 * dx_;
+    belief_ = std::make_unique<FreeSpaceBelief>(d, b);
+  }
+  default_sweep_ = options_.sweep_right ? -1 : 1;
+  pose_ = PoseFromOdometry(robot);
+  if (!known_world_) belief_->AssumeSafe(pose_.cell);
+  belief_->AddVisit(pose_.cell);
+  Sense(robot);
+  last_node_ = NodeAtOrNew(pose_.cell, NodeKind::kJoint);
+  cell_ = CellRecord{summary_.cells++};
+  SetState(ControllerState::kBoundary, ControllerBehaviour::kForward, "start");
+  strip_ = Strip{};
+  pending_enter_ = true;
+}
+
+MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
+  const Pose2d p = robot.Odometry();
+  const long q = std::lround(p.theta / (std::numbers::pi / 2));
+  return MapPose{{static_cast<int>(std::lround(p.x / dx_)), static_cast<int>(std::lround(p.y / dx_))},
+                 static_cast<int>(((q % 4) + 4) % 4)};
+}
+
+void TopologicalCoverage::Sense(Robot& robot) {
+  if (known_world_) return;
+  robot.Sense(&readings_);
+  belief_->Integrate(pose_, readings_);
+}
+
+PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
+  MotionOutcome outcome;
+  switch (action.act) {
+    case Act::kForward: outcome = robot.Forward(dx_); break;
+    case Act::kLeft: outcome = robot.TurnLeft(); break;
+    case Act::kRight: outcome = robot.TurnRight(); break;
+  }
+  ++commands_;
+  pose_ = PoseFromOdometry(robot);
+  if (action.act == Act::kForward) {
+    if (outcome.bumped) {
+      failure_ = "bumped at map cell (" + std::to_string(pose_.cell.i) + ", " +
+                 std::to_string(pose_.cell.j) + ") that the belief held safe";
+      return PlannerStatus::kFailed;
+    }
+    belief_->AddVisit(pose_.cell);
+  }
+  Sense(robot);
+  return PlannerStatus::kRunning;
+}
+
+void TopologicalCoverage::SetState(ControllerState state, ControllerBehaviour behaviour,
+                                   std::string note) {
+  if (state == state_ && behaviour == behaviour_ && note.empty()) return;
+  state_ = state;
+  behaviour_ = behaviour;
+  log_.push_back({commands_, state_, behaviour_, std::move(note)});
+}
+
+void TopologicalCoverage::SetBehaviour(ControllerBehaviour behaviour) {
+  if (behaviour == behaviour_) return;
+  behaviour_ = behaviour;
+  log_.push_back({commands_, state_, behaviour_, {}});
+}
+
+void TopologicalCoverage::Decide() {
+  planned_ = pose_;
+  switch (state_) {
+    case ControllerState::kBoundary:
+    case ControllerState::kNormal:
+      if (pending_enter_) {
+        pending_enter_ = false;
+        EnterStrip();
+      }
+      ContinueStrip();
+      break;
+    case ControllerState::kTravel:
+      ContinueTravel();
+      break;
+    case ControllerState::kDone:
+      break;
+  }
+}
+
+// --- Strips ---------------------------------------------------------------------
+
+void TopologicalCoverage::EnterStrip() {
+  const bool lateral = enter_lateral_;
+  enter_lateral_ = false;
+  strip_ = Strip{};
+  strip_.lateral = lateral;
+  strip_.run = CellRun{pose_.cell.j, pose_.cell.i, pose_.cell.i};
+  const int up = RunLength(*belief_, pose_.cell, +1);
+  const int down = RunLength(*belief_, pose_.cell, -1);
+  if (up == 0 && down == 0) {
+    strip_.dir = 0;
+  } else if (up > 0 && down > 0) {
+    // Cover the shorter side first, then turn around: the shorter side is the one
+    // passed twice.
+    strip_.dir = up <= down ? 1 : -1;
+    strip_.turned = false;
+  } else {
+    strip_.dir = up > 0 ? 1 : -1;
+    strip_.turned = true;
+  }
+}
+
+void TopologicalCoverage::ContinueStrip() {
+  if (strip_.dir != 0) {
+    const CellIndex next{pose_.cell.i + strip_.dir, pose_.cell.j};
+    const bool own = strip_.turned && next.i >= strip_.run.lo && next.i <= strip_.run.hi;
+    bool go = belief_->IsSafe(next) && (belief_->Visits(next) == 0 || own);
+    if (go && !own && strip_.lateral && cell_ &&
+        belief_->IsSafeUnvisited({next.i, next.j - cell_->sweep})) {
+      // The free space behind the strip goes on here, but the previous strip did
+      // not reach it: another segment joins (a merge from uncovered space). The
+      // rest of this column belongs to the cell beyond that landmark.
+      if (const std::optional<CellRun> rest = RunThrough(*belief_, next.j, next.i)) {
+        RegisterUncovered(*rest, strip_.run);
+      }
+      go = false;
+    }
+    if (go) {
+      QueueFace(AlongDir(strip_.dir), ControllerBehaviour::kForward);
+      queue_.push_back({Act::kForward, ControllerBehaviour::kForward});
+      planned_.cell = next;
+      strip_.run.lo = std::min(strip_.run.lo, next.i);
+      strip_.run.hi = std::max(strip_.run.hi, next.i);
+      return;
+    }
+    if (!strip_.turned) {
+      strip_.turned = true;
+      const CellIndex beyond{strip_.dir > 0 ? strip_.run.lo - 1 : strip_.run.hi + 1, pose_.cell.j};
+      if (belief_->IsSafeUnvisited(beyond)) {
+        strip_.dir = -strip_.dir;
+        QueueFace(AlongDir(strip_.dir), ControllerBehaviour::kTurnAround);
+        return;
+      }
+    }
+  }
+  OnStripComplete();
+}
+
+void TopologicalCoverage::QueueFace(int dir, ControllerBehaviour behaviour) {
+  const int diff = ((dir - planned_.dir) % 4 + 4) % 4;
+  if (diff == 1) {
+    queue_.push_back({Act::kLeft, behaviour});
+  } else if (diff == 3) {
+    queue_.push_back({Act::kRight, behaviour});
+  } else if (diff == 2) {
+    queue_.push_back({Act::kLeft, behaviour});
+    queue_.push_back({Act::kLeft, behaviour});
+  }
+  planned_.dir = dir;
+}
+
+void TopologicalCoverage::QueueMoves(const std::vector<CellIndex>& cells,
+                                     ControllerBehaviour behaviour) {
+  for (const CellIndex& c : cells) {
+    QueueFace(DirBetween(planned_.cell, c), behaviour);
+    queue_.push_back({Act::kForward, behaviour});
+    planned_.cell = c;
+  }
+}
+
+int TopologicalCoverage::ChooseSweep(const CellRun& strip) const {
+  for (int side : {default_sweep_, -default_sweep_}) {
+    for (int u = strip.lo; u <= strip.hi; ++u) {
+      if (belief_->IsSafeUnvisited({u, strip.column + side})) return side;
+    }
+  }
+  return default_sweep_;
+}
+
+void TopologicalCoverage::OnStripComplete() {
+  const CellRun strip = strip_.run;
+  if (state_ == ControllerState::kBoundary) {
+    cell_->sweep = ChooseSweep(strip);
+    OpenCell(strip);
+    SetState(ControllerState::kNormal, ControllerBehaviour::kNextStrip, "cell boundary explored");
+  }
+  const StripTopology topo = AnalyseStrip(*belief_, strip, cell_->sweep, pose_.cell.i);
+  for (const CellRun& run : topo.back_side) RegisterUncovered(run, strip);
+  for (std::size_t k = 0; k < topo.sweep_side.size(); ++k) {
+    if (topo.continuation && k == *topo.continuation) continue;
+    RegisterUncovered(topo.sweep_side[k], strip);
+  }
+  if (!topo.continuation) {
+    CloseCell();
+    BeginTravel();
+    return;
+  }
+  const CellRun next = topo.sweep_side[*topo.continuation];
+  const int lo = std::max(strip.lo, next.lo), hi = std::min(strip.hi, next.hi);
+  const int u_entry = std::clamp(pose_.cell.i, lo, hi);
+  if (u_entry != pose_.cell.i) {
+    // Slide along the strip, the obstacle on the sweep side, to the opening.
+    std::vector<CellIndex> slide;
+    const int sign = u_entry > pose_.cell.i ? 1 : -1;
+    for (int u = pose_.cell.i + sign; u != u_entry + sign; u += sign) slide.push_back({u, strip.column});
+    QueueMoves(slide, ControllerBehaviour::kWallFollow);
+  }
+  QueueFace(SideDir(cell_->sweep), ControllerBehaviour::kNextStrip);
+  queue_.push_back({Act::kForward, ControllerBehaviour::kNextStrip});
+  planned_.cell = {u_entry, next.column};
+  pending_enter_ = true;
+  enter_lateral_ = true;
+  if (topo.split || topo.merge) {
+    if (topo.split) ++summary_.splits;
+    if (topo.merge) ++summary_.merges;
+    const int sweep = cell_->sweep;
+    CloseCell();
+    cell_ = CellRecord{summary_.cells++};
+    cell_->sweep = sweep;
+    SetState(ControllerState::kBoundary, ControllerBehaviour::kNextStrip,
+             topo.split ? "landmark: split" : "landmark: merge");
+  }
+}
+
+// --- Map ------------------------------------------------------------------------
+
+NodeId TopologicalCoverage::NodeAtOrNew(CellIndex cell, NodeKind kind) {
+  if (auto it = node_at_.find(CellKey(cell)); it != node_at_.end() && map_.HasNode(it->second)) {
+    NodeData& n = map_.node(it->second);
+    // A landmark found where an uncovered node stood takes its place.
+    if ((n.kind == NodeKind::kUncovered || n.kind == NodeKind::kFree) && kind != n.kind) {
+      n.kind = kind;
+    }
+    return it->second;
+  }
+  NodeData data;
+  data.kind = kind;
+  data.cell = cell;
+  data.position = {static_cast<double>(cell.i), static_cast<double>(cell.j)};
+  const NodeId id = map_.AddNode(std::move(data));
+  node_at_[CellKey(cell)] = id;
+  if (kind == NodeKind::kUncovered) uncovered_nodes_.push_back(id);
+  return id;
+}
+
+void TopologicalCoverage::Connect(NodeId a, NodeId b, EdgeKind kind) {
+  if (a == b || map_.FindEdge(a, b)) return;
+  const CellIndex ca = map_.node(a).cell, cb = map_.node(b).cell;
+  const std::optional<std::vector<CellIndex>> route = SafePath(*belief_, ca, 0, cb);
+  EdgeData e;
+  e.kind = kind;
+  e.length = route ? static_cast<double>(route->size())
+                   : static_cast<double>(std::abs(ca.i - cb.i) + std::abs(ca.j - cb.j));
+  e.behaviour = (kind == EdgeKind::kNorth || kind == EdgeKind::kSouth) ? Behaviour::kWallFollow
+                                                                      : Behaviour::kForward;
+  map_.AddEdge(a, b, std::move(e));
+}
+
+void TopologicalCoverage::RegisterUncovered(const CellRun& run, const CellRun& strip) {
+  for (NodeId id : uncovered_nodes_) {
+    if (!map_.HasNode(id)) continue;
+    const NodeData& n = map_.node(id);
+    if (n.kind == NodeKind::kUncovered && n.cell.j == run.column && n.cell.i >= run.lo &&
+        n.cell.i <= run.hi) {
+      return;  // this region is already on the map
+    }
+  }
+  const int lo = std::max(strip.lo, run.lo), hi = std::min(strip.hi, run.hi);
+  // The joint stands on the strip beside the run, or at the strip's end nearest a
+  // run that continues the strip's own column.
+  const int u_joint = lo <= hi ? std::clamp(pose_.cell.i, lo, hi)
+                               : (run.lo > strip.hi ? strip.hi : strip.lo);
+  const NodeId joint = NodeAtOrNew({u_joint, strip.column}, NodeKind::kJoint);
+  Connect(last_node_, joint,
+          map_.node(last_node_).cell.j == strip.column ? EdgeKind::kVertical : EdgeKind::kOpen);
+  const NodeId a = NodeAtOrNew({run.lo, run.column}, NodeKind::kUncovered);
+  const NodeId b = NodeAtOrNew({run.hi, run.column}, NodeKind::kUncovered);
+  Connect(a, b, EdgeKind::kVertical);
+  Connect(joint, a, EdgeKind::kOpen);
+  Connect(joint, b, EdgeKind::kOpen);
+}
+
+void TopologicalCoverage::OpenCell(const CellRun& strip) {
+  const NodeId lo = NodeAtOrNew({strip.lo, strip.column}, NodeKind::kObstacle);
+  const NodeId hi = NodeAtOrNew({strip.hi, strip.column}, NodeKind::kObstacle);
+  Connect(lo, hi, EdgeKind::kVertical);
+  const CellIndex last = map_.node(last_node_).cell;
+  const int to_lo = std::abs(last.i - strip.lo) + std::abs(last.j - strip.column);
+  const int to_hi = std::abs(last.i - strip.hi) + std::abs(last.j - strip.column);
+  Connect(last_node_, to_lo <= to_hi ? lo : hi,
+          last.j == strip.column ? EdgeKind::kVertical : EdgeKind::kOpen);
+  cell_->first_lo = lo;
+  cell_->first_hi = hi;
+  cell_->first_column = strip.column;
+  map_.node(lo).bounds_cell = map_.node(hi).bounds_cell = cell_->id;
+  last_node_ = pose_.cell.i == strip.lo ? lo : hi;
+}
+
+void TopologicalCoverage::CloseCell() {
+  const CellRun strip = strip_.run;
+  const NodeId lo = NodeAtOrNew({strip.lo, strip.column}, NodeKind::kObstacle);
+  const NodeId hi = NodeAtOrNew({strip.hi, strip.column}, NodeKind::kObstacle);
+  Connect(lo, hi, EdgeKind::kVertical);
+  if (cell_) {
+    Connect(cell_->first_lo, lo, EdgeKind::kSouth);
+    Connect(cell_->first_hi, hi, EdgeKind::kNorth);
+    map_.node(lo).bounds_cell = map_.node(hi).bounds_cell = cell_->id;
+  }
+  const NodeId here = pose_.cell.i == strip.lo ? lo : hi;
+  Connect(last_node_, here, EdgeKind::kVertical);
+  last_node_ = here;
+  cell_.reset();
+}
+
+void TopologicalCoverage::RefreshUncovered() {
+  std::vector<NodeId> still;
+  for (NodeId id : uncovered_nodes_) {
+    if (!map_.HasNode(id)) continue;
+    NodeData& n = map_.node(id);
+    if (n.kind != NodeKind::kUncovered) continue;
+    if (!belief_->IsSafeUnvisited(n.cell)) {
+      n.kind = NodeKind::kFree;
+      continue;
+    }
+    still.push_back(id);
+  }
+  uncovered_nodes_ = std::move(still);
+}
+
+// --- Travel ---------------------------------------------------------------------
+
+void TopologicalCoverage::BeginTravel() {
+  SetState(ControllerState::kTravel, ControllerBehaviour::kChoose, "search the map");
+  ++summary_.travels;
+  RefreshUncovered();
+  const NodeId here = NodeAtOrNew(pose_.cell, NodeKind::kJoint);
+  Connect(last_node_, here, EdgeKind::kOpen);
+  last_node_ = here;
+  std::vector<NodeId> path = map_.PathToNearest(here, NodeKind::kUncovered, [&](NodeId n) {
+    return belief_->IsSafeUnvisited(map_.node(n).cell);
+  });
+  if (path.empty()) {
+    // Every uncovered node is gone. A last look over the belief for a safe cell
+    // never stood on (one no landmark announced) before declaring coverage done.
+    const std::optional<std::vector<CellIndex>> frontier =
+        PathToNearestUnvisited(*belief_, pose_.cell);
+    if (!frontier) {
+      SetState(ControllerState::kDone, ControllerBehaviour::kNone, "no uncovered node left");
+      return;
+    }
+    ++summary_.frontier_recoveries;
+    const NodeId goal = NodeAtOrNew(frontier->back(), NodeKind::kUncovered);
+    Connect(here, goal, EdgeKind::kOpen);
+    path = {here, goal};
+  }
+  travel_path_ = std::move(path);
+  travel_index_ = 1;
+}
+
+void TopologicalCoverage::ContinueTravel() {
+  const NodeId goal = travel_path_.back();
+  if (travel_index_ >= travel_path_.size()) {
+    // Arrived: the uncovered node becomes the start of a new cell.
+    cell_ = CellRecord{summary_.cells++};
+    SetState(ControllerState::kBoundary, ControllerBehaviour::kForward,
+             "arrived at uncovered node " + std::to_string(map_.node(goal).tag));
+    pending_enter_ = true;
+    return;
+  }
+  if (!belief_->IsSafeUnvisited(map_.node(goal).cell)) {
+    BeginTravel();  // covered on the way: choose again
+    return;
+  }
+  const NodeId from = travel_path_[travel_index_ - 1];
+  const NodeId to = travel_path_[travel_index_];
+  const std::optional<std::vector<CellIndex>> route =
+      SafePath(*belief_, pose_.cell, pose_.dir, map_.node(to).cell);
+  if (!route) {
+    if (const auto e = map_.FindEdge(from, to)) map_.RemoveEdge(*e);
+    if (++replans_ > 100000) {
+      failure_ = "travel could not reach any uncovered node over known free space";
+      return;
+    }
+    BeginTravel();
+    return;
+  }
+  const std::optional<EdgeId> edge = map_.FindEdge(from, to);
+  const bool wall = edge && map_.edge(*edge).behaviour == Behaviour::kWallFollow;
+  SetBehaviour(ControllerBehaviour::kChoose);
+  if (!route->empty()) {
+    QueueFace(DirBetween(pose_.cell, route->front()), ControllerBehaviour::kFaceDirection);
+    QueueMoves(*route, wall ? ControllerBehaviour::kWallFollow : ControllerBehaviour::kForward);
+  }
+  last_node_ = to;
+  ++travel_index_;
+}
+
+}  // namespace topocover
