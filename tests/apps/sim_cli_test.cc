@@ -69,7 +69,7 @@ TEST(SimCli, JsonHasTheDocumentedKeysAndTheyAreConsistent) {
 TEST(SimCli, OutWritesWorldPngAndRunJson) {
   const fs::path dir = fs::temp_directory_path() / "topocover_sim_cli_out";
   fs::remove_all(dir);
-  const CliRun r = Topocover("sim --max-steps 500 --env " + Dataset("environments/circles.env") +
+  const CliRun r = Topocover("sim --planner random-bounce --max-steps 500 --env " + Dataset("environments/circles.env") +
                           " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   ASSERT_TRUE(fs::exists(dir / "world.png"));
@@ -81,7 +81,7 @@ TEST(SimCli, OutWritesWorldPngAndRunJson) {
 }
 
 TEST(SimCli, FloorPlansLoadFromImages) {
-  const CliRun r = Topocover("sim --json --max-steps 100 --map " + Dataset("floorplans/lab_ipa.png") +
+  const CliRun r = Topocover("sim --json --planner random-bounce --max-steps 100 --map " + Dataset("floorplans/lab_ipa.png") +
                           " --cell-size 0.3");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -130,7 +130,7 @@ TEST(SimCli, HelpListsEveryFlag) {
 }
 
 TEST(SimCli, UnwritableOutputIsAFailureNotACrash) {
-  const CliRun r = Topocover("sim --max-steps 10 --out /proc/topocover_cannot_write_here");
+  const CliRun r = Topocover("sim --planner random-bounce --max-steps 10 --out /proc/topocover_cannot_write_here");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("cells reachable"), std::string::npos);  // results were printed first
 }
