@@ -21,6 +21,28 @@ bool FreeSpaceBeliefOptions::IsValid(std::string* error) const {
   return true;
 }
 
+std::vector<CellIndex> FreeSpaceBelief::SafeCellsFrom(CellIndex from) const {
+  std::vector<CellIndex> out;
+  if (!IsSafe(from)) return out;
+  Grid<std::uint8_t> seen(state_.width(), state_.height(), 0);
+  auto mark = [&](CellIndex c) {
+    const int gi = c.i + origin_u_, gj = c.j + origin_v_;
+    if (!seen.Contains(gi, gj) || seen(gi, gj)) return false;
+    seen(gi, gj) = 1;
+    return true;
+  };
+  mark(from);
+  out.push_back(from);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    for (int d = 0; d < 4; ++d) {
+      const CellIndex s = DirStep(d);
+      const CellIndex n{out[k].i + s.i, out[k].j + s.j};
+      if (IsSafe(n) && mark(n)) out.push_back(n);
+    }
+  }
+  return out;
+}
+
 bool FreeSpaceBelief::IsPresumed(CellIndex c) const {
   const int gi = c.i + origin_u_, gj = c.j + origin_v_;
   return presumed_.Contains(gi, gj) && presumed_(gi, gj) != 0;
@@ -89,7 +111,9 @@ bool FreeSpaceBelief::IsSafe(CellIndex c) const {
   const int r = options_.clearance_cells;
   for (int dj = -r; dj <= r; ++dj) {
     for (int di = -r; di <= r; ++di) {
-      if (State({c.i + di, c.j + dj}) != CellState::kFree) return false;
+      const CellIndex n{c.i + di, c.j + dj};
+      if (State(n) != CellState::kFree) return false;
+      if (!trust_presumptions_ && IsPresumed(n)) return false;
     }
   }
   return true;
@@ -117,6 +141,7 @@ void FreeSpaceBelief::SetState(CellIndex c, CellState s) {
 }
 
 void FreeSpaceBelief::AssumeSafe(CellIndex cell) {
+  start_cell_ = cell;
   const int r = options_.clearance_cells;
   for (int dj = -r; dj <= r; ++dj) {
     for (int di = -r; di <= r; ++di) MarkFree({cell.i + di, cell.j + dj});
@@ -176,78 +201,91 @@ void FreeSpaceBelief::MarkObstacle(CellIndex c) {
   }
 }
 
+void FreeSpaceBelief::Kill(std::size_t id) {
+  alive_[id] = false;
+  --live_constraints_;
+  std::vector<CellIndex>().swap(constraints_[id]);
+}
+
+bool FreeSpaceBelief::TryPresumeWall(std::size_t id, CellIndex a, CellIndex b) {
+  // The robot R, its heading f and the side l of the tie, from A = R + 2f + l and
+  // B = R + f + 2l: the two cells at sqrt(5) in one sector.
+  const CellIndex r = robot_of_[id];
+  const int ai = a.i - r.i, aj = a.j - r.j, bi = b.i - r.i, bj = b.j - r.j;
+  if (ai * ai + aj * aj != 5 || bi * bi + bj * bj != 5) return false;
+  if ((2 * ai - bi) % 3 != 0 || (2 * aj - bj) % 3 != 0) return false;
+  const CellIndex f{(2 * ai - bi) / 3, (2 * aj - bj) / 3};
+  const CellIndex l{(2 * bi - ai) / 3, (2 * bj - aj) / 3};
+  if (std::abs(f.i) + std::abs(f.j) != 1 || std::abs(l.i) + std::abs(l.j) != 1) return false;
+  auto proven = [&](CellIndex c, CellState s) { return State(c) == s && !IsPresumed(c); };
+  // The way ahead must be clear: three cells straight ahead proven free.
+  if (!proven({r.i + 3 * f.i, r.j + 3 * f.j}, CellState::kFree)) return false;
+  // A touches no obstacle but B.
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const CellIndex n{a.i + di, a.j + dj};
+      if ((di || dj) && n != b && State(n) == CellState::kObstacle) return false;
+    }
+  }
+  // P, beside the robot two cells to the side, and the cell behind it.
+  const CellIndex p{r.i + 2 * l.i, r.j + 2 * l.j};
+  const CellIndex behind{p.i - f.i, p.j - f.j};
+  // A wall beside the robot (P proven): it continues through B unless it begins
+  // at P. (A wall end across the robot's side, P free and B the post, is the same
+  // pattern as the rim of a disc; it is left unknown.)
+  // The wall must be seen to run along: the cell behind P proven an obstacle too
+  // (a staircase of a diagonal line or the rim of a disc has it free). Where the
+  // robot starts it has no history, and its start is taken to be on a cell
+  // boundary (the thesis's start state): there an unknown cell behind P will do.
+  if (!proven(p, CellState::kObstacle)) return false;
+  if (!proven(behind, CellState::kObstacle) &&
+      !(r == start_cell_ && State(behind) == CellState::kUnknown)) {
+    return false;
+  }
+  ++presumptions_;
+  if (State(b) == CellState::kUnknown) Presume(b, CellState::kObstacle);
+  Presume(a, CellState::kFree);
+  return true;
+}
+
 void FreeSpaceBelief::Resolve(std::size_t id) {
   if (!alive_[id]) return;
-  int unknown = 0;
-  CellIndex last{};
+  std::vector<CellIndex> unknown;
+  std::vector<CellIndex> obstacles;
+  bool presumed_free = false;
   for (const CellIndex& c : constraints_[id]) {
     const CellState s = State(c);
-    if (s == CellState::kObstacle) {  // already explained
-      alive_[id] = false;
-      --live_constraints_;
-      std::vector<CellIndex>().swap(constraints_[id]);
-      return;
+    if (s == CellState::kObstacle) obstacles.push_back(c);
+    if (s == CellState::kUnknown) unknown.push_back(c);
+    if (s == CellState::kFree && IsPresumed(c)) presumed_free = true;
+  }
+  (void)presumed_free;
+  const bool pair = constraints_[id].size() == 2 && options_.presume_continuity;
+  if (!obstacles.empty()) {
+    // Explained by a known obstacle; a wall pattern may still free the other cell.
+    if (pair && unknown.size() == 1 && obstacles.size() == 1) {
+      TryPresumeWall(id, unknown[0], obstacles[0]);
     }
-    if (s == CellState::kUnknown) {
-      ++unknown;
-      last = c;
+    Kill(id);
+    return;
+  }
+  if (unknown.size() <= 1) {
+    if (unknown.size() == 1) MarkObstacle(unknown[0]);
+    Kill(id);
+    return;
+  }
+  if (pair && unknown.size() == 2) {
+    if (TryPresumeWall(id, unknown[0], unknown[1]) || TryPresumeWall(id, unknown[1], unknown[0])) {
+      Kill(id);
     }
   }
-  if (unknown <= 1) {
-    alive_[id] = false;
-    --live_constraints_;
-    if (unknown == 1) MarkObstacle(last);
-  } else if (options_.presume_continuity) {
-    // Several tied candidates, none known. Presume obstacles continue: the
-    // candidates touching a known obstacle are the obstacle, the others free.
-    // Only a candidate beside (4-adjacent to) a proven obstacle counts as
-    // touching, and only a candidate with no obstacle, proven or presumed, among
-    // its 8 neighbours as apart; anything else stays unknown.
-    std::vector<CellIndex> touching, apart;
-    bool undecided = false;
-    for (const CellIndex& c : constraints_[id]) {
-      if (State(c) != CellState::kUnknown) continue;
-      bool beside_proven = false, near_any = false;
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          if (!di && !dj) continue;
-          const CellIndex n{c.i + di, c.j + dj};
-          if (State(n) != CellState::kObstacle) continue;
-          near_any = true;
-          if ((di == 0 || dj == 0) && !IsPresumed(n)) beside_proven = true;
-        }
-      }
-      if (beside_proven) {
-        touching.push_back(c);
-      } else if (!near_any) {
-        apart.push_back(c);
-      } else {
-        undecided = true;
-      }
-    }
-    if (undecided) return;
-    // Only the tie of two diagonal neighbours, the pattern a wall makes with the
-    // cell beside it; a tie of cells far apart (two parallel walls seen
-    // symmetrically ahead) says nothing about which one is there.
-    if (touching.size() != 1 || apart.size() != 1 ||
-        std::abs(touching[0].i - apart[0].i) != 1 || std::abs(touching[0].j - apart[0].j) != 1) {
-      return;
-    }
-    if (!touching.empty() && !apart.empty()) {
-      alive_[id] = false;
-      --live_constraints_;
-      ++presumptions_;
-      for (const CellIndex& c : touching) Presume(c, CellState::kObstacle);
-      for (const CellIndex& c : apart) Presume(c, CellState::kFree);
-    }
-  }
-  if (!alive_[id]) std::vector<CellIndex>().swap(constraints_[id]);
 }
 
 void FreeSpaceBelief::Integrate(const MapPose& pose, const std::vector<RangeReading>& readings) {
   const std::size_t n = std::min(readings.size(), stencils_.size());
   const double tol = options_.range_tolerance / options_.cell_size;
   const int dir = ((pose.dir % 4) + 4) % 4;
+  std::vector<std::size_t> created;
   for (std::size_t k = 0; k < n; ++k) {
     const std::optional<double>& reading = readings[k].distance;
     const double d = reading ? *reading / options_.cell_size : 0.0;
@@ -263,7 +301,9 @@ void FreeSpaceBelief::Integrate(const MapPose& pose, const std::vector<RangeRead
       }
     }
     if (!reading || tied.empty()) continue;
+    created.push_back(constraints_.size());
     constraints_.push_back(std::move(tied));
+    robot_of_.push_back(pose.cell);
     alive_.push_back(true);
     ++live_constraints_;
     const std::size_t id = constraints_.size() - 1;
@@ -274,6 +314,8 @@ void FreeSpaceBelief::Integrate(const MapPose& pose, const std::vector<RangeRead
       }
     }
   }
+  // Fields later in this sweep may have settled what an earlier tie waited for.
+  for (std::size_t id : created) Resolve(id);
 }
 
 }  // namespace topocover

@@ -441,9 +441,60 @@ void TopologicalCoverage::RefreshUncovered() {
 
 // --- Travel ---------------------------------------------------------------------
 
+std::optional<CellIndex> TopologicalCoverage::NextViewpoint() {
+  // Cells never stood on, with no known obstacle within clearance but some unknown
+  // cell there, beside a safe cell: coverage may be missing them. For the nearest,
+  // the next untried safe cell near it is where to sense from.
+  const std::optional<std::vector<CellIndex>> reach = std::nullopt;
+  const int r = options_.clearance_cells;
+  std::vector<CellIndex> safe = belief_->SafeCellsFrom(pose_.cell);
+  std::unordered_map<std::uint64_t, bool> is_safe;
+  for (const CellIndex& c : safe) is_safe[CellKey(c)] = true;
+  std::optional<CellIndex> best;
+  int best_distance = 0;
+  for (const CellIndex& p : safe) {
+    for (int d = 0; d < 4; ++d) {
+      const CellIndex step = DirStep(d);
+      const CellIndex c{p.i + step.i, p.j + step.j};
+      if (is_safe.count(CellKey(c)) || belief_->Visits(c) > 0) continue;
+      bool blocked = false, unknown = false;
+      for (int dj = -r; dj <= r && !blocked; ++dj) {
+        for (int di = -r; di <= r; ++di) {
+          const CellState st = belief_->State({c.i + di, c.j + dj});
+          if (st == CellState::kObstacle) {
+            blocked = true;
+            break;
+          }
+          if (st == CellState::kUnknown) unknown = true;
+        }
+      }
+      if (blocked || !unknown) continue;
+      // Viewpoints: safe cells within 3 cells of c, nearest to c first.
+      for (const CellIndex& v : safe) {
+        const int dv = std::max(std::abs(v.i - c.i), std::abs(v.j - c.j));
+        if (dv > 3 || tried_viewpoints_.count(CellKey(c) * 131 + CellKey(v))) continue;
+        const int cost = std::abs(v.i - pose_.cell.i) + std::abs(v.j - pose_.cell.j) + 4 * dv;
+        if (!best || cost < best_distance) {
+          best = v;
+          best_distance = cost;
+          best_target_ = c;
+        }
+      }
+    }
+  }
+  if (best) tried_viewpoints_.insert(CellKey(best_target_) * 131 + CellKey(*best));
+  (void)reach;
+  return best;
+}
+
 void TopologicalCoverage::BeginTravel() {
   SetState(ControllerState::kTravel, ControllerBehaviour::kChoose, "search the map");
   ++summary_.travels;
+  if (PlanTravel()) return;
+  SetState(ControllerState::kDone, ControllerBehaviour::kNone, "no uncovered node left");
+}
+
+bool TopologicalCoverage::PlanTravel() {
   RefreshUncovered();
   const NodeId here = NodeAtOrNew(pose_.cell, NodeKind::kJoint);
   Connect(last_node_, here, EdgeKind::kOpen);
@@ -456,17 +507,28 @@ void TopologicalCoverage::BeginTravel() {
     // never stood on (one no landmark announced) before declaring coverage done.
     const std::optional<std::vector<CellIndex>> frontier =
         PathToNearestUnvisited(*belief_, pose_.cell);
-    if (!frontier) {
-      SetState(ControllerState::kDone, ControllerBehaviour::kNone, "no uncovered node left");
-      return;
+    travel_probe_ = false;
+    if (frontier) {
+      ++summary_.frontier_recoveries;
+      const NodeId goal = NodeAtOrNew(frontier->back(), NodeKind::kUncovered);
+      Connect(here, goal, EdgeKind::kOpen);
+      path = {here, goal};
+    } else if (const std::optional<CellIndex> viewpoint = NextViewpoint()) {
+      // A cell that may be safe but is not proven: look at it from closer.
+      ++summary_.probes;
+      travel_probe_ = true;
+      const NodeId goal = NodeAtOrNew(*viewpoint, NodeKind::kJoint);
+      Connect(here, goal, EdgeKind::kOpen);
+      path = {here, goal};
+    } else {
+      return false;
     }
-    ++summary_.frontier_recoveries;
-    const NodeId goal = NodeAtOrNew(frontier->back(), NodeKind::kUncovered);
-    Connect(here, goal, EdgeKind::kOpen);
-    path = {here, goal};
+  } else {
+    travel_probe_ = false;
   }
   travel_path_ = std::move(path);
   travel_index_ = 1;
+  return true;
 }
 
 void TopologicalCoverage::ContinueTravel() {
@@ -479,7 +541,7 @@ void TopologicalCoverage::ContinueTravel() {
     pending_enter_ = true;
     return;
   }
-  if (!belief_->IsSafeUnvisited(map_.node(goal).cell)) {
+  if (!travel_probe_ && !belief_->IsSafeUnvisited(map_.node(goal).cell)) {
     BeginTravel();  // covered on the way: choose again
     return;
   }

@@ -10,6 +10,7 @@ topocover_add_library(topocover_gridworld SOURCES
   src/simulation.cc
   src/world_image.cc
   src/default_environment.cc
+  src/random_environment.cc
 )
 target_link_libraries(topocover_gridworld
   PUBLIC topocover_core topocover_controller

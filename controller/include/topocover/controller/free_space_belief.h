@@ -47,10 +47,10 @@ struct FreeSpaceBeliefOptions {
   // How close (length units) a reading must be to a cell centre's distance to
   // name that cell as the obstacle.
   double range_tolerance = 1e-6;
-  // When a reading ties several cells, none known, presume the ones touching a
-  // known obstacle are it and the others free (obstacles are continuous). Without
-  // this, a robot beside a wall cannot prove the next cell along the wall safe:
-  // the wall cell and that cell tie in one sector at every position.
+  // Presume walls continue in the one tie that otherwise stops a robot beside a
+  // wall: two cells beside the robot, the wall's next cell and the cell that
+  // decides its next move, are equally near in one sector at every position, so
+  // the next cell along the wall can never be proven safe (see Resolve).
   bool presume_continuity = true;
 
   bool IsValid(std::string* error) const;
@@ -60,17 +60,25 @@ class FreeSpaceBelief {
  public:
   FreeSpaceBelief(const RobotDescription& robot, const FreeSpaceBeliefOptions& options);
 
-  // Marks the cells within clearance of `cell` free: where the robot stands is safe.
+  // Marks the cells within clearance of `cell` free: where the robot stands is
+  // safe. Call it for the start cell.
   void AssumeSafe(CellIndex cell);
   // Folds one reading per sensor, taken at `pose`, into the belief.
   void Integrate(const MapPose& pose, const std::vector<RangeReading>& readings);
 
   CellState State(CellIndex c) const;
   bool IsFree(CellIndex c) const { return State(c) == CellState::kFree; }
+  // Every cell within clearance known free. Presumed-free cells count unless
+  // TrustPresumptions(false) is in force.
   bool IsSafe(CellIndex c) const;
+  void TrustPresumptions(bool trust) { trust_presumptions_ = trust; }
+  bool trusts_presumptions() const { return trust_presumptions_; }
   std::uint32_t Visits(CellIndex c) const;
   void AddVisit(CellIndex c);
   bool IsSafeUnvisited(CellIndex c) const { return Visits(c) == 0 && IsSafe(c); }
+
+  // Every safe cell 4-connected to `from` over safe cells.
+  std::vector<CellIndex> SafeCellsFrom(CellIndex from) const;
 
   // Whether the cell's state is a presumption (see presume_continuity), not proof.
   bool IsPresumed(CellIndex c) const;
@@ -93,6 +101,8 @@ class FreeSpaceBelief {
   void MarkFree(CellIndex c);
   void MarkObstacle(CellIndex c);
   void Resolve(std::size_t constraint);
+  void Kill(std::size_t constraint);
+  bool TryPresumeWall(std::size_t constraint, CellIndex a, CellIndex b);
   void Presume(CellIndex c, CellState s);
   void ReleaseConstraintsOf(CellIndex c);
   static std::uint64_t Key(CellIndex c) {
@@ -110,8 +120,11 @@ class FreeSpaceBelief {
   Grid<std::uint32_t> visits_;
   Grid<std::uint8_t> presumed_;
   std::size_t presumptions_ = 0;
+  CellIndex start_cell_;
+  bool trust_presumptions_ = true;
   // Readings whose obstacle is one of several tied cells, not yet pinned down.
   std::vector<std::vector<CellIndex>> constraints_;
+  std::vector<CellIndex> robot_of_;  // where the robot stood for each constraint
   std::vector<bool> alive_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> constraints_of_cell_;
   std::size_t live_constraints_ = 0;

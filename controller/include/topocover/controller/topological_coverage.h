@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "topocover/controller/free_space_belief.h"
@@ -65,6 +66,7 @@ struct TopologicalCoverageSummary {
   int splits = 0, merges = 0; // landmark events detected
   int travels = 0;            // travel-state episodes
   int frontier_recoveries = 0;  // uncovered cells found by the final sweep of the belief
+  int probes = 0;               // trips to look closer at cells that may be safe
 };
 
 class TopologicalCoverage final : public CoveragePlanner {
@@ -134,6 +136,8 @@ class TopologicalCoverage final : public CoveragePlanner {
 
   // Travel.
   void BeginTravel();
+  bool PlanTravel();
+  std::optional<CellIndex> NextViewpoint();
   void ContinueTravel();
 
   TopologicalCoverageOptions options_;
@@ -165,6 +169,9 @@ class TopologicalCoverage final : public CoveragePlanner {
   std::vector<NodeId> travel_path_;
   std::size_t travel_index_ = 0;
   int replans_ = 0;
+  bool travel_probe_ = false;  // the goal is a viewpoint, not an uncovered cell
+  CellIndex best_target_;
+  std::unordered_set<std::uint64_t> tried_viewpoints_;
 };
 
 }  // namespace topocover
