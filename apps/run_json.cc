@@ -38,8 +38,26 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   return j;
 }
 
+void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
+                std::vector<MapNodeView>* nodes, std::vector<MapEdgeView2>* edges) {
+  const TopologicalMap& map = controller.map();
+  const CellIndex s = world.start().cell;
+  const CellIndex f = HeadingStep(world.start().heading);
+  const CellIndex l = HeadingStep(TurnedLeft(world.start().heading));
+  for (NodeId id : map.Nodes()) {
+    const NodeData& n = map.node(id);
+    const Point2d p{s.i + n.position.x * f.i + n.position.y * l.i,
+                    s.j + n.position.x * f.j + n.position.y * l.j};
+    nodes->push_back({n.tag, std::string(ToString(n.kind)), p});
+  }
+  for (const MapEdgeView& e : map.Edges()) {
+    edges->push_back({map.node(e.source).tag, map.node(e.target).tag,
+                      std::string(ToString(e.data->kind))});
+  }
+}
+
 nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
-                       const SimulationResult& result) {
+                       const SimulationResult& result, const TopologicalCoverage* controller) {
   nlohmann::json j = SummaryJson(info, world, result);
   nlohmann::json path = nlohmann::json::array();
   for (const CellIndex& c : result.path) path.push_back({c.i, c.j});
@@ -54,6 +72,47 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                      {"behaviour", result.names[t.behaviour]}});
   }
   j["trace"] = std::move(trace);
+  if (controller) {
+    std::vector<MapNodeView> nodes;
+    std::vector<MapEdgeView2> edges;
+    MapInWorld(*controller, world, &nodes, &edges);
+    const TopologicalMap& map = controller->map();
+    nlohmann::json jn = nlohmann::json::array();
+    std::size_t k = 0;
+    for (NodeId id : map.Nodes()) {
+      const NodeData& n = map.node(id);
+      jn.push_back({{"id", id},
+                    {"tag", n.tag},
+                    {"kind", nodes[k].kind},
+                    {"x", nodes[k].position.x},
+                    {"y", nodes[k].position.y},
+                    {"u", n.position.x},
+                    {"v", n.position.y}});
+      ++k;
+    }
+    nlohmann::json je = nlohmann::json::array();
+    for (const MapEdgeView& e : map.Edges()) {
+      je.push_back({{"source", e.source},
+                    {"target", e.target},
+                    {"kind", std::string(ToString(e.data->kind))},
+                    {"length", e.data->length},
+                    {"behaviour", std::string(ToString(e.data->behaviour))}});
+    }
+    j["map"] = {{"nodes", std::move(jn)}, {"edges", std::move(je)}};
+    nlohmann::json log = nlohmann::json::array();
+    for (const ControllerLogEntry& e : controller->log()) {
+      log.push_back({{"step", e.step},
+                     {"state", std::string(ToString(e.state))},
+                     {"behaviour", std::string(ToString(e.behaviour))},
+                     {"note", e.note}});
+    }
+    j["log"] = std::move(log);
+    const TopologicalCoverageSummary& sum = controller->summary();
+    j["controller"] = {{"cells", sum.cells},         {"splits", sum.splits},
+                       {"merges", sum.merges},       {"travels", sum.travels},
+                       {"frontier_recoveries", sum.frontier_recoveries},
+                       {"probes", sum.probes},       {"presumptions", controller->belief()->presumptions()}};
+  }
   return j;
 }
 

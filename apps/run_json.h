@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/grid_world.h"
+#include "topocover/gridworld/map_image.h"
 #include "topocover/gridworld/simulation.h"
 
 namespace topocover::cli {
@@ -20,8 +22,13 @@ struct RunInfo {
 
 nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
                            const SimulationResult& result);
-// The summary plus "path" ([[i, j], ...]) and "trace".
+// The summary plus "path" ([[i, j], ...]) and "trace", and for the topological
+// controller "map" and "log".
 nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
-                       const SimulationResult& result);
+                       const SimulationResult& result, const TopologicalCoverage* controller);
+
+// The controller's map in world cells (its map frame is the robot's start frame).
+void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
+                std::vector<MapNodeView>* nodes, std::vector<MapEdgeView2>* edges);
 
 }  // namespace topocover::cli

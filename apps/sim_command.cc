@@ -113,8 +113,15 @@ void PrintTable(const RunInfo& info, const GridWorld& world, const SimulationRes
   fmt::print("  time                  {:>9.3f} s\n", seconds);
 }
 
+const TopologicalCoverage* AsTopological(const CoveragePlanner& planner) {
+  if (const auto* t = dynamic_cast<const TopologicalCoverage*>(&planner)) return t;
+  if (const auto* o = dynamic_cast<const BoustrophedonOracle*>(&planner)) return &o->inner();
+  return nullptr;
+}
+
 Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld& world,
-                    const SimulationResult& r, const Grid<std::uint32_t>& visits) {
+                    const SimulationResult& r, const Grid<std::uint32_t>& visits,
+                    const TopologicalCoverage* controller) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create output folder: " + ec.message(), dir};
@@ -122,11 +129,19 @@ Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld
   {
     std::ofstream out(json_path);
     if (!out) return Error{"cannot write", json_path};
-    out << RunJson(info, world, r).dump() << "\n";
+    out << RunJson(info, world, r, controller).dump() << "\n";
     if (!out) return Error{"write failed", json_path};
   }
-  return WriteWorldImage((std::filesystem::path(dir) / "world.png").string(), world, visits,
-                         r.path);
+  if (Status s = WriteWorldImage((std::filesystem::path(dir) / "world.png").string(), world,
+                                 visits, r.path);
+      !s) {
+    return s;
+  }
+  if (!controller) return OkStatus();
+  std::vector<MapNodeView> nodes;
+  std::vector<MapEdgeView2> edges;
+  MapInWorld(*controller, world, &nodes, &edges);
+  return WriteMapImage((std::filesystem::path(dir) / "map.png").string(), world, nodes, edges);
 }
 
 int RunSim(const SimArgs& a) {
@@ -159,7 +174,9 @@ int RunSim(const SimArgs& a) {
     PrintTable(info, *world, result, seconds);
   }
   if (!a.out_dir.empty()) {
-    if (Status s = WriteOutputs(a.out_dir, info, *world, result, robot.visits()); !s) {
+    if (Status s = WriteOutputs(a.out_dir, info, *world, result, robot.visits(),
+                                AsTopological(**planner));
+        !s) {
       return Fail(kExitFailure, s.error().ToString());
     }
   }

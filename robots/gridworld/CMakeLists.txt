@@ -9,6 +9,7 @@ topocover_add_library(topocover_gridworld SOURCES
   src/coverage_stats.cc
   src/simulation.cc
   src/world_image.cc
+  src/map_image.cc
   src/default_environment.cc
   src/random_environment.cc
 )
