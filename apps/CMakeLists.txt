@@ -2,7 +2,8 @@ add_executable(topocover
   main.cc
   sim_command.cc
   run_json.cc
+  compare_command.cc
 )
-target_link_libraries(topocover PRIVATE topocover_gridworld topocover_controller topocover_core
+target_link_libraries(topocover PRIVATE topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
                                         CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 topocover_set_warnings(topocover)

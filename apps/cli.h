@@ -14,5 +14,6 @@ inline constexpr int kExitBadInput = 2;  // bad usage, or an input file that is 
 // parsing when the subcommand was chosen; the runner returns the exit code.
 using Runner = std::function<int()>;
 Runner AddSimCommand(CLI::App& app);
+Runner AddCompareCommand(CLI::App& app);
 
 }  // namespace topocover::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "topocover 0.1.0");
   const topocover::cli::Runner sim = topocover::cli::AddSimCommand(app);
+  const topocover::cli::Runner compare = topocover::cli::AddCompareCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -24,5 +25,6 @@ int main(int argc, char** argv) {
     return topocover::cli::kExitBadInput;
   }
   if (app.got_subcommand("sim")) return sim();
+  if (app.got_subcommand("compare")) return compare();
   return topocover::cli::kExitBadInput;
 }
