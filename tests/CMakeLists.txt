@@ -20,6 +20,17 @@ topocover_add_test(core/coverage_metrics core/coverage_metrics_test.cc LIBS topo
 topocover_add_test(core/heading core/heading_test.cc LIBS topocover_core)
 topocover_add_test(controller/random_bounce controller/random_bounce_test.cc
                    LIBS topocover_gridworld topocover_controller)
+topocover_add_test(controller/topological_map controller/topological_map_test.cc
+                   LIBS topocover_controller)
+topocover_add_test(controller/free_space_belief controller/free_space_belief_test.cc
+                   LIBS topocover_controller)
+topocover_add_test(controller/landmark_detection controller/landmark_detection_test.cc
+                   LIBS topocover_controller)
+topocover_add_test(controller/safe_path controller/safe_path_test.cc LIBS topocover_controller)
+topocover_add_test(controller/topological_coverage controller/topological_coverage_test.cc
+                   LIBS topocover_gridworld topocover_controller)
+topocover_add_test(controller/random_environments controller/random_environments_test.cc
+                   LIBS topocover_gridworld topocover_controller)
 topocover_add_test(gridworld/environment_parser gridworld/environment_parser_test.cc
                    LIBS topocover_gridworld)
 topocover_add_test(gridworld/environment_writer gridworld/environment_writer_test.cc

@@ -1,0 +1,129 @@
+#include "topocover/controller/free_space_belief.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace topocover {
+namespace {
+
+// Eight 45-degree sectors of range R, as the grid simulator has.
+RobotDescription EightSectors(double range) {
+  RobotDescription d;
+  for (int k = 0; k < 8; ++k) {
+    double b = k * std::numbers::pi / 4;
+    if (b > std::numbers::pi) b -= 2 * std::numbers::pi;
+    d.sensors.push_back({b, std::numbers::pi / 8, range});
+  }
+  return d;
+}
+
+std::vector<RangeReading> Readings(std::initializer_list<std::optional<double>> d) {
+  std::vector<RangeReading> r;
+  for (const auto& v : d) r.push_back({v});
+  return r;
+}
+
+TEST(FreeSpaceBelief, NothingSeenMeansFreeUpToRange) {
+  FreeSpaceBelief b(EightSectors(5), {});
+  b.Integrate({{0, 0}, 0}, Readings({{}, {}, {}, {}, {}, {}, {}, {}}));
+  EXPECT_TRUE(b.IsFree({5, 0}));
+  EXPECT_TRUE(b.IsFree({-3, -3}));
+  EXPECT_EQ(b.State({6, 0}), CellState::kUnknown);  // beyond range
+  EXPECT_EQ(b.State({0, 0}), CellState::kUnknown);  // its own cell is not sensed
+  EXPECT_TRUE(b.IsSafe({2, 0}));
+  EXPECT_FALSE(b.IsSafe({1, 0}));  // needs the robot's own cell: AssumeSafe
+  b.AssumeSafe({0, 0});
+  EXPECT_TRUE(b.IsSafe({1, 0}));
+}
+
+TEST(FreeSpaceBelief, AUniqueNearestCellIsTheObstacle) {
+  FreeSpaceBelief b(EightSectors(10), {});
+  // Sensor 0 (ahead) sees something at distance 2: only (2, 0) is at 2 in its field.
+  b.Integrate({{0, 0}, 0}, Readings({2.0, {}, {}, {}, {}, {}, {}, {}}));
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+  EXPECT_TRUE(b.IsFree({1, 0}));
+  EXPECT_EQ(b.State({3, 0}), CellState::kUnknown);  // hidden behind it
+  EXPECT_FALSE(b.IsSafe({1, 0}));
+}
+
+TEST(FreeSpaceBelief, ReadingsRotateWithTheRobot) {
+  FreeSpaceBelief b(EightSectors(10), {});
+  // Facing +v (dir 1), "ahead" is +v.
+  b.Integrate({{5, 5}, 1}, Readings({3.0, {}, {}, {}, {}, {}, {}, {}}));
+  EXPECT_EQ(b.State({5, 8}), CellState::kObstacle);
+  EXPECT_TRUE(b.IsFree({5, 7}));
+}
+
+TEST(FreeSpaceBelief, ATieWaitsUntilAllButOneCandidateIsSeenFree) {
+  FreeSpaceBeliefOptions o;
+  o.presume_continuity = false;
+  FreeSpaceBelief b(EightSectors(10), o);
+  // Sensor 1 (45 degrees left) at sqrt(5): (2, 1) or (1, 2).
+  b.Integrate({{0, 0}, 0}, Readings({{}, std::sqrt(5.0), {}, {}, {}, {}, {}, {}}));
+  EXPECT_EQ(b.State({2, 1}), CellState::kUnknown);
+  EXPECT_EQ(b.State({1, 2}), CellState::kUnknown);
+  EXPECT_EQ(b.pending_constraints(), 1u);
+  // Later, (1, 2) is seen free from elsewhere: the obstacle must be (2, 1).
+  b.SetState({1, 2}, CellState::kFree);
+  EXPECT_EQ(b.State({2, 1}), CellState::kObstacle);
+  EXPECT_EQ(b.pending_constraints(), 0u);
+}
+
+TEST(FreeSpaceBelief, AWallBesideTheStartIsPresumedToContinue) {
+  FreeSpaceBelief b(EightSectors(10), {});
+  b.AssumeSafe({0, 0});
+  // A wall two cells to the left along the heading: sensor 2 sees (0, 2) at 2, and
+  // sensor 1 sees the tie (2, 1) / (1, 2) at sqrt(5); nothing else near.
+  b.Integrate({{0, 0}, 0}, Readings({{}, std::sqrt(5.0), 2.0, std::sqrt(5.0), {}, {}, {}, {}}));
+  EXPECT_EQ(b.State({1, 2}), CellState::kObstacle);
+  EXPECT_TRUE(b.IsPresumed({1, 2}));
+  EXPECT_TRUE(b.IsFree({2, 1}));
+  EXPECT_TRUE(b.IsPresumed({2, 1}));
+  EXPECT_TRUE(b.IsSafe({1, 0}));
+  EXPECT_EQ(b.presumptions(), 1u);
+  // Proof overrides a presumption.
+  b.SetState({2, 1}, CellState::kObstacle);
+  EXPECT_FALSE(b.IsPresumed({2, 1}));
+  EXPECT_FALSE(b.IsSafe({1, 0}));
+}
+
+TEST(FreeSpaceBelief, NoPresumptionWhereTheWallBegins) {
+  FreeSpaceBelief b(EightSectors(10), {});
+  b.AssumeSafe({5, 5});
+  // Away from the start, with (−1, 2) behind the wall cell proven free: a tip.
+  b.SetState({4, 7}, CellState::kFree);
+  b.Integrate({{5, 5}, 0}, Readings({{}, std::sqrt(5.0), 2.0, {}, {}, {}, {}, {}}));
+  EXPECT_EQ(b.State({7, 6}), CellState::kUnknown);
+  EXPECT_FALSE(b.IsSafe({6, 5}));
+}
+
+TEST(FreeSpaceBelief, GrowsInEveryDirectionAndKeepsWhatItKnew) {
+  FreeSpaceBelief b(EightSectors(2), {});
+  b.AssumeSafe({0, 0});
+  b.AddVisit({0, 0});
+  b.SetState({-500, 300}, CellState::kObstacle);
+  b.SetState({700, -900}, CellState::kFree);
+  b.AddVisit({700, -900});
+  EXPECT_TRUE(b.IsSafe({0, 0}));
+  EXPECT_EQ(b.Visits({0, 0}), 1u);
+  EXPECT_EQ(b.State({-500, 300}), CellState::kObstacle);
+  EXPECT_EQ(b.Visits({700, -900}), 1u);
+  EXPECT_EQ(b.State({100000, 0}), CellState::kUnknown);
+}
+
+TEST(FreeSpaceBelief, ClearanceIsAnOption) {
+  FreeSpaceBeliefOptions o;
+  o.clearance_cells = 2;
+  FreeSpaceBelief b(EightSectors(10), o);
+  b.AssumeSafe({0, 0});
+  EXPECT_TRUE(b.IsFree({2, 2}));
+  EXPECT_TRUE(b.IsSafe({0, 0}));
+  EXPECT_FALSE(b.IsSafe({1, 0}));
+  std::string why;
+  o.clearance_cells = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+}
+
+}  // namespace
+}  // namespace topocover
