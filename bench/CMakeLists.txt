@@ -1,3 +1,10 @@
 add_executable(bench_gridworld gridworld_bench.cc)
 target_link_libraries(bench_gridworld PRIVATE topocover_gridworld benchmark::benchmark)
 topocover_set_warnings(bench_gridworld)
+
+add_executable(bench_controller controller_bench.cc)
+target_link_libraries(bench_controller PRIVATE topocover_gridworld topocover_controller
+                                               benchmark::benchmark)
+target_compile_definitions(bench_controller PRIVATE
+                           TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}")
+topocover_set_warnings(bench_controller)

@@ -21,26 +21,28 @@ bool FreeSpaceBeliefOptions::IsValid(std::string* error) const {
   return true;
 }
 
-std::vector<CellIndex> FreeSpaceBelief::SafeCellsFrom(CellIndex from) const {
-  std::vector<CellIndex> out;
-  if (!IsSafe(from)) return out;
-  Grid<std::uint8_t> seen(state_.width(), state_.height(), 0);
+void FreeSpaceBelief::VisitSafeCellsFrom(CellIndex from,
+                                         const std::function<bool(CellIndex)>& visit) const {
+  if (!IsSafe(from)) return;
+  std::vector<std::uint8_t> seen(state_.size(), 0);
   auto mark = [&](CellIndex c) {
     const int gi = c.i + origin_u_, gj = c.j + origin_v_;
-    if (!seen.Contains(gi, gj) || seen(gi, gj)) return false;
-    seen(gi, gj) = 1;
+    if (!state_.Contains(gi, gj)) return false;
+    std::uint8_t& s = seen[state_.Index(gi, gj)];
+    if (s) return false;
+    s = 1;
     return true;
   };
+  std::vector<CellIndex> queue{from};
   mark(from);
-  out.push_back(from);
-  for (std::size_t k = 0; k < out.size(); ++k) {
+  for (std::size_t k = 0; k < queue.size(); ++k) {
+    if (!visit(queue[k])) return;
     for (int d = 0; d < 4; ++d) {
       const CellIndex s = DirStep(d);
-      const CellIndex n{out[k].i + s.i, out[k].j + s.j};
-      if (IsSafe(n) && mark(n)) out.push_back(n);
+      const CellIndex n{queue[k].i + s.i, queue[k].j + s.j};
+      if (IsSafe(n) && mark(n)) queue.push_back(n);
     }
   }
-  return out;
 }
 
 bool FreeSpaceBelief::IsPresumed(CellIndex c) const {
@@ -70,6 +72,7 @@ FreeSpaceBelief::FreeSpaceBelief(const RobotDescription& robot,
     }
     stencils_.push_back(std::move(per_dir));
     max_range_cells_.push_back(field.range_cells);
+    max_range_ = std::max(max_range_, field.range_cells);
   }
 }
 
@@ -211,6 +214,7 @@ bool FreeSpaceBelief::TryPresumeWall(std::size_t id, CellIndex a, CellIndex b) {
   // The robot R, its heading f and the side l of the tie, from A = R + 2f + l and
   // B = R + f + 2l: the two cells at sqrt(5) in one sector.
   const CellIndex r = robot_of_[id];
+  if (options_.presume_only_at_start && r != start_cell_) return false;
   const int ai = a.i - r.i, aj = a.j - r.j, bi = b.i - r.i, bj = b.j - r.j;
   if (ai * ai + aj * aj != 5 || bi * bi + bj * bj != 5) return false;
   if ((2 * ai - bi) % 3 != 0 || (2 * aj - bj) % 3 != 0) return false;
@@ -218,8 +222,14 @@ bool FreeSpaceBelief::TryPresumeWall(std::size_t id, CellIndex a, CellIndex b) {
   const CellIndex l{(2 * bi - ai) / 3, (2 * bj - aj) / 3};
   if (std::abs(f.i) + std::abs(f.j) != 1 || std::abs(l.i) + std::abs(l.j) != 1) return false;
   auto proven = [&](CellIndex c, CellState s) { return State(c) == s && !IsPresumed(c); };
-  // The way ahead must be clear: three cells straight ahead proven free.
+  // The way ahead must be clear: three cells straight ahead proven free, and,
+  // where the sensors reach that far, the cell after A along the wall side too (a
+  // wall stepping towards the robot puts an obstacle there).
   if (!proven({r.i + 3 * f.i, r.j + 3 * f.j}, CellState::kFree)) return false;
+  if (max_range_ >= std::sqrt(10.0) &&
+      !proven({r.i + 3 * f.i + l.i, r.j + 3 * f.j + l.j}, CellState::kFree)) {
+    return false;
+  }
   // A touches no obstacle but B.
   for (int dj = -1; dj <= 1; ++dj) {
     for (int di = -1; di <= 1; ++di) {

@@ -161,6 +161,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       return PlannerStatus::kFailed;
     }
     belief_->AddVisit(pose_.cell);
+    OnVisit(pose_.cell);
   }
   Sense(robot);
   return PlannerStatus::kRunning;
@@ -341,7 +342,7 @@ NodeId TopologicalCoverage::NodeAtOrNew(CellIndex cell, NodeKind kind) {
     NodeData& n = map_.node(it->second);
     // A landmark found where an uncovered node stood takes its place.
     if ((n.kind == NodeKind::kUncovered || n.kind == NodeKind::kFree) && kind != n.kind) {
-      n.kind = kind;
+      SetKind(it->second, kind);
     }
     return it->second;
   }
@@ -351,29 +352,28 @@ NodeId TopologicalCoverage::NodeAtOrNew(CellIndex cell, NodeKind kind) {
   data.position = {static_cast<double>(cell.i), static_cast<double>(cell.j)};
   const NodeId id = map_.AddNode(std::move(data));
   node_at_[CellKey(cell)] = id;
-  if (kind == NodeKind::kUncovered) uncovered_nodes_.push_back(id);
+  if (kind == NodeKind::kUncovered) ++live_uncovered_;
   return id;
 }
 
 void TopologicalCoverage::Connect(NodeId a, NodeId b, EdgeKind kind) {
   if (a == b || map_.FindEdge(a, b)) return;
   const CellIndex ca = map_.node(a).cell, cb = map_.node(b).cell;
-  const std::optional<std::vector<CellIndex>> route = SafePath(*belief_, ca, 0, cb);
   EdgeData e;
   e.kind = kind;
-  e.length = route ? static_cast<double>(route->size())
-                   : static_cast<double>(std::abs(ca.i - cb.i) + std::abs(ca.j - cb.j));
+  // The length estimate: strips and strip steps between the ends (their city-block
+  // distance), a lower bound of the route the travel state will drive.
+  e.length = static_cast<double>(std::abs(ca.i - cb.i) + std::abs(ca.j - cb.j));
   e.behaviour = (kind == EdgeKind::kNorth || kind == EdgeKind::kSouth) ? Behaviour::kWallFollow
                                                                       : Behaviour::kForward;
   map_.AddEdge(a, b, std::move(e));
 }
 
 void TopologicalCoverage::RegisterUncovered(const CellRun& run, const CellRun& strip) {
-  for (NodeId id : uncovered_nodes_) {
-    if (!map_.HasNode(id)) continue;
-    const NodeData& n = map_.node(id);
-    if (n.kind == NodeKind::kUncovered && n.cell.j == run.column && n.cell.i >= run.lo &&
-        n.cell.i <= run.hi) {
+  for (int u = run.lo; u <= run.hi; ++u) {
+    const auto it = node_at_.find(CellKey({u, run.column}));
+    if (it != node_at_.end() && map_.HasNode(it->second) &&
+        map_.node(it->second).kind == NodeKind::kUncovered) {
       return;  // this region is already on the map
     }
   }
@@ -424,39 +424,41 @@ void TopologicalCoverage::CloseCell() {
   cell_.reset();
 }
 
-void TopologicalCoverage::RefreshUncovered() {
-  std::vector<NodeId> still;
-  for (NodeId id : uncovered_nodes_) {
-    if (!map_.HasNode(id)) continue;
-    NodeData& n = map_.node(id);
-    if (n.kind != NodeKind::kUncovered) continue;
-    if (!belief_->IsSafeUnvisited(n.cell)) {
-      n.kind = NodeKind::kFree;
-      continue;
-    }
-    still.push_back(id);
+void TopologicalCoverage::SetKind(NodeId id, NodeKind kind) {
+  NodeData& n = map_.node(id);
+  if (n.kind == kind) return;
+  if (n.kind == NodeKind::kUncovered) --live_uncovered_;
+  if (kind == NodeKind::kUncovered) ++live_uncovered_;
+  n.kind = kind;
+}
+
+void TopologicalCoverage::OnVisit(CellIndex cell) {
+  // An uncovered node stood on is free space now (a landmark made there later
+  // turns it into an obstacle or joint node).
+  if (const auto it = node_at_.find(CellKey(cell)); it != node_at_.end()) {
+    if (map_.node(it->second).kind == NodeKind::kUncovered) SetKind(it->second, NodeKind::kFree);
   }
-  uncovered_nodes_ = std::move(still);
 }
 
 // --- Travel ---------------------------------------------------------------------
 
-std::optional<CellIndex> TopologicalCoverage::NextViewpoint() {
-  // Cells never stood on, with no known obstacle within clearance but some unknown
-  // cell there, beside a safe cell: coverage may be missing them. For the nearest,
-  // the next untried safe cell near it is where to sense from.
-  const std::optional<std::vector<CellIndex>> reach = std::nullopt;
+std::optional<CellIndex> TopologicalCoverage::NextFrontierOrViewpoint(bool* probe) {
+  // Over the safe cells the robot can reach, nearest first: a safe cell never
+  // stood on is a frontier; a cell beside one, never stood on, with no known
+  // obstacle within clearance but some unknown cell there, may be safe, and the
+  // next untried safe cell near it is where to sense it from.
   const int r = options_.clearance_cells;
-  std::vector<CellIndex> safe = belief_->SafeCellsFrom(pose_.cell);
-  std::unordered_map<std::uint64_t, bool> is_safe;
-  for (const CellIndex& c : safe) is_safe[CellKey(c)] = true;
-  std::optional<CellIndex> best;
-  int best_distance = 0;
-  for (const CellIndex& p : safe) {
+  std::optional<CellIndex> found;
+  belief_->VisitSafeCellsFrom(pose_.cell, [&](CellIndex p) {
+    if (belief_->Visits(p) == 0) {
+      found = p;
+      *probe = false;
+      return false;
+    }
     for (int d = 0; d < 4; ++d) {
       const CellIndex step = DirStep(d);
       const CellIndex c{p.i + step.i, p.j + step.j};
-      if (is_safe.count(CellKey(c)) || belief_->Visits(c) > 0) continue;
+      if (belief_->Visits(c) > 0 || belief_->IsSafe(c)) continue;
       bool blocked = false, unknown = false;
       for (int dj = -r; dj <= r && !blocked; ++dj) {
         for (int di = -r; di <= r; ++di) {
@@ -469,22 +471,29 @@ std::optional<CellIndex> TopologicalCoverage::NextViewpoint() {
         }
       }
       if (blocked || !unknown) continue;
-      // Viewpoints: safe cells within 3 cells of c, nearest to c first.
-      for (const CellIndex& v : safe) {
-        const int dv = std::max(std::abs(v.i - c.i), std::abs(v.j - c.j));
-        if (dv > 3 || tried_viewpoints_.count(CellKey(c) * 131 + CellKey(v))) continue;
-        const int cost = std::abs(v.i - pose_.cell.i) + std::abs(v.j - pose_.cell.j) + 4 * dv;
-        if (!best || cost < best_distance) {
-          best = v;
-          best_distance = cost;
-          best_target_ = c;
+      int best_cost = 0;
+      for (int dj = -3; dj <= 3; ++dj) {
+        for (int di = -3; di <= 3; ++di) {
+          const CellIndex v{c.i + di, c.j + dj};
+          const std::uint64_t key = CellKey(c) * 131 + CellKey(v);
+          if (!belief_->IsSafe(v) || tried_viewpoints_.count(key)) continue;
+          const int cost = std::max(std::abs(di), std::abs(dj)) * 8 + std::abs(di) + std::abs(dj);
+          if (!found || cost < best_cost) {
+            found = v;
+            best_cost = cost;
+            best_target_ = c;
+          }
         }
       }
+      if (found) {
+        *probe = true;
+        tried_viewpoints_.insert(CellKey(best_target_) * 131 + CellKey(*found));
+        return false;
+      }
     }
-  }
-  if (best) tried_viewpoints_.insert(CellKey(best_target_) * 131 + CellKey(*best));
-  (void)reach;
-  return best;
+    return true;
+  });
+  return found;
 }
 
 void TopologicalCoverage::BeginTravel() {
@@ -495,34 +504,27 @@ void TopologicalCoverage::BeginTravel() {
 }
 
 bool TopologicalCoverage::PlanTravel() {
-  RefreshUncovered();
   const NodeId here = NodeAtOrNew(pose_.cell, NodeKind::kJoint);
   Connect(last_node_, here, EdgeKind::kOpen);
   last_node_ = here;
-  std::vector<NodeId> path = map_.PathToNearest(here, NodeKind::kUncovered, [&](NodeId n) {
-    return belief_->IsSafeUnvisited(map_.node(n).cell);
-  });
+  std::vector<NodeId> path;
+  if (live_uncovered_ > 0) {
+    path = map_.PathToNearest(here, NodeKind::kUncovered, [&](NodeId n) {
+      return belief_->IsSafeUnvisited(map_.node(n).cell);
+    });
+  }
   if (path.empty()) {
-    // Every uncovered node is gone. A last look over the belief for a safe cell
-    // never stood on (one no landmark announced) before declaring coverage done.
-    const std::optional<std::vector<CellIndex>> frontier =
-        PathToNearestUnvisited(*belief_, pose_.cell);
-    travel_probe_ = false;
-    if (frontier) {
-      ++summary_.frontier_recoveries;
-      const NodeId goal = NodeAtOrNew(frontier->back(), NodeKind::kUncovered);
-      Connect(here, goal, EdgeKind::kOpen);
-      path = {here, goal};
-    } else if (const std::optional<CellIndex> viewpoint = NextViewpoint()) {
-      // A cell that may be safe but is not proven: look at it from closer.
-      ++summary_.probes;
-      travel_probe_ = true;
-      const NodeId goal = NodeAtOrNew(*viewpoint, NodeKind::kJoint);
-      Connect(here, goal, EdgeKind::kOpen);
-      path = {here, goal};
-    } else {
-      return false;
-    }
+    // Every uncovered node is gone. A last look over the belief, nearest first,
+    // for a safe cell never stood on (one no landmark announced), or failing
+    // that, a cell that may be safe but is not proven, to look at from closer.
+    bool probe = false;
+    const std::optional<CellIndex> target = NextFrontierOrViewpoint(&probe);
+    if (!target) return false;
+    travel_probe_ = probe;
+    ++(probe ? summary_.probes : summary_.frontier_recoveries);
+    const NodeId goal = NodeAtOrNew(*target, probe ? NodeKind::kJoint : NodeKind::kUncovered);
+    Connect(here, goal, EdgeKind::kOpen);
+    path = {here, goal};
   } else {
     travel_probe_ = false;
   }

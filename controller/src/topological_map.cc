@@ -58,6 +58,11 @@ struct TopologicalMap::Impl {
   std::unordered_map<NodeId, Vertex> vertices;
   std::unordered_map<EdgeId, Edge> edges;
   NodeId next_node = 0;
+  // Search scratch (PathToNearest), indexed by node id.
+  std::vector<double> dist;
+  std::vector<NodeId> parent;
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t generation = 0;
   EdgeId next_edge = 0;
   int next_tag = 0;
 
@@ -179,30 +184,53 @@ std::vector<NodeId> TopologicalMap::PathToNearestImpl(
     NodeId from, NodeKind kind, const std::function<bool(NodeId)>& accept) const {
   if (!HasNode(from)) return {};
   // A uniform-cost search that stops at the first accepted node settled: the
-  // nearest by summed edge length, expanding outward from `from` like a BFS.
+  // nearest by summed edge length, expanding outward from `from` like a BFS. Node
+  // ids are dense (never reused), so plain vectors index them.
+  const std::size_t n = impl_->next_node;
+  // Scratch reused between searches; a stamp per entry says which search set it.
+  std::vector<double>& dist = impl_->dist;
+  std::vector<NodeId>& parent = impl_->parent;
+  std::vector<std::uint32_t>& stamp = impl_->stamp;
+  if (dist.size() < n) {
+    dist.resize(n);
+    parent.resize(n);
+    stamp.resize(n, 0);
+  }
+  const std::uint32_t gen = ++impl_->generation;
+  auto d_of = [&](NodeId v) {
+    return stamp[v] == gen ? dist[v] : std::numeric_limits<double>::infinity();
+  };
   using Item = std::pair<double, NodeId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  std::unordered_map<NodeId, double> dist{{from, 0.0}};
-  std::unordered_map<NodeId, NodeId> parent;
+  dist[from] = 0.0;
+  stamp[from] = gen;
   open.push({0.0, from});
+  const Impl::Graph& g = impl_->graph;
+  auto relax = [&](NodeId u, double d, Impl::Vertex other, const EdgeData& e) {
+    const NodeId v = g[other].id;
+    const double nd = d + e.length;
+    if (nd < d_of(v)) {
+      dist[v] = nd;
+      stamp[v] = gen;
+      parent[v] = u;
+      open.push({nd, v});
+    }
+  };
   while (!open.empty()) {
-    const auto [d, n] = open.top();
+    const auto [d, u] = open.top();
     open.pop();
-    if (d > dist[n]) continue;
-    const NodeData& data = node(n);
-    if (n != from && data.kind == kind && accept(n)) {
-      std::vector<NodeId> path{n};
-      for (NodeId p = n; p != from;) path.push_back(p = parent.at(p));
+    if (d > d_of(u)) continue;
+    const Impl::Vertex vu = impl_->V(u);
+    if (u != from && g[vu].data.kind == kind && accept(u)) {
+      std::vector<NodeId> path{u};
+      for (NodeId p = u; p != from;) path.push_back(p = parent[p]);
       return {path.rbegin(), path.rend()};
     }
-    for (const MapEdgeView& e : IncidentEdges(n)) {
-      const double nd = d + e.data->length;
-      auto it = dist.find(e.target);
-      if (it == dist.end() || nd < it->second) {
-        dist[e.target] = nd;
-        parent[e.target] = n;
-        open.push({nd, e.target});
-      }
+    for (auto [it, end] = boost::out_edges(vu, g); it != end; ++it) {
+      relax(u, d, boost::target(*it, g), g[*it].data);
+    }
+    for (auto [it, end] = boost::in_edges(vu, g); it != end; ++it) {
+      relax(u, d, boost::source(*it, g), g[*it].data);
     }
   }
   return {};

@@ -51,10 +51,11 @@ TEST(RandomEnvironments, TheGeneratorIsDeterministic) {
 TEST(RandomEnvironments, RangeTen) {
   const Tally t = CoverRandomWorlds(10.0);
   EXPECT_EQ(t.runs, 200);
-  // Measured: 186 complete, 1 run with a bump, median L 1.121.
-  EXPECT_GE(t.complete, 185);
-  EXPECT_LE(t.bumped, 1);
-  EXPECT_LE(t.unfinished, 1);
+  // Measured: 197 complete (the other 3 have 2 or 3 reachable cells the robot
+  // cannot prove safe), no bumps, every run finished, median L 1.124.
+  EXPECT_GE(t.complete, 197);
+  EXPECT_EQ(t.bumped, 0);
+  EXPECT_EQ(t.unfinished, 0);
   EXPECT_LE(t.ls[t.ls.size() / 2], 1.13);
 }
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <string>
 #include <unordered_map>
@@ -52,6 +53,9 @@ struct FreeSpaceBeliefOptions {
   // decides its next move, are equally near in one sector at every position, so
   // the next cell along the wall can never be proven safe (see Resolve).
   bool presume_continuity = true;
+  // ... but only for readings taken at the start cell, where the robot has no
+  // other way out; elsewhere a cell waits for proof (or a closer look).
+  bool presume_only_at_start = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -77,8 +81,9 @@ class FreeSpaceBelief {
   void AddVisit(CellIndex c);
   bool IsSafeUnvisited(CellIndex c) const { return Visits(c) == 0 && IsSafe(c); }
 
-  // Every safe cell 4-connected to `from` over safe cells.
-  std::vector<CellIndex> SafeCellsFrom(CellIndex from) const;
+  // Visits the safe cells 4-connected to `from` over safe cells, nearest (in
+  // moves) first, until `visit` returns false.
+  void VisitSafeCellsFrom(CellIndex from, const std::function<bool(CellIndex)>& visit) const;
 
   // Whether the cell's state is a presumption (see presume_continuity), not proof.
   bool IsPresumed(CellIndex c) const;
@@ -114,6 +119,7 @@ class FreeSpaceBelief {
   // stencils_[sensor][dir]: the field's cells in map offsets, nearest first.
   std::vector<std::array<std::vector<Entry>, 4>> stencils_;
   std::vector<double> max_range_cells_;
+  double max_range_ = 0.0;  // the farthest any sensor sees, in cells
   // Cell (u, v) is stored at (u + origin_u_, v + origin_v_).
   int origin_u_ = 0, origin_v_ = 0;
   Grid<CellState> state_;

@@ -131,13 +131,14 @@ class TopologicalCoverage final : public CoveragePlanner {
   void RegisterUncovered(const CellRun& run, const CellRun& strip);
   void OpenCell(const CellRun& first_strip);
   void CloseCell();
-  void RefreshUncovered();
+  void SetKind(NodeId node, NodeKind kind);
+  void OnVisit(CellIndex cell);
   int ChooseSweep(const CellRun& strip) const;
 
   // Travel.
   void BeginTravel();
   bool PlanTravel();
-  std::optional<CellIndex> NextViewpoint();
+  std::optional<CellIndex> NextFrontierOrViewpoint(bool* probe);
   void ContinueTravel();
 
   TopologicalCoverageOptions options_;
@@ -163,7 +164,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   Strip strip_;
   bool pending_enter_ = false;  // the next decision starts a strip where the robot is
   bool enter_lateral_ = false;  // ... which it reached by a next-strip move
-  std::vector<NodeId> uncovered_nodes_;
+  long live_uncovered_ = 0;  // nodes of kind uncovered on the map
   NodeId last_node_ = 0;
   // Travel: the node path and the index of the node being driven to.
   std::vector<NodeId> travel_path_;

@@ -1,0 +1,81 @@
+// Full coverage runs of the topological controller on the grid simulator (issue:
+// the topological controller). Run:
+//   build/bench/bench_controller
+// BM_FullRun/default: the embedded 50 x 50 environment. BM_FullRunRandom/N: seeded
+// random worlds of N x N cells with obstacles in proportion to the area, for the
+// growth with the number of cells. BM_FullRunFloorPlan: lab_ipa.png resampled to
+// 1000 cells across (0.0432 m per cell).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "topocover/controller/topological_coverage.h"
+#include "topocover/gridworld/default_environment.h"
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/gridworld/occupancy_image.h"
+#include "topocover/gridworld/random_environment.h"
+#include "topocover/gridworld/simulation.h"
+
+namespace topocover {
+namespace {
+
+void RunOnce(benchmark::State& state, const GridWorld& world) {
+  long long steps = 0, cells = 0, covered = 0;
+  for (auto _ : state) {
+    SimRobot robot(world);
+    TopologicalCoverage controller;
+    SimulationOptions o;
+    o.record_trace = false;
+    const SimulationResult r = RunSimulation(world, controller, robot, o);
+    steps = r.stats.steps;
+    cells = r.stats.cells_reachable;
+    covered = r.stats.covered;
+    if (!r.finished) state.SkipWithError(("run did not finish: " + r.failure).c_str());
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["cells"] = static_cast<double>(cells);
+  state.counters["C"] = cells ? static_cast<double>(covered) / static_cast<double>(cells) : 0.0;
+  state.SetComplexityN(cells);
+}
+
+void BM_FullRunDefault(benchmark::State& state) {
+  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<GridWorld> world = GridWorld::Create(*Rasterize(*env));
+  RunOnce(state, *world);
+}
+BENCHMARK(BM_FullRunDefault)->Unit(benchmark::kMillisecond);
+
+void BM_FullRunRandom(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  const double scale = side / 50.0;
+  RandomEnvironmentOptions o;
+  o.width = o.height = side;
+  o.min_lines = static_cast<int>(1 * scale * scale);
+  o.max_lines = static_cast<int>(6 * scale * scale);
+  o.min_circles = 0;
+  o.max_circles = static_cast<int>(4 * scale * scale);
+  Result<GridWorld> world = GridWorld::Create(*Rasterize(RandomEnvironment(7, o)));
+  RunOnce(state, *world);
+}
+BENCHMARK(BM_FullRunRandom)
+    ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(1000)
+    ->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN)->Iterations(1);
+
+void BM_FullRunFloorPlan(benchmark::State& state) {
+  OccupancyImageOptions o;
+  o.cell_size_m = 0.0432;
+  Result<WorldMap> map = LoadOccupancyImage(
+      (std::filesystem::path(TOPOCOVER_DATASETS_DIR) / "floorplans/lab_ipa.png").string(), o);
+  if (!map) {
+    state.SkipWithError(map.error().ToString().c_str());
+    return;
+  }
+  Result<GridWorld> world = GridWorld::Create(std::move(*map));
+  RunOnce(state, *world);
+}
+BENCHMARK(BM_FullRunFloorPlan)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace topocover
+
+BENCHMARK_MAIN();
