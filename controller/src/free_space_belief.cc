@@ -24,13 +24,22 @@ bool FreeSpaceBeliefOptions::IsValid(std::string* error) const {
 void FreeSpaceBelief::VisitSafeCellsFrom(CellIndex from,
                                          const std::function<bool(CellIndex)>& visit) const {
   if (!IsSafe(from)) return;
-  std::vector<std::uint8_t> seen(state_.size(), 0);
+  // A stamp per cell marks the cells this search has seen; nothing is cleared.
+  if (search_stamp_.size() != state_.size()) {
+    search_stamp_.assign(state_.size(), 0);
+    search_generation_ = 0;
+  }
+  if (++search_generation_ == 0) {
+    std::fill(search_stamp_.begin(), search_stamp_.end(), 0);
+    search_generation_ = 1;
+  }
+  const std::uint32_t gen = search_generation_;
   auto mark = [&](CellIndex c) {
     const int gi = c.i + origin_u_, gj = c.j + origin_v_;
     if (!state_.Contains(gi, gj)) return false;
-    std::uint8_t& s = seen[state_.Index(gi, gj)];
-    if (s) return false;
-    s = 1;
+    std::uint32_t& s = search_stamp_[state_.Index(gi, gj)];
+    if (s == gen) return false;
+    s = gen;
     return true;
   };
   std::vector<CellIndex> queue{from};
@@ -76,9 +85,8 @@ FreeSpaceBelief::FreeSpaceBelief(const RobotDescription& robot,
   }
 }
 
-void FreeSpaceBelief::EnsureContains(CellIndex c) {
+void FreeSpaceBelief::Grow(CellIndex c) {
   const int gi = c.i + origin_u_, gj = c.j + origin_v_;
-  if (state_.Contains(gi, gj)) return;
   // Grow to at least double, keeping a margin around the new cell.
   const int margin = 32;
   const int lo_i = std::min(0, gi - margin), lo_j = std::min(0, gj - margin);

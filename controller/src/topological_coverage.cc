@@ -547,10 +547,29 @@ void TopologicalCoverage::ContinueTravel() {
     BeginTravel();  // covered on the way: choose again
     return;
   }
-  const NodeId from = travel_path_[travel_index_ - 1];
-  const NodeId to = travel_path_[travel_index_];
-  const std::optional<std::vector<CellIndex>> route =
-      SafePath(*belief_, pose_.cell, pose_.dir, map_.node(to).cell);
+  NodeId from = travel_path_[travel_index_ - 1];
+  NodeId to = travel_path_[travel_index_];
+  std::optional<std::vector<CellIndex>> route;
+  if (options_.shortcut_travel && travel_index_ + 1 < travel_path_.size()) {
+    // The map path is followed edge by edge, except where the belief shows a
+    // direct route to the goal no longer than the rest of the path (measured by
+    // the edges' lengths, lower bounds of their routes).
+    const CellIndex next = map_.node(to).cell;
+    double rest = std::abs(next.i - pose_.cell.i) + std::abs(next.j - pose_.cell.j);
+    for (std::size_t k = travel_index_; k + 1 < travel_path_.size(); ++k) {
+      const CellIndex a = map_.node(travel_path_[k]).cell, b = map_.node(travel_path_[k + 1]).cell;
+      rest += std::abs(a.i - b.i) + std::abs(a.j - b.j);
+    }
+    std::optional<std::vector<CellIndex>> direct =
+        SafePath(*belief_, pose_.cell, pose_.dir, map_.node(goal).cell);
+    if (direct && static_cast<double>(direct->size()) <= rest) {
+      route = std::move(direct);
+      to = goal;
+      travel_index_ = travel_path_.size() - 1;
+      ++summary_.shortcuts;
+    }
+  }
+  if (!route) route = SafePath(*belief_, pose_.cell, pose_.dir, map_.node(to).cell);
   if (!route) {
     if (const auto e = map_.FindEdge(from, to)) map_.RemoveEdge(*e);
     if (++replans_ > 100000) {
@@ -560,12 +579,24 @@ void TopologicalCoverage::ContinueTravel() {
     BeginTravel();
     return;
   }
+  // Choose: wall follow where the edge runs along an obstacle (a north or south
+  // edge), or where the route passes an obstacle at the clearance distance beside
+  // the robot; forward across open space.
   const std::optional<EdgeId> edge = map_.FindEdge(from, to);
-  const bool wall = edge && map_.edge(*edge).behaviour == Behaviour::kWallFollow;
+  const bool wall_edge = edge && map_.edge(*edge).behaviour == Behaviour::kWallFollow;
   SetBehaviour(ControllerBehaviour::kChoose);
   if (!route->empty()) {
     QueueFace(DirBetween(pose_.cell, route->front()), ControllerBehaviour::kFaceDirection);
-    QueueMoves(*route, wall ? ControllerBehaviour::kWallFollow : ControllerBehaviour::kForward);
+    const int side = options_.clearance_cells + 1;
+    for (const CellIndex& c : *route) {
+      const int dir = DirBetween(planned_.cell, c);
+      const CellIndex l = DirStep(dir + 1);
+      const bool beside =
+          belief_->State({c.i + side * l.i, c.j + side * l.j}) == CellState::kObstacle ||
+          belief_->State({c.i - side * l.i, c.j - side * l.j}) == CellState::kObstacle;
+      QueueMoves({c}, wall_edge || beside ? ControllerBehaviour::kWallFollow
+                                          : ControllerBehaviour::kForward);
+    }
   }
   last_node_ = to;
   ++travel_index_;

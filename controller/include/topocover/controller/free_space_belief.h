@@ -102,7 +102,10 @@ class FreeSpaceBelief {
     int du, dv;
     double distance;
   };
-  void EnsureContains(CellIndex c);
+  void EnsureContains(CellIndex c) {
+    if (!state_.Contains(c.i + origin_u_, c.j + origin_v_)) Grow(c);
+  }
+  void Grow(CellIndex c);
   void MarkFree(CellIndex c);
   void MarkObstacle(CellIndex c);
   void Resolve(std::size_t constraint);
@@ -128,6 +131,9 @@ class FreeSpaceBelief {
   std::size_t presumptions_ = 0;
   CellIndex start_cell_;
   bool trust_presumptions_ = true;
+  // Scratch of VisitSafeCellsFrom.
+  mutable std::vector<std::uint32_t> search_stamp_;
+  mutable std::uint32_t search_generation_ = 0;
   // Readings whose obstacle is one of several tied cells, not yet pinned down.
   std::vector<std::vector<CellIndex>> constraints_;
   std::vector<CellIndex> robot_of_;  // where the robot stood for each constraint

@@ -37,6 +37,9 @@ struct TopologicalCoverageOptions {
   double range_tolerance = 0.0;
   // Sweep towards the right of the start heading (true) or its left.
   bool sweep_right = true;
+  // In travel, leave the map path for a direct route over known free space to the
+  // goal when that route is no longer than the rest of the path.
+  bool shortcut_travel = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -67,6 +70,7 @@ struct TopologicalCoverageSummary {
   int travels = 0;            // travel-state episodes
   int frontier_recoveries = 0;  // uncovered cells found by the final sweep of the belief
   int probes = 0;               // trips to look closer at cells that may be safe
+  int shortcuts = 0;            // travels that left the map path for a direct route
 };
 
 class TopologicalCoverage final : public CoveragePlanner {
