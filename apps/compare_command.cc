@@ -66,10 +66,8 @@ Row RunOne(const Case& c, const GridWorld& world, const std::string& planner_nam
     topo = p.get();
     planner = std::move(p);
   } else if (planner_name == "boustrophedon-oracle") {
-    auto p = std::make_unique<BoustrophedonOracle>(world.obstacles(), world.start().cell,
-                                                   world.start().heading);
-    topo = &p->inner();
-    planner = std::move(p);
+    planner = std::make_unique<BoustrophedonOracle>(world.obstacles(), world.start().cell,
+                                                    world.start().heading);
   } else {
     planner = std::make_unique<RandomBounce>(RandomBounceOptions{1});
   }
@@ -89,6 +87,9 @@ Row RunOne(const Case& c, const GridWorld& world, const std::string& planner_nam
   row.bumps = r.stats.bumps;
   row.finished = r.finished;
   row.failure = r.failure;
+  if (const auto* oracle = dynamic_cast<const BoustrophedonOracle*>(planner.get())) {
+    row.landmarks = oracle->cells();  // decomposition cells, for the oracle
+  }
   if (topo) {
     row.nodes = topo->map().NodeCount();
     row.edges = topo->map().EdgeCount();

@@ -115,7 +115,6 @@ void PrintTable(const RunInfo& info, const GridWorld& world, const SimulationRes
 
 const TopologicalCoverage* AsTopological(const CoveragePlanner& planner) {
   if (const auto* t = dynamic_cast<const TopologicalCoverage*>(&planner)) return t;
-  if (const auto* o = dynamic_cast<const BoustrophedonOracle*>(&planner)) return &o->inner();
   return nullptr;
 }
 

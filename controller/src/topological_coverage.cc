@@ -77,11 +77,6 @@ TopologicalCoverage::TopologicalCoverage(const TopologicalCoverageOptions& optio
     : options_(options) {}
 TopologicalCoverage::~TopologicalCoverage() = default;
 
-void TopologicalCoverage::UseKnownWorld(std::unique_ptr<FreeSpaceBelief> belief) {
-  belief_ = std::move(belief);
-  known_world_ = true;
-}
-
 PlannerStatus TopologicalCoverage::Step(Robot& robot) {
   if (!failure_.empty()) return PlannerStatus::kFailed;
   if (state_ == ControllerState::kDone) return PlannerStatus::kFinished;
@@ -113,7 +108,7 @@ void TopologicalCoverage::Start(Robot& robot) {
     failure_ = why.empty() ? "the robot reports no body diameter" : why;
     return;
   }
-  if (!belief_) {
+  {
     FreeSpaceBeliefOptions b;
     b.cell_size = dx_;
     b.clearance_cells = options_.clearance_cells;
@@ -122,7 +117,7 @@ void TopologicalCoverage::Start(Robot& robot) {
   }
   default_sweep_ = options_.sweep_right ? -1 : 1;
   pose_ = PoseFromOdometry(robot);
-  if (!known_world_) belief_->AssumeSafe(pose_.cell);
+  belief_->AssumeSafe(pose_.cell);
   belief_->AddVisit(pose_.cell);
   Sense(robot);
   last_node_ = NodeAtOrNew(pose_.cell, NodeKind::kJoint);
@@ -140,7 +135,6 @@ MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
 }
 
 void TopologicalCoverage::Sense(Robot& robot) {
-  if (known_world_) return;
   robot.Sense(&readings_);
   belief_->Integrate(pose_, readings_);
 }

@@ -52,11 +52,11 @@ TEST(RandomEnvironments, RangeTen) {
   const Tally t = CoverRandomWorlds(10.0);
   EXPECT_EQ(t.runs, 200);
   // Measured: 197 complete (the other 3 have 2 or 3 reachable cells the robot
-  // cannot prove safe), no bumps, every run finished, median L 1.124.
+  // cannot prove safe), no bumps, every run finished, median L 1.078.
   EXPECT_GE(t.complete, 197);
   EXPECT_EQ(t.bumped, 0);
   EXPECT_EQ(t.unfinished, 0);
-  EXPECT_LE(t.ls[t.ls.size() / 2], 1.13);
+  EXPECT_LE(t.ls[t.ls.size() / 2], 1.10);
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ TEST(TopologicalCoverage, CoversEveryDatasetEnvironmentCompletelyWithoutBumps) {
   }
   std::sort(ls.begin(), ls.end());
   const double median = 0.5 * (ls[ls.size() / 2] + ls[(ls.size() - 1) / 2]);
-  EXPECT_LE(median, 1.11);  // measured 1.101 (docs/results.md); the goal is 1.10
+  EXPECT_LE(median, 1.10);  // measured 1.085 (docs/results.md)
 }
 
 TEST(TopologicalCoverage, CoversTheFloorPlansAtThirtyCentimetreCells) {

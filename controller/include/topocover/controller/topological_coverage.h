@@ -90,11 +90,6 @@ class TopologicalCoverage final : public CoveragePlanner {
   const std::vector<ControllerLogEntry>& log() const { return log_; }
   const TopologicalCoverageSummary& summary() const { return summary_; }
 
-  // For a planner that knows the world (the oracle): replaces perception by a
-  // complete belief. Call before the first Step; the belief must mark the start
-  // cell safe. Range readings are then not used.
-  void UseKnownWorld(std::unique_ptr<FreeSpaceBelief> belief);
-
  private:
   enum class Act { kForward, kLeft, kRight };
   struct Action {
@@ -148,7 +143,6 @@ class TopologicalCoverage final : public CoveragePlanner {
   TopologicalCoverageOptions options_;
   double dx_ = 1.0;
   bool started_ = false;
-  bool known_world_ = false;
   std::unique_ptr<FreeSpaceBelief> belief_;
   TopologicalMap map_;
   std::unordered_map<std::uint64_t, NodeId> node_at_;
