@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "topocover/controller/random_bounce.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/default_environment.h"
 #include "topocover/gridworld/environment_format.h"
@@ -44,6 +45,47 @@ void BM_FullRunDefault(benchmark::State& state) {
   RunOnce(state, *world);
 }
 BENCHMARK(BM_FullRunDefault)->Unit(benchmark::kMillisecond);
+
+// The baseline in the same process: the bare simulator, driven by random bounce for
+// the topological controller's number of steps on the same world (sensing every
+// step too), so the ratio BM_FullRunDefault / BM_SimulatorOnlyDefault is the
+// controller's own cost, free of the machine's speed.
+void BM_SimulatorOnlyDefault(benchmark::State& state) {
+  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<GridWorld> world = GridWorld::Create(*Rasterize(*env));
+  long long steps = 0;
+  {
+    SimRobot robot(*world);
+    TopologicalCoverage controller;
+    steps = RunSimulation(*world, controller, robot).stats.steps;
+  }
+  // Random bounce that also senses before every command, as the controller does.
+  class SensingBounce final : public CoveragePlanner {
+   public:
+    std::string_view Name() const override { return "sensing-bounce"; }
+    PlannerStatus Step(Robot& robot) override {
+      robot.Sense(&readings_);
+      benchmark::DoNotOptimize(readings_.data());
+      return bounce_.Step(robot);
+    }
+    bool EndsByItself() const override { return false; }
+
+   private:
+    RandomBounce bounce_;
+    std::vector<RangeReading> readings_;
+  };
+  for (auto _ : state) {
+    SimRobot robot(*world);
+    SensingBounce bounce;
+    SimulationOptions o;
+    o.max_steps = steps;
+    o.record_trace = false;
+    const SimulationResult r = RunSimulation(*world, bounce, robot, o);
+    benchmark::DoNotOptimize(r.stats.steps);
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_SimulatorOnlyDefault)->Unit(benchmark::kMillisecond);
 
 void BM_FullRunRandom(benchmark::State& state) {
   const int side = static_cast<int>(state.range(0));

@@ -308,9 +308,17 @@ void FreeSpaceBelief::Integrate(const MapPose& pose, const std::vector<RangeRead
     const std::optional<double>& reading = readings[k].distance;
     const double d = reading ? *reading / options_.cell_size : 0.0;
     std::vector<CellIndex> tied;
-    for (const Entry& e : stencils_[k][dir]) {
+    const std::vector<Entry>& entries = stencils_[k][dir];
+    if (entries.empty()) continue;
+    // Cells already proven free are tested in place: most of every field is.
+    for (const Entry& e : entries) {
       const CellIndex c{pose.cell.i + e.du, pose.cell.j + e.dv};
       if (!reading || e.distance < d - tol) {
+        const int gi = c.i + origin_u_, gj = c.j + origin_v_;
+        if (state_.Contains(gi, gj)) {
+          const std::size_t idx = state_.Index(gi, gj);
+          if (state_.data()[idx] == CellState::kFree && !presumed_.data()[idx]) continue;
+        }
         MarkFree(c);
       } else if (e.distance <= d + tol) {
         tied.push_back(c);
