@@ -62,15 +62,10 @@ bool TopologicalCoverageOptions::IsValid(std::string* error) const {
     if (error) *error = "strip step must be a non-negative length (0 = body diameter)";
     return false;
   }
-  if (clearance_cells < 0 || clearance_cells > 10) {
-    if (error) *error = "clearance must be 0 to 10 cells";
-    return false;
-  }
-  if (!(range_tolerance >= 0.0)) {
-    if (error) *error = "range tolerance must not be negative";
-    return false;
-  }
-  return true;
+  FreeSpaceBeliefOptions belief;
+  belief.clearance_cells = clearance_cells;
+  belief.range_tolerance = range_tolerance;
+  return belief.IsValid(error);
 }
 
 TopologicalCoverage::TopologicalCoverage(const TopologicalCoverageOptions& options)

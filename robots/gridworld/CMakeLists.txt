@@ -10,6 +10,7 @@ topocover_add_library(topocover_gridworld SOURCES
   src/simulation.cc
   src/world_image.cc
   src/map_image.cc
+  src/png_file.cc
   src/default_environment.cc
   src/random_environment.cc
 )

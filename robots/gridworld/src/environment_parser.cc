@@ -80,9 +80,11 @@ class Parser {
     if (got == want) return std::nullopt;
     const int column = got > want ? tokens[want + 1].column
                                   : tokens.back().column + static_cast<int>(tokens.back().text.size());
-    return Fail(line, column,
-                "'" + std::string(tokens[0].text) + "' takes " + std::to_string(want) +
-                    " arguments (" + usage + "), got " + std::to_string(got));
+    // Appends rather than operator+ chains: GCC 12 warns falsely (-Wrestrict) on those.
+    std::string message = "'";
+    message.append(tokens[0].text).append("' takes ").append(std::to_string(want));
+    message.append(" arguments (").append(usage).append("), got ").append(std::to_string(got));
+    return Fail(line, column, std::move(message));
   }
 
   std::optional<Error> ParseLine(int line, std::string_view text) {

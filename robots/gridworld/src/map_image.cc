@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "png_file.h"
 
 namespace topocover {
 namespace {
@@ -70,12 +71,7 @@ Status WriteMapImage(const std::string& path, const GridWorld& world,
                   cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     }
   }
-  try {
-    if (!cv::imwrite(path, image)) return Error{"cannot write image", path};
-  } catch (const cv::Exception& e) {
-    return Error{std::string("cannot write image: ") + e.what(), path};
-  }
-  return OkStatus();
+  return WriteImageFile(path, image);
 }
 
 }  // namespace topocover

@@ -1,8 +1,9 @@
 #include "topocover/gridworld/world_image.h"
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "png_file.h"
 
 namespace topocover {
 
@@ -41,12 +42,7 @@ Status WriteWorldImage(const std::string& path, const GridWorld& world,
     cv::polylines(image, points, false, cv::Scalar(40, 40, 220), 1, cv::LINE_AA);
     cv::circle(image, points.back(), std::max(1, s / 2), cv::Scalar(0, 0, 200), -1, cv::LINE_AA);
   }
-  try {
-    if (!cv::imwrite(path, image)) return Error{"cannot write image", path};
-  } catch (const cv::Exception& e) {
-    return Error{std::string("cannot write image: ") + e.what(), path};
-  }
-  return OkStatus();
+  return WriteImageFile(path, image);
 }
 
 }  // namespace topocover
