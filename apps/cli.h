@@ -7,7 +7,8 @@ namespace topocover::cli {
 
 // Exit codes of every subcommand.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;   // the job ran but failed, or output could not be written
+inline constexpr int kExitFailure =
+    1;  // the job ran but failed, or output could not be written
 inline constexpr int kExitBadInput = 2;  // bad usage, or an input file that is wrong
 
 // Each subcommand registers itself on `app` and returns a runner, called after

@@ -1,7 +1,18 @@
 // topocover compare: the planners side by side on every environment of a dataset
 // folder, on seeded random environments and on floor plans; writes the tables and
 // the path-length-versus-complexity plot of docs/results.md.
+#include "topocover/controller/boustrophedon_oracle.h"
+#include "topocover/controller/random_bounce.h"
+#include "topocover/controller/topological_coverage.h"
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/gridworld/occupancy_image.h"
+#include "topocover/gridworld/random_environment.h"
+#include "topocover/gridworld/simulation.h"
+
+#include "cli.h"
 #include <fmt/core.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,17 +22,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include "cli.h"
-#include "topocover/controller/boustrophedon_oracle.h"
-#include "topocover/controller/random_bounce.h"
-#include "topocover/controller/topological_coverage.h"
-#include "topocover/gridworld/environment_format.h"
-#include "topocover/gridworld/occupancy_image.h"
-#include "topocover/gridworld/random_environment.h"
-#include "topocover/gridworld/simulation.h"
 
 namespace topocover::cli {
 namespace {
@@ -99,7 +99,8 @@ Row RunOne(const Case& c, const GridWorld& world, const std::string& planner_nam
 }
 
 double Median(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }),
+          v.end());
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -129,12 +130,13 @@ void Fit(const std::vector<double>& x, const std::vector<double>& y, double* a, 
   *r2 = ss_tot > 0 ? 1 - ss_res / ss_tot : 0;
 }
 
-void Plot(const std::string& path, const std::vector<double>& x, const std::vector<double>& y,
-          double a, double b, const std::string& xlabel) {
+void Plot(const std::string& path, const std::vector<double>& x,
+          const std::vector<double>& y, double a, double b, const std::string& xlabel) {
   const int w = 720, h = 480, m = 60;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   const double xmax = std::max(1.0, *std::max_element(x.begin(), x.end()));
-  const double ymin = 0.9, ymax = std::max(1.6, *std::max_element(y.begin(), y.end()) + 0.05);
+  const double ymin = 0.9,
+               ymax = std::max(1.6, *std::max_element(y.begin(), y.end()) + 0.05);
   auto P = [&](double xv, double yv) {
     return cv::Point(m + static_cast<int>((w - 2 * m) * xv / xmax),
                      h - m - static_cast<int>((h - 2 * m) * (yv - ymin) / (ymax - ymin)));
@@ -186,7 +188,8 @@ int RunCompare(const CompareArgs& a) {
   }
   for (int k = 0; k < a.random; ++k) {
     const std::uint64_t seed = a.random_seed + static_cast<std::uint64_t>(k);
-    cases.push_back({"random-" + std::to_string(seed), "random", Rasterize(RandomEnvironment(seed))});
+    cases.push_back(
+        {"random-" + std::to_string(seed), "random", Rasterize(RandomEnvironment(seed))});
   }
   if (a.floorplans) {
     const fs::path plans = fs::path(a.datasets) / "floorplans";
@@ -197,11 +200,14 @@ int RunCompare(const CompareArgs& a) {
     std::sort(pngs.begin(), pngs.end());
     OccupancyImageOptions o;
     o.cell_size_m = a.floorplan_cell_m;
-    for (const fs::path& p : pngs) cases.push_back({p.stem().string(), "floorplan", LoadOccupancyImage(p.string(), o)});
+    for (const fs::path& p : pngs)
+      cases.push_back(
+          {p.stem().string(), "floorplan", LoadOccupancyImage(p.string(), o)});
   }
   fs::create_directories(a.out_dir, ec);
   if (ec) {
-    std::cerr << "topocover compare: cannot create " << a.out_dir << ": " << ec.message() << "\n";
+    std::cerr << "topocover compare: cannot create " << a.out_dir << ": " << ec.message()
+              << "\n";
     return kExitFailure;
   }
   std::vector<Row> rows;
@@ -215,41 +221,54 @@ int RunCompare(const CompareArgs& a) {
     }
     Result<GridWorld> world = GridWorld::Create(*c.map);
     if (!world) {
-      std::cerr << "topocover compare: " << c.name << ": " << world.error().ToString() << " (skipped)\n";
+      std::cerr << "topocover compare: " << c.name << ": " << world.error().ToString()
+                << " (skipped)\n";
       continue;
     }
     const Row topo = RunOne(c, *world, "topological", a.sensor_range, 0);
     rows.push_back(topo);
     rows.push_back(RunOne(c, *world, "boustrophedon-oracle", a.sensor_range, 0));
-    rows.push_back(RunOne(c, *world, "random-bounce", a.sensor_range, std::max(1LL, topo.steps)));
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rows.push_back(
+        RunOne(c, *world, "random-bounce", a.sensor_range, std::max(1LL, topo.steps)));
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (tty) {
       std::cerr << fmt::format("\r{} / {} environments, {:.1f} s, ETA {:.0f} s   ", k + 1,
                                cases.size(), s, s / (k + 1) * (cases.size() - k - 1));
     }
   }
-  std::cerr << fmt::format("{}{} environments in {:.1f} s\n", tty ? "\n" : "", cases.size(),
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::cerr << fmt::format(
+      "{}{} environments in {:.1f} s\n", tty ? "\n" : "", cases.size(),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   // CSV of every run.
   std::ofstream csv(fs::path(a.out_dir) / "planners.csv");
-  csv << "env,group,planner,cells_reachable,C,L0,L,steps,bumps,map_nodes,map_edges,landmarks,finished,failure\n";
+  csv << "env,group,planner,cells_reachable,C,L0,L,steps,bumps,map_nodes,map_edges,"
+         "landmarks,finished,failure\n";
   for (const Row& r : rows) {
-    csv << fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{},{},{},{},{},{},\"{}\"\n", r.env, r.group,
-                       r.planner, r.cells, r.c, r.l0, r.l, r.steps, r.bumps, r.nodes, r.edges,
-                       r.landmarks, r.finished ? 1 : 0, r.failure);
+    csv << fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{},{},{},{},{},{},\"{}\"\n",
+                       r.env, r.group, r.planner, r.cells, r.c, r.l0, r.l, r.steps,
+                       r.bumps, r.nodes, r.edges, r.landmarks, r.finished ? 1 : 0,
+                       r.failure);
   }
   // Markdown: per-environment table for datasets and floor plans, summary for all.
   std::ofstream md(fs::path(a.out_dir) / "planners.md");
-  md << fmt::format("Sensor range {} cells; random bounce runs for the topological controller's step count.\n\n", a.sensor_range);
-  md << "| environment | cells | topological C | L0 | L | steps | nodes | edges | oracle C | oracle L | bounce C | bounce L |\n";
+  md << fmt::format(
+      "Sensor range {} cells; random bounce runs for the topological controller's step "
+      "count.\n\n",
+      a.sensor_range);
+  md << "| environment | cells | topological C | L0 | L | steps | nodes | edges | oracle "
+        "C | oracle L | bounce C | bounce L |\n";
   md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t k = 0; k + 2 < rows.size(); k += 3) {
     const Row &t = rows[k], &o = rows[k + 1], &b = rows[k + 2];
     if (t.group == "random") continue;
-    md << fmt::format("| {} | {} | {:.4f} | {:.3f} | {:.3f} | {} | {} | {} | {:.4f} | {:.3f} | {:.4f} | {:.2f} |\n",
-                      t.env, t.cells, t.c, t.l0, t.l, t.steps, t.nodes, t.edges, o.c, o.l, b.c, b.l);
+    md << fmt::format(
+        "| {} | {} | {:.4f} | {:.3f} | {:.3f} | {} | {} | {} | {:.4f} | {:.3f} | {:.4f} "
+        "| {:.2f} |\n",
+        t.env, t.cells, t.c, t.l0, t.l, t.steps, t.nodes, t.edges, o.c, o.l, b.c, b.l);
   }
-  md << "\n| group | planner | runs | complete (C = 1) | with bumps | finished | median C | median L |\n";
+  md << "\n| group | planner | runs | complete (C = 1) | with bumps | finished | median "
+        "C | median L |\n";
   md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const char* group : {"dataset", "random", "floorplan"}) {
     for (const char* planner : {"topological", "boustrophedon-oracle", "random-bounce"}) {
@@ -265,8 +284,8 @@ int RunCompare(const CompareArgs& a) {
         ls.push_back(r.l);
       }
       if (n == 0) continue;
-      md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.4f} | {:.3f} |\n", group, planner, n,
-                        complete, bumped, finished, Median(cs), Median(ls));
+      md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.4f} | {:.3f} |\n", group,
+                        planner, n, complete, bumped, finished, Median(cs), Median(ls));
     }
   }
   // Path length against complexity, topological controller on random worlds.
@@ -283,9 +302,10 @@ int RunCompare(const CompareArgs& a) {
     Fit(xc, y, &ac, &bc, &r2c);
     Plot((fs::path(a.out_dir) / "complexity.png").string(), xl, y, al, bl,
          "landmarks (split + merge events) per run");
-    md << fmt::format("\nTrend over {} random worlds (topological): L = {:.4f} + {:.5f} x landmarks "
-                      "(R^2 = {:.3f}); L = {:.4f} + {:.7f} x reachable cells (R^2 = {:.3f}).\n",
-                      y.size(), al, bl, r2l, ac, bc, r2c);
+    md << fmt::format(
+        "\nTrend over {} random worlds (topological): L = {:.4f} + {:.5f} x landmarks "
+        "(R^2 = {:.3f}); L = {:.4f} + {:.7f} x reachable cells (R^2 = {:.3f}).\n",
+        y.size(), al, bl, r2l, ac, bc, r2c);
   }
   md.close();
   csv.close();
@@ -302,20 +322,28 @@ int RunCompare(const CompareArgs& a) {
 Runner AddCompareCommand(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "compare", "Run the topological controller, the oracle and random bounce on every "
-                 "environment and write tables and the path length/complexity plot");
-  cmd->add_option("--datasets", args->datasets, "Folder with environments/ and floorplans/")
+      "compare",
+      "Run the topological controller, the oracle and random bounce on every "
+      "environment and write tables and the path length/complexity plot");
+  cmd->add_option("--datasets", args->datasets,
+                  "Folder with environments/ and floorplans/")
       ->capture_default_str();
   cmd->add_option("--random", args->random, "How many seeded random 50 x 50 environments")
-      ->capture_default_str()->check(CLI::Range(0, 100000));
-  cmd->add_option("--random-seed", args->random_seed, "Seed of the first random environment")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--random-seed", args->random_seed,
+                  "Seed of the first random environment")
       ->capture_default_str();
-  cmd->add_option("--floorplan-cell", args->floorplan_cell_m, "Metres per cell for floor plans")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--floorplan-cell", args->floorplan_cell_m,
+                  "Metres per cell for floor plans")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("!--no-floorplans", args->floorplans, "Leave the floor plans out");
   cmd->add_option("--sensor-range", args->sensor_range, "Sensor range in cells")
-      ->capture_default_str()->check(CLI::Range(1.0, 1000.0));
-  cmd->add_option("--out", args->out_dir, "Folder for planners.csv, planners.md, complexity.png")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1000.0));
+  cmd->add_option("--out", args->out_dir,
+                  "Folder for planners.csv, planners.md, complexity.png")
       ->capture_default_str();
   return [args]() { return RunCompare(*args); };
 }

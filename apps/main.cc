@@ -1,8 +1,8 @@
 // topocover: one binary, one subcommand per job. Each subcommand only maps flags
 // onto a library's options and prints its summary.
-#include <cstdio>
-
 #include "cli.h"
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
   CLI::App app{

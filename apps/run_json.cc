@@ -18,11 +18,13 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   j["seed"] = info.seed;
   j["grid"] = {{"width", world.width()}, {"height", world.height()}};
   j["sensor_range"] = info.sensor_range;
-  j["start"] = {{"x", world.start().cell.i}, {"y", world.start().cell.j},
+  j["start"] = {{"x", world.start().cell.i},
+                {"y", world.start().cell.j},
                 {"heading", std::string(ToString(world.start().heading))}};
   j["cells_reachable"] = s.cells_reachable;
   j["covered"] = s.covered;
-  j["visits"] = {{"never", s.never}, {"once", s.once}, {"twice", s.twice}, {"more", s.more}};
+  j["visits"] = {
+      {"never", s.never}, {"once", s.once}, {"twice", s.twice}, {"more", s.more}};
   j["C"] = s.metrics.coverage;
   j["path_length"] = s.metrics.path_length;
   j["minimal_path_length"] = s.metrics.minimal_path_length;
@@ -57,7 +59,8 @@ void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
 }
 
 nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
-                       const SimulationResult& result, const TopologicalCoverage* controller) {
+                       const SimulationResult& result,
+                       const TopologicalCoverage* controller) {
   nlohmann::json j = SummaryJson(info, world, result);
   nlohmann::json path = nlohmann::json::array();
   for (const CellIndex& c : result.path) path.push_back({c.i, c.j});
@@ -108,10 +111,13 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
     }
     j["log"] = std::move(log);
     const TopologicalCoverageSummary& sum = controller->summary();
-    j["controller"] = {{"cells", sum.cells},         {"splits", sum.splits},
-                       {"merges", sum.merges},       {"travels", sum.travels},
+    j["controller"] = {{"cells", sum.cells},
+                       {"splits", sum.splits},
+                       {"merges", sum.merges},
+                       {"travels", sum.travels},
                        {"frontier_recoveries", sum.frontier_recoveries},
-                       {"probes", sum.probes},       {"presumptions", controller->belief()->presumptions()}};
+                       {"probes", sum.probes},
+                       {"presumptions", controller->belief()->presumptions()}};
   }
   return j;
 }

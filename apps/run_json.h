@@ -2,19 +2,20 @@
 // and run.json, which adds the path and the trace (docs/run-json.md).
 #pragma once
 
-#include <cstdint>
-#include <nlohmann/json.hpp>
-#include <string>
-
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/map_image.h"
 #include "topocover/gridworld/simulation.h"
 
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+
 namespace topocover::cli {
 
 struct RunInfo {
-  std::string env;       // the environment's source ("embedded:default" or a path)
+  std::string env;  // the environment's source ("embedded:default" or a path)
   std::string planner;
   std::uint64_t seed = 0;
   double sensor_range = 0;
@@ -25,7 +26,8 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
 // The summary plus "path" ([[i, j], ...]) and "trace", and for the topological
 // controller "map" and "log".
 nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
-                       const SimulationResult& result, const TopologicalCoverage* controller);
+                       const SimulationResult& result,
+                       const TopologicalCoverage* controller);
 
 // The controller's map in world cells (its map frame is the robot's start frame).
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,

@@ -1,15 +1,4 @@
 // topocover sim: run a coverage planner on the grid simulator.
-#include <fmt/core.h>
-
-#include <chrono>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <memory>
-#include <optional>
-
-#include "cli.h"
-#include "run_json.h"
 #include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/controller/random_bounce.h"
 #include "topocover/controller/topological_coverage.h"
@@ -18,6 +7,17 @@
 #include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/simulation.h"
 #include "topocover/gridworld/world_image.h"
+
+#include "cli.h"
+#include "run_json.h"
+#include <fmt/core.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
 
 namespace topocover::cli {
 namespace {
@@ -61,7 +61,8 @@ Result<WorldMap> LoadWorld(const SimArgs& a, std::string* source) {
   return Rasterize(*env, r);
 }
 
-Result<std::unique_ptr<CoveragePlanner>> MakePlanner(const SimArgs& a, const GridWorld& world) {
+Result<std::unique_ptr<CoveragePlanner>> MakePlanner(const SimArgs& a,
+                                                     const GridWorld& world) {
   if (a.planner == "topological") {
     return std::unique_ptr<CoveragePlanner>(std::make_unique<TopologicalCoverage>());
   }
@@ -104,11 +105,13 @@ void PrintTable(const RunInfo& info, const GridWorld& world, const SimulationRes
   fmt::print("  L  = Pa/(C Pm)        {:>10}\n", Ratio(s.metrics.l));
   fmt::print("  C                     {:>9.2f}%\n", 100.0 * s.metrics.coverage);
   if (r.finished) {
-    fmt::print("  finished              yes, coverage complete by the planner's judgement\n");
+    fmt::print(
+        "  finished              yes, coverage complete by the planner's judgement\n");
   } else if (r.failed) {
     fmt::print("  finished              NO: {}\n", r.failure);
   } else {
-    fmt::print("  finished              no: the step budget of {} ended the run\n", r.max_steps);
+    fmt::print("  finished              no: the step budget of {} ended the run\n",
+               r.max_steps);
   }
   fmt::print("  time                  {:>9.3f} s\n", seconds);
 }
@@ -131,8 +134,8 @@ Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld
     out << RunJson(info, world, r, controller).dump() << "\n";
     if (!out) return Error{"write failed", json_path};
   }
-  if (Status s = WriteWorldImage((std::filesystem::path(dir) / "world.png").string(), world,
-                                 visits, r.path);
+  if (Status s = WriteWorldImage((std::filesystem::path(dir) / "world.png").string(),
+                                 world, visits, r.path);
       !s) {
     return s;
   }
@@ -140,7 +143,8 @@ Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld
   std::vector<MapNodeView> nodes;
   std::vector<MapEdgeView2> edges;
   MapInWorld(*controller, world, &nodes, &edges);
-  return WriteMapImage((std::filesystem::path(dir) / "map.png").string(), world, nodes, edges);
+  return WriteMapImage((std::filesystem::path(dir) / "map.png").string(), world, nodes,
+                       edges);
 }
 
 int RunSim(const SimArgs& a) {
@@ -187,22 +191,29 @@ int RunSim(const SimArgs& a) {
 Runner AddSimCommand(CLI::App& app) {
   auto args = std::make_shared<SimArgs>();
   CLI::App* sim = app.add_subcommand(
-      "sim", "Run a coverage planner on the grid simulator and print its coverage statistics");
-  auto* env = sim->add_option("--env", args->env_file,
-                              "Environment file in the text format (docs/environment-format.md); "
-                              "default: the embedded 50 x 50 environment");
-  auto* map = sim->add_option("--map", args->map_file,
-                              "Occupancy image (PNG/PGM; free when >= 250) or ROS map_server YAML");
+      "sim",
+      "Run a coverage planner on the grid simulator and print its coverage statistics");
+  auto* env =
+      sim->add_option("--env", args->env_file,
+                      "Environment file in the text format (docs/environment-format.md); "
+                      "default: the embedded 50 x 50 environment");
+  auto* map = sim->add_option(
+      "--map", args->map_file,
+      "Occupancy image (PNG/PGM; free when >= 250) or ROS map_server YAML");
   env->excludes(map);
   sim->add_option("--resolution", args->resolution_m, "Metres per pixel of --map")
       ->capture_default_str();
   sim->add_option("--cell-size", args->cell_size_m,
                   "Metres per simulator cell, for --map and for `units mm` environments")
       ->capture_default_str();
-  sim->add_option("--planner", args->planner, "Coverage planner: topological, boustrophedon-oracle (reads the known grid: the reference for L) or random-bounce")
+  sim->add_option("--planner", args->planner,
+                  "Coverage planner: topological, boustrophedon-oracle (reads the known "
+                  "grid: the reference for L) or random-bounce")
       ->capture_default_str();
-  sim->add_option("--seed", args->seed, "Seed of randomised planners")->capture_default_str();
-  sim->add_option("--sensor-range", args->sensor_range, "Range of the 8 sensors, in cells")
+  sim->add_option("--seed", args->seed, "Seed of randomised planners")
+      ->capture_default_str();
+  sim->add_option("--sensor-range", args->sensor_range,
+                  "Range of the 8 sensors, in cells")
       ->capture_default_str();
   sim->add_option("--max-steps", args->max_steps,
                   "Budget of motion commands; 0 = 20 x reachable cells + 1000")

@@ -5,10 +5,6 @@
 // random worlds of N x N cells with obstacles in proportion to the area, for the
 // growth with the number of cells. BM_FullRunFloorPlan: lab_ipa.png resampled to
 // 1000 cells across (0.0432 m per cell).
-#include <benchmark/benchmark.h>
-
-#include <filesystem>
-
 #include "topocover/controller/random_bounce.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/default_environment.h"
@@ -16,6 +12,10 @@
 #include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/random_environment.h"
 #include "topocover/gridworld/simulation.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
 
 namespace topocover {
 namespace {
@@ -35,12 +35,14 @@ void RunOnce(benchmark::State& state, const GridWorld& world) {
   }
   state.counters["steps"] = static_cast<double>(steps);
   state.counters["cells"] = static_cast<double>(cells);
-  state.counters["C"] = cells ? static_cast<double>(covered) / static_cast<double>(cells) : 0.0;
+  state.counters["C"] =
+      cells ? static_cast<double>(covered) / static_cast<double>(cells) : 0.0;
   state.SetComplexityN(cells);
 }
 
 void BM_FullRunDefault(benchmark::State& state) {
-  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<Environment> env =
+      ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
   Result<GridWorld> world = GridWorld::Create(*Rasterize(*env));
   RunOnce(state, *world);
 }
@@ -51,7 +53,8 @@ BENCHMARK(BM_FullRunDefault)->Unit(benchmark::kMillisecond);
 // step too), so the ratio BM_FullRunDefault / BM_SimulatorOnlyDefault is the
 // controller's own cost, free of the machine's speed.
 void BM_SimulatorOnlyDefault(benchmark::State& state) {
-  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<Environment> env =
+      ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
   Result<GridWorld> world = GridWorld::Create(*Rasterize(*env));
   long long steps = 0;
   {
@@ -100,14 +103,21 @@ void BM_FullRunRandom(benchmark::State& state) {
   RunOnce(state, *world);
 }
 BENCHMARK(BM_FullRunRandom)
-    ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(1000)
-    ->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN)->Iterations(1);
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN)
+    ->Iterations(1);
 
 void BM_FullRunFloorPlan(benchmark::State& state) {
   OccupancyImageOptions o;
   o.cell_size_m = 0.0432;
   Result<WorldMap> map = LoadOccupancyImage(
-      (std::filesystem::path(TOPOCOVER_DATASETS_DIR) / "floorplans/lab_ipa.png").string(), o);
+      (std::filesystem::path(TOPOCOVER_DATASETS_DIR) / "floorplans/lab_ipa.png").string(),
+      o);
   if (!map) {
     state.SkipWithError(map.error().ToString().c_str());
     return;

@@ -1,12 +1,12 @@
 // Sensing and stepping on the grid simulator (issue: foundation). Run:
 //   build/bench/bench_gridworld --benchmark_counters_tabular=true
-#include <benchmark/benchmark.h>
-
-#include <random>
-
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/sector_stencil.h"
 #include "topocover/gridworld/sim_robot.h"
+
+#include <benchmark/benchmark.h>
+
+#include <random>
 
 namespace topocover {
 namespace {
@@ -40,7 +40,8 @@ void BM_Sense(benchmark::State& state) {
   std::vector<RangeReading> readings;
   std::size_t k = 0;
   for (auto _ : state) {
-    SenseSectors(world.obstacles(), stencil, cells[k], static_cast<Heading>(k & 3), &readings);
+    SenseSectors(world.obstacles(), stencil, cells[k], static_cast<Heading>(k & 3),
+                 &readings);
     benchmark::DoNotOptimize(readings.data());
     if (++k == cells.size()) k = 0;
   }
@@ -70,7 +71,11 @@ void BM_CreateWorld(benchmark::State& state) {
   }
   state.SetComplexityN(static_cast<long long>(side) * side);
 }
-BENCHMARK(BM_CreateWorld)->Arg(50)->Arg(500)->Arg(2000)->Complexity(benchmark::oN)
+BENCHMARK(BM_CreateWorld)
+    ->Arg(50)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Complexity(benchmark::oN)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

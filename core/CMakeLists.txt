@@ -1,4 +1,5 @@
 topocover_add_library(topocover_core SOURCES
+  src/clearance.cc
   src/coverage_metrics.cc
   src/error.cc
   src/heading.cc

@@ -1,5 +1,7 @@
 #include "topocover/controller/boustrophedon_oracle.h"
 
+#include "topocover/core/clearance.h"
+
 #include <algorithm>
 #include <deque>
 #include <limits>
@@ -48,21 +50,12 @@ std::vector<CellIndex> PathTo(const std::vector<int>& parent, int w, CellIndex t
 
 }  // namespace
 
-BoustrophedonOracle::BoustrophedonOracle(const Grid<std::uint8_t>& obstacle, CellIndex start,
-                                         Heading heading)
+BoustrophedonOracle::BoustrophedonOracle(const Grid<std::uint8_t>& obstacle,
+                                         CellIndex start, Heading heading)
     : heading_(heading) {
   const int w = obstacle.width(), h = obstacle.height();
   // The clearance rule, and the standable cells reachable from the start.
-  Grid<std::uint8_t> ok(w, h, 0);
-  for (int j = 1; j + 1 < h; ++j) {
-    for (int i = 1; i + 1 < w; ++i) {
-      bool clear = true;
-      for (int dj = -1; dj <= 1 && clear; ++dj) {
-        for (int di = -1; di <= 1; ++di) clear = clear && !obstacle(i + di, j + dj);
-      }
-      ok(i, j) = clear;
-    }
-  }
+  Grid<std::uint8_t> ok = StandableCells(obstacle);
   plan_.push_back(start);
   transit_.push_back(false);
   if (!ok.Contains(start) || !ok[start]) {
@@ -85,7 +78,9 @@ BoustrophedonOracle::BoustrophedonOracle(const Grid<std::uint8_t>& obstacle, Cel
       j = e;
     }
   }
-  auto overlaps = [](const Strip& a, const Strip& b) { return a.y0 <= b.y1 && b.y0 <= a.y1; };
+  auto overlaps = [](const Strip& a, const Strip& b) {
+    return a.y0 <= b.y1 && b.y0 <= a.y1;
+  };
   std::vector<std::vector<Strip>> cells;
   std::vector<std::vector<int>> cell_of(w);
   for (int i = 0; i < w; ++i) {
@@ -139,8 +134,8 @@ BoustrophedonOracle::BoustrophedonOracle(const Grid<std::uint8_t>& obstacle, Cel
       if (done[c]) continue;
       const Strip& first = cells[c].front();
       const Strip& last = cells[c].back();
-      const CellIndex ends[4] = {{first.x, first.y0}, {first.x, first.y1}, {last.x, last.y0},
-                                 {last.x, last.y1}};
+      const CellIndex ends[4] = {
+          {first.x, first.y0}, {first.x, first.y1}, {last.x, last.y0}, {last.x, last.y1}};
       for (int e = 0; e < 4; ++e) {
         const std::size_t len = PathTo(parent, w, ends[e]).size();
         if (len < best_len) {

@@ -21,8 +21,8 @@ bool FreeSpaceBeliefOptions::IsValid(std::string* error) const {
   return true;
 }
 
-void FreeSpaceBelief::VisitSafeCellsFrom(CellIndex from,
-                                         const std::function<bool(CellIndex)>& visit) const {
+void FreeSpaceBelief::VisitSafeCellsFrom(
+    CellIndex from, const std::function<bool(CellIndex)>& visit) const {
   if (!IsSafe(from)) return;
   // A stamp per cell marks the cells this search has seen; nothing is cleared.
   if (search_stamp_.size() != state_.size()) {
@@ -228,7 +228,8 @@ bool FreeSpaceBelief::TryPresumeWall(std::size_t id, CellIndex a, CellIndex b) {
   if ((2 * ai - bi) % 3 != 0 || (2 * aj - bj) % 3 != 0) return false;
   const CellIndex f{(2 * ai - bi) / 3, (2 * aj - bj) / 3};
   const CellIndex l{(2 * bi - ai) / 3, (2 * bj - aj) / 3};
-  if (std::abs(f.i) + std::abs(f.j) != 1 || std::abs(l.i) + std::abs(l.j) != 1) return false;
+  if (std::abs(f.i) + std::abs(f.j) != 1 || std::abs(l.i) + std::abs(l.j) != 1)
+    return false;
   auto proven = [&](CellIndex c, CellState s) { return State(c) == s && !IsPresumed(c); };
   // The way ahead must be clear: three cells straight ahead proven free, and,
   // where the sensors reach that far, the cell after A along the wall side too (a
@@ -293,13 +294,15 @@ void FreeSpaceBelief::Resolve(std::size_t id) {
     return;
   }
   if (pair && unknown.size() == 2) {
-    if (TryPresumeWall(id, unknown[0], unknown[1]) || TryPresumeWall(id, unknown[1], unknown[0])) {
+    if (TryPresumeWall(id, unknown[0], unknown[1]) ||
+        TryPresumeWall(id, unknown[1], unknown[0])) {
       Kill(id);
     }
   }
 }
 
-void FreeSpaceBelief::Integrate(const MapPose& pose, const std::vector<RangeReading>& readings) {
+void FreeSpaceBelief::Integrate(const MapPose& pose,
+                                const std::vector<RangeReading>& readings) {
   const std::size_t n = std::min(readings.size(), stencils_.size());
   const double tol = options_.range_tolerance / options_.cell_size;
   const int dir = ((pose.dir % 4) + 4) % 4;

@@ -6,7 +6,8 @@
 namespace topocover {
 namespace {
 
-std::vector<CellRun> RunsBeside(const FreeSpaceBelief& belief, const CellRun& strip, int column) {
+std::vector<CellRun> RunsBeside(const FreeSpaceBelief& belief, const CellRun& strip,
+                                int column) {
   std::vector<CellRun> runs;
   for (int u = strip.lo; u <= strip.hi; ++u) {
     if (!runs.empty() && u <= runs.back().hi) continue;  // inside the last run
@@ -39,14 +40,16 @@ StripTopology AnalyseStrip(const FreeSpaceBelief& belief, const CellRun& strip, 
   if (t.sweep_side.empty()) return t;
   std::size_t best = 0;
   for (std::size_t k = 1; k < t.sweep_side.size(); ++k) {
-    if (DistanceTo(t.sweep_side[k], robot_u) < DistanceTo(t.sweep_side[best], robot_u)) best = k;
+    if (DistanceTo(t.sweep_side[k], robot_u) < DistanceTo(t.sweep_side[best], robot_u))
+      best = k;
   }
   t.continuation = best;
   t.split = t.sweep_side.size() >= 2;
   const CellRun& next = t.sweep_side[best];
   // Past the strip's ends, does the next run lie beside cells of this column the
   // robot may stand on (another segment of this column)?
-  for (int u = next.lo; u < strip.lo && !t.merge; ++u) t.merge = belief.IsSafe({u, strip.column});
+  for (int u = next.lo; u < strip.lo && !t.merge; ++u)
+    t.merge = belief.IsSafe({u, strip.column});
   for (int u = strip.hi + 1; u <= next.hi && !t.merge; ++u) {
     t.merge = belief.IsSafe({u, strip.column});
   }

@@ -25,9 +25,15 @@ PlannerStatus RandomBounce::Step(Robot& robot) {
     // Modulo keeps the choice identical across standard libraries, unlike
     // std::uniform_int_distribution.
     switch (rng_() % 3) {
-      case 0: pending_turns_ = 1; break;   // left
-      case 1: pending_turns_ = -1; break;  // right
-      default: pending_turns_ = 2; break;  // around
+      case 0:
+        pending_turns_ = 1;
+        break;  // left
+      case 1:
+        pending_turns_ = -1;
+        break;  // right
+      default:
+        pending_turns_ = 2;
+        break;  // around
     }
   }
   return PlannerStatus::kRunning;

@@ -15,7 +15,8 @@ class Scratch {
     w_ = belief.width();
     h_ = belief.height();
     origin_ = belief.origin();
-    const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_) * layers;
+    const std::size_t n =
+        static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_) * layers;
     if (stamp_.size() < n) {
       stamp_.assign(n, 0);
       cost_.resize(n);
@@ -38,7 +39,9 @@ class Scratch {
     const long k = index % plane;
     return {static_cast<int>(k % w_) - origin_.i, static_cast<int>(k / w_) - origin_.j};
   }
-  int Layer(long index) const { return static_cast<int>(index / (static_cast<long>(w_) * h_)); }
+  int Layer(long index) const {
+    return static_cast<int>(index / (static_cast<long>(w_) * h_));
+  }
   bool Seen(long k) const { return stamp_[k] == generation_; }
   void Set(long k, int cost, long parent) {
     stamp_[k] = generation_;
@@ -64,8 +67,9 @@ Scratch& ThreadScratch() {
 
 }  // namespace
 
-std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief, CellIndex from,
-                                               int start_dir, CellIndex to) {
+std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief,
+                                               CellIndex from, int start_dir,
+                                               CellIndex to) {
   if (from == to) return std::vector<CellIndex>{};
   if (!belief.IsSafe(to)) return std::nullopt;
   // A* over (cell, direction); a move costs kMove, a quarter turn 1, so the fewest
@@ -75,7 +79,9 @@ std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief, Ce
   s.Begin(belief, 4);
   const long k0 = s.Index(from, ((start_dir % 4) + 4) % 4);
   if (k0 < 0) return std::nullopt;
-  auto h = [&](CellIndex c) { return kMove * (std::abs(c.i - to.i) + std::abs(c.j - to.j)); };
+  auto h = [&](CellIndex c) {
+    return kMove * (std::abs(c.i - to.i) + std::abs(c.j - to.j));
+  };
   using Item = std::pair<int, long>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   s.Set(k0, 0, -1);
@@ -108,8 +114,8 @@ std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief, Ce
   return std::nullopt;
 }
 
-std::optional<std::vector<CellIndex>> PathToNearestUnvisited(const FreeSpaceBelief& belief,
-                                                             CellIndex from) {
+std::optional<std::vector<CellIndex>> PathToNearestUnvisited(
+    const FreeSpaceBelief& belief, CellIndex from) {
   Scratch& s = ThreadScratch();
   s.Begin(belief, 1);
   const long k0 = s.Index(from);

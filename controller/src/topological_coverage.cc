@@ -1,11 +1,11 @@
 #include "topocover/controller/topological_coverage.h"
 
+#include "topocover/controller/safe_path.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
-
-#include "topocover/controller/safe_path.h"
 
 namespace topocover {
 namespace {
@@ -36,23 +36,34 @@ int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign) {
 
 std::string_view ToString(ControllerState state) {
   switch (state) {
-    case ControllerState::kBoundary: return "boundary";
-    case ControllerState::kNormal: return "normal";
-    case ControllerState::kTravel: return "travel";
-    case ControllerState::kDone: return "done";
+    case ControllerState::kBoundary:
+      return "boundary";
+    case ControllerState::kNormal:
+      return "normal";
+    case ControllerState::kTravel:
+      return "travel";
+    case ControllerState::kDone:
+      return "done";
   }
   return "?";
 }
 
 std::string_view ToString(ControllerBehaviour behaviour) {
   switch (behaviour) {
-    case ControllerBehaviour::kForward: return "forward";
-    case ControllerBehaviour::kNextStrip: return "next strip";
-    case ControllerBehaviour::kWallFollow: return "wall follow";
-    case ControllerBehaviour::kTurnAround: return "turn around";
-    case ControllerBehaviour::kFaceDirection: return "face direction";
-    case ControllerBehaviour::kChoose: return "choose";
-    case ControllerBehaviour::kNone: return "none";
+    case ControllerBehaviour::kForward:
+      return "forward";
+    case ControllerBehaviour::kNextStrip:
+      return "next strip";
+    case ControllerBehaviour::kWallFollow:
+      return "wall follow";
+    case ControllerBehaviour::kTurnAround:
+      return "turn around";
+    case ControllerBehaviour::kFaceDirection:
+      return "face direction";
+    case ControllerBehaviour::kChoose:
+      return "choose";
+    case ControllerBehaviour::kNone:
+      return "none";
   }
   return "?";
 }
@@ -107,7 +118,8 @@ void TopologicalCoverage::Start(Robot& robot) {
     FreeSpaceBeliefOptions b;
     b.cell_size = dx_;
     b.clearance_cells = options_.clearance_cells;
-    b.range_tolerance = options_.range_tolerance > 0.0 ? options_.range_tolerance : 1e-6 * dx_;
+    b.range_tolerance =
+        options_.range_tolerance > 0.0 ? options_.range_tolerance : 1e-6 * dx_;
     belief_ = std::make_unique<FreeSpaceBelief>(d, b);
   }
   default_sweep_ = options_.sweep_right ? -1 : 1;
@@ -125,7 +137,8 @@ void TopologicalCoverage::Start(Robot& robot) {
 MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
   const Pose2d p = robot.Odometry();
   const long q = std::lround(p.theta / (std::numbers::pi / 2));
-  return MapPose{{static_cast<int>(std::lround(p.x / dx_)), static_cast<int>(std::lround(p.y / dx_))},
+  return MapPose{{static_cast<int>(std::lround(p.x / dx_)),
+                  static_cast<int>(std::lround(p.y / dx_))},
                  static_cast<int>(((q % 4) + 4) % 4)};
 }
 
@@ -137,9 +150,15 @@ void TopologicalCoverage::Sense(Robot& robot) {
 PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
   MotionOutcome outcome;
   switch (action.act) {
-    case Act::kForward: outcome = robot.Forward(dx_); break;
-    case Act::kLeft: outcome = robot.TurnLeft(); break;
-    case Act::kRight: outcome = robot.TurnRight(); break;
+    case Act::kForward:
+      outcome = robot.Forward(dx_);
+      break;
+    case Act::kLeft:
+      outcome = robot.TurnLeft();
+      break;
+    case Act::kRight:
+      outcome = robot.TurnRight();
+      break;
   }
   ++commands_;
   pose_ = PoseFromOdometry(robot);
@@ -237,7 +256,8 @@ void TopologicalCoverage::ContinueStrip() {
     }
     if (!strip_.turned) {
       strip_.turned = true;
-      const CellIndex beyond{strip_.dir > 0 ? strip_.run.lo - 1 : strip_.run.hi + 1, pose_.cell.j};
+      const CellIndex beyond{strip_.dir > 0 ? strip_.run.lo - 1 : strip_.run.hi + 1,
+                             pose_.cell.j};
       if (belief_->IsSafeUnvisited(beyond)) {
         strip_.dir = -strip_.dir;
         QueueFace(AlongDir(strip_.dir), ControllerBehaviour::kTurnAround);
@@ -284,7 +304,8 @@ void TopologicalCoverage::OnStripComplete() {
   if (state_ == ControllerState::kBoundary) {
     cell_->sweep = ChooseSweep(strip);
     OpenCell(strip);
-    SetState(ControllerState::kNormal, ControllerBehaviour::kNextStrip, "cell boundary explored");
+    SetState(ControllerState::kNormal, ControllerBehaviour::kNextStrip,
+             "cell boundary explored");
   }
   const StripTopology topo = AnalyseStrip(*belief_, strip, cell_->sweep, pose_.cell.i);
   for (const CellRun& run : topo.back_side) RegisterUncovered(run, strip);
@@ -304,7 +325,8 @@ void TopologicalCoverage::OnStripComplete() {
     // Slide along the strip, the obstacle on the sweep side, to the opening.
     std::vector<CellIndex> slide;
     const int sign = u_entry > pose_.cell.i ? 1 : -1;
-    for (int u = pose_.cell.i + sign; u != u_entry + sign; u += sign) slide.push_back({u, strip.column});
+    for (int u = pose_.cell.i + sign; u != u_entry + sign; u += sign)
+      slide.push_back({u, strip.column});
     QueueMoves(slide, ControllerBehaviour::kWallFollow);
   }
   QueueFace(SideDir(cell_->sweep), ControllerBehaviour::kNextStrip);
@@ -327,7 +349,8 @@ void TopologicalCoverage::OnStripComplete() {
 // --- Map ------------------------------------------------------------------------
 
 NodeId TopologicalCoverage::NodeAtOrNew(CellIndex cell, NodeKind kind) {
-  if (auto it = node_at_.find(CellKey(cell)); it != node_at_.end() && map_.HasNode(it->second)) {
+  if (auto it = node_at_.find(CellKey(cell));
+      it != node_at_.end() && map_.HasNode(it->second)) {
     NodeData& n = map_.node(it->second);
     // A landmark found where an uncovered node stood takes its place.
     if ((n.kind == NodeKind::kUncovered || n.kind == NodeKind::kFree) && kind != n.kind) {
@@ -353,8 +376,9 @@ void TopologicalCoverage::Connect(NodeId a, NodeId b, EdgeKind kind) {
   // The length estimate: strips and strip steps between the ends (their city-block
   // distance), a lower bound of the route the travel state will drive.
   e.length = static_cast<double>(std::abs(ca.i - cb.i) + std::abs(ca.j - cb.j));
-  e.behaviour = (kind == EdgeKind::kNorth || kind == EdgeKind::kSouth) ? Behaviour::kWallFollow
-                                                                      : Behaviour::kForward;
+  e.behaviour = (kind == EdgeKind::kNorth || kind == EdgeKind::kSouth)
+                    ? Behaviour::kWallFollow
+                    : Behaviour::kForward;
   map_.AddEdge(a, b, std::move(e));
 }
 
@@ -373,7 +397,8 @@ void TopologicalCoverage::RegisterUncovered(const CellRun& run, const CellRun& s
                                : (run.lo > strip.hi ? strip.hi : strip.lo);
   const NodeId joint = NodeAtOrNew({u_joint, strip.column}, NodeKind::kJoint);
   Connect(last_node_, joint,
-          map_.node(last_node_).cell.j == strip.column ? EdgeKind::kVertical : EdgeKind::kOpen);
+          map_.node(last_node_).cell.j == strip.column ? EdgeKind::kVertical
+                                                       : EdgeKind::kOpen);
   const NodeId a = NodeAtOrNew({run.lo, run.column}, NodeKind::kUncovered);
   const NodeId b = NodeAtOrNew({run.hi, run.column}, NodeKind::kUncovered);
   Connect(a, b, EdgeKind::kVertical);
@@ -425,7 +450,8 @@ void TopologicalCoverage::OnVisit(CellIndex cell) {
   // An uncovered node stood on is free space now (a landmark made there later
   // turns it into an obstacle or joint node).
   if (const auto it = node_at_.find(CellKey(cell)); it != node_at_.end()) {
-    if (map_.node(it->second).kind == NodeKind::kUncovered) SetKind(it->second, NodeKind::kFree);
+    if (map_.node(it->second).kind == NodeKind::kUncovered)
+      SetKind(it->second, NodeKind::kFree);
   }
 }
 
@@ -466,7 +492,8 @@ std::optional<CellIndex> TopologicalCoverage::NextFrontierOrViewpoint(bool* prob
           const CellIndex v{c.i + di, c.j + dj};
           const std::uint64_t key = CellKey(c) * 131 + CellKey(v);
           if (!belief_->IsSafe(v) || tried_viewpoints_.count(key)) continue;
-          const int cost = std::max(std::abs(di), std::abs(dj)) * 8 + std::abs(di) + std::abs(dj);
+          const int cost =
+              std::max(std::abs(di), std::abs(dj)) * 8 + std::abs(di) + std::abs(dj);
           if (!found || cost < best_cost) {
             found = v;
             best_cost = cost;
@@ -511,7 +538,8 @@ bool TopologicalCoverage::PlanTravel() {
     if (!target) return false;
     travel_probe_ = probe;
     ++(probe ? summary_.probes : summary_.frontier_recoveries);
-    const NodeId goal = NodeAtOrNew(*target, probe ? NodeKind::kJoint : NodeKind::kUncovered);
+    const NodeId goal =
+        NodeAtOrNew(*target, probe ? NodeKind::kJoint : NodeKind::kUncovered);
     Connect(here, goal, EdgeKind::kOpen);
     path = {here, goal};
   } else {
@@ -546,7 +574,8 @@ void TopologicalCoverage::ContinueTravel() {
     const CellIndex next = map_.node(to).cell;
     double rest = std::abs(next.i - pose_.cell.i) + std::abs(next.j - pose_.cell.j);
     for (std::size_t k = travel_index_; k + 1 < travel_path_.size(); ++k) {
-      const CellIndex a = map_.node(travel_path_[k]).cell, b = map_.node(travel_path_[k + 1]).cell;
+      const CellIndex a = map_.node(travel_path_[k]).cell,
+                      b = map_.node(travel_path_[k + 1]).cell;
       rest += std::abs(a.i - b.i) + std::abs(a.j - b.j);
     }
     std::optional<std::vector<CellIndex>> direct =
@@ -575,7 +604,8 @@ void TopologicalCoverage::ContinueTravel() {
   const bool wall_edge = edge && map_.edge(*edge).behaviour == Behaviour::kWallFollow;
   SetBehaviour(ControllerBehaviour::kChoose);
   if (!route->empty()) {
-    QueueFace(DirBetween(pose_.cell, route->front()), ControllerBehaviour::kFaceDirection);
+    QueueFace(DirBetween(pose_.cell, route->front()),
+              ControllerBehaviour::kFaceDirection);
     const int side = options_.clearance_cells + 1;
     for (const CellIndex& c : *route) {
       const int dir = DirBetween(planned_.cell, c);

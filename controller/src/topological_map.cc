@@ -1,6 +1,7 @@
 #include "topocover/controller/topological_map.h"
 
 #include <boost/graph/adjacency_list.hpp>
+
 #include <cassert>
 #include <limits>
 #include <queue>
@@ -10,28 +11,38 @@ namespace topocover {
 
 std::string_view ToString(NodeKind kind) {
   switch (kind) {
-    case NodeKind::kObstacle: return "obstacle";
-    case NodeKind::kJoint: return "joint";
-    case NodeKind::kUncovered: return "uncovered";
-    case NodeKind::kFree: return "free";
+    case NodeKind::kObstacle:
+      return "obstacle";
+    case NodeKind::kJoint:
+      return "joint";
+    case NodeKind::kUncovered:
+      return "uncovered";
+    case NodeKind::kFree:
+      return "free";
   }
   return "?";
 }
 
 std::string_view ToString(EdgeKind kind) {
   switch (kind) {
-    case EdgeKind::kOpen: return "open";
-    case EdgeKind::kVertical: return "vertical";
-    case EdgeKind::kNorth: return "north";
-    case EdgeKind::kSouth: return "south";
+    case EdgeKind::kOpen:
+      return "open";
+    case EdgeKind::kVertical:
+      return "vertical";
+    case EdgeKind::kNorth:
+      return "north";
+    case EdgeKind::kSouth:
+      return "south";
   }
   return "?";
 }
 
 std::string_view ToString(Behaviour behaviour) {
   switch (behaviour) {
-    case Behaviour::kForward: return "forward";
-    case Behaviour::kWallFollow: return "wall follow";
+    case Behaviour::kForward:
+      return "forward";
+    case Behaviour::kWallFollow:
+      return "wall follow";
   }
   return "?";
 }
@@ -77,8 +88,8 @@ struct TopologicalMap::Impl {
     return it->second;
   }
   MapEdgeView View(const Edge& e) const {
-    return {graph[e].id, graph[boost::source(e, graph)].id, graph[boost::target(e, graph)].id,
-            &graph[e].data};
+    return {graph[e].id, graph[boost::source(e, graph)].id,
+            graph[boost::target(e, graph)].id, &graph[e].data};
   }
 };
 
@@ -90,7 +101,8 @@ TopologicalMap& TopologicalMap::operator=(TopologicalMap&&) noexcept = default;
 NodeId TopologicalMap::AddNode(NodeData data) {
   const NodeId id = impl_->next_node++;
   data.tag = impl_->next_tag++;
-  const Impl::Vertex v = boost::add_vertex(Impl::VertexProps{id, std::move(data)}, impl_->graph);
+  const Impl::Vertex v =
+      boost::add_vertex(Impl::VertexProps{id, std::move(data)}, impl_->graph);
   impl_->vertices.emplace(id, v);
   return id;
 }
@@ -98,8 +110,8 @@ NodeId TopologicalMap::AddNode(NodeData data) {
 std::optional<EdgeId> TopologicalMap::AddEdge(NodeId a, NodeId b, EdgeData data) {
   if (!HasNode(a) || !HasNode(b)) return std::nullopt;
   const EdgeId id = impl_->next_edge++;
-  auto [e, added] =
-      boost::add_edge(impl_->V(a), impl_->V(b), Impl::EdgeProps{id, std::move(data)}, impl_->graph);
+  auto [e, added] = boost::add_edge(impl_->V(a), impl_->V(b),
+                                    Impl::EdgeProps{id, std::move(data)}, impl_->graph);
   assert(added);
   (void)added;
   impl_->edges.emplace(id, e);
@@ -121,9 +133,13 @@ void TopologicalMap::RemoveEdge(EdgeId edge) {
   impl_->edges.erase(edge);
 }
 
-bool TopologicalMap::HasNode(NodeId node) const { return impl_->vertices.count(node) != 0; }
+bool TopologicalMap::HasNode(NodeId node) const {
+  return impl_->vertices.count(node) != 0;
+}
 bool TopologicalMap::HasEdge(EdgeId edge) const { return impl_->edges.count(edge) != 0; }
-std::size_t TopologicalMap::NodeCount() const { return boost::num_vertices(impl_->graph); }
+std::size_t TopologicalMap::NodeCount() const {
+  return boost::num_vertices(impl_->graph);
+}
 std::size_t TopologicalMap::EdgeCount() const { return boost::num_edges(impl_->graph); }
 std::size_t TopologicalMap::Degree(NodeId node) const {
   return boost::out_degree(impl_->V(node), impl_->graph) +
@@ -131,9 +147,13 @@ std::size_t TopologicalMap::Degree(NodeId node) const {
 }
 
 NodeData& TopologicalMap::node(NodeId id) { return impl_->graph[impl_->V(id)].data; }
-const NodeData& TopologicalMap::node(NodeId id) const { return impl_->graph[impl_->V(id)].data; }
+const NodeData& TopologicalMap::node(NodeId id) const {
+  return impl_->graph[impl_->V(id)].data;
+}
 EdgeData& TopologicalMap::edge(EdgeId id) { return impl_->graph[impl_->E(id)].data; }
-const EdgeData& TopologicalMap::edge(EdgeId id) const { return impl_->graph[impl_->E(id)].data; }
+const EdgeData& TopologicalMap::edge(EdgeId id) const {
+  return impl_->graph[impl_->E(id)].data;
+}
 
 std::vector<NodeId> TopologicalMap::Nodes() const {
   std::vector<NodeId> ids;
@@ -145,7 +165,8 @@ std::vector<NodeId> TopologicalMap::Nodes() const {
 
 std::vector<MapEdgeView> TopologicalMap::Edges() const {
   std::vector<MapEdgeView> out;
-  for (auto [it, end] = boost::edges(impl_->graph); it != end; ++it) out.push_back(impl_->View(*it));
+  for (auto [it, end] = boost::edges(impl_->graph); it != end; ++it)
+    out.push_back(impl_->View(*it));
   return out;
 }
 

@@ -1,9 +1,9 @@
 #include "topocover/core/sensor_stencil.h"
 
+#include "topocover/core/geometry.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "topocover/core/geometry.h"
 
 namespace topocover {
 
@@ -26,9 +26,9 @@ std::vector<StencilCell> SectorCells(const SectorField& field) {
       cells.push_back({f, l, d});
     }
   }
-  std::stable_sort(cells.begin(), cells.end(), [](const StencilCell& a, const StencilCell& b) {
-    return a.distance < b.distance;
-  });
+  std::stable_sort(
+      cells.begin(), cells.end(),
+      [](const StencilCell& a, const StencilCell& b) { return a.distance < b.distance; });
   return cells;
 }
 

@@ -1,12 +1,12 @@
 // `topocover sim` end to end: the binary is run as a user would run it.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -24,7 +24,8 @@ CliRun Topocover(const std::string& args) {
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.out.append(buf.data(), n);
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe))
+    run.out.append(buf.data(), n);
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
@@ -43,24 +44,27 @@ TEST(SimCli, DefaultRunPrintsATable) {
 }
 
 TEST(SimCli, JsonHasTheDocumentedKeysAndTheyAreConsistent) {
-  const CliRun r = Topocover("sim --json --planner random-bounce --seed 5 --max-steps 4000");
+  const CliRun r =
+      Topocover("sim --json --planner random-bounce --seed 5 --max-steps 4000");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* key : {"env", "planner", "seed", "cells_reachable", "covered", "visits", "C",
-                          "path_length", "minimal_path_length", "L0", "L", "steps", "turns",
-                          "bumps", "finished"}) {
+  for (const char* key : {"env", "planner", "seed", "cells_reachable", "covered",
+                          "visits", "C", "path_length", "minimal_path_length", "L0", "L",
+                          "steps", "turns", "bumps", "finished"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   const auto& v = j["visits"];
   EXPECT_EQ(j["covered"].get<long long>() + v["never"].get<long long>(),
             j["cells_reachable"].get<long long>());
-  EXPECT_EQ(v["once"].get<long long>() + v["twice"].get<long long>() + v["more"].get<long long>(),
+  EXPECT_EQ(v["once"].get<long long>() + v["twice"].get<long long>() +
+                v["more"].get<long long>(),
             j["covered"].get<long long>());
   EXPECT_DOUBLE_EQ(j["C"].get<double>(),
                    j["covered"].get<double>() / j["cells_reachable"].get<double>());
-  EXPECT_DOUBLE_EQ(j["minimal_path_length"].get<double>(), j["cells_reachable"].get<double>() - 1);
-  EXPECT_DOUBLE_EQ(j["L0"].get<double>(),
-                   j["path_length"].get<double>() / j["minimal_path_length"].get<double>());
+  EXPECT_DOUBLE_EQ(j["minimal_path_length"].get<double>(),
+                   j["cells_reachable"].get<double>() - 1);
+  EXPECT_DOUBLE_EQ(j["L0"].get<double>(), j["path_length"].get<double>() /
+                                              j["minimal_path_length"].get<double>());
   EXPECT_EQ(j["steps"].get<long long>(), 4000);
   EXPECT_EQ(j["seed"].get<long long>(), 5);
   EXPECT_EQ(j["env"], "embedded:default");
@@ -69,8 +73,9 @@ TEST(SimCli, JsonHasTheDocumentedKeysAndTheyAreConsistent) {
 TEST(SimCli, OutWritesWorldPngAndRunJson) {
   const fs::path dir = fs::temp_directory_path() / "topocover_sim_cli_out";
   fs::remove_all(dir);
-  const CliRun r = Topocover("sim --planner random-bounce --max-steps 500 --env " + Dataset("environments/circles.env") +
-                          " --out " + dir.string());
+  const CliRun r =
+      Topocover("sim --planner random-bounce --max-steps 500 --env " +
+                Dataset("environments/circles.env") + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   ASSERT_TRUE(fs::exists(dir / "world.png"));
   std::ifstream in(dir / "run.json");
@@ -81,8 +86,8 @@ TEST(SimCli, OutWritesWorldPngAndRunJson) {
 }
 
 TEST(SimCli, FloorPlansLoadFromImages) {
-  const CliRun r = Topocover("sim --json --planner random-bounce --max-steps 100 --map " + Dataset("floorplans/lab_ipa.png") +
-                          " --cell-size 0.3");
+  const CliRun r = Topocover("sim --json --planner random-bounce --max-steps 100 --map " +
+                             Dataset("floorplans/lab_ipa.png") + " --cell-size 0.3");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["grid"]["width"], 144);
@@ -123,16 +128,20 @@ TEST(SimCli, HelpListsEveryFlag) {
   EXPECT_NE(top.out.find("sim"), std::string::npos);
   const CliRun sim = Topocover("sim --help");
   EXPECT_EQ(sim.exit_code, 0);
-  for (const char* flag : {"--env", "--map", "--resolution", "--cell-size", "--planner", "--seed",
-                           "--sensor-range", "--max-steps", "--out", "--json"}) {
+  for (const char* flag :
+       {"--env", "--map", "--resolution", "--cell-size", "--planner", "--seed",
+        "--sensor-range", "--max-steps", "--out", "--json"}) {
     EXPECT_NE(sim.out.find(flag), std::string::npos) << flag;
   }
 }
 
 TEST(SimCli, UnwritableOutputIsAFailureNotACrash) {
-  const CliRun r = Topocover("sim --planner random-bounce --max-steps 10 --out /proc/topocover_cannot_write_here");
+  const CliRun r = Topocover(
+      "sim --planner random-bounce --max-steps 10 --out "
+      "/proc/topocover_cannot_write_here");
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find("cells reachable"), std::string::npos);  // results were printed first
+  EXPECT_NE(r.out.find("cells reachable"),
+            std::string::npos);  // results were printed first
 }
 
 }  // namespace

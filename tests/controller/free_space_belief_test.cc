@@ -75,7 +75,8 @@ TEST(FreeSpaceBelief, AWallBesideTheStartIsPresumedToContinue) {
   b.AssumeSafe({0, 0});
   // A wall two cells to the left along the heading: sensor 2 sees (0, 2) at 2, and
   // sensor 1 sees the tie (2, 1) / (1, 2) at sqrt(5); nothing else near.
-  b.Integrate({{0, 0}, 0}, Readings({{}, std::sqrt(5.0), 2.0, std::sqrt(5.0), {}, {}, {}, {}}));
+  b.Integrate({{0, 0}, 0},
+              Readings({{}, std::sqrt(5.0), 2.0, std::sqrt(5.0), {}, {}, {}, {}}));
   EXPECT_EQ(b.State({1, 2}), CellState::kObstacle);
   EXPECT_TRUE(b.IsPresumed({1, 2}));
   EXPECT_TRUE(b.IsFree({2, 1}));

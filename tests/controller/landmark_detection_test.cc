@@ -16,7 +16,8 @@ FreeSpaceBelief Scene(const std::vector<std::string>& rows, int v0 = 0) {
   for (int r = -1; r <= h; ++r) {
     for (int c = -1; c <= static_cast<int>(rows[0].size()); ++c) {
       const CellIndex cell{h - 1 - r, v0 + c};
-      const bool inside = r >= 0 && r < h && c >= 0 && c < static_cast<int>(rows[0].size());
+      const bool inside =
+          r >= 0 && r < h && c >= 0 && c < static_cast<int>(rows[0].size());
       const char ch = inside ? rows[r][c] : '#';
       b.SetState(cell, ch == '#' ? CellState::kObstacle : CellState::kFree);
       if (ch == '.') b.AddVisit(cell);
@@ -33,7 +34,8 @@ TEST(LandmarkDetection, AnObstacleInTheMiddleOfTheNextStripIsASplit) {
   EXPECT_TRUE(t.split);
   EXPECT_FALSE(t.merge);
   ASSERT_TRUE(t.continuation);
-  EXPECT_EQ(t.sweep_side[*t.continuation], (CellRun{1, 4, 6}));  // nearest the robot at u 6
+  EXPECT_EQ(t.sweep_side[*t.continuation],
+            (CellRun{1, 4, 6}));  // nearest the robot at u 6
 }
 
 TEST(LandmarkDetection, TwoSegmentsJoiningIsAMerge) {

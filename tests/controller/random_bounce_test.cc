@@ -1,16 +1,17 @@
 #include "topocover/controller/random_bounce.h"
 
-#include <gtest/gtest.h>
-
 #include "topocover/gridworld/default_environment.h"
 #include "topocover/gridworld/environment_format.h"
 #include "topocover/gridworld/simulation.h"
+
+#include <gtest/gtest.h>
 
 namespace topocover {
 namespace {
 
 GridWorld DefaultWorld() {
-  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<Environment> env =
+      ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
   Result<WorldMap> map = Rasterize(*env);
   Result<GridWorld> w = GridWorld::Create(std::move(*map));
   EXPECT_TRUE(w.ok());

@@ -1,13 +1,13 @@
 // The topological controller over 200 seeded random worlds of lines and circles.
 // These are regression guards at the levels measured in docs/results.md, which
 // also says where they fall short of complete coverage and why.
-#include <gtest/gtest.h>
-
-#include <algorithm>
-
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/random_environment.h"
 #include "topocover/gridworld/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace topocover {
 namespace {

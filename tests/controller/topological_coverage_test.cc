@@ -2,16 +2,16 @@
 // Robot interface; these tests hold the simulator's ground truth against it.
 #include "topocover/controller/topological_coverage.h"
 
-#include <gtest/gtest.h>
-
-#include <algorithm>
-#include <filesystem>
-
 #include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/gridworld/default_environment.h"
 #include "topocover/gridworld/environment_format.h"
 #include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
 
 namespace topocover {
 namespace {
@@ -36,7 +36,8 @@ GridWorld FromText(std::string_view text) {
 
 std::vector<fs::path> Environments() {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(TOPOCOVER_DATASETS_DIR) / "environments")) {
+  for (const auto& e :
+       fs::directory_iterator(fs::path(TOPOCOVER_DATASETS_DIR) / "environments")) {
     if (e.path().extension() == ".env") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
@@ -65,7 +66,8 @@ CoverRun Cover(const GridWorld& world, double range = 10.0) {
 
 void ExpectComplete(const CoverRun& run, const std::string& name) {
   const CoverageStats& s = run.result.stats;
-  EXPECT_EQ(s.never, 0) << name << ": " << s.never << " of " << s.cells_reachable << " missed";
+  EXPECT_EQ(s.never, 0) << name << ": " << s.never << " of " << s.cells_reachable
+                        << " missed";
   EXPECT_EQ(s.bumps, 0) << name;
   EXPECT_TRUE(run.result.finished) << name << ": " << run.result.failure;
   EXPECT_FALSE(run.result.failed) << name << ": " << run.result.failure;
@@ -88,8 +90,8 @@ TEST(TopologicalCoverage, CoversTheFloorPlansAtThirtyCentimetreCells) {
   o.cell_size_m = 0.3;
   for (const char* name : {"lab_ipa.png", "Freiburg52_scan.png", "lab_c_scan.png",
                            "office_a_furnitures.png"}) {
-    Result<WorldMap> map =
-        LoadOccupancyImage((fs::path(TOPOCOVER_DATASETS_DIR) / "floorplans" / name).string(), o);
+    Result<WorldMap> map = LoadOccupancyImage(
+        (fs::path(TOPOCOVER_DATASETS_DIR) / "floorplans" / name).string(), o);
     ASSERT_TRUE(map.ok());
     Result<GridWorld> world = GridWorld::Create(std::move(*map));
     ASSERT_TRUE(world.ok());
@@ -110,9 +112,9 @@ TEST(TopologicalCoverage, StartsInBoundaryThenSweepsInNormal) {
   ASSERT_GE(run.log.size(), 2u);
   EXPECT_EQ(run.log.front().state, ControllerState::kBoundary);
   EXPECT_EQ(run.log.front().note, "start");
-  const auto normal = std::find_if(run.log.begin(), run.log.end(), [](const ControllerLogEntry& e) {
-    return e.state == ControllerState::kNormal;
-  });
+  const auto normal = std::find_if(
+      run.log.begin(), run.log.end(),
+      [](const ControllerLogEntry& e) { return e.state == ControllerState::kNormal; });
   ASSERT_NE(normal, run.log.end());
   EXPECT_EQ(normal->note, "cell boundary explored");
   EXPECT_EQ(run.log.back().state, ControllerState::kDone);
@@ -137,13 +139,16 @@ TEST(TopologicalCoverage, AnObstacleInTheMiddleGivesASplitAMergeAndATravel) {
   EXPECT_GE(run.summary.splits, 1);
   EXPECT_GE(run.summary.merges, 1);
   EXPECT_GE(run.summary.cells, 3);
-  const bool travelled = std::any_of(run.log.begin(), run.log.end(), [](const ControllerLogEntry& e) {
-    return e.state == ControllerState::kTravel && e.behaviour == ControllerBehaviour::kFaceDirection;
-  });
+  const bool travelled =
+      std::any_of(run.log.begin(), run.log.end(), [](const ControllerLogEntry& e) {
+        return e.state == ControllerState::kTravel &&
+               e.behaviour == ControllerBehaviour::kFaceDirection;
+      });
   EXPECT_TRUE(travelled);
-  const bool arrived = std::any_of(run.log.begin(), run.log.end(), [](const ControllerLogEntry& e) {
-    return e.note.rfind("arrived at uncovered node", 0) == 0;
-  });
+  const bool arrived =
+      std::any_of(run.log.begin(), run.log.end(), [](const ControllerLogEntry& e) {
+        return e.note.rfind("arrived at uncovered node", 0) == 0;
+      });
   EXPECT_TRUE(arrived);
   EXPECT_GT(run.nodes, 4u);
 }
@@ -185,7 +190,8 @@ class MillimetreRobot final : public Robot {
 };
 
 TEST(TopologicalCoverage, IsUnitAgnostic) {
-  const GridWorld world = Load(fs::path(TOPOCOVER_DATASETS_DIR) / "environments/split_merge.env");
+  const GridWorld world =
+      Load(fs::path(TOPOCOVER_DATASETS_DIR) / "environments/split_merge.env");
   const CoverRun cells = Cover(world);
   SimRobot sim(world);
   MillimetreRobot mm(&sim);
@@ -198,12 +204,14 @@ TEST(TopologicalCoverage, IsUnitAgnostic) {
     }
     ASSERT_LT(sim.counters().commands, 100000);
   }
-  EXPECT_EQ(sim.counters().forward_moves, static_cast<long long>(cells.result.stats.metrics.path_length));
+  EXPECT_EQ(sim.counters().forward_moves,
+            static_cast<long long>(cells.result.stats.metrics.path_length));
   EXPECT_EQ(sim.counters().bumps, 0);
 }
 
 TEST(TopologicalCoverage, TheDefaultEnvironmentIsCoveredAndSaysSo) {
-  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<Environment> env =
+      ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
   Result<GridWorld> w = GridWorld::Create(*Rasterize(*env));
   ASSERT_TRUE(w.ok());
   const CoverRun run = Cover(*w);
@@ -216,7 +224,8 @@ TEST(BoustrophedonOracle, CoversEveryDatasetEnvironment) {
   for (const fs::path& f : Environments()) {
     const GridWorld world = Load(f);
     SimRobot robot(world);
-    BoustrophedonOracle oracle(world.obstacles(), world.start().cell, world.start().heading);
+    BoustrophedonOracle oracle(world.obstacles(), world.start().cell,
+                               world.start().heading);
     const SimulationResult r = RunSimulation(world, oracle, robot);
     EXPECT_EQ(r.stats.never, 0) << f;
     EXPECT_EQ(r.stats.bumps, 0) << f;

@@ -1,8 +1,8 @@
 #include "topocover/gridworld/coverage_stats.h"
 
-#include <gtest/gtest.h>
-
 #include "topocover/gridworld/environment_format.h"
+
+#include <gtest/gtest.h>
 
 namespace topocover {
 namespace {
@@ -57,9 +57,9 @@ TEST(CoverageStats, RepeatsAndMissesAreCountedByVisitCount) {
   r.Forward(1);  // (2,2) twice
   r.TurnLeft();
   r.TurnLeft();
-  r.Forward(1);  // (2,3) twice
-  r.Forward(1);  // (2,4) once
-  r.Forward(10); // bump at the top after (2,5), (2,6)
+  r.Forward(1);   // (2,3) twice
+  r.Forward(1);   // (2,4) once
+  r.Forward(10);  // bump at the top after (2,5), (2,6)
   r.TurnLeft();
   r.TurnLeft();
   r.Forward(4);  // (2,5) .. (2,2): (2,2) three times, (2,3) three, (2,4) twice...

@@ -1,12 +1,12 @@
 // Every environment shipped in datasets/environments parses, rasterises, has a
 // start, and survives a write/parse round trip.
-#include <gtest/gtest.h>
-
-#include <filesystem>
-
 #include "topocover/gridworld/default_environment.h"
 #include "topocover/gridworld/environment_format.h"
 #include "topocover/gridworld/grid_world.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
 
 namespace topocover {
 namespace {
@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> EnvironmentFiles() {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(TOPOCOVER_DATASETS_DIR) / "environments")) {
+  for (const auto& e :
+       fs::directory_iterator(fs::path(TOPOCOVER_DATASETS_DIR) / "environments")) {
     if (e.path().extension() == ".env") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
@@ -47,15 +48,16 @@ TEST(Datasets, AtLeastEightEnvironmentsAllLoad) {
 }
 
 TEST(Datasets, TheCorridorIsExactlyThreeCellsWideAndConnectsBothRooms) {
-  Result<Environment> env =
-      LoadEnvironmentFile((fs::path(TOPOCOVER_DATASETS_DIR) / "environments/corridor_3.env").string());
+  Result<Environment> env = LoadEnvironmentFile(
+      (fs::path(TOPOCOVER_DATASETS_DIR) / "environments/corridor_3.env").string());
   ASSERT_TRUE(env.ok());
   Result<GridWorld> w = GridWorld::Create(*Rasterize(*env));
   ASSERT_TRUE(w.ok());
   const Grid<std::uint8_t> reach = w->ReachableFrom(w->start().cell);
   EXPECT_TRUE(reach(40, 20));  // the east room
   for (int i = 21; i <= 30; ++i) {
-    EXPECT_FALSE(w->IsObstacle({i, 13}) || w->IsObstacle({i, 14}) || w->IsObstacle({i, 15}));
+    EXPECT_FALSE(w->IsObstacle({i, 13}) || w->IsObstacle({i, 14}) ||
+                 w->IsObstacle({i, 15}));
     EXPECT_TRUE(w->IsObstacle({i, 12}) && w->IsObstacle({i, 16}));
     EXPECT_TRUE(w->IsStandable({i, 14}));
     EXPECT_FALSE(w->IsStandable({i, 13}) || w->IsStandable({i, 15}));
@@ -63,7 +65,8 @@ TEST(Datasets, TheCorridorIsExactlyThreeCellsWideAndConnectsBothRooms) {
 }
 
 TEST(Datasets, TheDefaultEnvironmentIsConnected) {
-  Result<Environment> env = ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<Environment> env =
+      ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
   ASSERT_TRUE(env.ok()) << env.error().ToString();
   Result<GridWorld> w = GridWorld::Create(*Rasterize(*env));
   ASSERT_TRUE(w.ok());

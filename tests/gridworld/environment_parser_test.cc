@@ -1,9 +1,9 @@
+#include "topocover/gridworld/environment_format.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include "topocover/gridworld/environment_format.h"
 
 namespace topocover {
 namespace {
@@ -45,7 +45,8 @@ TEST(EnvironmentParser, DefaultsAreFiftyByFiftyWithNoStart) {
 }
 
 TEST(EnvironmentParser, MillimetreUnits) {
-  Result<Environment> env = ParseEnvironment("units mm\nsize 600 550.5\ncircle 300 300 40\n", "a");
+  Result<Environment> env =
+      ParseEnvironment("units mm\nsize 600 550.5\ncircle 300 300 40\n", "a");
   ASSERT_TRUE(env.ok()) << env.error().ToString();
   EXPECT_EQ(env->unit, LengthUnit::kMillimetres);
   EXPECT_EQ(env->height, 550.5);
@@ -119,7 +120,8 @@ TEST(EnvironmentParser, LoadsAFileAndNamesItInErrors) {
   }
   Result<Environment> env = LoadEnvironmentFile(path.string());
   ASSERT_FALSE(env.ok());
-  EXPECT_EQ(env.error().ToString().rfind(path.string() + ":2:", 0), 0u) << env.error().ToString();
+  EXPECT_EQ(env.error().ToString().rfind(path.string() + ":2:", 0), 0u)
+      << env.error().ToString();
   std::filesystem::remove(path);
 }
 

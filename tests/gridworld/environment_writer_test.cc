@@ -1,8 +1,8 @@
+#include "topocover/gridworld/environment_format.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "topocover/gridworld/environment_format.h"
 
 namespace topocover {
 namespace {
@@ -21,10 +21,12 @@ TEST(EnvironmentWriter, ParseOfWriteIsIdentityOnRandomEnvironments) {
       if (rng() % 2) {
         env.shapes.push_back(LineShape{coord(rng), coord(rng), coord(rng), coord(rng)});
       } else {
-        env.shapes.push_back(CircleShape{coord(rng), coord(rng), std::abs(coord(rng)) / 7});
+        env.shapes.push_back(
+            CircleShape{coord(rng), coord(rng), std::abs(coord(rng)) / 7});
       }
     }
-    if (trial % 3 == 0) env.start = StartSpec{coord(rng), 1.0 / 3.0, static_cast<Heading>(trial % 4)};
+    if (trial % 3 == 0)
+      env.start = StartSpec{coord(rng), 1.0 / 3.0, static_cast<Heading>(trial % 4)};
     const std::string text = WriteEnvironment(env);
     Result<Environment> back = ParseEnvironment(text, "written");
     ASSERT_TRUE(back.ok()) << back.error().ToString() << "\n" << text;

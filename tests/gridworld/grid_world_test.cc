@@ -1,8 +1,8 @@
 #include "topocover/gridworld/grid_world.h"
 
-#include <gtest/gtest.h>
-
 #include "topocover/gridworld/environment_format.h"
+
+#include <gtest/gtest.h>
 
 namespace topocover {
 namespace {
@@ -65,7 +65,8 @@ TEST(GridWorld, DefaultStartIsSouthernmostThenWesternmostFacingNorth) {
 }
 
 TEST(GridWorld, StartOnACellWithoutClearanceNamesTheLine) {
-  Result<Environment> env = ParseEnvironment("size 10 10\n\nstart 1 1 E\n", "bad_start.env");
+  Result<Environment> env =
+      ParseEnvironment("size 10 10\n\nstart 1 1 E\n", "bad_start.env");
   ASSERT_TRUE(env.ok());
   Result<WorldMap> map = Rasterize(*env);
   ASSERT_TRUE(map.ok());
@@ -100,8 +101,10 @@ TEST(GridWorld, ReachableIsTheFourConnectedComponentOfTheStart) {
 TEST(GridWorld, DiagonalGapsDoNotConnect) {
   // Two standable cells touching only at a corner are not 4-connected.
   Grid<std::uint8_t> obstacle(9, 9, 1);
-  for (int j = 1; j <= 3; ++j) for (int i = 1; i <= 3; ++i) obstacle(i, j) = 0;
-  for (int j = 3; j <= 5; ++j) for (int i = 3; i <= 5; ++i) obstacle(i, j) = 0;
+  for (int j = 1; j <= 3; ++j)
+    for (int i = 1; i <= 3; ++i) obstacle(i, j) = 0;
+  for (int j = 3; j <= 5; ++j)
+    for (int i = 3; i <= 5; ++i) obstacle(i, j) = 0;
   WorldMap map;
   map.obstacle = obstacle;
   map.start = StartCell{{2, 2}, Heading::kNorth};

@@ -1,10 +1,10 @@
 #include "topocover/gridworld/occupancy_image.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 
 namespace topocover {
 namespace {

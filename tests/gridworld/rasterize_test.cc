@@ -1,9 +1,9 @@
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/gridworld/world_map.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
-
-#include "topocover/gridworld/environment_format.h"
-#include "topocover/gridworld/world_map.h"
 
 namespace topocover {
 namespace {
@@ -25,7 +25,8 @@ std::set<CellIndex> Line(double x0, double y0, double x1, double y1, int side = 
 }
 
 TEST(RasterizeLine, HorizontalInsideOneRow) {
-  EXPECT_EQ(Line(1.5, 2.5, 4.5, 2.5), (std::set<CellIndex>{{1, 2}, {2, 2}, {3, 2}, {4, 2}}));
+  EXPECT_EQ(Line(1.5, 2.5, 4.5, 2.5),
+            (std::set<CellIndex>{{1, 2}, {2, 2}, {3, 2}, {4, 2}}));
 }
 
 TEST(RasterizeLine, VerticalInsideOneColumn) {
@@ -42,15 +43,17 @@ TEST(RasterizeLine, DiagonalThroughCornersTouchesOnlyTheDiagonal) {
 TEST(RasterizeLine, ShallowSlopeCrossesRowsWhereItShould) {
   // Slope 1/2 from (0.5, 0.5): per column the y range is [0.5, 0.75), [0.75, 1.25),
   // [1.25, 1.75), [1.75, 2.25), [2.25, 2.5].
-  EXPECT_EQ(Line(0.5, 0.5, 4.5, 2.5),
-            (std::set<CellIndex>{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {3, 1}, {3, 2}, {4, 2}}));
+  EXPECT_EQ(
+      Line(0.5, 0.5, 4.5, 2.5),
+      (std::set<CellIndex>{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {3, 1}, {3, 2}, {4, 2}}));
 }
 
 TEST(RasterizeLine, SteepDescendingLine) {
   // From (2.5, 5.5) to (3.5, 0.5): x = 3 at y = 3, so column 2 holds rows 3..5 and
   // column 3 rows 0..3.
-  EXPECT_EQ(Line(2.5, 5.5, 3.5, 0.5), (std::set<CellIndex>{{2, 3}, {2, 4}, {2, 5}, {3, 0},
-                                                           {3, 1}, {3, 2}, {3, 3}}));
+  EXPECT_EQ(
+      Line(2.5, 5.5, 3.5, 0.5),
+      (std::set<CellIndex>{{2, 3}, {2, 4}, {2, 5}, {3, 0}, {3, 1}, {3, 2}, {3, 3}}));
 }
 
 TEST(RasterizeLine, AlongAGridLineMarksTheCellsAboveIt) {

@@ -53,7 +53,8 @@ TEST(SectorStencil, SectorsTileTheDiscWithNoOverlapAndNoGap) {
     EXPECT_EQ(seen.size(), total);  // no cell in two sectors
     std::size_t in_disc = 0;
     for (int dx = -10; dx <= 10; ++dx) {
-      for (int dy = -10; dy <= 10; ++dy) in_disc += (dx || dy) && dx * dx + dy * dy <= 100;
+      for (int dy = -10; dy <= 10; ++dy)
+        in_disc += (dx || dy) && dx * dx + dy * dy <= 100;
     }
     EXPECT_EQ(total, in_disc);  // every cell of the disc in some sector
   }

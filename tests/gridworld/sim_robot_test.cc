@@ -1,8 +1,8 @@
 #include "topocover/gridworld/sim_robot.h"
 
-#include <gtest/gtest.h>
-
 #include "topocover/gridworld/environment_format.h"
+
+#include <gtest/gtest.h>
 
 namespace topocover {
 namespace {

@@ -2,7 +2,8 @@
 
 namespace topocover {
 
-CoverageStats ComputeCoverageStats(const GridWorld& world, const Grid<std::uint32_t>& visits,
+CoverageStats ComputeCoverageStats(const GridWorld& world,
+                                   const Grid<std::uint32_t>& visits,
                                    const MotionCounters& counters) {
   CoverageStats s;
   const Grid<std::uint8_t> reachable = world.ReachableFrom(world.start().cell);
@@ -10,10 +11,18 @@ CoverageStats ComputeCoverageStats(const GridWorld& world, const Grid<std::uint3
     if (!reachable.data()[k]) continue;
     ++s.cells_reachable;
     switch (const std::uint32_t v = visits.data()[k]; v) {
-      case 0: ++s.never; break;
-      case 1: ++s.once; break;
-      case 2: ++s.twice; break;
-      default: ++s.more; break;
+      case 0:
+        ++s.never;
+        break;
+      case 1:
+        ++s.once;
+        break;
+      case 2:
+        ++s.twice;
+        break;
+      default:
+        ++s.more;
+        break;
     }
   }
   s.covered = s.cells_reachable - s.never;

@@ -1,11 +1,11 @@
+#include "topocover/gridworld/environment_format.h"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "topocover/gridworld/environment_format.h"
 
 namespace topocover {
 namespace {
@@ -19,10 +19,14 @@ std::vector<Token> Tokenize(std::string_view line) {
   std::vector<Token> tokens;
   std::size_t pos = 0;
   while (pos < line.size()) {
-    while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r')) ++pos;
+    while (pos < line.size() &&
+           (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r'))
+      ++pos;
     if (pos >= line.size()) break;
     const std::size_t begin = pos;
-    while (pos < line.size() && line[pos] != ' ' && line[pos] != '\t' && line[pos] != '\r') ++pos;
+    while (pos < line.size() && line[pos] != ' ' && line[pos] != '\t' &&
+           line[pos] != '\r')
+      ++pos;
     tokens.push_back({line.substr(begin, pos - begin), static_cast<int>(begin) + 1});
   }
   return tokens;
@@ -48,9 +52,10 @@ class Parser {
       pos = end + 1;
     }
     if (env_.unit == LengthUnit::kMillimetres && env_.size_line == 0) {
-      return Error{"'units mm' needs a 'size W H' statement in millimetres (there is no "
-                   "default size in mm)",
-                   env_.source, units_line_, 1};
+      return Error{
+          "'units mm' needs a 'size W H' statement in millimetres (there is no "
+          "default size in mm)",
+          env_.source, units_line_, 1};
     }
     return env_;
   }
@@ -61,7 +66,8 @@ class Parser {
   }
 
   // Parses token `t` as a finite real number.
-  std::optional<Error> Number(int line, const Token& t, const char* what, double* out) const {
+  std::optional<Error> Number(int line, const Token& t, const char* what,
+                              double* out) const {
     const char* first = t.text.data();
     const char* last = first + t.text.size();
     if (first != last && *first == '+') ++first;  // from_chars rejects a leading '+'
@@ -78,12 +84,16 @@ class Parser {
                              const char* usage) const {
     const std::size_t got = tokens.size() - 1;
     if (got == want) return std::nullopt;
-    const int column = got > want ? tokens[want + 1].column
-                                  : tokens.back().column + static_cast<int>(tokens.back().text.size());
+    const int column =
+        got > want ? tokens[want + 1].column
+                   : tokens.back().column + static_cast<int>(tokens.back().text.size());
     // Appends rather than operator+ chains: GCC 12 warns falsely (-Wrestrict) on those.
     std::string message = "'";
     message.append(tokens[0].text).append("' takes ").append(std::to_string(want));
-    message.append(" arguments (").append(usage).append("), got ").append(std::to_string(got));
+    message.append(" arguments (")
+        .append(usage)
+        .append("), got ")
+        .append(std::to_string(got));
     return Fail(line, column, std::move(message));
   }
 
@@ -104,8 +114,9 @@ class Parser {
   std::optional<Error> ParseUnits(int line, const std::vector<Token>& t) {
     if (auto e = Arity(line, t, 1, "units mm|cells")) return e;
     if (units_line_ != 0) {
-      return Fail(line, t[0].column,
-                  "'units' given twice (first on line " + std::to_string(units_line_) + ")");
+      return Fail(
+          line, t[0].column,
+          "'units' given twice (first on line " + std::to_string(units_line_) + ")");
     }
     if (statements_ > 0) {
       return Fail(line, t[0].column, "'units' must come before every other statement");
@@ -115,8 +126,9 @@ class Parser {
     } else if (t[1].text == "cells") {
       env_.unit = LengthUnit::kCells;
     } else {
-      return Fail(line, t[1].column,
-                  "expected 'mm' or 'cells' after 'units', got '" + std::string(t[1].text) + "'");
+      return Fail(
+          line, t[1].column,
+          "expected 'mm' or 'cells' after 'units', got '" + std::string(t[1].text) + "'");
     }
     units_line_ = line;
     return std::nullopt;
@@ -126,8 +138,9 @@ class Parser {
     ++statements_;
     if (auto e = Arity(line, t, 2, "size W H")) return e;
     if (env_.size_line != 0) {
-      return Fail(line, t[0].column,
-                  "'size' given twice (first on line " + std::to_string(env_.size_line) + ")");
+      return Fail(
+          line, t[0].column,
+          "'size' given twice (first on line " + std::to_string(env_.size_line) + ")");
     }
     if (!env_.shapes.empty() || env_.start) {
       return Fail(line, t[0].column, "'size' must come before shapes and 'start'");
@@ -135,16 +148,19 @@ class Parser {
     double dims[2];
     for (int k = 0; k < 2; ++k) {
       const Token& tok = t[1 + k];
-      if (auto e = Number(line, tok, k == 0 ? "the width" : "the height", &dims[k])) return e;
+      if (auto e = Number(line, tok, k == 0 ? "the width" : "the height", &dims[k]))
+        return e;
       if (env_.unit == LengthUnit::kCells) {
         if (dims[k] != std::floor(dims[k])) {
-          return Fail(line, tok.column, "expected a whole number of cells, got '" +
-                                            std::string(tok.text) + "'");
+          return Fail(
+              line, tok.column,
+              "expected a whole number of cells, got '" + std::string(tok.text) + "'");
         }
         if (dims[k] < 1 || dims[k] > kMaxGridSideCells) {
           return Fail(line, tok.column,
-                      "grid side must be between 1 and " + std::to_string(kMaxGridSideCells) +
-                          " cells, got '" + std::string(tok.text) + "'");
+                      "grid side must be between 1 and " +
+                          std::to_string(kMaxGridSideCells) + " cells, got '" +
+                          std::string(tok.text) + "'");
         }
       } else if (dims[k] <= 0) {
         return Fail(line, tok.column,
@@ -178,8 +194,9 @@ class Parser {
       if (auto e = Number(line, t[1 + k], kNames[k], &v[k])) return e;
     }
     if (v[2] < 0) {
-      return Fail(line, t[3].column,
-                  "the radius must not be negative, got '" + std::string(t[3].text) + "'");
+      return Fail(
+          line, t[3].column,
+          "the radius must not be negative, got '" + std::string(t[3].text) + "'");
     }
     env_.shapes.push_back(CircleShape{v[0], v[1], v[2]});
     return std::nullopt;
@@ -189,16 +206,18 @@ class Parser {
     ++statements_;
     if (auto e = Arity(line, t, 3, "start x y H")) return e;
     if (env_.start_line != 0) {
-      return Fail(line, t[0].column,
-                  "'start' given twice (first on line " + std::to_string(env_.start_line) + ")");
+      return Fail(
+          line, t[0].column,
+          "'start' given twice (first on line " + std::to_string(env_.start_line) + ")");
     }
     StartSpec s;
     if (auto e = Number(line, t[1], "x", &s.x)) return e;
     if (auto e = Number(line, t[2], "y", &s.y)) return e;
     const std::optional<Heading> heading = HeadingFromString(t[3].text);
     if (!heading) {
-      return Fail(line, t[3].column,
-                  "expected a heading N, E, S or W, got '" + std::string(t[3].text) + "'");
+      return Fail(
+          line, t[3].column,
+          "expected a heading N, E, S or W, got '" + std::string(t[3].text) + "'");
     }
     s.heading = *heading;
     env_.start = s;

@@ -1,8 +1,8 @@
+#include "topocover/gridworld/environment_format.h"
+
 #include <array>
 #include <charconv>
 #include <string>
-
-#include "topocover/gridworld/environment_format.h"
 
 namespace topocover {
 namespace {
@@ -28,11 +28,12 @@ std::string WriteEnvironment(const Environment& env) {
   for (const Shape& shape : env.shapes) {
     std::visit(Overloaded{
                    [&](const LineShape& l) {
-                     out += "line " + Num(l.x0) + " " + Num(l.y0) + " " + Num(l.x1) + " " +
-                            Num(l.y1) + "\n";
+                     out += "line " + Num(l.x0) + " " + Num(l.y0) + " " + Num(l.x1) +
+                            " " + Num(l.y1) + "\n";
                    },
                    [&](const CircleShape& c) {
-                     out += "circle " + Num(c.cx) + " " + Num(c.cy) + " " + Num(c.r) + "\n";
+                     out +=
+                         "circle " + Num(c.cx) + " " + Num(c.cy) + " " + Num(c.r) + "\n";
                    },
                },
                shape);

@@ -4,26 +4,6 @@
 
 namespace topocover {
 
-Grid<std::uint8_t> StandableCells(const Grid<std::uint8_t>& obstacle) {
-  const int w = obstacle.width(), h = obstacle.height();
-  Grid<std::uint8_t> standable(w, h, 0);
-  for (int j = 1; j + 1 < h; ++j) {
-    for (int i = 1; i + 1 < w; ++i) {
-      bool clear = true;
-      for (int dj = -1; dj <= 1 && clear; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          if (obstacle(i + di, j + dj)) {
-            clear = false;
-            break;
-          }
-        }
-      }
-      standable(i, j) = clear ? 1 : 0;
-    }
-  }
-  return standable;
-}
-
 Result<GridWorld> GridWorld::Create(WorldMap map) {
   GridWorld world;
   world.obstacle_ = std::move(map.obstacle);
@@ -56,9 +36,10 @@ Result<GridWorld> GridWorld::Create(WorldMap map) {
       }
     }
   }
-  return Error{"the world has no cell the robot may stand on (every free cell is within "
-               "one cell of an obstacle)",
-               map.source};
+  return Error{
+      "the world has no cell the robot may stand on (every free cell is within "
+      "one cell of an obstacle)",
+      map.source};
 }
 
 Grid<std::uint8_t> GridWorld::ReachableFrom(CellIndex start) const {

@@ -1,19 +1,19 @@
 #include "topocover/gridworld/map_image.h"
 
-#include <algorithm>
-#include <map>
+#include "png_file.h"
 #include <opencv2/imgproc.hpp>
 
-#include "png_file.h"
+#include <algorithm>
+#include <map>
 
 namespace topocover {
 namespace {
 
 cv::Scalar EdgeColour(const std::string& kind) {
-  if (kind == "vertical") return {200, 120, 0};   // blue
-  if (kind == "north") return {0, 140, 255};      // orange
-  if (kind == "south") return {0, 0, 200};        // red
-  return {0, 160, 0};                             // open: green
+  if (kind == "vertical") return {200, 120, 0};  // blue
+  if (kind == "north") return {0, 140, 255};     // orange
+  if (kind == "south") return {0, 0, 200};       // red
+  return {0, 160, 0};                            // open: green
 }
 
 cv::Scalar NodeColour(const std::string& kind) {
@@ -26,7 +26,8 @@ cv::Scalar NodeColour(const std::string& kind) {
 }  // namespace
 
 Status WriteMapImage(const std::string& path, const GridWorld& world,
-                     const std::vector<MapNodeView>& nodes, const std::vector<MapEdgeView2>& edges,
+                     const std::vector<MapNodeView>& nodes,
+                     const std::vector<MapEdgeView2>& edges,
                      const MapImageOptions& options) {
   const int w = world.width(), h = world.height();
   int s = options.pixels_per_cell;
@@ -54,7 +55,8 @@ Status WriteMapImage(const std::string& path, const GridWorld& world,
   // Lowest tag per cell, drawn once.
   std::map<std::pair<int, int>, const MapNodeView*> first;
   for (const MapNodeView& n : nodes) {
-    const auto key = std::make_pair(static_cast<int>(n.position.x), static_cast<int>(n.position.y));
+    const auto key =
+        std::make_pair(static_cast<int>(n.position.x), static_cast<int>(n.position.y));
     if (!first.count(key) || n.tag < first[key]->tag) first[key] = &n;
   }
   const int radius = std::max(2, s / 3);

@@ -1,25 +1,27 @@
 #include "topocover/gridworld/occupancy_image.h"
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 namespace topocover {
 namespace {
 
 Result<cv::Mat> ReadGrey(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Error{"no such image file", path};
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{"no such image file", path};
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   } catch (const cv::Exception& e) {
     return Error{std::string("cannot decode image: ") + e.what(), path};
   }
-  if (image.empty()) return Error{"cannot decode image (not a PNG/PGM OpenCV can read)", path};
+  if (image.empty())
+    return Error{"cannot decode image (not a PNG/PGM OpenCV can read)", path};
   if (image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
   if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2GRAY);
   if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 255.0 / 65535.0);
@@ -29,8 +31,10 @@ Result<cv::Mat> ReadGrey(const std::string& path) {
 
 // `blocked` is CV_8U, non-zero where a pixel is not free, row 0 at the top (north).
 WorldMap Resample(const cv::Mat& blocked, double resolution_m, double cell_size_m) {
-  const int w_cells = static_cast<int>(std::ceil(blocked.cols * resolution_m / cell_size_m - 1e-9));
-  const int h_cells = static_cast<int>(std::ceil(blocked.rows * resolution_m / cell_size_m - 1e-9));
+  const int w_cells =
+      static_cast<int>(std::ceil(blocked.cols * resolution_m / cell_size_m - 1e-9));
+  const int h_cells =
+      static_cast<int>(std::ceil(blocked.rows * resolution_m / cell_size_m - 1e-9));
   cv::Mat ones;
   cv::threshold(blocked, ones, 0, 1, cv::THRESH_BINARY);
   cv::Mat integral;
@@ -71,9 +75,10 @@ Status CheckSizes(const std::string& path, double resolution_m, double cell_size
   const double w = std::ceil(cols * resolution_m / cell_size_m);
   const double h = std::ceil(rows * resolution_m / cell_size_m);
   if (w > kMaxGridSideCells || h > kMaxGridSideCells) {
-    return Error{"the plan would be " + std::to_string(static_cast<long long>(w)) + " x " +
-                     std::to_string(static_cast<long long>(h)) + " cells; at most " +
-                     std::to_string(kMaxGridSideCells) + " per side (use a larger --cell-size)",
+    return Error{"the plan would be " + std::to_string(static_cast<long long>(w)) +
+                     " x " + std::to_string(static_cast<long long>(h)) +
+                     " cells; at most " + std::to_string(kMaxGridSideCells) +
+                     " per side (use a larger --cell-size)",
                  path};
   }
   return OkStatus();
@@ -125,8 +130,10 @@ Result<WorldMap> LoadRosMapYaml(const std::string& path, double cell_size_m) {
   }
   auto require = [&](const char* key) -> std::optional<Error> {
     if (!root.IsMap() || !root[key]) {
-      return Error{std::string("missing key '") + key + "' (a ROS map_server YAML needs image, "
-                   "resolution, occupied_thresh and free_thresh)", path};
+      return Error{std::string("missing key '") + key +
+                       "' (a ROS map_server YAML needs image, "
+                       "resolution, occupied_thresh and free_thresh)",
+                   path};
     }
     return std::nullopt;
   };
@@ -151,7 +158,8 @@ Result<WorldMap> LoadRosMapYaml(const std::string& path, double cell_size_m) {
   }
   if (!(cell_size_m > 0.0)) return Error{"--cell-size must be positive", path};
   std::filesystem::path image_path(image_name);
-  if (image_path.is_relative()) image_path = std::filesystem::path(path).parent_path() / image_path;
+  if (image_path.is_relative())
+    image_path = std::filesystem::path(path).parent_path() / image_path;
   Result<cv::Mat> grey = ReadGrey(image_path.string());
   if (!grey) return grey.error();
   if (Status s = CheckSizes(path, resolution, cell_size_m, grey->cols, grey->rows); !s) {

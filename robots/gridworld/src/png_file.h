@@ -1,10 +1,11 @@
 // Writing an image file, OpenCV's exceptions turned into an Error naming the path.
 #pragma once
 
-#include <opencv2/core.hpp>
-#include <string>
-
 #include "topocover/core/error.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
 
 namespace topocover {
 

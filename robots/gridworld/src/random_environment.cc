@@ -42,10 +42,12 @@ Environment RandomEnvironment(std::uint64_t seed, const RandomEnvironmentOptions
   const int lines = rng.Int(o.min_lines, o.max_lines);
   const int circles = rng.Int(o.min_circles, o.max_circles);
   for (int k = 0; k < lines; ++k) {
-    const double x0 = rng.Uniform(1.0, o.width - 1.0), y0 = rng.Uniform(1.0, o.height - 1.0);
+    const double x0 = rng.Uniform(1.0, o.width - 1.0),
+                 y0 = rng.Uniform(1.0, o.height - 1.0);
     const double len = rng.Uniform(o.min_line_length, o.max_line_length);
     const double angle = rng.Uniform(0.0, std::numbers::pi);
-    env.shapes.push_back(LineShape{Quarter(x0), Quarter(y0), Quarter(x0 + len * std::cos(angle)),
+    env.shapes.push_back(LineShape{Quarter(x0), Quarter(y0),
+                                   Quarter(x0 + len * std::cos(angle)),
                                    Quarter(y0 + len * std::sin(angle))});
   }
   for (int k = 0; k < circles; ++k) {

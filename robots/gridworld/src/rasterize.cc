@@ -1,9 +1,9 @@
+#include "topocover/gridworld/world_map.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
-
-#include "topocover/gridworld/world_map.h"
 
 namespace topocover {
 namespace {
@@ -87,22 +87,27 @@ void RasterizeCircle(const CircleShape& c, Grid<std::uint8_t>* grid) {
 Result<WorldMap> Rasterize(const Environment& env, const RasterOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) return Error{why, "--cell-size"};
-  const double scale = env.unit == LengthUnit::kMillimetres ? 1.0 / options.cell_size_mm : 1.0;
+  const double scale =
+      env.unit == LengthUnit::kMillimetres ? 1.0 / options.cell_size_mm : 1.0;
   const double w_cells = std::ceil(env.width * scale - 1e-9);
   const double h_cells = std::ceil(env.height * scale - 1e-9);
-  if (w_cells < 1 || h_cells < 1 || w_cells > kMaxGridSideCells || h_cells > kMaxGridSideCells) {
-    return Error{"the grid would be " + std::to_string(static_cast<long long>(w_cells)) + " x " +
-                     std::to_string(static_cast<long long>(h_cells)) +
+  if (w_cells < 1 || h_cells < 1 || w_cells > kMaxGridSideCells ||
+      h_cells > kMaxGridSideCells) {
+    return Error{"the grid would be " + std::to_string(static_cast<long long>(w_cells)) +
+                     " x " + std::to_string(static_cast<long long>(h_cells)) +
                      " cells; each side must be between 1 and " +
-                     std::to_string(kMaxGridSideCells) + " (change the size or the cell size)",
+                     std::to_string(kMaxGridSideCells) +
+                     " (change the size or the cell size)",
                  env.source, env.size_line};
   }
   WorldMap map;
   map.source = env.source;
-  map.obstacle = Grid<std::uint8_t>(static_cast<int>(w_cells), static_cast<int>(h_cells), 0);
+  map.obstacle =
+      Grid<std::uint8_t>(static_cast<int>(w_cells), static_cast<int>(h_cells), 0);
   for (const Shape& shape : env.shapes) {
     if (const auto* l = std::get_if<LineShape>(&shape)) {
-      RasterizeLine({l->x0 * scale, l->y0 * scale, l->x1 * scale, l->y1 * scale}, &map.obstacle);
+      RasterizeLine({l->x0 * scale, l->y0 * scale, l->x1 * scale, l->y1 * scale},
+                    &map.obstacle);
     } else {
       const auto& c = std::get<CircleShape>(shape);
       RasterizeCircle({c.cx * scale, c.cy * scale, c.r * scale}, &map.obstacle);
@@ -113,10 +118,12 @@ Result<WorldMap> Rasterize(const Environment& env, const RasterOptions& options)
     const double sy = std::floor(env.start->y * scale);
     if (sx < 0 || sy < 0 || sx >= w_cells || sy >= h_cells) {
       return Error{"start cell (" + std::to_string(static_cast<long long>(sx)) + ", " +
-                       std::to_string(static_cast<long long>(sy)) + ") is outside the grid",
+                       std::to_string(static_cast<long long>(sy)) +
+                       ") is outside the grid",
                    env.source, env.start_line};
     }
-    map.start = StartCell{{static_cast<int>(sx), static_cast<int>(sy)}, env.start->heading};
+    map.start =
+        StartCell{{static_cast<int>(sx), static_cast<int>(sy)}, env.start->heading};
     map.start_line = env.start_line;
   }
   return map;

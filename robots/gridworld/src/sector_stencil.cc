@@ -1,13 +1,12 @@
 #include "topocover/gridworld/sector_stencil.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "topocover/core/geometry.h"
 #include "topocover/core/sensor_stencil.h"
 
-namespace topocover {
+#include <algorithm>
+#include <cmath>
 
+namespace topocover {
 
 namespace {
 
@@ -52,8 +51,8 @@ void SenseSectors(const Grid<std::uint8_t>& obstacle, const SectorStencil& stenc
   readings->resize(kGridSensorCount);
   const int w = obstacle.width(), h = obstacle.height();
   const int reach = stencil.reach();
-  const bool interior = cell.i - reach >= 0 && cell.j - reach >= 0 && cell.i + reach < w &&
-                        cell.j + reach < h;
+  const bool interior = cell.i - reach >= 0 && cell.j - reach >= 0 &&
+                        cell.i + reach < w && cell.j + reach < h;
   const std::uint8_t* data = obstacle.data().data();
   const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(cell.j) * w + cell.i;
   for (int k = 0; k < kGridSensorCount; ++k) {

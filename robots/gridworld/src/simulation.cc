@@ -36,7 +36,8 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
   const Grid<std::uint8_t> reachable = world.ReachableFrom(world.start().cell);
   const long long reachable_cells =
       std::count(reachable.data().begin(), reachable.data().end(), std::uint8_t{1});
-  result.max_steps = options.max_steps > 0 ? options.max_steps : 20 * reachable_cells + 1000;
+  result.max_steps =
+      options.max_steps > 0 ? options.max_steps : 20 * reachable_cells + 1000;
   // A planner may think without moving, but not forever.
   const long long max_calls = 4 * result.max_steps + 1000;
   NameTable names(&result.names);
@@ -44,7 +45,8 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
   auto record = [&]() {
     if (!options.record_trace) return;
     result.trace.push_back({robot.counters().commands, robot.cell(), robot.heading(),
-                            names.Intern(planner.State()), names.Intern(planner.Behaviour())});
+                            names.Intern(planner.State()),
+                            names.Intern(planner.Behaviour())});
   };
   record();
   long long calls = 0;
@@ -59,7 +61,8 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
     }
     if (++calls > max_calls) {
       result.failed = true;
-      result.failure = "planner made no motion in " + std::to_string(max_calls) + " calls";
+      result.failure =
+          "planner made no motion in " + std::to_string(max_calls) + " calls";
       break;
     }
     const CellIndex before = robot.cell();
@@ -70,7 +73,8 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
       const int n = std::abs(after.i - before.i) + std::abs(after.j - before.j);
       const int si = (after.i > before.i) - (after.i < before.i);
       const int sj = (after.j > before.j) - (after.j < before.j);
-      for (int k = 1; k <= n; ++k) result.path.push_back({before.i + k * si, before.j + k * sj});
+      for (int k = 1; k <= n; ++k)
+        result.path.push_back({before.i + k * si, before.j + k * sj});
     }
     record();
     if (status == PlannerStatus::kFinished) {

@@ -1,14 +1,15 @@
 #include "topocover/gridworld/world_image.h"
 
-#include <algorithm>
+#include "png_file.h"
 #include <opencv2/imgproc.hpp>
 
-#include "png_file.h"
+#include <algorithm>
 
 namespace topocover {
 
 Status WriteWorldImage(const std::string& path, const GridWorld& world,
-                       const Grid<std::uint32_t>& visits, const std::vector<CellIndex>& path_cells,
+                       const Grid<std::uint32_t>& visits,
+                       const std::vector<CellIndex>& path_cells,
                        const WorldImageOptions& options) {
   const int w = world.width(), h = world.height();
   int s = options.pixels_per_cell;
@@ -22,8 +23,9 @@ Status WriteWorldImage(const std::string& path, const GridWorld& world,
       } else if (const std::uint32_t v = visits(i, j); v > 0) {
         // Green-blue, darker with each visit, saturating at 6 visits.
         const int k = static_cast<int>(std::min<std::uint32_t>(v, 6));
-        colour = cv::Vec3b(static_cast<uchar>(230 - 30 * k), static_cast<uchar>(250 - 25 * k),
-                           static_cast<uchar>(190 - 30 * k));
+        colour =
+            cv::Vec3b(static_cast<uchar>(230 - 30 * k), static_cast<uchar>(250 - 25 * k),
+                      static_cast<uchar>(190 - 30 * k));
       } else if (world.IsStandable({i, j})) {
         colour = {255, 255, 255};
       } else {
@@ -40,7 +42,8 @@ Status WriteWorldImage(const std::string& path, const GridWorld& world,
       points.emplace_back(c.i * s + s / 2, (h - 1 - c.j) * s + s / 2);
     }
     cv::polylines(image, points, false, cv::Scalar(40, 40, 220), 1, cv::LINE_AA);
-    cv::circle(image, points.back(), std::max(1, s / 2), cv::Scalar(0, 0, 200), -1, cv::LINE_AA);
+    cv::circle(image, points.back(), std::max(1, s / 2), cv::Scalar(0, 0, 200), -1,
+               cv::LINE_AA);
   }
   return WriteImageFile(path, image);
 }

@@ -7,12 +7,12 @@
 // world could do, against which the online controller's L is judged.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
 #include "topocover/controller/planner.h"
 #include "topocover/core/grid.h"
 #include "topocover/core/heading.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace topocover {
 
@@ -21,7 +21,8 @@ class BoustrophedonOracle final : public CoveragePlanner {
   // `obstacle` is the world's obstacle grid (1 = obstacle) in cells, border
   // included; the robot starts at `start` facing `heading` and keeps one cell of
   // clearance (it stands only where no obstacle is among the 8 neighbours).
-  BoustrophedonOracle(const Grid<std::uint8_t>& obstacle, CellIndex start, Heading heading);
+  BoustrophedonOracle(const Grid<std::uint8_t>& obstacle, CellIndex start,
+                      Heading heading);
 
   std::string_view Name() const override { return "boustrophedon-oracle"; }
   PlannerStatus Step(Robot& robot) override;

@@ -11,16 +11,16 @@
 // is free up to the sensor's range.
 #pragma once
 
-#include <array>
-#include <functional>
-#include <cstdint>
-#include <string>
-#include <unordered_map>
-#include <vector>
-
 #include "topocover/controller/robot.h"
 #include "topocover/core/grid.h"
 #include "topocover/core/sensor_stencil.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace topocover {
 
@@ -83,7 +83,8 @@ class FreeSpaceBelief {
 
   // Visits the safe cells 4-connected to `from` over safe cells, nearest (in
   // moves) first, until `visit` returns false.
-  void VisitSafeCellsFrom(CellIndex from, const std::function<bool(CellIndex)>& visit) const;
+  void VisitSafeCellsFrom(CellIndex from,
+                          const std::function<bool(CellIndex)>& visit) const;
 
   // Whether the cell's state is a presumption (see presume_continuity), not proof.
   bool IsPresumed(CellIndex c) const;

@@ -11,10 +11,10 @@
 //   covered, which a merge from an uncovered region leaves behind.
 #pragma once
 
+#include "topocover/controller/free_space_belief.h"
+
 #include <optional>
 #include <vector>
-
-#include "topocover/controller/free_space_belief.h"
 
 namespace topocover {
 

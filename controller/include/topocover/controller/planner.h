@@ -2,10 +2,10 @@
 // runner (simulator, Khepera trial) can record a trace and enforce a budget.
 #pragma once
 
+#include "topocover/controller/robot.h"
+
 #include <string>
 #include <string_view>
-
-#include "topocover/controller/robot.h"
 
 namespace topocover {
 

@@ -3,11 +3,11 @@
 // the runner's step budget ends it. A baseline and an exerciser of the interface.
 #pragma once
 
+#include "topocover/controller/planner.h"
+
 #include <cstdint>
 #include <random>
 #include <string>
-
-#include "topocover/controller/planner.h"
 
 namespace topocover {
 
@@ -31,7 +31,7 @@ class RandomBounce final : public CoveragePlanner {
  private:
   RandomBounceOptions options_;
   std::mt19937_64 rng_;
-  int pending_turns_ = 0;   // quarter turns still to make; sign: + left, - right
+  int pending_turns_ = 0;  // quarter turns still to make; sign: + left, - right
 };
 
 }  // namespace topocover

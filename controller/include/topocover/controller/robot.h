@@ -5,11 +5,11 @@
 // in the robot's start frame (x forward at the start, y to its left).
 #pragma once
 
+#include "topocover/core/geometry.h"
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "topocover/core/geometry.h"
 
 namespace topocover {
 

@@ -3,21 +3,22 @@
 // with the fewest moves, the one with the fewest turns.
 #pragma once
 
+#include "topocover/controller/free_space_belief.h"
+
 #include <optional>
 #include <vector>
-
-#include "topocover/controller/free_space_belief.h"
 
 namespace topocover {
 
 // Cells from `from` (excluded) to `to` (included); nullopt when `to` cannot be
 // reached over safe cells. `start_dir` is the robot's direction at `from`.
-std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief, CellIndex from,
-                                               int start_dir, CellIndex to);
+std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief,
+                                               CellIndex from, int start_dir,
+                                               CellIndex to);
 
 // The nearest cell (fewest moves over safe cells from `from`) that is safe and not
 // yet visited, with the path to it; nullopt when there is none.
-std::optional<std::vector<CellIndex>> PathToNearestUnvisited(const FreeSpaceBelief& belief,
-                                                             CellIndex from);
+std::optional<std::vector<CellIndex>> PathToNearestUnvisited(
+    const FreeSpaceBelief& belief, CellIndex from);
 
 }  // namespace topocover

@@ -10,6 +10,11 @@
 // read and built.
 #pragma once
 
+#include "topocover/controller/free_space_belief.h"
+#include "topocover/controller/landmark_detection.h"
+#include "topocover/controller/planner.h"
+#include "topocover/controller/topological_map.h"
+
 #include <deque>
 #include <memory>
 #include <optional>
@@ -17,11 +22,6 @@
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
-
-#include "topocover/controller/free_space_belief.h"
-#include "topocover/controller/landmark_detection.h"
-#include "topocover/controller/planner.h"
-#include "topocover/controller/topological_map.h"
 
 namespace topocover {
 
@@ -61,13 +61,13 @@ struct ControllerLogEntry {
   long long step = 0;  // motion commands issued before this change
   ControllerState state = ControllerState::kBoundary;
   ControllerBehaviour behaviour = ControllerBehaviour::kNone;
-  std::string note;    // why (a landmark, a goal, ...); may be empty
+  std::string note;  // why (a landmark, a goal, ...); may be empty
 };
 
 struct TopologicalCoverageSummary {
-  int cells = 0;              // decomposition cells opened
-  int splits = 0, merges = 0; // landmark events detected
-  int travels = 0;            // travel-state episodes
+  int cells = 0;                // decomposition cells opened
+  int splits = 0, merges = 0;   // landmark events detected
+  int travels = 0;              // travel-state episodes
   int frontier_recoveries = 0;  // uncovered cells found by the final sweep of the belief
   int probes = 0;               // trips to look closer at cells that may be safe
   int shortcuts = 0;            // travels that left the map path for a direct route
@@ -103,10 +103,10 @@ class TopologicalCoverage final : public CoveragePlanner {
     int first_column = 0;
   };
   struct Strip {
-    CellRun run;        // cells of this strip covered so far
-    int dir = 1;        // +1 along +u, -1 along -u
-    bool turned = false;  // the turn around at the first end is done
-    bool lateral = false; // entered from the previous strip by a next-strip move
+    CellRun run;           // cells of this strip covered so far
+    int dir = 1;           // +1 along +u, -1 along -u
+    bool turned = false;   // the turn around at the first end is done
+    bool lateral = false;  // entered from the previous strip by a next-strip move
   };
 
   void Start(Robot& robot);
@@ -114,7 +114,8 @@ class TopologicalCoverage final : public CoveragePlanner {
   void Sense(Robot& robot);
   MapPose PoseFromOdometry(const Robot& robot) const;
   void Decide();
-  void SetState(ControllerState state, ControllerBehaviour behaviour, std::string note = {});
+  void SetState(ControllerState state, ControllerBehaviour behaviour,
+                std::string note = {});
   void SetBehaviour(ControllerBehaviour behaviour);
 
   // Strips.
@@ -162,7 +163,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   Strip strip_;
   bool pending_enter_ = false;  // the next decision starts a strip where the robot is
   bool enter_lateral_ = false;  // ... which it reached by a next-strip move
-  long live_uncovered_ = 0;  // nodes of kind uncovered on the map
+  long live_uncovered_ = 0;     // nodes of kind uncovered on the map
   NodeId last_node_ = 0;
   // Travel: the node path and the index of the node being driven to.
   std::vector<NodeId> travel_path_;

@@ -5,16 +5,16 @@
 // length, the behaviour that traverses an edge, and extra data of any type.
 #pragma once
 
+#include "topocover/core/geometry.h"
+
 #include <any>
-#include <functional>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "topocover/core/geometry.h"
 
 namespace topocover {
 
@@ -28,8 +28,8 @@ enum class NodeKind {
 enum class EdgeKind {
   kOpen,      // free space on both sides
   kVertical,  // a side boundary of a cell, along the strips
-  kNorth,     // along an obstacle that lies above the edge (larger along-strip coordinate)
-  kSouth,     // along an obstacle that lies below the edge
+  kNorth,  // along an obstacle that lies above the edge (larger along-strip coordinate)
+  kSouth,  // along an obstacle that lies below the edge
 };
 
 enum class Behaviour { kForward, kWallFollow };
@@ -43,16 +43,16 @@ using EdgeId = std::size_t;
 
 struct NodeData {
   NodeKind kind = NodeKind::kObstacle;
-  int tag = 0;               // unique, increasing in creation order
-  Point2d position;          // estimated from odometry, in map cells (start frame)
-  CellIndex cell;            // the map cell it stands in
-  int bounds_cell = -1;      // the decomposition cell it bounds (-1: none yet)
-  std::any extra;            // anything else a user attaches
+  int tag = 0;           // unique, increasing in creation order
+  Point2d position;      // estimated from odometry, in map cells (start frame)
+  CellIndex cell;        // the map cell it stands in
+  int bounds_cell = -1;  // the decomposition cell it bounds (-1: none yet)
+  std::any extra;        // anything else a user attaches
 };
 
 struct EdgeData {
   EdgeKind kind = EdgeKind::kOpen;
-  double length = 0.0;       // in map cells (strip steps)
+  double length = 0.0;  // in map cells (strip steps)
   Behaviour behaviour = Behaviour::kForward;
   std::any extra;
 };

@@ -2,11 +2,11 @@
 // the row (north), stored at index j * width + i. Memory is width * height * sizeof(T).
 #pragma once
 
+#include "topocover/core/geometry.h"
+
 #include <cassert>
 #include <cstddef>
 #include <vector>
-
-#include "topocover/core/geometry.h"
 
 namespace topocover {
 
@@ -15,7 +15,8 @@ class Grid {
  public:
   Grid() = default;
   Grid(int width, int height, const T& fill = T{})
-      : width_(width), height_(height),
+      : width_(width),
+        height_(height),
         cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill) {
     assert(width >= 0 && height >= 0);
   }
@@ -24,7 +25,9 @@ class Grid {
   int height() const { return height_; }
   std::size_t size() const { return cells_.size(); }
 
-  bool Contains(int i, int j) const { return i >= 0 && j >= 0 && i < width_ && j < height_; }
+  bool Contains(int i, int j) const {
+    return i >= 0 && j >= 0 && i < width_ && j < height_;
+  }
   bool Contains(CellIndex c) const { return Contains(c.i, c.j); }
 
   std::size_t Index(int i, int j) const {

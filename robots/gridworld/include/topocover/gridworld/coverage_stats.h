@@ -3,12 +3,12 @@
 // L0 and L.
 #pragma once
 
-#include <cstdint>
-
 #include "topocover/core/coverage_metrics.h"
 #include "topocover/core/grid.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/sim_robot.h"
+
+#include <cstdint>
 
 namespace topocover {
 
@@ -17,11 +17,12 @@ struct CoverageStats {
   long long covered = 0;          // reachable cells visited at least once
   long long never = 0, once = 0, twice = 0, more = 0;  // "more": three or more
   long long steps = 0, turns = 0, bumps = 0;
-  PathMetrics metrics;            // C, ||Pa|| (forward moves), ||Pm|| = reachable - 1
+  PathMetrics metrics;  // C, ||Pa|| (forward moves), ||Pm|| = reachable - 1
 };
 
 // `visits` counts visits per cell (the start cell counts once).
-CoverageStats ComputeCoverageStats(const GridWorld& world, const Grid<std::uint32_t>& visits,
+CoverageStats ComputeCoverageStats(const GridWorld& world,
+                                   const Grid<std::uint32_t>& visits,
                                    const MotionCounters& counters);
 
 }  // namespace topocover

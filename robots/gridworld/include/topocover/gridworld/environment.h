@@ -3,12 +3,12 @@
 // start. Coordinates are in cells, or in millimetres after `units mm`.
 #pragma once
 
+#include "topocover/core/heading.h"
+
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include "topocover/core/heading.h"
 
 namespace topocover {
 

@@ -2,11 +2,11 @@
 // error names the source, the 1-based line and column, and what was expected.
 #pragma once
 
-#include <string>
-#include <string_view>
-
 #include "topocover/core/error.h"
 #include "topocover/gridworld/environment.h"
+
+#include <string>
+#include <string_view>
 
 namespace topocover {
 

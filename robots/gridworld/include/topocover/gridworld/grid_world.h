@@ -4,13 +4,14 @@
 // obstacles.
 #pragma once
 
-#include <cstdint>
-#include <string>
-#include <vector>
-
+#include "topocover/core/clearance.h"
 #include "topocover/core/error.h"
 #include "topocover/core/grid.h"
 #include "topocover/gridworld/world_map.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
 
 namespace topocover {
 
@@ -24,9 +25,13 @@ class GridWorld {
 
   int width() const { return obstacle_.width(); }
   int height() const { return obstacle_.height(); }
-  bool IsObstacle(CellIndex c) const { return !obstacle_.Contains(c) || obstacle_[c] != 0; }
+  bool IsObstacle(CellIndex c) const {
+    return !obstacle_.Contains(c) || obstacle_[c] != 0;
+  }
   // Free and with no obstacle among its 8 neighbours.
-  bool IsStandable(CellIndex c) const { return standable_.Contains(c) && standable_[c] != 0; }
+  bool IsStandable(CellIndex c) const {
+    return standable_.Contains(c) && standable_[c] != 0;
+  }
   const Grid<std::uint8_t>& obstacles() const { return obstacle_; }
   const Grid<std::uint8_t>& standable() const { return standable_; }
   const StartCell& start() const { return start_; }
@@ -39,8 +44,5 @@ class GridWorld {
   Grid<std::uint8_t> standable_;
   StartCell start_;
 };
-
-// The clearance rule on a bare obstacle grid (out-of-grid counts as obstacle).
-Grid<std::uint8_t> StandableCells(const Grid<std::uint8_t>& obstacle);
 
 }  // namespace topocover

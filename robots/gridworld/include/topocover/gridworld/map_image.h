@@ -4,12 +4,12 @@
 // edges coloured by kind.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "topocover/core/error.h"
 #include "topocover/core/geometry.h"
 #include "topocover/gridworld/grid_world.h"
+
+#include <string>
+#include <vector>
 
 namespace topocover {
 
@@ -32,7 +32,8 @@ struct MapImageOptions {
 };
 
 Status WriteMapImage(const std::string& path, const GridWorld& world,
-                     const std::vector<MapNodeView>& nodes, const std::vector<MapEdgeView2>& edges,
+                     const std::vector<MapNodeView>& nodes,
+                     const std::vector<MapEdgeView2>& edges,
                      const MapImageOptions& options = {});
 
 }  // namespace topocover

@@ -3,10 +3,10 @@
 // resampled plan never opens a passage the plan does not have.
 #pragma once
 
-#include <string>
-
 #include "topocover/core/error.h"
 #include "topocover/gridworld/world_map.h"
+
+#include <string>
 
 namespace topocover {
 

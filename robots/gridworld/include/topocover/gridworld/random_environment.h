@@ -3,9 +3,9 @@
 // every machine (the generator's own arithmetic, not std distributions).
 #pragma once
 
-#include <cstdint>
-
 #include "topocover/gridworld/environment.h"
+
+#include <cstdint>
 
 namespace topocover {
 
@@ -22,6 +22,7 @@ struct RandomEnvironmentOptions {
 
 // Obstacles may wall off parts of the grid; the start is the default one (the
 // southernmost, then westernmost cell the robot may stand on).
-Environment RandomEnvironment(std::uint64_t seed, const RandomEnvironmentOptions& options = {});
+Environment RandomEnvironment(std::uint64_t seed,
+                              const RandomEnvironmentOptions& options = {});
 
 }  // namespace topocover

@@ -11,14 +11,14 @@
 // than the robot's own lies on a border; the rule is stated for completeness.
 #pragma once
 
+#include "topocover/controller/robot.h"
+#include "topocover/core/grid.h"
+#include "topocover/core/heading.h"
+
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#include "topocover/controller/robot.h"
-#include "topocover/core/grid.h"
-#include "topocover/core/heading.h"
 
 namespace topocover {
 

@@ -3,13 +3,13 @@
 // move into a cell it may not stand on is not executed and counts as a bump.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
 #include "topocover/controller/robot.h"
 #include "topocover/core/grid.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/sector_stencil.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace topocover {
 

@@ -1,14 +1,14 @@
 // Runs a coverage planner on the simulated robot and records what happened.
 #pragma once
 
-#include <cstdint>
-#include <string>
-#include <vector>
-
 #include "topocover/controller/planner.h"
 #include "topocover/gridworld/coverage_stats.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/sim_robot.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
 
 namespace topocover {
 

@@ -4,13 +4,13 @@
 // robot's path drawn over it in red.
 #pragma once
 
-#include <cstdint>
-#include <string>
-#include <vector>
-
 #include "topocover/core/error.h"
 #include "topocover/core/grid.h"
 #include "topocover/gridworld/grid_world.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
 
 namespace topocover {
 
@@ -24,7 +24,8 @@ struct WorldImageOptions {
 
 // Writes a PNG; an unwritable path is an Error naming it.
 Status WriteWorldImage(const std::string& path, const GridWorld& world,
-                       const Grid<std::uint32_t>& visits, const std::vector<CellIndex>& path_cells,
+                       const Grid<std::uint32_t>& visits,
+                       const std::vector<CellIndex>& path_cells,
                        const WorldImageOptions& options = {});
 
 }  // namespace topocover

@@ -1,14 +1,14 @@
 // A rasterised world: which cells are obstacles, and where the robot starts.
 #pragma once
 
-#include <cstdint>
-#include <optional>
-#include <string>
-
 #include "topocover/core/error.h"
 #include "topocover/core/grid.h"
 #include "topocover/core/heading.h"
 #include "topocover/gridworld/environment.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
 
 namespace topocover {
 
