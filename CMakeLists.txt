@@ -24,7 +24,8 @@ if(TOPOCOVER_SANITIZE)
 endif()
 
 # Third-party packages, all from Debian 12 (scripts/debian-packages.txt).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(Ceres 2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -37,6 +38,7 @@ set(TOPOCOVER_DATASETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/datasets)
 add_subdirectory(core)
 add_subdirectory(controller)
 add_subdirectory(robots/gridworld)
+add_subdirectory(calibration)
 add_subdirectory(apps)
 
 if(TOPOCOVER_BUILD_TESTS)

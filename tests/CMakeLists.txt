@@ -46,3 +46,8 @@ topocover_add_test(gridworld/coverage_stats gridworld/coverage_stats_test.cc
                    LIBS topocover_gridworld)
 topocover_add_test(gridworld/datasets gridworld/datasets_test.cc LIBS topocover_gridworld)
 topocover_add_test(apps/sim_cli apps/sim_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+
+topocover_add_test(calibration/intrinsics calibration/intrinsics_test.cc
+                   LIBS topocover_calibration ${OpenCV_LIBS})
+topocover_add_test(calibration/camera_yaml calibration/camera_yaml_test.cc
+                   LIBS topocover_calibration)

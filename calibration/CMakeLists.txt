@@ -1,0 +1,13 @@
+# Camera calibration: the camera model, OpenCV-compatible YAML, chessboard
+# intrinsics and the floor plane, fitted with Ceres Solver (a private dependency:
+# no Ceres type appears in the public headers).
+topocover_add_library(topocover_calibration SOURCES
+  src/camera_model.cc
+  src/camera_yaml.cc
+  src/chessboard.cc
+  src/intrinsics.cc
+)
+target_link_libraries(topocover_calibration
+  PUBLIC topocover_core
+  PRIVATE Ceres::ceres ${OpenCV_LIBS} fmt::fmt)
+target_include_directories(topocover_calibration SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

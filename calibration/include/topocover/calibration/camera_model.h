@@ -1,0 +1,44 @@
+// The pinhole camera with Brown-Conrady distortion, exactly as OpenCV models it
+// (cv::projectPoints with 5 coefficients k1, k2, p1, p2, k3), so our parameters and
+// OpenCV's mean the same thing. One camera model for calibration, tracking,
+// rendering and composites.
+#pragma once
+
+#include "topocover/core/geometry.h"
+
+#include <array>
+
+namespace topocover {
+
+struct CameraIntrinsics {
+  double fx = 1.0, fy = 1.0;  // focal lengths, pixels
+  double cx = 0.0, cy = 0.0;  // principal point, pixels
+  // OpenCV order: k1, k2, p1, p2, k3.
+  std::array<double, 5> distortion{0, 0, 0, 0, 0};
+  int width = 0, height = 0;  // image size, pixels
+};
+
+struct Point3d {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+// A normalised image point (x/z, y/z) through the distortion, then the intrinsics.
+template <typename T>
+void DistortAndProject(const T& fx, const T& fy, const T& cx, const T& cy, const T* d,
+                       const T& x, const T& y, T* u, T* v) {
+  const T r2 = x * x + y * y;
+  const T radial = T(1) + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
+  const T xd = x * radial + T(2) * d[2] * x * y + d[3] * (r2 + T(2) * x * x);
+  const T yd = y * radial + d[2] * (r2 + T(2) * y * y) + T(2) * d[3] * x * y;
+  *u = fx * xd + cx;
+  *v = fy * yd + cy;
+}
+
+// Pixel of a point in the camera frame (z > 0 in front of the camera).
+Point2d Project(const CameraIntrinsics& camera, const Point3d& point_in_camera);
+
+// The normalised, undistorted image point (x/z, y/z) of a pixel: inverts the
+// distortion iteratively (as cv::undistortPoints does, with more iterations).
+Point2d Undistort(const CameraIntrinsics& camera, const Point2d& pixel);
+
+}  // namespace topocover

@@ -1,0 +1,36 @@
+// Chessboard views: the board's inner corners found in an image (OpenCV's detector,
+// then sub-pixel refinement) and their positions on the board.
+#pragma once
+
+#include "topocover/calibration/camera_model.h"
+#include "topocover/core/error.h"
+
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+struct BoardSpec {
+  int cols = 9;             // inner corners per row
+  int rows = 6;             // inner corners per column
+  double square_mm = 25.0;  // side of one square
+
+  bool IsValid(std::string* error) const;
+};
+
+// Inner corners on the board plane (z = 0), row by row, in millimetres, in the
+// order OpenCV's detector returns them.
+std::vector<Point3d> BoardPoints(const BoardSpec& board);
+
+struct ChessboardView {
+  std::string source;  // the image's path
+  int width = 0, height = 0;
+  std::vector<Point2d> corners;  // pixels, BoardPoints order
+};
+
+// Reads an image and finds the board. An unreadable image is an Error; an image
+// without the board is an Error whose message starts "no 9x6 board".
+Result<ChessboardView> FindChessboard(const std::string& image_path,
+                                      const BoardSpec& board);
+
+}  // namespace topocover

@@ -1,0 +1,47 @@
+#include "topocover/calibration/camera_model.h"
+
+#include <cmath>
+
+namespace topocover {
+
+Point2d Project(const CameraIntrinsics& c, const Point3d& p) {
+  Point2d out;
+  DistortAndProject(c.fx, c.fy, c.cx, c.cy, c.distortion.data(), p.x / p.z, p.y / p.z,
+                    &out.x, &out.y);
+  return out;
+}
+
+Point2d Undistort(const CameraIntrinsics& c, const Point2d& pixel) {
+  const double xd = (pixel.x - c.cx) / c.fx, yd = (pixel.y - c.cy) / c.fy;
+  const double* d = c.distortion.data();
+  // Fixed-point iteration x = (xd - tangential(x)) / radial(x), then Newton polish
+  // on the forward model so that strong barrel distortion converges too.
+  double x = xd, y = yd;
+  for (int it = 0; it < 20; ++it) {
+    const double r2 = x * x + y * y;
+    const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
+    const double dx = 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
+    const double dy = d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
+    x = (xd - dx) / radial;
+    y = (yd - dy) / radial;
+  }
+  for (int it = 0; it < 10; ++it) {
+    double u, v;
+    DistortAndProject(1.0, 1.0, 0.0, 0.0, d, x, y, &u, &v);
+    const double ex = u - xd, ey = v - yd;
+    if (std::hypot(ex, ey) < 1e-14) break;
+    // Numerical Jacobian of the distortion at (x, y).
+    const double h = 1e-7;
+    double ux, vx, uy, vy;
+    DistortAndProject(1.0, 1.0, 0.0, 0.0, d, x + h, y, &ux, &vx);
+    DistortAndProject(1.0, 1.0, 0.0, 0.0, d, x, y + h, &uy, &vy);
+    const double a = (ux - u) / h, b = (uy - u) / h, cc = (vx - v) / h, dd = (vy - v) / h;
+    const double det = a * dd - b * cc;
+    if (std::abs(det) < 1e-12) break;
+    x -= (dd * ex - b * ey) / det;
+    y -= (-cc * ex + a * ey) / det;
+  }
+  return {x, y};
+}
+
+}  // namespace topocover

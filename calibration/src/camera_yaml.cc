@@ -1,0 +1,79 @@
+#include "topocover/calibration/camera_yaml.h"
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+
+namespace topocover {
+
+Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{"no such camera file", path};
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ))
+      return Error{"cannot read as OpenCV YAML", path};
+  } catch (const cv::Exception& e) {
+    return Error{std::string("not OpenCV YAML: ") + e.what(), path};
+  }
+  CameraIntrinsics c;
+  cv::Mat k, d;
+  try {
+    fs["camera_matrix"] >> k;
+    fs["distortion_coefficients"] >> d;
+    if (fs["image_width"].empty() || fs["image_height"].empty()) {
+      return Error{"missing key image_width or image_height", path};
+    }
+    c.width = static_cast<int>(fs["image_width"]);
+    c.height = static_cast<int>(fs["image_height"]);
+  } catch (const cv::Exception& e) {
+    return Error{std::string("malformed camera file: ") + e.what(), path};
+  }
+  if (k.empty() || k.rows != 3 || k.cols != 3) {
+    return Error{"missing or malformed key camera_matrix (expected a 3 x 3 matrix)",
+                 path};
+  }
+  if (d.empty() || d.total() < 4) {
+    return Error{"missing or malformed key distortion_coefficients (expected 4 or more)",
+                 path};
+  }
+  k.convertTo(k, CV_64F);
+  d.convertTo(d, CV_64F);
+  c.fx = k.at<double>(0, 0);
+  c.fy = k.at<double>(1, 1);
+  c.cx = k.at<double>(0, 2);
+  c.cy = k.at<double>(1, 2);
+  for (std::size_t i = 0; i < 5 && i < d.total(); ++i)
+    c.distortion[i] = d.at<double>(static_cast<int>(i));
+  if (!(c.fx > 0) || !(c.fy > 0) || c.width <= 0 || c.height <= 0) {
+    return Error{"camera_matrix needs positive focal lengths and the image size positive",
+                 path};
+  }
+  return c;
+}
+
+Status WriteCameraYaml(const std::string& path, const CameraIntrinsics& c,
+                       const CameraYamlExtras& extras) {
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    if (!fs.isOpened()) return Error{"cannot write", path};
+    fs << "image_width" << c.width << "image_height" << c.height;
+    const cv::Mat k = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+    fs << "camera_matrix" << k;
+    fs << "distortion_coefficients"
+       << cv::Mat(cv::Mat_<double>(5, 1, const_cast<double*>(c.distortion.data())));
+    if (extras.avg_reprojection_error >= 0)
+      fs << "avg_reprojection_error" << extras.avg_reprojection_error;
+    if (!extras.per_view_reprojection_errors.empty()) {
+      fs << "per_view_reprojection_errors"
+         << cv::Mat(extras.per_view_reprojection_errors, true);
+    }
+    if (!extras.sigma.empty()) fs << "parameter_sigma" << cv::Mat(extras.sigma, true);
+  } catch (const cv::Exception& e) {
+    return Error{std::string("cannot write: ") + e.what(), path};
+  }
+  return OkStatus();
+}
+
+}  // namespace topocover

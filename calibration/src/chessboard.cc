@@ -1,0 +1,64 @@
+#include "topocover/calibration/chessboard.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+
+namespace topocover {
+
+bool BoardSpec::IsValid(std::string* error) const {
+  if (cols < 2 || rows < 2 || cols > 100 || rows > 100) {
+    if (error)
+      *error = "a board needs 2 to 100 inner corners each way (e.g. --board 9x6)";
+    return false;
+  }
+  if (!(square_mm > 0)) {
+    if (error) *error = "the square size must be positive (--square-mm)";
+    return false;
+  }
+  return true;
+}
+
+std::vector<Point3d> BoardPoints(const BoardSpec& board) {
+  std::vector<Point3d> points;
+  for (int r = 0; r < board.rows; ++r) {
+    for (int c = 0; c < board.cols; ++c)
+      points.push_back({c * board.square_mm, r * board.square_mm, 0.0});
+  }
+  return points;
+}
+
+Result<ChessboardView> FindChessboard(const std::string& path, const BoardSpec& board) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{"no such image file", path};
+  cv::Mat grey;
+  try {
+    grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    return Error{std::string("cannot decode image: ") + e.what(), path};
+  }
+  if (grey.empty()) return Error{"cannot decode image", path};
+  std::vector<cv::Point2f> corners;
+  const cv::Size size(board.cols, board.rows);
+  const bool found = cv::findChessboardCorners(
+      grey, size, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+  if (!found) {
+    return Error{"no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) +
+                     " board found",
+                 path};
+  }
+  cv::cornerSubPix(
+      grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
+      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+  ChessboardView view;
+  view.source = path;
+  view.width = grey.cols;
+  view.height = grey.rows;
+  for (const cv::Point2f& p : corners) view.corners.push_back({p.x, p.y});
+  return view;
+}
+
+}  // namespace topocover
