@@ -31,6 +31,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
 
 # Where the project's datasets live, compiled into tests and tools that need them.
 set(TOPOCOVER_DATASETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/datasets)

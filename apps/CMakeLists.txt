@@ -3,7 +3,9 @@ add_executable(topocover
   sim_command.cc
   run_json.cc
   compare_command.cc
+  calibrate_command.cc
+  floor_command.cc
 )
-target_link_libraries(topocover PRIVATE topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
+target_link_libraries(topocover PRIVATE topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
                                         CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 topocover_set_warnings(topocover)

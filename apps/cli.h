@@ -16,5 +16,8 @@ inline constexpr int kExitBadInput = 2;  // bad usage, or an input file that is 
 using Runner = std::function<int()>;
 Runner AddSimCommand(CLI::App& app);
 Runner AddCompareCommand(CLI::App& app);
+Runner AddCalibrateCommand(CLI::App& app);
+// Registered by AddCalibrateCommand on the calibrate subcommand.
+Runner AddFloorCommand(CLI::App& calibrate);
 
 }  // namespace topocover::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "topocover 0.1.0");
   const topocover::cli::Runner sim = topocover::cli::AddSimCommand(app);
   const topocover::cli::Runner compare = topocover::cli::AddCompareCommand(app);
+  const topocover::cli::Runner calibrate = topocover::cli::AddCalibrateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,5 +27,6 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("sim")) return sim();
   if (app.got_subcommand("compare")) return compare();
+  if (app.got_subcommand("calibrate")) return calibrate();
   return topocover::cli::kExitBadInput;
 }

@@ -6,8 +6,9 @@ topocover_add_library(topocover_calibration SOURCES
   src/camera_yaml.cc
   src/chessboard.cc
   src/intrinsics.cc
+  src/floor.cc
 )
 target_link_libraries(topocover_calibration
   PUBLIC topocover_core
-  PRIVATE Ceres::ceres ${OpenCV_LIBS} fmt::fmt)
+  PRIVATE Ceres::ceres ${OpenCV_LIBS} fmt::fmt pugixml::pugixml)
 target_include_directories(topocover_calibration SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -51,3 +51,5 @@ topocover_add_test(calibration/intrinsics calibration/intrinsics_test.cc
                    LIBS topocover_calibration ${OpenCV_LIBS})
 topocover_add_test(calibration/camera_yaml calibration/camera_yaml_test.cc
                    LIBS topocover_calibration)
+topocover_add_test(calibration/floor calibration/floor_test.cc
+                   LIBS topocover_calibration ${OpenCV_LIBS})

@@ -1,0 +1,86 @@
+// The floor plane: which pixel sees which floor point, in millimetres, both ways.
+// Fitted with Ceres from correspondences between floor points and image pixels, by
+// one of two models:
+//  - kPose: the camera's pose above the floor, with known intrinsics (a chessboard
+//    calibration);
+//  - kPlanar: with no chessboard calibration at hand, the camera fitted from the
+//    floor points alone, as Tsai's coplanar method does: one focal length (fx = fy),
+//    the principal point fixed at the image centre or free, one or two radial terms,
+//    and the pose.
+// Floor frame: x, y on the floor in mm, z up out of the floor; the camera frame is
+// OpenCV's (x right, y down, z forward).
+#pragma once
+
+#include "topocover/calibration/camera_model.h"
+#include "topocover/core/error.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+struct FloorCorrespondence {
+  Point2d floor_mm;
+  Point2d pixel;
+};
+
+// CSV (a header line, then x_mm,y_mm,u_px,v_px per line; commas or whitespace) or
+// SwisTrack's XML point lists (<point><xworld/><yworld/><ximage/><yimage/></point>).
+// Errors name the file and the line or point.
+Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path);
+
+enum class FloorModel { kPose, kPlanar };
+
+struct FloorOptions {
+  FloorModel model = FloorModel::kPlanar;
+  // kPlanar: how many radial terms (1: k1, as Tsai; 2: k1, k2).
+  int radial_terms = 2;
+  // kPlanar: keep the principal point at the image centre.
+  bool fix_principal_point = false;
+  int image_width = 640, image_height = 480;  // kPlanar: the image size
+  bool IsValid(std::string* error) const;
+};
+
+struct FloorCalibration {
+  FloorModel model = FloorModel::kPlanar;
+  CameraIntrinsics camera;
+  // camera_from_floor: X_camera = R(rotation) X_floor + translation, in mm;
+  // rotation as an angle-axis vector (OpenCV's rvec).
+  std::array<double, 3> rotation{0, 0, 0};
+  std::array<double, 3> translation{0, 0, 1000};
+  // The covariance of the fitted parameters (row-major, parameters in the order of
+  // `parameter_names`), scaled by the residual variance.
+  std::vector<std::string> parameter_names;
+  std::vector<double> covariance;
+};
+
+struct FloorSummary {
+  FloorCalibration calibration;
+  double rms_px = 0.0;         // reprojection, OpenCV's definition
+  double mean_error_mm = 0.0;  // |ImageToFloor(pixel) - floor point|, over the points
+  double max_error_mm = 0.0;
+  double loo_mean_error_mm = 0.0;  // the same, each point left out of its own fit
+  std::vector<double> error_mm;    // per point
+};
+
+// Needs 4 or more points, not all on one line. `camera` is used (and kept fixed)
+// by FloorModel::kPose.
+Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& points,
+                                    const FloorOptions& options,
+                                    const CameraIntrinsics* camera = nullptr,
+                                    bool leave_one_out = true);
+
+Point2d FloorToImage(const FloorCalibration& floor, const Point2d& floor_mm);
+// The floor point a pixel sees (undistorting); nullopt if its ray misses the floor.
+std::optional<Point2d> ImageToFloor(const FloorCalibration& floor, const Point2d& pixel);
+// The 2 x 2 covariance (mm^2, row-major) of ImageToFloor(pixel) propagated from the
+// parameters' covariance.
+std::array<double, 4> FloorPointCovariance(const FloorCalibration& floor,
+                                           const Point2d& pixel);
+
+Status WriteFloorYaml(const std::string& path, const FloorSummary& summary);
+Result<FloorCalibration> ReadFloorYaml(const std::string& path);
+
+}  // namespace topocover

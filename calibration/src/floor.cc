@@ -1,0 +1,520 @@
+#include "topocover/calibration/floor.h"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <pugixml.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace topocover {
+namespace {
+
+// Parameters of the planar model: f, cx, cy, k1, k2, rotation (3), translation (3).
+constexpr int kPlanarParams = 11;
+// Parameters of the pose model: rotation (3), translation (3).
+constexpr int kPoseParams = 6;
+
+template <typename T>
+void FloorToCamera(const T* r, const T* t, const Point2d& floor_mm, T* c) {
+  const T p[3] = {T(floor_mm.x), T(floor_mm.y), T(0)};
+  ceres::AngleAxisRotatePoint(r, p, c);
+  c[0] += t[0];
+  c[1] += t[1];
+  c[2] += t[2];
+}
+
+struct PlanarCost {
+  PlanarCost(const FloorCorrespondence& c) : c_(c) {}
+  template <typename T>
+  bool operator()(const T* p, T* residual) const {
+    T cam[3];
+    FloorToCamera(p + 5, p + 8, c_.floor_mm, cam);
+    const T d[5] = {p[3], p[4], T(0), T(0), T(0)};
+    T u, v;
+    DistortAndProject(p[0], p[0], p[1], p[2], d, cam[0] / cam[2], cam[1] / cam[2], &u,
+                      &v);
+    residual[0] = u - T(c_.pixel.x);
+    residual[1] = v - T(c_.pixel.y);
+    return true;
+  }
+  FloorCorrespondence c_;
+};
+
+struct PoseCost {
+  PoseCost(const FloorCorrespondence& c, const CameraIntrinsics& k) : c_(c), k_(k) {}
+  template <typename T>
+  bool operator()(const T* p, T* residual) const {
+    T cam[3];
+    FloorToCamera(p, p + 3, c_.floor_mm, cam);
+    T d[5];
+    for (int i = 0; i < 5; ++i) d[i] = T(k_.distortion[i]);
+    T u, v;
+    DistortAndProject(T(k_.fx), T(k_.fy), T(k_.cx), T(k_.cy), d, cam[0] / cam[2],
+                      cam[1] / cam[2], &u, &v);
+    residual[0] = u - T(c_.pixel.x);
+    residual[1] = v - T(c_.pixel.y);
+    return true;
+  }
+  FloorCorrespondence c_;
+  CameraIntrinsics k_;
+};
+
+FloorCalibration FromParams(FloorModel model, const CameraIntrinsics& camera,
+                            const double* p) {
+  FloorCalibration f;
+  f.model = model;
+  f.camera = camera;
+  if (model == FloorModel::kPlanar) {
+    f.camera.fx = f.camera.fy = p[0];
+    f.camera.cx = p[1];
+    f.camera.cy = p[2];
+    f.camera.distortion = {p[3], p[4], 0, 0, 0};
+    f.rotation = {p[5], p[6], p[7]};
+    f.translation = {p[8], p[9], p[10]};
+  } else {
+    f.rotation = {p[0], p[1], p[2]};
+    f.translation = {p[3], p[4], p[5]};
+  }
+  return f;
+}
+
+std::vector<double> ToParams(const FloorCalibration& f) {
+  if (f.model == FloorModel::kPlanar) {
+    return {f.camera.fx,
+            f.camera.cx,
+            f.camera.cy,
+            f.camera.distortion[0],
+            f.camera.distortion[1],
+            f.rotation[0],
+            f.rotation[1],
+            f.rotation[2],
+            f.translation[0],
+            f.translation[1],
+            f.translation[2]};
+  }
+  return {f.rotation[0],    f.rotation[1],    f.rotation[2],
+          f.translation[0], f.translation[1], f.translation[2]};
+}
+
+Status CheckGeometry(const std::vector<FloorCorrespondence>& points) {
+  if (points.size() < 4) {
+    return Error{"need at least 4 floor points, got " + std::to_string(points.size()),
+                 "--points"};
+  }
+  double mx = 0, my = 0;
+  for (const auto& p : points) {
+    mx += p.floor_mm.x / points.size();
+    my += p.floor_mm.y / points.size();
+  }
+  double sxx = 0, syy = 0, sxy = 0;
+  for (const auto& p : points) {
+    sxx += (p.floor_mm.x - mx) * (p.floor_mm.x - mx);
+    syy += (p.floor_mm.y - my) * (p.floor_mm.y - my);
+    sxy += (p.floor_mm.x - mx) * (p.floor_mm.y - my);
+  }
+  const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
+  const double small = tr / 2 - std::sqrt(std::max(0.0, tr * tr / 4 - det));
+  if (!(tr > 0) || small / tr < 1e-6) {
+    return Error{"the floor points are collinear: a line does not fix a plane",
+                 "--points"};
+  }
+  return OkStatus();
+}
+
+struct Fit {
+  std::vector<double> params;
+  std::vector<double> covariance;
+  double rms_px = 0;
+};
+
+Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOptions& o,
+                  const CameraIntrinsics& camera, bool covariance) {
+  // Initial estimate: the camera matrix from the plane's homography (planar
+  // model) or the given one, then the pose by PnP.
+  std::vector<cv::Point3f> object;
+  std::vector<cv::Point2f> image;
+  for (const auto& p : points) {
+    object.emplace_back(p.floor_mm.x, p.floor_mm.y, 0.f);
+    image.emplace_back(p.pixel.x, p.pixel.y);
+  }
+  cv::Mat k, d = cv::Mat::zeros(5, 1, CV_64F);
+  if (o.model == FloorModel::kPlanar) {
+    k = cv::initCameraMatrix2D(std::vector<std::vector<cv::Point3f>>{object},
+                               std::vector<std::vector<cv::Point2f>>{image},
+                               cv::Size(o.image_width, o.image_height), 1.0);
+    k.at<double>(0, 2) = (o.image_width - 1) / 2.0;
+    k.at<double>(1, 2) = (o.image_height - 1) / 2.0;
+  } else {
+    k = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0,
+         1);
+    for (int i = 0; i < 5; ++i) d.at<double>(i) = camera.distortion[i];
+  }
+  cv::Mat rvec, tvec;
+  try {
+    if (!cv::solvePnP(object, image, k, d, rvec, tvec)) {
+      return Error{"cannot estimate the camera's pose from the points", "--points"};
+    }
+  } catch (const cv::Exception& e) {
+    return Error{std::string("cannot estimate the camera's pose: ") + e.what(),
+                 "--points"};
+  }
+  Fit fit;
+  ceres::Problem problem;
+  if (o.model == FloorModel::kPlanar) {
+    fit.params = {k.at<double>(0, 0),
+                  k.at<double>(0, 2),
+                  k.at<double>(1, 2),
+                  0,
+                  0,
+                  rvec.at<double>(0),
+                  rvec.at<double>(1),
+                  rvec.at<double>(2),
+                  tvec.at<double>(0),
+                  tvec.at<double>(1),
+                  tvec.at<double>(2)};
+    for (const auto& p : points) {
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PlanarCost, 2, kPlanarParams>(
+              new PlanarCost(p)),
+          nullptr, fit.params.data());
+    }
+  } else {
+    fit.params = {rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2),
+                  tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)};
+    for (const auto& p : points) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PoseCost, 2, kPoseParams>(
+                                   new PoseCost(p, camera)),
+                               nullptr, fit.params.data());
+    }
+  }
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = 200;
+  solver.function_tolerance = 1e-14;
+  solver.gradient_tolerance = 1e-14;
+  solver.parameter_tolerance = 1e-14;
+  ceres::Solver::Summary summary;
+  std::vector<int> fixed;
+  if (o.model == FloorModel::kPlanar) {
+    fixed.reserve(3);
+    if (o.fix_principal_point) {
+      fixed.push_back(1);
+      fixed.push_back(2);
+    }
+    // Stage 1 with k1 alone (a stable start under strong distortion), then k2.
+    std::vector<int> stage1 = fixed;
+    stage1.push_back(4);
+    problem.SetManifold(fit.params.data(),
+                        new ceres::SubsetManifold(kPlanarParams, stage1));
+    ceres::Solve(solver, &problem, &summary);
+    if (o.radial_terms == 1) fixed.push_back(4);
+    if (fixed.empty()) {
+      problem.SetManifold(fit.params.data(), nullptr);
+    } else {
+      problem.SetManifold(fit.params.data(),
+                          new ceres::SubsetManifold(kPlanarParams, fixed));
+    }
+  }
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable())
+    return Error{"the solver failed: " + summary.message, "ceres"};
+  const int n = static_cast<int>(points.size());
+  fit.rms_px = std::sqrt(2.0 * summary.final_cost / n);
+  if (covariance) {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    ceres::Covariance cov(co);
+    const double* block = fit.params.data();
+    const std::vector<std::pair<const double*, const double*>> blocks = {{block, block}};
+    if (cov.Compute(blocks, &problem)) {
+      const int m = static_cast<int>(fit.params.size());
+      fit.covariance.resize(static_cast<std::size_t>(m) * m);
+      cov.GetCovarianceBlock(block, block, fit.covariance.data());
+      const int free_params = m - static_cast<int>(fixed.size());
+      const double variance = 2.0 * summary.final_cost / std::max(1, 2 * n - free_params);
+      for (double& c : fit.covariance) c *= variance;
+    }
+  }
+  return fit;
+}
+
+std::optional<double> ParseNumber(const std::string& s) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used != s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+Result<std::vector<FloorCorrespondence>> LoadXml(const std::string& path) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result r = doc.load_file(path.c_str());
+  if (!r) return Error{std::string("not valid XML: ") + r.description(), path};
+  std::vector<FloorCorrespondence> out;
+  int index = 0;
+  for (const pugi::xpath_node& node : doc.select_nodes("//point")) {
+    ++index;
+    const pugi::xml_node p = node.node();
+    double v[4];
+    const char* keys[4] = {"xworld", "yworld", "ximage", "yimage"};
+    for (int k = 0; k < 4; ++k) {
+      const pugi::xml_node child = p.child(keys[k]);
+      const std::string text =
+          child ? child.text().as_string() : p.attribute(keys[k]).as_string();
+      const std::optional<double> x = ParseNumber(text);
+      if (!x) {
+        return Error{
+            "point " + std::to_string(index) + ": missing or bad <" + keys[k] + ">",
+            path};
+      }
+      v[k] = *x;
+    }
+    out.push_back({{v[0], v[1]}, {v[2], v[3]}});
+  }
+  if (out.empty())
+    return Error{"no <point> elements with xworld, yworld, ximage, yimage", path};
+  return out;
+}
+
+Result<std::vector<FloorCorrespondence>> LoadCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{"cannot open", path};
+  std::vector<FloorCorrespondence> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    for (char& c : line) {
+      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
+    }
+    std::istringstream fields(line);
+    std::vector<std::string> tokens;
+    for (std::string t; fields >> t;) tokens.push_back(t);
+    if (tokens.empty()) continue;
+    std::vector<double> v;
+    for (const std::string& t : tokens) {
+      if (const auto x = ParseNumber(t)) v.push_back(*x);
+    }
+    if (v.size() != tokens.size()) {
+      if (out.empty() && v.empty()) continue;  // the header
+      return Error{"expected four numbers x_mm, y_mm, u_px, v_px", path, number};
+    }
+    if (v.size() != 4) {
+      return Error{
+          "expected four numbers x_mm, y_mm, u_px, v_px, got " + std::to_string(v.size()),
+          path, number};
+    }
+    out.push_back({{v[0], v[1]}, {v[2], v[3]}});
+  }
+  return out;
+}
+
+}  // namespace
+
+bool FloorOptions::IsValid(std::string* error) const {
+  if (radial_terms < 1 || radial_terms > 2) {
+    if (error) *error = "radial terms must be 1 or 2";
+    return false;
+  }
+  if (image_width <= 0 || image_height <= 0) {
+    if (error) *error = "the image size must be positive";
+    return false;
+  }
+  return true;
+}
+
+Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{"no such points file", path};
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".xml" ? LoadXml(path) : LoadCsv(path);
+}
+
+Point2d FloorToImage(const FloorCalibration& f, const Point2d& floor_mm) {
+  double c[3];
+  FloorToCamera(f.rotation.data(), f.translation.data(), floor_mm, c);
+  return Project(f.camera, {c[0], c[1], c[2]});
+}
+
+std::optional<Point2d> ImageToFloor(const FloorCalibration& f, const Point2d& pixel) {
+  const Point2d n = Undistort(f.camera, pixel);
+  // Ray d in the camera frame; floor point X_f = R^T (lambda d - t) with z_f = 0.
+  const double d[3] = {n.x, n.y, 1.0};
+  const double minus_r[3] = {-f.rotation[0], -f.rotation[1], -f.rotation[2]};
+  double rd[3], rt[3];
+  ceres::AngleAxisRotatePoint(minus_r, d, rd);
+  ceres::AngleAxisRotatePoint(minus_r, f.translation.data(), rt);
+  if (std::abs(rd[2]) < 1e-12) return std::nullopt;
+  const double lambda = rt[2] / rd[2];
+  if (lambda <= 0) return std::nullopt;
+  return Point2d{lambda * rd[0] - rt[0], lambda * rd[1] - rt[1]};
+}
+
+std::array<double, 4> FloorPointCovariance(const FloorCalibration& f,
+                                           const Point2d& pixel) {
+  std::array<double, 4> out{0, 0, 0, 0};
+  const std::vector<double> p = ToParams(f);
+  const std::size_t m = p.size();
+  if (f.covariance.size() != m * m) return out;
+  std::vector<double> jx(m), jy(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double h = 1e-6 * std::max(1.0, std::abs(p[k]));
+    std::vector<double> a = p, b = p;
+    a[k] += h;
+    b[k] -= h;
+    const auto fa = ImageToFloor(FromParams(f.model, f.camera, a.data()), pixel);
+    const auto fb = ImageToFloor(FromParams(f.model, f.camera, b.data()), pixel);
+    if (!fa || !fb) return out;
+    jx[k] = (fa->x - fb->x) / (2 * h);
+    jy[k] = (fa->y - fb->y) / (2 * h);
+  }
+  for (std::size_t a = 0; a < m; ++a) {
+    for (std::size_t b = 0; b < m; ++b) {
+      const double c = f.covariance[a * m + b];
+      out[0] += jx[a] * c * jx[b];
+      out[1] += jx[a] * c * jy[b];
+      out[3] += jy[a] * c * jy[b];
+    }
+  }
+  out[2] = out[1];
+  return out;
+}
+
+Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& points,
+                                    const FloorOptions& options,
+                                    const CameraIntrinsics* camera, bool leave_one_out) {
+  std::string why;
+  if (!options.IsValid(&why)) return Error{why, "floor options"};
+  if (Status s = CheckGeometry(points); !s) return s.error();
+  if (options.model == FloorModel::kPose && !camera) {
+    return Error{"the pose model needs the camera's intrinsics (--camera)", "--camera"};
+  }
+  CameraIntrinsics base;
+  if (camera) base = *camera;
+  base.width = camera ? camera->width : options.image_width;
+  base.height = camera ? camera->height : options.image_height;
+  Result<Fit> fit = Solve(points, options, base, true);
+  if (!fit) return fit.error();
+  FloorSummary s;
+  s.calibration = FromParams(options.model, base, fit->params.data());
+  s.calibration.covariance = fit->covariance;
+  s.calibration.parameter_names =
+      options.model == FloorModel::kPlanar
+          ? std::vector<std::string>{"f",  "cx", "cy", "k1", "k2", "r0",
+                                     "r1", "r2", "t0", "t1", "t2"}
+          : std::vector<std::string>{"r0", "r1", "r2", "t0", "t1", "t2"};
+  s.rms_px = fit->rms_px;
+  for (const FloorCorrespondence& p : points) {
+    const auto back = ImageToFloor(s.calibration, p.pixel);
+    const double e =
+        back ? Distance(*back, p.floor_mm) : std::numeric_limits<double>::infinity();
+    s.error_mm.push_back(e);
+    s.mean_error_mm += e / points.size();
+    s.max_error_mm = std::max(s.max_error_mm, e);
+  }
+  if (leave_one_out && points.size() > 4) {
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      std::vector<FloorCorrespondence> rest = points;
+      rest.erase(rest.begin() + static_cast<long>(k));
+      Result<Fit> f = Solve(rest, options, base, false);
+      if (!f) return f.error();
+      const auto back = ImageToFloor(FromParams(options.model, base, f->params.data()),
+                                     points[k].pixel);
+      s.loo_mean_error_mm += (back ? Distance(*back, points[k].floor_mm)
+                                   : std::numeric_limits<double>::infinity()) /
+                             points.size();
+    }
+  }
+  return s;
+}
+
+Status WriteFloorYaml(const std::string& path, const FloorSummary& s) {
+  const FloorCalibration& f = s.calibration;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    if (!fs.isOpened()) return Error{"cannot write", path};
+    fs << "model" << (f.model == FloorModel::kPlanar ? "planar" : "pose");
+    fs << "image_width" << f.camera.width << "image_height" << f.camera.height;
+    fs << "camera_matrix"
+       << (cv::Mat_<double>(3, 3) << f.camera.fx, 0, f.camera.cx, 0, f.camera.fy,
+           f.camera.cy, 0, 0, 1);
+    fs << "distortion_coefficients"
+       << cv::Mat(
+              std::vector<double>(f.camera.distortion.begin(), f.camera.distortion.end()),
+              true);
+    fs << "rotation_vector"
+       << cv::Mat(std::vector<double>(f.rotation.begin(), f.rotation.end()), true);
+    fs << "translation_vector_mm"
+       << cv::Mat(std::vector<double>(f.translation.begin(), f.translation.end()), true);
+    fs << "rms_px" << s.rms_px << "mean_error_mm" << s.mean_error_mm << "max_error_mm"
+       << s.max_error_mm << "loo_mean_error_mm" << s.loo_mean_error_mm;
+    fs << "parameter_names" << f.parameter_names;
+    if (!f.covariance.empty()) {
+      const int m = static_cast<int>(f.parameter_names.size());
+      fs << "parameter_covariance"
+         << cv::Mat(m, m, CV_64F, const_cast<double*>(f.covariance.data()));
+    }
+  } catch (const cv::Exception& e) {
+    return Error{std::string("cannot write: ") + e.what(), path};
+  }
+  return OkStatus();
+}
+
+Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Error{"no such floor file", path};
+  FloorCalibration f;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) return Error{"cannot read as OpenCV YAML", path};
+    for (const char* key :
+         {"model", "camera_matrix", "distortion_coefficients", "rotation_vector",
+          "translation_vector_mm", "image_width", "image_height"}) {
+      if (fs[key].empty()) return Error{std::string("missing key ") + key, path};
+    }
+    f.model = static_cast<std::string>(fs["model"]) == "pose" ? FloorModel::kPose
+                                                              : FloorModel::kPlanar;
+    cv::Mat k, d, r, t, c;
+    fs["camera_matrix"] >> k;
+    fs["distortion_coefficients"] >> d;
+    fs["rotation_vector"] >> r;
+    fs["translation_vector_mm"] >> t;
+    if (k.rows != 3 || k.cols != 3 || d.total() < 5 || r.total() != 3 || t.total() != 3) {
+      return Error{
+          "malformed matrices (camera_matrix 3 x 3, 5 distortion coefficients, "
+          "3-vectors)",
+          path};
+    }
+    f.camera.fx = k.at<double>(0, 0);
+    f.camera.fy = k.at<double>(1, 1);
+    f.camera.cx = k.at<double>(0, 2);
+    f.camera.cy = k.at<double>(1, 2);
+    for (int i = 0; i < 5; ++i) f.camera.distortion[i] = d.at<double>(i);
+    for (int i = 0; i < 3; ++i) {
+      f.rotation[i] = r.at<double>(i);
+      f.translation[i] = t.at<double>(i);
+    }
+    f.camera.width = static_cast<int>(fs["image_width"]);
+    f.camera.height = static_cast<int>(fs["image_height"]);
+    fs["parameter_names"] >> f.parameter_names;
+    fs["parameter_covariance"] >> c;
+    if (!c.empty()) f.covariance.assign(c.begin<double>(), c.end<double>());
+  } catch (const cv::Exception& e) {
+    return Error{std::string("malformed floor file: ") + e.what(), path};
+  }
+  return f;
+}
+
+}  // namespace topocover
