@@ -8,3 +8,8 @@ target_link_libraries(bench_controller PRIVATE topocover_gridworld topocover_con
 target_compile_definitions(bench_controller PRIVATE
                            TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}")
 topocover_set_warnings(bench_controller)
+
+add_executable(bench_calibration calibration_bench.cc)
+target_link_libraries(bench_calibration PRIVATE topocover_calibration ${OpenCV_LIBS}
+                                                benchmark::benchmark)
+topocover_set_warnings(bench_calibration)

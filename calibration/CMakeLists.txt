@@ -7,8 +7,11 @@ topocover_add_library(topocover_calibration SOURCES
   src/chessboard.cc
   src/intrinsics.cc
   src/floor.cc
+  src/rectify.cc
 )
 target_link_libraries(topocover_calibration
   PUBLIC topocover_core
   PRIVATE Ceres::ceres ${OpenCV_LIBS} fmt::fmt pugixml::pugixml)
-target_include_directories(topocover_calibration SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# rectify.h takes and returns cv::Mat: OpenCV core is public.
+target_link_libraries(topocover_calibration PUBLIC opencv_core)
+target_include_directories(topocover_calibration SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -53,3 +53,6 @@ topocover_add_test(calibration/camera_yaml calibration/camera_yaml_test.cc
                    LIBS topocover_calibration)
 topocover_add_test(calibration/floor calibration/floor_test.cc
                    LIBS topocover_calibration ${OpenCV_LIBS})
+topocover_add_test(calibration/rectify calibration/rectify_test.cc
+                   LIBS topocover_calibration ${OpenCV_LIBS})
+topocover_add_test(apps/calibrate_cli apps/calibrate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
