@@ -24,7 +24,7 @@ if(TOPOCOVER_SANITIZE)
 endif()
 
 # Third-party packages, all from Debian 12 (scripts/debian-packages.txt).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 find_package(Ceres 2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -40,6 +40,7 @@ add_subdirectory(core)
 add_subdirectory(controller)
 add_subdirectory(robots/gridworld)
 add_subdirectory(calibration)
+add_subdirectory(vision)
 add_subdirectory(apps)
 
 if(TOPOCOVER_BUILD_TESTS)

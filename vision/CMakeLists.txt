@@ -1,0 +1,8 @@
+# Vision: the circle Hough detector, the tracker, the synthetic renderer.
+topocover_add_library(topocover_vision SOURCES
+  src/circle_hough.cc
+  src/tracker.cc
+  src/renderer.cc
+)
+target_link_libraries(topocover_vision
+  PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS})

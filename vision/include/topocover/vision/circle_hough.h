@@ -1,0 +1,47 @@
+// The robot finder: a circle Hough transform of our own (evidence gathering, after
+// Davies): every edge pixel votes, along its gradient direction, for the centres of
+// circles of the robot's known radius through it; the accumulator covers only a
+// window (around the predicted position, or the whole image); the peak is refined to
+// sub-pixel accuracy by a least-squares circle fit to the supporting edge points at
+// sub-pixel edge positions; the confidence is the fraction of the circumference that
+// supports the circle.
+#pragma once
+
+#include "topocover/core/geometry.h"
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+
+namespace topocover {
+
+struct CircleHoughOptions {
+  // The robot's radius in pixels, and how far the image's radius may differ.
+  double radius_px = 10.0;
+  double radius_tolerance_px = 2.0;
+  // Edge pixels are those whose gradient magnitude (Sobel 3 x 3, on an 8-bit image)
+  // is at least this.
+  double edge_threshold = 40.0;
+  // Detections supported by less than this fraction of the circumference are
+  // rejected.
+  double min_confidence = 0.5;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct CircleDetection {
+  Point2d centre_px;
+  double radius_px = 0.0;
+  // Fraction of the circumference with a supporting edge, 0..1.
+  double confidence = 0.0;
+  int support = 0;  // supporting edge points
+};
+
+// Finds the best circle in `image` (8-bit, one channel) within `window` (the whole
+// image when empty). nullopt when nothing reaches min_confidence.
+std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
+                                            const CircleHoughOptions& options,
+                                            cv::Rect window = {});
+
+}  // namespace topocover

@@ -1,0 +1,68 @@
+// Synthetic overhead videos with ground truth: a robot following a true trajectory
+// (the emulator's truth format: t_s, x_mm, y_mm, theta_rad) rendered through a real
+// camera model (distortion included) over a background, with sensor noise, motion
+// blur, flicker, and an optional occlusion; the truth in image pixels beside it.
+#pragma once
+
+#include "topocover/calibration/floor.h"
+#include "topocover/core/error.h"
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+struct TruthPose {
+  double t_s = 0, x_mm = 0, y_mm = 0, theta_rad = 0;
+};
+
+// Reads the truth CSV (a header line allowed); errors name the file and line.
+Result<std::vector<TruthPose>> LoadTruthCsv(const std::string& path);
+Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& truth);
+
+struct RenderOptions {
+  double fps = 15.0;
+  double robot_diameter_mm = 55.0;
+  int robot_grey = 45;       // the body's grey level
+  int mark_grey = 235;       // a light mark on top, towards the heading
+  double noise_sigma = 2.0;  // Gaussian sensor noise, grey levels
+  double flicker = 0.03;     // relative amplitude of a 5 Hz illumination flicker
+  int blur_samples = 3;      // sub-frame renders averaged over the exposure
+  double exposure_s = 0.03;
+  // An occluder (a grey square over the robot) from occlusion_start_s for
+  // occlusion_s seconds; none when occlusion_s is 0.
+  double occlusion_start_s = 0.0;
+  double occlusion_s = 0.0;
+  std::uint64_t seed = 1;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct TruthPixel {
+  long long frame = 0;
+  double t_s = 0, u_px = 0, v_px = 0;
+  bool visible = true;  // false while occluded
+};
+
+struct RenderSummary {
+  long long frames = 0;
+  std::vector<TruthPixel> truth_px;
+};
+
+// Interpolates the truth at t (clamped to its ends).
+TruthPose TruthAt(const std::vector<TruthPose>& truth, double t_s);
+
+// Writes the video (MJPG in AVI, or PNG frames when `out` contains '%', e.g.
+// frames/%05d.png) and returns the truth in pixels. `background` is 8-bit BGR, the
+// camera's size.
+Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
+                                  const FloorCalibration& floor,
+                                  const cv::Mat& background, const RenderOptions& options,
+                                  const std::string& out);
+
+}  // namespace topocover

@@ -1,0 +1,203 @@
+#include "topocover/vision/renderer.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace topocover {
+
+bool RenderOptions::IsValid(std::string* error) const {
+  if (!(fps > 0 && fps <= 1000) || !(robot_diameter_mm > 0) || blur_samples < 1 ||
+      !(noise_sigma >= 0) || !(flicker >= 0 && flicker < 1) || !(occlusion_s >= 0)) {
+    if (error)
+      *error =
+          "render options out of range (fps, diameter, blur, noise, flicker, occlusion)";
+    return false;
+  }
+  return true;
+}
+
+Result<std::vector<TruthPose>> LoadTruthCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{"cannot open truth file", path};
+  std::vector<TruthPose> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    for (char& c : line) {
+      if (c == ',' || c == '\r') c = ' ';
+    }
+    std::istringstream f(line);
+    TruthPose p;
+    if (!(f >> p.t_s >> p.x_mm >> p.y_mm >> p.theta_rad)) {
+      if (out.empty() && number == 1) continue;  // header
+      std::istringstream blank(line);
+      std::string any;
+      if (!(blank >> any)) continue;
+      return Error{"expected t_s, x_mm, y_mm, theta_rad", path, number};
+    }
+    if (!out.empty() && p.t_s <= out.back().t_s)
+      return Error{"times must increase", path, number};
+    out.push_back(p);
+  }
+  if (out.size() < 2) return Error{"a truth needs at least two poses", path};
+  return out;
+}
+
+Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& truth) {
+  std::ofstream out(path);
+  if (!out) return Error{"cannot write", path};
+  out << "t_s,x_mm,y_mm,theta_rad\n";
+  out.precision(10);
+  for (const TruthPose& p : truth)
+    out << p.t_s << ',' << p.x_mm << ',' << p.y_mm << ',' << p.theta_rad << '\n';
+  return out ? OkStatus() : Status(Error{"write failed", path});
+}
+
+TruthPose TruthAt(const std::vector<TruthPose>& truth, double t) {
+  if (t <= truth.front().t_s) return truth.front();
+  if (t >= truth.back().t_s) return truth.back();
+  const auto it =
+      std::upper_bound(truth.begin(), truth.end(), t,
+                       [](double v, const TruthPose& p) { return v < p.t_s; });
+  const TruthPose& b = *it;
+  const TruthPose& a = *(it - 1);
+  const double k = (t - a.t_s) / (b.t_s - a.t_s);
+  return {
+      t, a.x_mm + k * (b.x_mm - a.x_mm), a.y_mm + k * (b.y_mm - a.y_mm),
+      a.theta_rad + k * std::remainder(b.theta_rad - a.theta_rad, 2 * std::numbers::pi)};
+}
+
+namespace {
+
+// Draws the robot (a disc of its diameter on the floor, with a mark) into `canvas`
+// at `scale` times the image's resolution.
+void DrawRobotAt(cv::Mat& canvas, int scale, const FloorCalibration& floor,
+                 const TruthPose& p, const RenderOptions& o, cv::Point origin) {
+  auto polygon = [&](double cx, double cy, double r) {
+    std::vector<cv::Point> pts;
+    for (int k = 0; k < 72; ++k) {
+      const double a = 2 * std::numbers::pi * k / 72;
+      const Point2d px =
+          FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)});
+      pts.emplace_back(cvRound((px.x - origin.x) * scale + (scale - 1) / 2.0),
+                       cvRound((px.y - origin.y) * scale + (scale - 1) / 2.0));
+    }
+    return pts;
+  };
+  const double r = 0.5 * o.robot_diameter_mm;
+  cv::fillPoly(canvas, std::vector<std::vector<cv::Point>>{polygon(p.x_mm, p.y_mm, r)},
+               cv::Scalar::all(o.robot_grey), cv::LINE_8);
+  cv::fillPoly(canvas,
+               std::vector<std::vector<cv::Point>>{
+                   polygon(p.x_mm + 0.45 * r * std::cos(p.theta_rad),
+                           p.y_mm + 0.45 * r * std::sin(p.theta_rad), 0.22 * r)},
+               cv::Scalar::all(o.mark_grey), cv::LINE_8);
+}
+
+double ImageRadiusHint(const FloorCalibration& floor, const TruthPose& p,
+                       const RenderOptions& o) {
+  const Point2d c = FloorToImage(floor, {p.x_mm, p.y_mm});
+  const Point2d e = FloorToImage(floor, {p.x_mm + 0.5 * o.robot_diameter_mm, p.y_mm});
+  return Distance(c, e);
+}
+
+}  // namespace
+
+Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
+                                  const FloorCalibration& floor,
+                                  const cv::Mat& background, const RenderOptions& o,
+                                  const std::string& out) {
+  std::string why;
+  if (!o.IsValid(&why)) return Error{why, "render"};
+  if (truth.size() < 2) return Error{"a truth needs at least two poses", "--truth"};
+  if (background.empty() || background.type() != CV_8UC3) {
+    return Error{"the background must be an 8-bit colour image", "--background"};
+  }
+  if (floor.camera.width > 0 &&
+      (background.cols != floor.camera.width || background.rows != floor.camera.height)) {
+    return Error{"the background is " + std::to_string(background.cols) + " x " +
+                     std::to_string(background.rows) + " but the camera is " +
+                     std::to_string(floor.camera.width) + " x " +
+                     std::to_string(floor.camera.height),
+                 "--background"};
+  }
+  const bool sequence = out.find('%') != std::string::npos;
+  cv::VideoWriter writer;
+  if (!sequence) {
+    writer.open(out, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps,
+                background.size(), true);
+    if (!writer.isOpened()) return Error{"cannot open the video for writing", out};
+  }
+  cv::RNG rng(o.seed);
+  // The robot is drawn 4 times finer in a patch around it and averaged down (anti-
+  // aliasing); the rest of the frame is the background.
+  const int scale = 4;
+  cv::Mat bg_f;
+  background.convertTo(bg_f, CV_32FC3);
+  RenderSummary s;
+  const double duration = truth.back().t_s - truth.front().t_s;
+  const long long frames = static_cast<long long>(std::floor(duration * o.fps)) + 1;
+  cv::Mat acc, canvas, small, frame, noise_img(background.size(), CV_32FC3);
+  const cv::Rect full(0, 0, background.cols, background.rows);
+  for (long long k = 0; k < frames; ++k) {
+    const double t = truth.front().t_s + k / o.fps;
+    bg_f.copyTo(acc);
+    for (int b = 0; b < o.blur_samples; ++b) {
+      const double tb = o.blur_samples == 1 ? t
+                                            : t - o.exposure_s / 2 +
+                                                  o.exposure_s * b / (o.blur_samples - 1);
+      const TruthPose pb = TruthAt(truth, tb);
+      const Point2d c = FloorToImage(floor, {pb.x_mm, pb.y_mm});
+      const int half =
+          static_cast<int>(std::ceil(1.5 * ImageRadiusHint(floor, pb, o))) + 2;
+      const cv::Rect patch =
+          cv::Rect(cvRound(c.x) - half, cvRound(c.y) - half, 2 * half + 1, 2 * half + 1) &
+          full;
+      if (patch.area() == 0) continue;
+      cv::resize(background(patch), canvas, patch.size() * scale, 0, 0,
+                 cv::INTER_NEAREST);
+      TruthPose local = pb;
+      DrawRobotAt(canvas, scale, floor, local, o, patch.tl());
+      cv::resize(canvas, small, patch.size(), 0, 0, cv::INTER_AREA);
+      cv::Mat small_f;
+      small.convertTo(small_f, CV_32FC3);
+      // Blend: this sub-frame's patch replaces the background's share of it.
+      acc(patch) += (small_f - bg_f(patch)) * (1.0 / o.blur_samples);
+    }
+    const TruthPose p = TruthAt(truth, t);
+    const Point2d px = FloorToImage(floor, {p.x_mm, p.y_mm});
+    const bool occluded = o.occlusion_s > 0 && t >= o.occlusion_start_s &&
+                          t < o.occlusion_start_s + o.occlusion_s;
+    if (occluded) {
+      const int half = static_cast<int>(3 * ImageRadiusHint(floor, p, o));
+      cv::rectangle(
+          acc, cv::Rect(cvRound(px.x) - half, cvRound(px.y) - half, 2 * half, 2 * half),
+          cv::Scalar::all(120), cv::FILLED);
+    }
+    acc *= 1.0 + o.flicker * std::sin(2 * std::numbers::pi * 5.0 * t);
+    if (o.noise_sigma > 0) {
+      rng.fill(noise_img, cv::RNG::NORMAL, 0.0, o.noise_sigma);
+      acc += noise_img;
+    }
+    acc.convertTo(frame, CV_8UC3);
+    if (sequence) {
+      char name[4096];
+      std::snprintf(name, sizeof name, out.c_str(), static_cast<int>(k));
+      if (!cv::imwrite(name, frame)) return Error{"cannot write frame", name};
+    } else {
+      writer.write(frame);
+    }
+    s.truth_px.push_back({k, t, px.x, px.y, !occluded});
+  }
+  s.frames = frames;
+  return s;
+}
+
+}  // namespace topocover
