@@ -5,7 +5,8 @@ add_executable(topocover
   compare_command.cc
   calibrate_command.cc
   floor_command.cc
+  track_command.cc
 )
-target_link_libraries(topocover PRIVATE topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
+target_link_libraries(topocover PRIVATE topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
                                         CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 topocover_set_warnings(topocover)

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner sim = topocover::cli::AddSimCommand(app);
   const topocover::cli::Runner compare = topocover::cli::AddCompareCommand(app);
   const topocover::cli::Runner calibrate = topocover::cli::AddCalibrateCommand(app);
+  const topocover::cli::Runner track_or_render = topocover::cli::AddTrackCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -28,5 +29,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("sim")) return sim();
   if (app.got_subcommand("compare")) return compare();
   if (app.got_subcommand("calibrate")) return calibrate();
+  if (app.got_subcommand("track") || app.got_subcommand("render"))
+    return track_or_render();
   return topocover::cli::kExitBadInput;
 }

@@ -3,6 +3,7 @@ topocover_add_library(topocover_vision SOURCES
   src/circle_hough.cc
   src/tracker.cc
   src/renderer.cc
+  src/track_video.cc
 )
 target_link_libraries(topocover_vision
   PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS})

@@ -143,6 +143,12 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
     if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) < 1e-4) break;
   }
   if (std::abs(r - o.radius_px) > o.radius_tolerance_px + 1.0) return std::nullopt;
+  // A real circle's edge fits it tightly; a round-ish blob's does not.
+  double residual = 0;
+  for (const Edge* e : support)
+    residual += std::abs(std::hypot(e->x - cx, e->y - cy) - r);
+  residual /= static_cast<double>(support.size());
+  if (residual > o.max_fit_residual_px) return std::nullopt;
   // Confidence: the fraction of 64 sectors of the circumference with support.
   std::vector<bool> covered(64, false);
   for (const Edge* e : support) {
@@ -153,6 +159,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   det.centre_px = {cx + area.x, cy + area.y};  // edges are in the padded window
   det.radius_px = r;
   det.support = static_cast<int>(support.size());
+  det.fit_residual_px = residual;
   det.confidence =
       static_cast<double>(std::count(covered.begin(), covered.end(), true)) / 64.0;
   if (det.confidence < o.min_confidence) return std::nullopt;

@@ -60,6 +60,19 @@ Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& trut
   return out ? OkStatus() : Status(Error{"write failed", path});
 }
 
+Status WriteTruthPixelsCsv(const std::string& path,
+                           const std::vector<TruthPixel>& truth) {
+  std::ofstream out(path);
+  if (!out) return Error{"cannot write", path};
+  out << "frame,t_s,u_px,v_px,visible\n";
+  out.precision(10);
+  for (const TruthPixel& p : truth) {
+    out << p.frame << ',' << p.t_s << ',' << p.u_px << ',' << p.v_px << ','
+        << (p.visible ? 1 : 0) << '\n';
+  }
+  return out ? OkStatus() : Status(Error{"write failed", path});
+}
+
 TruthPose TruthAt(const std::vector<TruthPose>& truth, double t) {
   if (t <= truth.front().t_s) return truth.front();
   if (t >= truth.back().t_s) return truth.back();

@@ -26,6 +26,9 @@ struct CircleHoughOptions {
   // Detections supported by less than this fraction of the circumference are
   // rejected.
   double min_confidence = 0.5;
+  // Detections whose supporting edge points lie farther from the fitted circle than
+  // this on average (pixels) are rejected.
+  double max_fit_residual_px = 0.45;
 
   bool IsValid(std::string* error) const;
 };
@@ -35,7 +38,8 @@ struct CircleDetection {
   double radius_px = 0.0;
   // Fraction of the circumference with a supporting edge, 0..1.
   double confidence = 0.0;
-  int support = 0;  // supporting edge points
+  int support = 0;               // supporting edge points
+  double fit_residual_px = 0.0;  // mean distance of the support from the circle
 };
 
 // Finds the best circle in `image` (8-bit, one channel) within `window` (the whole

@@ -54,6 +54,9 @@ struct RenderSummary {
   std::vector<TruthPixel> truth_px;
 };
 
+// frame,t_s,u_px,v_px,visible per frame.
+Status WriteTruthPixelsCsv(const std::string& path, const std::vector<TruthPixel>& truth);
+
 // Interpolates the truth at t (clamped to its ends).
 TruthPose TruthAt(const std::vector<TruthPose>& truth, double t_s);
 

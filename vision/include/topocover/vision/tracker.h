@@ -25,7 +25,7 @@ struct TrackerOptions {
   double window_radii = 3.0;
   // Edge threshold (grey levels per pixel) and minimum confidence of the detector.
   double edge_threshold = 8.0;
-  double min_confidence = 0.6;
+  double min_confidence = 0.85;
   // A detection farther than this many radii from the prediction is a jump: lost.
   double max_jump_radii = 2.5;
 

@@ -1,0 +1,203 @@
+// topocover track VIDEO and topocover render: the robot's path from overhead
+// video, and synthetic videos with ground truth to test it on.
+#include "topocover/calibration/camera_yaml.h"
+#include "topocover/calibration/floor.h"
+#include "topocover/vision/renderer.h"
+#include "topocover/vision/track_video.h"
+
+#include "cli.h"
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace topocover::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrackArgs {
+  std::string video;
+  std::string floor;
+  std::string background;
+  std::string detector = "topocover";
+  std::string truth;
+  std::string out;
+  double diameter_mm = 55.0;
+  double radius_px = 0.0;
+  double fps = 15.0;
+  bool json = false;
+};
+
+int Fail(const char* cmd, int code, const std::string& m) {
+  std::cerr << "topocover " << cmd << ": " << m << "\n";
+  return code;
+}
+
+int RunTrack(const TrackArgs& a) {
+  std::optional<FloorCalibration> floor;
+  if (!a.floor.empty()) {
+    Result<FloorCalibration> f = ReadFloorYaml(a.floor);
+    if (!f) return Fail("track", kExitBadInput, f.error().ToString());
+    floor = *f;
+  }
+  TrackVideoOptions o;
+  o.tracker.robot_diameter_mm = a.diameter_mm;
+  o.tracker.radius_px = a.radius_px;
+  o.detector = a.detector == "opencv" ? Detector::kOpenCv : Detector::kTopocover;
+  if (a.detector != "opencv" && a.detector != "topocover") {
+    return Fail("track", kExitBadInput,
+                "--detector: expected topocover or opencv, got '" + a.detector + "'");
+  }
+  o.background_path = a.background;
+  o.sequence_fps = a.fps;
+  if (isatty(STDERR_FILENO)) {
+    o.progress = [](long long done, long long total, double s) {
+      const double rate = done / std::max(s, 1e-9);
+      if (total > 0) {
+        std::cerr << fmt::format("\r{} / {} frames, {:.0f} frames/s, ETA {:.0f} s   ",
+                                 done, total, rate,
+                                 (total - done) / std::max(rate, 1e-9));
+      } else {
+        std::cerr << fmt::format("\r{} frames, {:.0f} frames/s   ", done, rate);
+      }
+    };
+  }
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) return Fail("track", kExitFailure, a.out + ": cannot create: " + ec.message());
+  Result<TrackVideoResult> r = TrackVideo(a.video, floor ? &*floor : nullptr, o);
+  if (o.progress) std::cerr << "\n";
+  if (!r) return Fail("track", kExitBadInput, r.error().ToString());
+  // Write what was tracked before anything else can fail.
+  const std::string csv = (fs::path(a.out) / "path.csv").string();
+  const std::string tum = (fs::path(a.out) / "path.tum").string();
+  if (Status s = WritePathCsv(csv, r->points); !s)
+    return Fail("track", kExitFailure, s.error().ToString());
+  if (Status s = WritePathTum(tum, r->points); !s)
+    return Fail("track", kExitFailure, s.error().ToString());
+  nlohmann::json j;
+  j["video"] = a.video;
+  j["detector"] = a.detector;
+  j["frames"] = r->frames;
+  j["tracked"] = r->tracked;
+  j["lost"] = r->lost;
+  j["path_length_px"] = r->path_length_px;
+  j["path_length_mm"] =
+      r->path_length_mm ? nlohmann::json(*r->path_length_mm) : nlohmann::json(nullptr);
+  j["fps"] = r->processing_fps;
+  j["video_fps"] = r->video_fps;
+  if (r->damage) j["damage"] = *r->damage;
+  if (!a.truth.empty()) {
+    Result<TruthComparison> c = CompareWithTruth(r->points, a.truth);
+    if (!c) return Fail("track", kExitBadInput, c.error().ToString());
+    j["rms_px"] = c->rms_px;
+    j["max_px"] = c->max_px;
+    j["visible"] = c->visible;
+    j["tracked_visible"] = c->tracked_visible;
+    j["tracked_while_hidden"] = c->tracked_invisible;
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print("topocover track: {} frames, {} tracked, {} lost, {:.0f} frames/s\n",
+               r->frames, r->tracked, r->lost, r->processing_fps);
+    fmt::print("  path length {:.1f} px{}\n", r->path_length_px,
+               r->path_length_mm ? fmt::format(", {:.1f} mm", *r->path_length_mm) : "");
+    if (j.contains("rms_px")) {
+      fmt::print("  against the truth: RMS {:.3f} px, max {:.3f} px\n",
+                 j["rms_px"].get<double>(), j["max_px"].get<double>());
+    }
+    fmt::print("  written: {}, {}\n", csv, tum);
+  }
+  if (r->damage) return Fail("track", kExitFailure, *r->damage);
+  if (r->tracked == 0)
+    return Fail("track", kExitFailure, "robot not found in any frame of " + a.video);
+  return kExitOk;
+}
+
+struct RenderArgs {
+  std::string truth, floor, background, out;
+  double fps = 15.0, occlusion_start = 0.0, occlusion = 0.0, noise = 2.0, flicker = 0.03;
+  std::uint64_t seed = 1;
+};
+
+int RunRender(const RenderArgs& a) {
+  Result<std::vector<TruthPose>> truth = LoadTruthCsv(a.truth);
+  if (!truth) return Fail("render", kExitBadInput, truth.error().ToString());
+  Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
+  if (!floor) return Fail("render", kExitBadInput, floor.error().ToString());
+  cv::Mat background = cv::imread(a.background, cv::IMREAD_COLOR);
+  if (background.empty())
+    return Fail("render", kExitBadInput, a.background + ": cannot read the background");
+  RenderOptions o;
+  o.fps = a.fps;
+  o.occlusion_start_s = a.occlusion_start;
+  o.occlusion_s = a.occlusion;
+  o.noise_sigma = a.noise;
+  o.flicker = a.flicker;
+  o.seed = a.seed;
+  Result<RenderSummary> s = RenderVideo(*truth, *floor, background, o, a.out);
+  if (!s) return Fail("render", kExitBadInput, s.error().ToString());
+  const std::string truth_px = a.out + ".truth.csv";
+  if (Status w = WriteTruthPixelsCsv(truth_px, s->truth_px); !w) {
+    return Fail("render", kExitFailure, w.error().ToString());
+  }
+  fmt::print("topocover render: {} frames to {}, truth in pixels {}\n", s->frames, a.out,
+             truth_px);
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner AddTrackCommand(CLI::App& app) {
+  auto a = std::make_shared<TrackArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("track", "Track the robot in an overhead video (circle Hough)");
+  cmd->add_option("video", a->video,
+                  "Video file, or a quoted image glob ('frames/*.png')")
+      ->required();
+  cmd->add_option("--floor", a->floor, "floor.yml (camera and floor): positions in mm");
+  cmd->add_option("--robot-diameter-mm", a->diameter_mm, "Robot diameter on the floor")
+      ->capture_default_str();
+  cmd->add_option("--radius-px", a->radius_px,
+                  "Robot radius in pixels (without --floor)");
+  cmd->add_option("--background", a->background,
+                  "Background image (default: median of frames)");
+  cmd->add_option("--detector", a->detector,
+                  "topocover or opencv (HoughCircles on every frame)")
+      ->capture_default_str();
+  cmd->add_option("--truth", a->truth,
+                  "Truth in pixels (render's .truth.csv): report errors");
+  cmd->add_option("--fps", a->fps, "Frame rate of an image sequence")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "Folder for path.csv and path.tum")->required();
+  cmd->add_flag("--json", a->json, "Print a JSON summary");
+  auto r = std::make_shared<RenderArgs>();
+  CLI::App* ren = app.add_subcommand(
+      "render", "Render an overhead video of a robot following a truth");
+  ren->add_option("--truth", r->truth, "Truth CSV: t_s, x_mm, y_mm, theta_rad")
+      ->required();
+  ren->add_option("--floor", r->floor, "floor.yml (camera and floor)")->required();
+  ren->add_option("--background", r->background, "Background image of the arena")
+      ->required();
+  ren->add_option("--fps", r->fps, "Frame rate")->capture_default_str();
+  ren->add_option("--occlusion-start", r->occlusion_start, "Occlusion start, s")
+      ->capture_default_str();
+  ren->add_option("--occlusion", r->occlusion, "Occlusion length, s (0: none)")
+      ->capture_default_str();
+  ren->add_option("--noise", r->noise, "Sensor noise sigma, grey levels")
+      ->capture_default_str();
+  ren->add_option("--flicker", r->flicker, "Flicker amplitude (relative)")
+      ->capture_default_str();
+  ren->add_option("--seed", r->seed, "Noise seed")->capture_default_str();
+  ren->add_option("--out", r->out, "Video to write (.avi, MJPG) or frames/%05d.png")
+      ->required();
+  return [cmd, a, r]() { return cmd->parsed() ? RunTrack(*a) : RunRender(*r); };
+}
+
+}  // namespace topocover::cli

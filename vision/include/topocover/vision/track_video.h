@@ -1,0 +1,65 @@
+// The whole tracking job over a video file or an image sequence: background model,
+// tracker (or OpenCV's HoughCircles on every frame, the baseline), path lengths,
+// and the outputs (CSV, TUM trajectory). Streaming: memory does not grow with the
+// video's length beyond the path itself.
+#pragma once
+
+#include "topocover/calibration/floor.h"
+#include "topocover/core/error.h"
+#include "topocover/vision/tracker.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+enum class Detector { kTopocover, kOpenCv };
+
+struct TrackVideoOptions {
+  TrackerOptions tracker;
+  Detector detector = Detector::kTopocover;
+  // A background image (8-bit, the video's size); empty = the median of
+  // `background_samples` frames spread over the video (a first pass).
+  std::string background_path;
+  int background_samples = 25;
+  // Frame rate of an image sequence (a path with '*'); video files give their own.
+  double sequence_fps = 15.0;
+  // Called about every 0.25 s with (frames done, frames in total or 0, seconds).
+  std::function<void(long long, long long, double)> progress;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct TrackVideoResult {
+  std::vector<TrackPoint> points;
+  long long frames = 0, tracked = 0, lost = 0;
+  double video_fps = 0.0;       // the container's (or the sequence's) frame rate
+  double processing_fps = 0.0;  // frames tracked per second of wall time
+  double path_length_px = 0.0;
+  std::optional<double> path_length_mm;
+  // Set when the video ended before its stated length (truncated or damaged):
+  // the points up to there are kept.
+  std::optional<std::string> damage;
+};
+
+Result<TrackVideoResult> TrackVideo(const std::string& path,
+                                    const FloorCalibration* floor,
+                                    const TrackVideoOptions& options);
+
+// path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm.
+Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points);
+// TUM: "t x y z qx qy qz qw" per tracked frame, metres on the floor (pixels when
+// there is no floor calibration), z = 0, the heading from the motion as a yaw.
+Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& points);
+
+struct TruthComparison {
+  long long visible = 0, tracked_visible = 0, tracked_invisible = 0;
+  double rms_px = 0.0, max_px = 0.0;
+};
+// Against the renderer's truth in pixels (frame,t_s,u_px,v_px,visible).
+Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
+                                         const std::string& truth_px_csv);
+
+}  // namespace topocover

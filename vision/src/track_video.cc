@@ -1,0 +1,295 @@
+#include "topocover/vision/track_video.h"
+
+#include <glob.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace topocover {
+namespace {
+
+// Frames from a video file or an image sequence.
+class FrameSource {
+ public:
+  static Result<FrameSource> Open(const std::string& path, double sequence_fps) {
+    FrameSource s;
+    if (path.find('*') != std::string::npos) {
+      glob_t g{};
+      if (glob(path.c_str(), 0, nullptr, &g) == 0) {
+        for (std::size_t k = 0; k < g.gl_pathc; ++k) s.files_.emplace_back(g.gl_pathv[k]);
+      }
+      globfree(&g);
+      std::sort(s.files_.begin(), s.files_.end());
+      if (s.files_.empty()) return Error{"no image matches the pattern", path};
+      s.fps_ = sequence_fps;
+      s.total_ = static_cast<long long>(s.files_.size());
+      return s;
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      return Error{"no such video file", path};
+    try {
+      s.capture_.open(path, cv::CAP_FFMPEG);
+    } catch (const cv::Exception& e) {
+      return Error{std::string("cannot open the video: ") + e.what(), path};
+    }
+    if (!s.capture_.isOpened())
+      return Error{"cannot open the video (not a format FFmpeg reads)", path};
+    s.fps_ = s.capture_.get(cv::CAP_PROP_FPS);
+    if (!(s.fps_ > 0 && s.fps_ < 10000)) s.fps_ = sequence_fps;
+    s.total_ = static_cast<long long>(s.capture_.get(cv::CAP_PROP_FRAME_COUNT));
+    return s;
+  }
+  bool Read(cv::Mat* frame) {
+    if (!files_.empty()) {
+      if (next_ >= files_.size()) return false;
+      *frame = cv::imread(files_[next_++], cv::IMREAD_COLOR);
+      return !frame->empty();
+    }
+    try {
+      return capture_.read(*frame) && !frame->empty();
+    } catch (const cv::Exception&) {
+      return false;
+    }
+  }
+  double fps() const { return fps_; }
+  long long total() const { return total_ > 0 ? total_ : 0; }
+
+ private:
+  std::vector<std::string> files_;
+  std::size_t next_ = 0;
+  cv::VideoCapture capture_;
+  double fps_ = 0;
+  long long total_ = 0;
+};
+
+cv::Mat Grey(const cv::Mat& frame) {
+  if (frame.channels() == 1) return frame;
+  cv::Mat g;
+  cv::cvtColor(frame, g, cv::COLOR_BGR2GRAY);
+  return g;
+}
+
+}  // namespace
+
+bool TrackVideoOptions::IsValid(std::string* error) const {
+  if (!tracker.IsValid(error)) return false;
+  if (background_samples < 3 || background_samples > 1000) {
+    if (error) *error = "background samples must be 3 to 1000";
+    return false;
+  }
+  if (!(sequence_fps > 0)) {
+    if (error) *error = "--fps must be positive";
+    return false;
+  }
+  return true;
+}
+
+Result<TrackVideoResult> TrackVideo(const std::string& path,
+                                    const FloorCalibration* floor,
+                                    const TrackVideoOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) return Error{why, "tracking options"};
+  if (o.tracker.radius_px <= 0 && !floor) {
+    return Error{
+        "the robot's radius in pixels is needed: give --radius-px or a floor calibration",
+        path};
+  }
+  Result<FrameSource> first = FrameSource::Open(path, o.sequence_fps);
+  if (!first) return first.error();
+  cv::Mat frame;
+  if (!first->Read(&frame)) return Error{"the video has no readable frame", path};
+  if (floor && floor->camera.width > 0 &&
+      (frame.cols != floor->camera.width || frame.rows != floor->camera.height)) {
+    return Error{"the video is " + std::to_string(frame.cols) + " x " +
+                     std::to_string(frame.rows) + " but the calibration is for " +
+                     std::to_string(floor->camera.width) + " x " +
+                     std::to_string(floor->camera.height),
+                 path};
+  }
+  // Background: given, or the median of frames spread over the video.
+  cv::Mat background;
+  if (!o.background_path.empty()) {
+    background = cv::imread(o.background_path, cv::IMREAD_GRAYSCALE);
+    if (background.empty())
+      return Error{"cannot read the background image", o.background_path};
+    if (background.size() != frame.size()) {
+      return Error{"the background is " + std::to_string(background.cols) + " x " +
+                       std::to_string(background.rows) + " but the video is " +
+                       std::to_string(frame.cols) + " x " + std::to_string(frame.rows),
+                   o.background_path};
+    }
+  } else {
+    const long long total = first->total();
+    const long long step = std::max<long long>(1, total / o.background_samples);
+    std::vector<cv::Mat> samples{Grey(frame).clone()};
+    long long index = 1;
+    while (static_cast<int>(samples.size()) < o.background_samples &&
+           first->Read(&frame)) {
+      if (index++ % step == 0) samples.push_back(Grey(frame).clone());
+    }
+    background = MedianBackground(samples);
+  }
+  Result<FrameSource> source = FrameSource::Open(path, o.sequence_fps);
+  if (!source) return source.error();
+  TrackVideoResult r;
+  r.video_fps = source->fps();
+  Tracker tracker(o.tracker, background, floor);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_report = t0;
+  double radius = o.tracker.radius_px;
+  if (radius <= 0) {
+    const auto c = ImageToFloor(*floor, {floor->camera.cx, floor->camera.cy});
+    radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm) : 10.0;
+  }
+  for (long long k = 0; source->Read(&frame); ++k) {
+    const double t = k / r.video_fps;
+    TrackPoint p;
+    if (o.detector == Detector::kTopocover) {
+      p = tracker.Process(frame, k, t);
+    } else {
+      // The baseline: cv::HoughCircles on every full frame (7 x 7 blur), the
+      // strongest circle of about the robot's radius.
+      p.frame = k;
+      p.t_s = t;
+      p.u_px = p.v_px = std::nan("");
+      cv::Mat g = Grey(frame), blurred;
+      cv::GaussianBlur(g, blurred, cv::Size(7, 7), 1.5);
+      std::vector<cv::Vec3f> circles;
+      cv::HoughCircles(blurred, circles, cv::HOUGH_GRADIENT, 1, g.cols, 100, 20,
+                       static_cast<int>(radius * 0.8),
+                       static_cast<int>(std::ceil(radius * 1.2)));
+      if (!circles.empty()) {
+        p.u_px = circles[0][0];
+        p.v_px = circles[0][1];
+        p.confidence = 1.0;
+        p.lost = false;
+        if (floor) p.floor_mm = ImageToFloor(*floor, {p.u_px, p.v_px});
+      }
+    }
+    r.points.push_back(p);
+    const auto now = std::chrono::steady_clock::now();
+    if (o.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
+      o.progress(k + 1, source->total(), std::chrono::duration<double>(now - t0).count());
+      last_report = now;
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.frames = static_cast<long long>(r.points.size());
+  r.processing_fps = seconds > 0 ? r.frames / seconds : 0.0;
+  if (source->total() > 0 && r.frames + 1 < source->total()) {
+    r.damage = "the video ended at frame " + std::to_string(r.frames) + " of " +
+               std::to_string(source->total()) +
+               " (truncated or damaged); the path up to there is kept";
+  }
+  const TrackPoint* prev = nullptr;
+  double mm = 0;
+  bool have_mm = floor != nullptr;
+  for (const TrackPoint& p : r.points) {
+    if (p.lost) {
+      ++r.lost;
+      continue;
+    }
+    ++r.tracked;
+    if (prev) {
+      r.path_length_px += std::hypot(p.u_px - prev->u_px, p.v_px - prev->v_px);
+      if (p.floor_mm && prev->floor_mm) mm += Distance(*p.floor_mm, *prev->floor_mm);
+    }
+    prev = &p;
+  }
+  if (have_mm) r.path_length_mm = mm;
+  return r;
+}
+
+Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points) {
+  std::ofstream out(path);
+  if (!out) return Error{"cannot write", path};
+  out << "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm\n";
+  out.precision(10);
+  for (const TrackPoint& p : points) {
+    out << p.frame << ',' << p.t_s << ',';
+    if (p.lost) {
+      out << ",,0,1,,\n";
+      continue;
+    }
+    out << p.u_px << ',' << p.v_px << ',' << p.confidence << ",0,";
+    if (p.floor_mm)
+      out << p.floor_mm->x << ',' << p.floor_mm->y;
+    else
+      out << ',';
+    out << '\n';
+  }
+  return out ? OkStatus() : Status(Error{"write failed", path});
+}
+
+Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& points) {
+  std::ofstream out(path);
+  if (!out) return Error{"cannot write", path};
+  out << "# t x y z qx qy qz qw (metres on the floor, or pixels without a floor "
+         "calibration)\n";
+  out.precision(10);
+  double yaw = 0;
+  const TrackPoint* prev = nullptr;
+  for (const TrackPoint& p : points) {
+    if (p.lost) continue;
+    const double x = p.floor_mm ? p.floor_mm->x / 1000.0 : p.u_px;
+    const double y = p.floor_mm ? p.floor_mm->y / 1000.0 : p.v_px;
+    if (prev) {
+      const double px = prev->floor_mm ? prev->floor_mm->x / 1000.0 : prev->u_px;
+      const double py = prev->floor_mm ? prev->floor_mm->y / 1000.0 : prev->v_px;
+      if (std::hypot(x - px, y - py) > 1e-9) yaw = std::atan2(y - py, x - px);
+    }
+    out << p.t_s << ' ' << x << ' ' << y << " 0 0 0 " << std::sin(yaw / 2) << ' '
+        << std::cos(yaw / 2) << '\n';
+    prev = &p;
+  }
+  return out ? OkStatus() : Status(Error{"write failed", path});
+}
+
+Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
+                                         const std::string& truth_px_csv) {
+  std::ifstream in(truth_px_csv);
+  if (!in) return Error{"cannot open the truth", truth_px_csv};
+  TruthComparison c;
+  std::string line;
+  int number = 0;
+  double sum = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1 && line.find("frame") != std::string::npos) continue;
+    for (char& ch : line) {
+      if (ch == ',') ch = ' ';
+    }
+    std::istringstream f(line);
+    long long frame;
+    double t, u, v;
+    int visible;
+    if (!(f >> frame >> t >> u >> v >> visible)) {
+      return Error{"expected frame,t_s,u_px,v_px,visible", truth_px_csv, number};
+    }
+    if (frame < 0 || frame >= static_cast<long long>(points.size())) continue;
+    const TrackPoint& p = points[frame];
+    if (visible) {
+      ++c.visible;
+      if (!p.lost) {
+        ++c.tracked_visible;
+        const double e = std::hypot(p.u_px - u, p.v_px - v);
+        sum += e * e;
+        c.max_px = std::max(c.max_px, e);
+      }
+    } else if (!p.lost) {
+      ++c.tracked_invisible;
+    }
+  }
+  c.rms_px = c.tracked_visible ? std::sqrt(sum / c.tracked_visible) : 0.0;
+  return c;
+}
+
+}  // namespace topocover
