@@ -1,0 +1,179 @@
+// Tracking on videos rendered at test time through the real overhead-arena camera
+// (its floor calibration fitted from the 69 points), over its real background with
+// its two round red distractors, with noise, blur, flicker and a 2-second occlusion.
+#include "topocover/vision/track_video.h"
+
+#include "topocover/vision/renderer.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace topocover {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kArena = fs::path(TOPOCOVER_DATASETS_DIR) / "overhead-arena";
+
+// A zigzag at 40 mm/s over the arena, 26 s; its first strip crosses a distractor.
+std::vector<TruthPose> Zigzag() {
+  std::vector<TruthPose> t;
+  double time = 0, x = -250, y = -250;
+  int dir = 1;
+  const double dt = 1.0 / 30;
+  t.push_back({0, x, y, std::numbers::pi / 2});
+  for (int strip = 0; strip < 2; ++strip) {
+    const double y1 = dir > 0 ? 250 : -250;
+    while ((dir > 0 && y < y1) || (dir < 0 && y > y1)) {
+      y += dir * 40 * dt;
+      time += dt;
+      t.push_back({time, x, y, dir > 0 ? std::numbers::pi / 2 : -std::numbers::pi / 2});
+    }
+    for (int k = 0; k < 60; ++k) {
+      x += 80.0 / 60;
+      time += dt;
+      t.push_back({time, x, y, 0});
+    }
+    dir = -dir;
+  }
+  return t;
+}
+
+class RenderedArena : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    Result<std::vector<FloorCorrespondence>> pts =
+        LoadFloorPoints((kArena / "calibrationPoints.xml").string());
+    ASSERT_TRUE(pts.ok());
+    Result<FloorSummary> f = CalibrateFloor(*pts, FloorOptions{}, nullptr, false);
+    ASSERT_TRUE(f.ok());
+    floor_ = new FloorCalibration(f->calibration);
+    truth_ = new std::vector<TruthPose>(Zigzag());
+    RenderOptions o;
+    o.occlusion_start_s = 16;
+    o.occlusion_s = 2;
+    video_ = (fs::temp_directory_path() / "topocover_track_test.avi").string();
+    Result<RenderSummary> s = RenderVideo(
+        *truth_, *floor_, cv::imread((kArena / "background.png").string()), o, video_);
+    ASSERT_TRUE(s.ok()) << s.error().ToString();
+    ASSERT_TRUE(WriteTruthPixelsCsv(video_ + ".truth.csv", s->truth_px).ok());
+    frames_ = s->frames;
+  }
+  static void TearDownTestSuite() {
+    delete floor_;
+    delete truth_;
+  }
+  static FloorCalibration* floor_;
+  static std::vector<TruthPose>* truth_;
+  static std::string video_;
+  static long long frames_;
+};
+
+FloorCalibration* RenderedArena::floor_ = nullptr;
+std::vector<TruthPose>* RenderedArena::truth_ = nullptr;
+std::string RenderedArena::video_;
+long long RenderedArena::frames_ = 0;
+
+TEST_F(RenderedArena, TracksEveryVisibleFrameWithinAFewTenthsOfAPixel) {
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, TrackVideoOptions{});
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(r->frames, frames_);
+  EXPECT_FALSE(r->damage.has_value());
+  Result<TruthComparison> c = CompareWithTruth(r->points, video_ + ".truth.csv");
+  ASSERT_TRUE(c.ok());
+  std::printf(
+      "ours: visible %lld tracked %lld hidden-but-tracked %lld rms %.3f max %.3f px, "
+      "%.0f fps\n",
+      c->visible, c->tracked_visible, c->tracked_invisible, c->rms_px, c->max_px,
+      r->processing_fps);
+  EXPECT_GE(static_cast<double>(c->tracked_visible), 0.995 * c->visible);
+  EXPECT_LE(c->rms_px, 0.3);
+  EXPECT_LT(c->max_px, 3.0);           // never on a distractor (they are 100+ px away)
+  EXPECT_EQ(c->tracked_invisible, 0);  // occluded frames are lost, not guessed
+  EXPECT_GE(c->visible, frames_ - 31);
+  EXPECT_LE(c->visible, frames_ - 29);  // 2 s at 15 fps hidden
+}
+
+TEST_F(RenderedArena, PathLengthInMillimetresWithinOnePercent) {
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, TrackVideoOptions{});
+  ASSERT_TRUE(r.ok());
+  // The truth's length over the rendered frames.
+  double truth_mm = 0;
+  const double dt = 1.0 / 15;
+  for (long long k = 1; k < frames_; ++k) {
+    const TruthPose a = TruthAt(*truth_, (k - 1) * dt), b = TruthAt(*truth_, k * dt);
+    truth_mm += std::hypot(b.x_mm - a.x_mm, b.y_mm - a.y_mm);
+  }
+  ASSERT_TRUE(r->path_length_mm.has_value());
+  std::printf("path %.1f mm against the truth's %.1f mm\n", *r->path_length_mm, truth_mm);
+  EXPECT_NEAR(*r->path_length_mm, truth_mm, 0.01 * truth_mm);
+}
+
+TEST_F(RenderedArena, TheOpenCvBaselineRunsOnTheSameVideo) {
+  TrackVideoOptions o;
+  o.detector = Detector::kOpenCv;
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, o);
+  ASSERT_TRUE(r.ok());
+  Result<TruthComparison> c = CompareWithTruth(r->points, video_ + ".truth.csv");
+  ASSERT_TRUE(c.ok());
+  std::printf(
+      "opencv: visible %lld tracked %lld hidden-but-tracked %lld rms %.3f max %.3f px, "
+      "%.0f fps\n",
+      c->visible, c->tracked_visible, c->tracked_invisible, c->rms_px, c->max_px,
+      r->processing_fps);
+  EXPECT_GT(c->tracked_visible, 0);
+}
+
+TEST_F(RenderedArena, ATruncatedVideoKeepsWhatWasTrackedAndSaysSo) {
+  const std::string cut =
+      (fs::temp_directory_path() / "topocover_track_cut.avi").string();
+  {
+    std::ifstream in(video_, std::ios::binary);
+    std::ofstream out(cut, std::ios::binary);
+    std::vector<char> half(static_cast<std::size_t>(fs::file_size(video_) / 2));
+    in.read(half.data(), static_cast<std::streamsize>(half.size()));
+    out.write(half.data(), static_cast<std::streamsize>(half.size()));
+  }
+  Result<TrackVideoResult> r = TrackVideo(cut, floor_, TrackVideoOptions{});
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  ASSERT_TRUE(r->damage.has_value());
+  EXPECT_GT(r->tracked, frames_ / 4);
+  EXPECT_LT(r->frames, frames_);
+}
+
+TEST(TrackVideo, FootageWithoutARobotFindsNone) {
+  const std::string vtest = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
+  if (!fs::exists(vtest)) GTEST_FAIL() << "opencv-doc is not installed";
+  TrackVideoOptions o;
+  o.tracker.radius_px = 12;
+  Result<TrackVideoResult> r = TrackVideo(vtest, nullptr, o);
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_GT(r->frames, 700);
+  EXPECT_EQ(r->tracked, 0);
+}
+
+TEST(TrackVideo, MissingAndCorruptFilesAreErrors) {
+  TrackVideoOptions o;
+  o.tracker.radius_px = 12;
+  Result<TrackVideoResult> a = TrackVideo("/nonexistent.avi", nullptr, o);
+  ASSERT_FALSE(a.ok());
+  EXPECT_EQ(a.error().source, "/nonexistent.avi");
+  const std::string garbage =
+      (fs::temp_directory_path() / "topocover_garbage.avi").string();
+  {
+    std::ofstream out(garbage);
+    out << "not a video at all";
+  }
+  Result<TrackVideoResult> b = TrackVideo(garbage, nullptr, o);
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.error().source, garbage);
+  Result<TrackVideoResult> c = TrackVideo(garbage, nullptr, TrackVideoOptions{});
+  ASSERT_FALSE(c.ok());  // no radius and no calibration
+}
+
+}  // namespace
+}  // namespace topocover
