@@ -99,12 +99,6 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
   p.frame = index;
   p.t_s = t_s;
   p.u_px = p.v_px = std::nan("");
-  if (frame.channels() == 3) {
-    cv::cvtColor(frame, grey_, cv::COLOR_BGR2GRAY);
-  } else {
-    grey_ = frame;
-  }
-  cv::absdiff(grey_, background_, diff_);
   // Prediction: constant velocity over the last two tracked frames.
   std::optional<Point2d> predicted;
   if (!recent_.empty()) {
@@ -125,18 +119,40 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
   h.radius_tolerance_px = std::max(1.0, 0.15 * h.radius_px);
   h.edge_threshold = options_.edge_threshold;
   h.min_confidence = options_.min_confidence;
-  cv::Rect window;
+  // Only the part of the frame around the prediction is converted and compared
+  // with the background (the whole frame at the start and after a loss).
+  const cv::Rect full(0, 0, frame.cols, frame.rows);
+  cv::Rect roi = full, window;
   if (predicted) {
     const int half = static_cast<int>(std::ceil(options_.window_radii * h.radius_px));
     window = cv::Rect(static_cast<int>(predicted->x) - half,
                       static_cast<int>(predicted->y) - half, 2 * half + 1, 2 * half + 1);
+    const int pad = static_cast<int>(std::ceil(2.0 * h.radius_px)) + 4;
+    roi = cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad,
+                   window.height + 2 * pad) &
+          full;
+    window -= roi.tl();
   }
+  if (roi.area() == 0) {
+    recent_.clear();
+    return p;
+  }
+  if (frame.channels() == 3) {
+    cv::cvtColor(frame(roi), grey_, cv::COLOR_BGR2GRAY);
+  } else {
+    grey_ = frame(roi);
+  }
+  cv::absdiff(grey_, background_(roi), diff_);
   std::optional<CircleDetection> d = DetectCircle(diff_, h, window);
+  if (d && !IsForegroundDisc(diff_, *d)) d.reset();
+  if (d) {
+    d->centre_px.x += roi.x;
+    d->centre_px.y += roi.y;
+  }
   if (d && predicted &&
       Distance(d->centre_px, *predicted) > options_.max_jump_radii * h.radius_px) {
     d.reset();
   }
-  if (d && !IsForegroundDisc(diff_, *d)) d.reset();
   if (!d) {
     recent_.clear();  // lost: search the whole frame next time
     return p;
