@@ -9,6 +9,8 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <unistd.h>
 
 #include <filesystem>
@@ -27,6 +29,7 @@ struct TrackArgs {
   std::string detector = "topocover";
   std::string truth;
   std::string out;
+  std::string overlay;
   double diameter_mm = 55.0;
   double radius_px = 0.0;
   double fps = 15.0;
@@ -80,6 +83,36 @@ int RunTrack(const TrackArgs& a) {
     return Fail("track", kExitFailure, s.error().ToString());
   if (Status s = WritePathTum(tum, r->points); !s)
     return Fail("track", kExitFailure, s.error().ToString());
+  if (!a.overlay.empty()) {
+    // The path over the background: tracked frames in green, with the detections'
+    // circles every second.
+    cv::Mat canvas =
+        a.background.empty() ? cv::Mat() : cv::imread(a.background, cv::IMREAD_COLOR);
+    if (canvas.empty()) {
+      cv::VideoCapture cap(a.video, cv::CAP_FFMPEG);
+      cap.read(canvas);
+    }
+    if (!canvas.empty()) {
+      const TrackPoint* prev = nullptr;
+      for (const TrackPoint& p : r->points) {
+        if (p.lost) {
+          prev = nullptr;
+          continue;
+        }
+        if (prev) {
+          cv::line(canvas, cv::Point2d(prev->u_px, prev->v_px),
+                   cv::Point2d(p.u_px, p.v_px), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
+        }
+        if (p.frame % std::max<long long>(1, std::lround(r->video_fps)) == 0) {
+          cv::circle(canvas, cv::Point2d(p.u_px, p.v_px), 3, cv::Scalar(0, 0, 255), 1,
+                     cv::LINE_AA);
+        }
+        prev = &p;
+      }
+      if (!cv::imwrite(a.overlay, canvas))
+        return Fail("track", kExitFailure, a.overlay + ": cannot write");
+    }
+  }
   nlohmann::json j;
   j["video"] = a.video;
   j["detector"] = a.detector;
@@ -176,6 +209,8 @@ Runner AddTrackCommand(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "Frame rate of an image sequence")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Folder for path.csv and path.tum")->required();
+  cmd->add_option("--overlay", a->overlay,
+                  "PNG with the tracked path drawn over the background");
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   auto r = std::make_shared<RenderArgs>();
   CLI::App* ren = app.add_subcommand(

@@ -59,6 +59,15 @@ class FrameSource {
     }
   }
   double fps() const { return fps_; }
+  // The time of the frame last read, from the container when it says, else from
+  // the frame rate.
+  double TimeOf(long long index) const {
+    if (files_.empty()) {
+      const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
+      if (ms > 0 || (index == 0 && ms == 0)) return ms / 1000.0;
+    }
+    return index / fps_;
+  }
   long long total() const { return total_ > 0 ? total_ : 0; }
 
  private:
@@ -149,7 +158,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm) : 10.0;
   }
   for (long long k = 0; source->Read(&frame); ++k) {
-    const double t = k / r.video_fps;
+    const double t = source->TimeOf(k);
     TrackPoint p;
     if (o.detector == Detector::kTopocover) {
       p = tracker.Process(frame, k, t);
