@@ -2,6 +2,7 @@
 // video, and synthetic videos with ground truth to test it on.
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
+#include "topocover/gridworld/environment_format.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
 
@@ -154,7 +155,8 @@ int RunTrack(const TrackArgs& a) {
 }
 
 struct RenderArgs {
-  std::string truth, floor, background, out;
+  std::string truth, floor, background, out, arena, camera;
+  int distractors = 0;
   double fps = 15.0, occlusion_start = 0.0, occlusion = 0.0, noise = 2.0, flicker = 0.03;
   std::uint64_t seed = 1;
 };
@@ -164,9 +166,40 @@ int RunRender(const RenderArgs& a) {
   if (!truth) return Fail("render", kExitBadInput, truth.error().ToString());
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
   if (!floor) return Fail("render", kExitBadInput, floor.error().ToString());
+  if (!a.camera.empty()) {
+    // Intrinsics from a chessboard calibration replace the floor file's.
+    Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
+    if (!c) return Fail("render", kExitBadInput, c.error().ToString());
+    floor->camera = *c;
+  }
   cv::Mat background = cv::imread(a.background, cv::IMREAD_COLOR);
-  if (background.empty())
+  if (background.empty()) {
     return Fail("render", kExitBadInput, a.background + ": cannot read the background");
+  }
+  std::vector<FloorDisc> discs;
+  std::vector<FloorWall> walls;
+  if (!a.arena.empty()) {
+    // The arena's obstacles, in mm, moved to the floor frame by its origin.
+    Result<Environment> env = LoadEnvironmentFile(a.arena);
+    if (!env) return Fail("render", kExitBadInput, env.error().ToString());
+    if (env->unit != LengthUnit::kMillimetres) {
+      return Fail("render", kExitBadInput, a.arena + ": an arena needs 'units mm'");
+    }
+    const Point2d o = env->origin.value_or(Point2d{0, 0});
+    for (const Shape& shape : env->shapes) {
+      if (const auto* l = std::get_if<LineShape>(&shape)) {
+        walls.push_back({{o.x + l->x0, o.y + l->y0}, {o.x + l->x1, o.y + l->y1}});
+      } else {
+        const auto& c = std::get<CircleShape>(shape);
+        discs.push_back({{o.x + c.cx, o.y + c.cy}, c.r});
+      }
+    }
+  }
+  DrawFloorShapes(&background, *floor, discs, walls, 70);
+  if (a.distractors > 0) {
+    DrawFloorShapes(&background, *floor,
+                    RandomDistractors(a.distractors, 55.0, 350.0, a.seed + 1), {}, 110);
+  }
   RenderOptions o;
   o.fps = a.fps;
   o.occlusion_start_s = a.occlusion_start;
@@ -220,6 +253,15 @@ Runner AddTrackCommand(CLI::App& app) {
   ren->add_option("--floor", r->floor, "floor.yml (camera and floor)")->required();
   ren->add_option("--background", r->background, "Background image of the arena")
       ->required();
+  ren->add_option("--arena", r->arena,
+                  "Arena environment (units mm, origin X Y): obstacles drawn");
+  ren->add_option("--camera", r->camera,
+                  "Intrinsics (OpenCV YAML) replacing the floor file's");
+  ren->add_option(
+         "--distractors", r->distractors,
+         "Static robot-sized grey discs on the floor (within 350 mm of the origin)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
   ren->add_option("--fps", r->fps, "Frame rate")->capture_default_str();
   ren->add_option("--occlusion-start", r->occlusion_start, "Occlusion start, s")
       ->capture_default_str();

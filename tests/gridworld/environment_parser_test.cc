@@ -102,6 +102,9 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"line 0 0 1 1\nsize 10 10\n", 2, 1, "before shapes"},
         ErrorCase{"size 10 10\nunits mm\n", 2, 1, "before every other statement"},
         ErrorCase{"units inches\n", 1, 7, "expected 'mm' or 'cells'"},
+        ErrorCase{"origin 5\n", 1, 9, "takes 2 arguments"},
+        ErrorCase{"origin 5 x\n", 1, 10, "expected a number for Y"},
+        ErrorCase{"origin 1 2\norigin 3 4\n", 2, 1, "'origin' given twice"},
         ErrorCase{"units mm\ncircle 1 1 1\n", 1, 1, "needs a 'size W H'"},
         ErrorCase{"  \tline 1 2 3 4 # ok\n   bogus\n", 2, 4, "unknown keyword"}));
 

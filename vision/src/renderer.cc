@@ -60,6 +60,60 @@ Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& trut
   return out ? OkStatus() : Status(Error{"write failed", path});
 }
 
+void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
+                     const std::vector<FloorDisc>& discs,
+                     const std::vector<FloorWall>& walls, int grey, double wall_mm) {
+  auto project = [&](const std::vector<Point2d>& pts) {
+    std::vector<cv::Point> out;
+    for (const Point2d& p : pts) {
+      const Point2d px = FloorToImage(floor, p);
+      out.emplace_back(cvRound(px.x), cvRound(px.y));
+    }
+    return out;
+  };
+  std::vector<std::vector<cv::Point>> polys;
+  for (const FloorDisc& d : discs) {
+    std::vector<Point2d> ring;
+    for (int k = 0; k < 72; ++k) {
+      const double a = 2 * std::numbers::pi * k / 72;
+      ring.push_back({d.centre_mm.x + d.radius_mm * std::cos(a),
+                      d.centre_mm.y + d.radius_mm * std::sin(a)});
+    }
+    polys.push_back(project(ring));
+  }
+  for (const FloorWall& w : walls) {
+    const double dx = w.b_mm.x - w.a_mm.x, dy = w.b_mm.y - w.a_mm.y,
+                 len = std::hypot(dx, dy);
+    if (len <= 0) continue;
+    const double nx = -dy / len * wall_mm / 2, ny = dx / len * wall_mm / 2;
+    std::vector<Point2d> quad;
+    const int steps = std::max(1, static_cast<int>(len / 10));
+    for (int k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      quad.push_back({w.a_mm.x + t * dx + nx, w.a_mm.y + t * dy + ny});
+    }
+    for (int k = steps; k >= 0; --k) {
+      const double t = static_cast<double>(k) / steps;
+      quad.push_back({w.a_mm.x + t * dx - nx, w.a_mm.y + t * dy - ny});
+    }
+    polys.push_back(project(quad));
+  }
+  if (!polys.empty())
+    cv::fillPoly(*background, polys, cv::Scalar::all(grey), cv::LINE_AA);
+}
+
+std::vector<FloorDisc> RandomDistractors(int count, double robot_diameter_mm,
+                                         double radius_mm, std::uint64_t seed) {
+  cv::RNG rng(seed);
+  std::vector<FloorDisc> out;
+  for (int k = 0; k < count; ++k) {
+    const double r = radius_mm * std::sqrt(rng.uniform(0.0, 1.0));
+    const double a = rng.uniform(0.0, 2 * std::numbers::pi);
+    out.push_back({{r * std::cos(a), r * std::sin(a)}, 0.5 * robot_diameter_mm});
+  }
+  return out;
+}
+
 Status WriteTruthPixelsCsv(const std::string& path,
                            const std::vector<TruthPixel>& truth) {
   std::ofstream out(path);

@@ -106,9 +106,10 @@ class Parser {
     if (keyword == "line") return ParseShapeLine(line, tokens);
     if (keyword == "circle") return ParseCircle(line, tokens);
     if (keyword == "start") return ParseStart(line, tokens);
+    if (keyword == "origin") return ParseOrigin(line, tokens);
     return Fail(line, tokens[0].column,
                 "unknown keyword '" + std::string(keyword) +
-                    "' (expected size, line, circle, start or units)");
+                    "' (expected size, line, circle, start, origin or units)");
   }
 
   std::optional<Error> ParseUnits(int line, const std::vector<Token>& t) {
@@ -225,7 +226,24 @@ class Parser {
     return std::nullopt;
   }
 
+  std::optional<Error> ParseOrigin(int line, const std::vector<Token>& t) {
+    ++statements_;
+    if (auto e = Arity(line, t, 2, "origin X Y")) return e;
+    if (origin_line_ != 0) {
+      return Fail(
+          line, t[0].column,
+          "'origin' given twice (first on line " + std::to_string(origin_line_) + ")");
+    }
+    Point2d o;
+    if (auto e = Number(line, t[1], "X", &o.x)) return e;
+    if (auto e = Number(line, t[2], "Y", &o.y)) return e;
+    env_.origin = o;
+    origin_line_ = line;
+    return std::nullopt;
+  }
+
   Environment env_;
+  int origin_line_ = 0;
   int units_line_ = 0;
   int statements_ = 0;
 };

@@ -25,6 +25,7 @@ std::string WriteEnvironment(const Environment& env) {
   std::string out = "# topocover environment (docs/environment-format.md)\n";
   if (env.unit == LengthUnit::kMillimetres) out += "units mm\n";
   out += "size " + Num(env.width) + " " + Num(env.height) + "\n";
+  if (env.origin) out += "origin " + Num(env.origin->x) + " " + Num(env.origin->y) + "\n";
   for (const Shape& shape : env.shapes) {
     std::visit(Overloaded{
                    [&](const LineShape& l) {

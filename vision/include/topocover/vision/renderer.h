@@ -43,6 +43,26 @@ struct RenderOptions {
   bool IsValid(std::string* error) const;
 };
 
+// Static things on the floor, drawn into the background before rendering (so the
+// tracker's background model contains them): discs (a centre and a radius, mm) and
+// wall segments (mm, drawn `wall_mm` thick).
+struct FloorDisc {
+  Point2d centre_mm;
+  double radius_mm = 0;
+};
+struct FloorWall {
+  Point2d a_mm, b_mm;
+};
+void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
+                     const std::vector<FloorDisc>& discs,
+                     const std::vector<FloorWall>& walls, int grey,
+                     double wall_mm = 10.0);
+
+// `count` discs of the robot's size at seeded random places within `radius_mm` of
+// the floor origin: distractors a tracker must not lock onto.
+std::vector<FloorDisc> RandomDistractors(int count, double robot_diameter_mm,
+                                         double radius_mm, std::uint64_t seed);
+
 struct TruthPixel {
   long long frame = 0;
   double t_s = 0, u_px = 0, v_px = 0;

@@ -44,6 +44,9 @@ struct Environment {
   // The start, if given; otherwise the southernmost, then westernmost, cell the
   // robot may stand on, facing north.
   std::optional<StartSpec> start;
+  // `origin X Y`: the floor coordinates (in the environment's unit) of the grid's
+  // south-west corner, which put an arena file and a floor calibration in one frame.
+  std::optional<Point2d> origin;
 
   // Where statements came from, for errors found after parsing (a start cell the
   // robot may not stand on). Not part of equality.
@@ -53,7 +56,7 @@ struct Environment {
 
   friend bool operator==(const Environment& a, const Environment& b) {
     return a.unit == b.unit && a.width == b.width && a.height == b.height &&
-           a.shapes == b.shapes && a.start == b.start;
+           a.shapes == b.shapes && a.start == b.start && a.origin == b.origin;
   }
 };
 
