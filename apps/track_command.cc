@@ -31,6 +31,8 @@ struct TrackArgs {
   std::string truth;
   std::string out;
   std::string overlay;
+  std::string camera;
+  int smooth = 1;
   double diameter_mm = 55.0;
   double radius_px = 0.0;
   double fps = 15.0;
@@ -49,7 +51,15 @@ int RunTrack(const TrackArgs& a) {
     if (!f) return Fail("track", kExitBadInput, f.error().ToString());
     floor = *f;
   }
+  if (!a.camera.empty()) {
+    if (!floor)
+      return Fail("track", kExitBadInput, "--camera needs --floor (the camera's pose)");
+    Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
+    if (!c) return Fail("track", kExitBadInput, c.error().ToString());
+    floor->camera = *c;
+  }
   TrackVideoOptions o;
+  o.smoothing_frames = a.smooth;
   o.tracker.robot_diameter_mm = a.diameter_mm;
   o.tracker.radius_px = a.radius_px;
   o.detector = a.detector == "opencv" ? Detector::kOpenCv : Detector::kTopocover;
@@ -242,6 +252,11 @@ Runner AddTrackCommand(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "Frame rate of an image sequence")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Folder for path.csv and path.tum")->required();
+  cmd->add_option("--camera", a->camera,
+                  "Intrinsics (OpenCV YAML) replacing the floor file's");
+  cmd->add_option("--smooth", a->smooth,
+                  "Moving average over N tracked frames (odd; 1 = none)")
+      ->capture_default_str();
   cmd->add_option("--overlay", a->overlay,
                   "PNG with the tracked path drawn over the background");
   cmd->add_flag("--json", a->json, "Print a JSON summary");

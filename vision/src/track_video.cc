@@ -93,6 +93,10 @@ bool TrackVideoOptions::IsValid(std::string* error) const {
     if (error) *error = "background samples must be 3 to 1000";
     return false;
   }
+  if (smoothing_frames < 1 || smoothing_frames % 2 == 0 || smoothing_frames > 101) {
+    if (error) *error = "smoothing must be an odd number of frames from 1 to 101";
+    return false;
+  }
   if (!(sequence_fps > 0)) {
     if (error) *error = "--fps must be positive";
     return false;
@@ -197,6 +201,34 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     r.damage = "the video ended at frame " + std::to_string(r.frames) + " of " +
                std::to_string(source->total()) +
                " (truncated or damaged); the path up to there is kept";
+  }
+  if (o.smoothing_frames > 1) {
+    // Centred moving average within each run of consecutive tracked frames.
+    const int half = o.smoothing_frames / 2;
+    std::vector<TrackPoint> raw = r.points;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+      if (raw[k].lost) continue;
+      double su = 0, sv = 0, sx = 0, sy = 0;
+      int n = 0, nf = 0;
+      for (long j = static_cast<long>(k) - half; j <= static_cast<long>(k) + half; ++j) {
+        if (j < 0 || j >= static_cast<long>(raw.size()) || raw[j].lost) continue;
+        bool contiguous = true;  // no loss between k and j
+        for (long m = std::min<long>(j, k); m <= std::max<long>(j, k); ++m)
+          contiguous = contiguous && !raw[m].lost;
+        if (!contiguous) continue;
+        su += raw[j].u_px;
+        sv += raw[j].v_px;
+        ++n;
+        if (raw[j].floor_mm) {
+          sx += raw[j].floor_mm->x;
+          sy += raw[j].floor_mm->y;
+          ++nf;
+        }
+      }
+      r.points[k].u_px = su / n;
+      r.points[k].v_px = sv / n;
+      if (nf == n && nf > 0) r.points[k].floor_mm = Point2d{sx / nf, sy / nf};
+    }
   }
   const TrackPoint* prev = nullptr;
   double mm = 0;

@@ -26,6 +26,10 @@ struct TrackVideoOptions {
   int background_samples = 25;
   // Frame rate of an image sequence (a path with '*'); video files give their own.
   double sequence_fps = 15.0;
+  // Path smoothing: a centred moving average over this many tracked frames (odd;
+  // 1 = none), within runs of consecutive tracked frames; applied to the path
+  // lengths and the positions written.
+  int smoothing_frames = 1;
   // Called about every 0.25 s with (frames done, frames in total or 0, seconds).
   std::function<void(long long, long long, double)> progress;
 
