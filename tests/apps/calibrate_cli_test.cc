@@ -1,7 +1,7 @@
 // `topocover calibrate` end to end.
+#include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -12,24 +12,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
-
-CliRun Topocover(const std::string& args, bool merge_stderr = true) {
-  const std::string command = std::string(TOPOCOVER_BINARY) + " " + args +
-                              (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    run.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using topocover::testing::CliRun;
+using topocover::testing::Topocover;
 
 const std::string kArena = std::string(TOPOCOVER_DATASETS_DIR) + "/overhead-arena";
 const std::string kLeft = "'/usr/share/doc/opencv-doc/examples/data/left*.jpg'";

@@ -1,7 +1,7 @@
 // `topocover sim` end to end: the binary is run as a user would run it.
+#include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -13,23 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr
-};
-
-CliRun Topocover(const std::string& args) {
-  const std::string command = std::string(TOPOCOVER_BINARY) + " " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    run.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using topocover::testing::CliRun;
+using topocover::testing::Topocover;
 
 std::string Dataset(const std::string& rel) {
   return (fs::path(TOPOCOVER_DATASETS_DIR) / rel).string();
