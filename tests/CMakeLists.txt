@@ -59,3 +59,4 @@ topocover_add_test(apps/calibrate_cli apps/calibrate_cli_test.cc LIBS nlohmann_j
 topocover_add_test(vision/circle_hough vision/circle_hough_test.cc LIBS topocover_vision)
 topocover_add_test(vision/track_video vision/track_video_test.cc LIBS topocover_vision)
 topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khepera)
+topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)

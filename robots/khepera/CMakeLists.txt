@@ -1,5 +1,6 @@
 # The Khepera: its serial protocol (pure functions), the pty emulator. Uses core.
 topocover_add_library(topocover_khepera SOURCES
   src/protocol.cc
+  src/khepera_model.cc
 )
 target_link_libraries(topocover_khepera PUBLIC topocover_core)
