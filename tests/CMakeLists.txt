@@ -60,3 +60,4 @@ topocover_add_test(vision/circle_hough vision/circle_hough_test.cc LIBS topocove
 topocover_add_test(vision/track_video vision/track_video_test.cc LIBS topocover_vision)
 topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)
+topocover_add_test(khepera/emulator khepera/emulator_test.cc LIBS topocover_khepera)

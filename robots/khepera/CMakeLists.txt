@@ -2,5 +2,8 @@
 topocover_add_library(topocover_khepera SOURCES
   src/protocol.cc
   src/khepera_model.cc
+  src/emulator.cc
 )
 target_link_libraries(topocover_khepera PUBLIC topocover_core)
+find_package(Threads REQUIRED)
+target_link_libraries(topocover_khepera PUBLIC Threads::Threads)

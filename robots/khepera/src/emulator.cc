@@ -1,0 +1,154 @@
+#include "topocover/khepera/emulator.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+
+namespace topocover::khepera {
+
+bool EmulatorOptions::IsValid(std::string* error) const {
+  for (int b : {9600, 19200, 38400, 57600, 115200}) {
+    if (baud == b) {
+      if (!(speedup > 0 && speedup <= 1000)) {
+        if (error) *error = "--speedup must be in (0, 1000]";
+        return false;
+      }
+      return true;
+    }
+  }
+  if (error) *error = "--baud must be 9600, 19200, 38400, 57600 or 115200";
+  return false;
+}
+
+Emulator::Emulator(KheperaModel model, const EmulatorOptions& options)
+    : model_(std::move(model)), options_(options) {}
+
+Result<std::unique_ptr<Emulator>> Emulator::Open(KheperaModel model,
+                                                 const EmulatorOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) return Error{why, "emulator"};
+  std::unique_ptr<Emulator> e(new Emulator(std::move(model), options));
+  e->master_ = posix_openpt(O_RDWR | O_NOCTTY);
+  if (e->master_ < 0 || grantpt(e->master_) != 0 || unlockpt(e->master_) != 0) {
+    return Error{std::string("cannot open a pseudo-terminal: ") + std::strerror(errno),
+                 "emulator"};
+  }
+  char name[128];
+  if (ptsname_r(e->master_, name, sizeof name) != 0) {
+    return Error{"cannot name the pseudo-terminal", "emulator"};
+  }
+  e->slave_path_ = name;
+  // Raw on both ends; the spare slave descriptor keeps reads of the master from
+  // failing (EIO) while no client has the port open.
+  e->spare_slave_ = open(name, O_RDWR | O_NOCTTY);
+  for (int fd : {e->master_, e->spare_slave_}) {
+    termios t{};
+    if (tcgetattr(fd, &t) == 0) {
+      cfmakeraw(&t);
+      tcsetattr(fd, TCSANOW, &t);
+    }
+  }
+  if (!options.link.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(options.link, ec);
+    std::filesystem::create_symlink(e->slave_path_, options.link, ec);
+    if (ec) return Error{"cannot create the link: " + ec.message(), options.link};
+  }
+  return e;
+}
+
+Emulator::~Emulator() {
+  Stop();
+  if (spare_slave_ >= 0) close(spare_slave_);
+  if (master_ >= 0) close(master_);
+  if (!options_.link.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(options_.link, ec);
+  }
+}
+
+void Emulator::Start() {
+  running_ = true;
+  thread_ = std::thread([this] { Loop(); });
+}
+
+void Emulator::Stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void Emulator::Loop() {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const double tick_wall_s = 0.01 / options_.speedup;
+  const double byte_wall_s = 11.0 / options_.baud / options_.speedup;
+  std::ofstream truth;
+  if (!options_.truth_path.empty()) {
+    truth.open(options_.truth_path);
+    truth << "t_s,x_mm,y_mm,theta_rad\n";
+  }
+  std::string line;
+  struct Pending {
+    double due_s;
+    std::string bytes;
+  };
+  std::deque<Pending> out;
+  long long ticks = 0;
+  double busy_until = 0;  // the serial line is busy sending until then
+  while (running_) {
+    const double now = std::chrono::duration<double>(Clock::now() - start).count();
+    // World time follows wall time.
+    while ((ticks + 1) * tick_wall_s <= now) {
+      model_.Tick();
+      ++ticks;
+      if (truth) {
+        const Pose2d p = model_.pose();
+        truth << model_.time_s() << ',' << p.x << ',' << p.y << ',' << p.theta << '\n';
+      }
+    }
+    while (!out.empty() && out.front().due_s <= now) {
+      const std::string& b = out.front().bytes;
+      ssize_t written = write(master_, b.data(), b.size());
+      (void)written;
+      out.pop_front();
+    }
+    pollfd p{master_, POLLIN, 0};
+    const double next =
+        std::min(out.empty() ? 1e9 : out.front().due_s, (ticks + 1) * tick_wall_s);
+    const int wait_ms = std::clamp(static_cast<int>((next - now) * 1000), 0, 5);
+    if (poll(&p, 1, wait_ms) > 0 && (p.revents & POLLIN)) {
+      char buf[256];
+      const ssize_t n = read(master_, buf, sizeof buf);
+      for (ssize_t k = 0; k < n; ++k) {
+        const char c = buf[k];
+        if (c == '\r' || c == '\n') {
+          if (line.empty()) continue;  // the LF of a CR LF
+          const std::string reply = model_.Handle(line + "\r");
+          ++commands_;
+          const double arrival =
+              std::chrono::duration<double>(Clock::now() - start).count();
+          // Receiving the command took its bytes' time already; the reply goes out
+          // when the line is free, byte by byte.
+          const double begin = std::max(arrival, busy_until);
+          busy_until = begin + byte_wall_s * static_cast<double>(reply.size());
+          out.push_back({busy_until, reply});
+          line.clear();
+        } else if (line.size() < 256) {
+          line += c;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace topocover::khepera
