@@ -17,6 +17,7 @@ using Runner = std::function<int()>;
 Runner AddSimCommand(CLI::App& app);
 Runner AddCompareCommand(CLI::App& app);
 Runner AddCalibrateCommand(CLI::App& app);
+Runner AddEmulateCommand(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);
 // Registered by AddCalibrateCommand on the calibrate subcommand.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner compare = topocover::cli::AddCompareCommand(app);
   const topocover::cli::Runner calibrate = topocover::cli::AddCalibrateCommand(app);
   const topocover::cli::Runner track_or_render = topocover::cli::AddTrackCommand(app);
+  const topocover::cli::Runner emulate = topocover::cli::AddEmulateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,5 +32,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("calibrate")) return calibrate();
   if (app.got_subcommand("track") || app.got_subcommand("render"))
     return track_or_render();
+  if (app.got_subcommand("emulate")) return emulate();
   return topocover::cli::kExitBadInput;
 }

@@ -1,0 +1,131 @@
+// topocover emulate: a Khepera behind a pseudo-terminal, in an arena.
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/khepera/emulator.h"
+
+#include "cli.h"
+#include <fmt/core.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+namespace topocover::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+// The embedded arena: 600 x 600 mm with a box and a cylinder.
+constexpr const char* kDefaultArena = R"(# topocover's embedded Khepera arena (mm)
+units mm
+size 600 600
+line 150 380 260 380
+line 260 380 260 450
+line 260 450 150 450
+line 150 450 150 380
+circle 420 200 40
+start 60 60 N
+)";
+
+struct EmulateArgs {
+  std::string arena;
+  std::string link;
+  std::string truth;
+  int baud = 9600;
+  double speedup = 1.0;
+  std::uint64_t seed = 1;
+  double duration_s = 0;  // 0: until a signal
+};
+
+Result<khepera::KheperaWorld> WorldFrom(const Environment& env, Pose2d* start) {
+  if (env.unit != LengthUnit::kMillimetres) {
+    return Error{"a Khepera arena needs 'units mm'", env.source, 1};
+  }
+  khepera::KheperaWorld w;
+  const double W = env.width, H = env.height;
+  w.walls = {{{0, 0}, {W, 0}}, {{W, 0}, {W, H}}, {{W, H}, {0, H}}, {{0, H}, {0, 0}}};
+  for (const Shape& s : env.shapes) {
+    if (const auto* l = std::get_if<LineShape>(&s)) {
+      w.walls.push_back({{l->x0, l->y0}, {l->x1, l->y1}});
+    } else {
+      const auto& c = std::get<CircleShape>(s);
+      w.discs.push_back({{c.cx, c.cy}, c.r});
+    }
+  }
+  *start = env.start
+               ? Pose2d{env.start->x, env.start->y, HeadingAngle(env.start->heading)}
+               : Pose2d{60, 60, HeadingAngle(Heading::kNorth)};
+  return w;
+}
+
+int RunEmulate(const EmulateArgs& a) {
+  Result<Environment> env = a.arena.empty()
+                                ? ParseEnvironment(kDefaultArena, "embedded:arena")
+                                : LoadEnvironmentFile(a.arena);
+  if (!env) {
+    std::cerr << "topocover emulate: " << env.error().ToString() << "\n";
+    return kExitBadInput;
+  }
+  Pose2d start;
+  Result<khepera::KheperaWorld> world = WorldFrom(*env, &start);
+  if (!world) {
+    std::cerr << "topocover emulate: " << world.error().ToString() << "\n";
+    return kExitBadInput;
+  }
+  khepera::KheperaModelOptions mo;
+  mo.seed = a.seed;
+  khepera::EmulatorOptions eo;
+  eo.baud = a.baud;
+  eo.speedup = a.speedup;
+  eo.link = a.link;
+  eo.truth_path = a.truth;
+  auto e =
+      khepera::Emulator::Open(khepera::KheperaModel(std::move(*world), start, mo), eo);
+  if (!e) {
+    std::cerr << "topocover emulate: " << e.error().ToString() << "\n";
+    return kExitBadInput;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  (*e)->Start();
+  fmt::print("{}\n", (*e)->slave_path());
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!g_stop) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (a.duration_s > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+            a.duration_s) {
+      break;
+    }
+  }
+  (*e)->Stop();
+  std::cerr << "topocover emulate: " << (*e)->commands_handled() << " commands handled\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner AddEmulateCommand(CLI::App& app) {
+  auto a = std::make_shared<EmulateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "emulate", "A Khepera behind a pseudo-terminal; prints its path");
+  cmd->add_option("--arena", a->arena,
+                  "Arena environment (units mm); default: embedded 600 x 600 mm");
+  cmd->add_option("--link", a->link, "A stable symlink to the pty");
+  cmd->add_option("--baud", a->baud, "Baud rate (latency)")->capture_default_str();
+  cmd->add_option("--speedup", a->speedup, "Run the world N times faster")
+      ->capture_default_str();
+  cmd->add_option("--truth", a->truth,
+                  "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad)");
+  cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
+  cmd->add_option("--duration", a->duration_s,
+                  "Stop after this many wall-clock seconds (0: on a signal)")
+      ->capture_default_str();
+  return [a]() { return RunEmulate(*a); };
+}
+
+}  // namespace topocover::cli
