@@ -61,3 +61,4 @@ topocover_add_test(vision/track_video vision/track_video_test.cc LIBS topocover_
 topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/emulator khepera/emulator_test.cc LIBS topocover_khepera)
+topocover_add_test(khepera/serial_transport khepera/serial_transport_test.cc LIBS topocover_khepera)

@@ -3,7 +3,9 @@ topocover_add_library(topocover_khepera SOURCES
   src/protocol.cc
   src/khepera_model.cc
   src/emulator.cc
+  src/serial_transport.cc
 )
 target_link_libraries(topocover_khepera PUBLIC topocover_core)
 find_package(Threads REQUIRED)
 target_link_libraries(topocover_khepera PUBLIC Threads::Threads)
+target_link_libraries(topocover_khepera PRIVATE Boost::headers)

@@ -1,0 +1,175 @@
+// The serial transport against a scripted peer on a pty, and against the emulator.
+#include "topocover/khepera/serial_transport.h"
+
+#include "topocover/khepera/emulator.h"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <functional>
+#include <numbers>
+#include <thread>
+
+namespace topocover::khepera {
+namespace {
+
+// A pty whose master end a test thread scripts: it reads what the client sent and
+// answers as told.
+class ScriptedPeer {
+ public:
+  ScriptedPeer() {
+    master_ = posix_openpt(O_RDWR | O_NOCTTY);
+    grantpt(master_);
+    unlockpt(master_);
+    char name[128];
+    ptsname_r(master_, name, sizeof name);
+    slave_ = name;
+    termios t{};
+    tcgetattr(master_, &t);
+    cfmakeraw(&t);
+    tcsetattr(master_, TCSANOW, &t);
+  }
+  ~ScriptedPeer() {
+    if (thread_.joinable()) thread_.join();
+    if (master_ >= 0) close(master_);
+  }
+  const std::string& slave() const { return slave_; }
+  // Reads one command line from the client (up to CR), within 2 s.
+  std::string ReadCommand() {
+    std::string line;
+    for (int k = 0; k < 400; ++k) {
+      pollfd p{master_, POLLIN, 0};
+      if (poll(&p, 1, 5) <= 0) continue;
+      char c;
+      if (read(master_, &c, 1) != 1) continue;
+      line += c;
+      if (c == '\r') return line;
+    }
+    return line;
+  }
+  void Write(const std::string& s) { (void)!write(master_, s.data(), s.size()); }
+  void CloseMaster() {
+    close(master_);
+    master_ = -1;
+  }
+  void Join() {
+    if (thread_.joinable()) thread_.join();
+  }
+  void Run(std::function<void(ScriptedPeer&)> script) {
+    thread_ = std::thread([this, script] { script(*this); });
+  }
+
+ private:
+  int master_ = -1;
+  std::string slave_;
+  std::thread thread_;
+};
+
+SerialOptions Fast() {
+  SerialOptions o;
+  o.timeout_s = 0.2;
+  o.retries = 2;
+  return o;
+}
+
+TEST(SerialTransport, SendsTheExactBytesAndReturnsTheReply) {
+  ScriptedPeer peer;
+  std::string received;
+  peer.Run([&](ScriptedPeer& p) {
+    received = p.ReadCommand();
+    p.Write("d\r\n");
+  });
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok()) << t.error().ToString();
+  Result<std::string> r = (*t)->Exchange("D,5,-5\r");
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(*r, "d");
+  peer.Join();
+  EXPECT_EQ(received, "D,5,-5\r");
+}
+
+TEST(SerialTransport, ResynchronisesAfterGarbage) {
+  ScriptedPeer peer;
+  peer.Run([](ScriptedPeer& p) {
+    p.ReadCommand();
+    p.Write("\x01\xff garbage\r\nd\r\nh,12,34\r\n");  // noise and a stale reply first
+  });
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok());
+  Result<std::string> r = (*t)->Exchange("H\r");
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(*r, "h,12,34");
+  EXPECT_EQ((*t)->stats().dropped_lines, 2);
+}
+
+TEST(SerialTransport, RetriesAfterATimeoutThenSucceeds) {
+  ScriptedPeer peer;
+  peer.Run([](ScriptedPeer& p) {
+    p.ReadCommand();  // the first attempt gets no answer
+    p.ReadCommand();  // the retry does
+    p.Write("n,1,2,3,4,5,6,7,8\r\n");
+  });
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok());
+  Result<std::string> r = (*t)->Exchange("N\r");
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ((*t)->stats().timeouts, 1);
+  EXPECT_EQ((*t)->stats().retries, 1);
+}
+
+TEST(SerialTransport, GivesUpAfterBoundedRetries) {
+  ScriptedPeer peer;
+  peer.Run([](ScriptedPeer& p) {
+    for (int k = 0; k < 3; ++k) p.ReadCommand();
+  });
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok());
+  const auto t0 = std::chrono::steady_clock::now();
+  Result<std::string> r = (*t)->Exchange("B\r");
+  const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("after 3 attempts"), std::string::npos);
+  EXPECT_LT(s, 1.5);  // 3 x 0.2 s, not a hang
+}
+
+TEST(SerialTransport, ADisconnectIsAnError) {
+  ScriptedPeer peer;
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok());
+  peer.CloseMaster();
+  Result<std::string> r = (*t)->Exchange("B\r");
+  ASSERT_FALSE(r.ok());
+}
+
+TEST(SerialTransport, TalksToTheEmulator) {
+  KheperaWorld w;
+  w.walls = {{{0, 0}, {600, 0}},
+             {{600, 0}, {600, 600}},
+             {{600, 600}, {0, 600}},
+             {{0, 600}, {0, 0}}};
+  EmulatorOptions eo;
+  eo.speedup = 10;
+  auto e = Emulator::Open(KheperaModel(w, {300, 300, 0}), eo);
+  ASSERT_TRUE(e.ok());
+  (*e)->Start();
+  auto t = SerialTransport::Open((*e)->slave_path(), Fast());
+  ASSERT_TRUE(t.ok()) << t.error().ToString();
+  EXPECT_EQ(*(*t)->Exchange("B\r"), "b,5.02,5.01");
+  EXPECT_EQ(*(*t)->Exchange("G,0,0\r"), "g");
+  const Result<std::string> n = (*t)->Exchange("N\r");
+  ASSERT_TRUE(n.ok());
+  EXPECT_EQ(n->substr(0, 2), "n,");
+}
+
+TEST(SerialTransport, AMissingPortIsNamed) {
+  auto t = SerialTransport::Open("/dev/nonexistent-khepera", Fast());
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.error().source, "/dev/nonexistent-khepera");
+}
+
+}  // namespace
+}  // namespace topocover::khepera
