@@ -62,3 +62,4 @@ topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khep
 topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/emulator khepera/emulator_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/serial_transport khepera/serial_transport_test.cc LIBS topocover_khepera)
+topocover_add_test(khepera/khepera_robot khepera/khepera_robot_test.cc LIBS topocover_khepera)

@@ -4,8 +4,9 @@ topocover_add_library(topocover_khepera SOURCES
   src/khepera_model.cc
   src/emulator.cc
   src/serial_transport.cc
+  src/khepera_robot.cc
 )
-target_link_libraries(topocover_khepera PUBLIC topocover_core)
+target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_controller)
 find_package(Threads REQUIRED)
 target_link_libraries(topocover_khepera PUBLIC Threads::Threads)
 target_link_libraries(topocover_khepera PRIVATE Boost::headers)

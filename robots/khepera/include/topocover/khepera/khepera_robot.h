@@ -1,0 +1,74 @@
+// The robot interface on a Khepera over its serial link, in millimetres: infra-red
+// readings to obstacle distances through the response curve, encoders to odometry,
+// forward moves by the speed command with encoder feedback, 90 degree turns by the
+// position command while polling the motion controller's status.
+#pragma once
+
+#include "topocover/controller/robot.h"
+#include "topocover/core/error.h"
+#include "topocover/khepera/serial_transport.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace topocover::khepera {
+
+struct KheperaRobotOptions {
+  double mm_per_pulse = 0.08;
+  double wheel_base_mm = 52.7;
+  double body_diameter_mm = 55.0;
+  // Forward speed, pulses per 10 ms (8 mm/s per pulse per 10 ms).
+  int forward_speed = 5;
+  // A front reading at least this high means contact: the move stops as a bump.
+  int contact_reading = 1000;
+  // Readings at or below this are "nothing seen" (the ambient level).
+  int ambient_reading = 120;
+  // Each sensor's field: half width in degrees, and the farthest distance it
+  // reports from its own position (the response curve's range), mm.
+  double sensor_half_width_deg = 20.0;
+  double sensor_range_mm = 50.0;
+  // Give up a motion after this long without reaching its target, seconds.
+  double motion_timeout_s = 30.0;
+  bool IsValid(std::string* error) const;
+};
+
+class KheperaRobot final : public Robot {
+ public:
+  // `transport` must outlive the robot. Resets the encoders (G,0,0).
+  static Result<std::unique_ptr<KheperaRobot>> Connect(
+      SerialTransport* transport, const KheperaRobotOptions& options = {});
+
+  const RobotDescription& Description() const override { return description_; }
+  void Sense(std::vector<RangeReading>* readings) override;
+  Pose2d Odometry() const override { return pose_; }
+  MotionOutcome Forward(double distance_mm) override;
+  MotionOutcome TurnLeft() override;
+  MotionOutcome TurnRight() override;
+  bool LastMoveBumped() const override { return last_bumped_; }
+
+  // Stops the motors (D,0,0); safe to call at any time.
+  Status Stop();
+  // The last link failure, if any (the interface's calls cannot return one).
+  const std::optional<Error>& link_error() const { return link_error_; }
+  // Encoder path length so far (mean of the two wheels), mm.
+  double encoder_distance_mm() const { return encoder_distance_mm_; }
+  // Distance from a sensor's reading, mm from the sensor; nullopt at ambient.
+  static std::optional<double> ReadingToDistance(int reading, int ambient);
+
+ private:
+  KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o);
+  bool UpdateOdometry();
+  MotionOutcome Turn(int quarter_turns);
+
+  SerialTransport* transport_;
+  KheperaRobotOptions options_;
+  RobotDescription description_;
+  Pose2d pose_;
+  std::int64_t last_left_ = 0, last_right_ = 0;
+  double encoder_distance_mm_ = 0;
+  bool last_bumped_ = false;
+  std::optional<Error> link_error_;
+};
+
+}  // namespace topocover::khepera
