@@ -44,9 +44,7 @@ Result<khepera::KheperaWorld> WorldFrom(const Environment& env, Pose2d* start) {
   if (env.unit != LengthUnit::kMillimetres) {
     return Error{"a Khepera arena needs 'units mm'", env.source, 1};
   }
-  khepera::KheperaWorld w;
-  const double W = env.width, H = env.height;
-  w.walls = {{{0, 0}, {W, 0}}, {{W, 0}, {W, H}}, {{W, H}, {0, H}}, {{0, H}, {0, 0}}};
+  khepera::KheperaWorld w = khepera::BoxWorld(env.width, env.height);
   for (const Shape& s : env.shapes) {
     if (const auto* l = std::get_if<LineShape>(&s)) {
       w.walls.push_back({{l->x0, l->y0}, {l->x1, l->y1}});

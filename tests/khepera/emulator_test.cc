@@ -14,14 +14,7 @@
 namespace topocover::khepera {
 namespace {
 
-KheperaWorld Box() {
-  KheperaWorld w;
-  w.walls = {{{0, 0}, {600, 0}},
-             {{600, 0}, {600, 600}},
-             {{600, 600}, {0, 600}},
-             {{0, 600}, {0, 0}}};
-  return w;
-}
+KheperaWorld Box() { return BoxWorld(600, 600); }
 
 class Client {
  public:

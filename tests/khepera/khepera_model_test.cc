@@ -8,14 +8,7 @@ namespace topocover::khepera {
 namespace {
 
 // A 600 x 600 mm box.
-KheperaWorld Box() {
-  KheperaWorld w;
-  w.walls = {{{0, 0}, {600, 0}},
-             {{600, 0}, {600, 600}},
-             {{600, 600}, {0, 600}},
-             {{0, 600}, {0, 0}}};
-  return w;
-}
+KheperaWorld Box() { return BoxWorld(600, 600); }
 
 void Ticks(KheperaModel& m, int ticks) {
   for (int k = 0; k < ticks; ++k) m.Tick();

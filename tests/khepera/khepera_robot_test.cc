@@ -18,11 +18,7 @@ struct Rig {
 };
 
 Rig Connect(Pose2d start) {
-  KheperaWorld w;
-  w.walls = {{{0, 0}, {600, 0}},
-             {{600, 0}, {600, 600}},
-             {{600, 600}, {0, 600}},
-             {{0, 600}, {0, 0}}};
+  const KheperaWorld w = BoxWorld(600, 600);
   EmulatorOptions eo;
   eo.speedup = 20;
   eo.baud = 115200;

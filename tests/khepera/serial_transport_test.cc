@@ -146,11 +146,7 @@ TEST(SerialTransport, ADisconnectIsAnError) {
 }
 
 TEST(SerialTransport, TalksToTheEmulator) {
-  KheperaWorld w;
-  w.walls = {{{0, 0}, {600, 0}},
-             {{600, 0}, {600, 600}},
-             {{600, 600}, {0, 600}},
-             {{0, 600}, {0, 0}}};
+  const KheperaWorld w = BoxWorld(600, 600);
   EmulatorOptions eo;
   eo.speedup = 10;
   auto e = Emulator::Open(KheperaModel(w, {300, 300, 0}), eo);

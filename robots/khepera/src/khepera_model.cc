@@ -27,6 +27,12 @@ std::string Line(char letter, const std::vector<long>& values) {
 
 }  // namespace
 
+KheperaWorld BoxWorld(double w, double h) {
+  KheperaWorld world;
+  world.walls = {{{0, 0}, {w, 0}}, {{w, 0}, {w, h}}, {{w, h}, {0, h}}, {{0, h}, {0, 0}}};
+  return world;
+}
+
 bool KheperaModelOptions::IsValid(std::string* error) const {
   if (!(mm_per_pulse > 0) || !(wheel_base_mm > 0) || !(body_radius_mm > 0) ||
       !(ir_noise >= 0)) {

@@ -30,6 +30,10 @@ struct KheperaWorld {
   std::vector<Disc> discs;
 };
 
+// A rectangular arena of `width_mm` x `height_mm` with its south-west corner at the
+// origin: its four walls.
+KheperaWorld BoxWorld(double width_mm, double height_mm);
+
 struct KheperaModelOptions {
   double mm_per_pulse = 0.08;
   double wheel_base_mm = 52.7;
