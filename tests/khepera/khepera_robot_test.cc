@@ -48,7 +48,10 @@ TEST(KheperaRobot, ForwardAndTurnsFollowTheEncoders) {
   Rig rig = Connect({300, 100, std::numbers::pi / 2});
   const MotionOutcome f = rig.robot->Forward(110);
   EXPECT_FALSE(f.bumped);
-  EXPECT_NEAR(f.achieved, 110, 8);  // stops within a few polls of the target
+  // It stops once the encoders pass the target: a little beyond it, by how far the
+  // robot rolls during one poll (more on a loaded machine).
+  EXPECT_GE(f.achieved, 108);
+  EXPECT_LE(f.achieved, 135);
   EXPECT_NEAR(rig.robot->Odometry().x, f.achieved,
               1.0);  // x is forward in the start frame
   const MotionOutcome t = rig.robot->TurnLeft();

@@ -125,8 +125,10 @@ void Emulator::Loop() {
     pollfd p{master_, POLLIN, 0};
     const double next =
         std::min(out.empty() ? 1e9 : out.front().due_s, (ticks + 1) * tick_wall_s);
-    const int wait_ms = std::clamp(static_cast<int>((next - now) * 1000), 0, 5);
-    if (poll(&p, 1, wait_ms) > 0 && (p.revents & POLLIN)) {
+    // Sleep until the next tick or reply is due (at most 5 ms), to the microsecond.
+    const double wait_s = std::clamp(next - now, 50e-6, 5e-3);
+    timespec wait{0, static_cast<long>(wait_s * 1e9)};
+    if (ppoll(&p, 1, &wait, nullptr) > 0 && (p.revents & POLLIN)) {
       char buf[256];
       const ssize_t n = read(master_, buf, sizeof buf);
       for (ssize_t k = 0; k < n; ++k) {
