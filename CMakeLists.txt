@@ -42,6 +42,7 @@ add_subdirectory(robots/gridworld)
 add_subdirectory(robots/khepera)
 add_subdirectory(calibration)
 add_subdirectory(vision)
+add_subdirectory(evaluation)
 add_subdirectory(apps)
 
 if(TOPOCOVER_BUILD_TESTS)

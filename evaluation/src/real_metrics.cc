@@ -1,0 +1,119 @@
+#include "topocover/evaluation/real_metrics.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+namespace topocover {
+namespace {
+
+cv::Point ToPx(const RectifyOptions& r, const Point2d& p) {
+  const Point2d q = FloorToRectified(r, p);
+  return {cvRound(q.x), cvRound(q.y)};
+}
+
+}  // namespace
+
+Result<ArenaRaster> RasteriseArena(const Environment& arena, double mm_per_px,
+                                   double diameter_mm, double wall_mm) {
+  if (arena.unit != LengthUnit::kMillimetres) {
+    return Error{"an arena needs 'units mm'", arena.source, 1};
+  }
+  if (!(mm_per_px > 0 && mm_per_px <= 20))
+    return Error{"mm per pixel must be in (0, 20]", "--mm-per-px"};
+  const Point2d o = arena.origin.value_or(Point2d{0, 0});
+  ArenaRaster a;
+  a.raster.mm_per_px = mm_per_px;
+  a.raster.min_mm = o;
+  a.raster.max_mm = {o.x + arena.width, o.y + arena.height};
+  std::string why;
+  if (!a.raster.IsValid(&why)) return Error{why, arena.source};
+  const int w = static_cast<int>(std::ceil(arena.width / mm_per_px));
+  const int h = static_cast<int>(std::ceil(arena.height / mm_per_px));
+  a.free = cv::Mat(h, w, CV_8U, cv::Scalar(255));
+  const int wall_px = std::max(1, static_cast<int>(std::lround(wall_mm / mm_per_px)));
+  cv::rectangle(a.free, cv::Rect(0, 0, w, h), cv::Scalar(0), wall_px);  // the outline
+  for (const Shape& s : arena.shapes) {
+    if (const auto* l = std::get_if<LineShape>(&s)) {
+      cv::line(a.free, ToPx(a.raster, {o.x + l->x0, o.y + l->y0}),
+               ToPx(a.raster, {o.x + l->x1, o.y + l->y1}), cv::Scalar(0), wall_px);
+    } else {
+      const auto& c = std::get<CircleShape>(s);
+      cv::circle(a.free, ToPx(a.raster, {o.x + c.cx, o.y + c.cy}),
+                 static_cast<int>(std::lround(c.r / mm_per_px)), cv::Scalar(0),
+                 cv::FILLED);
+    }
+  }
+  const int r = static_cast<int>(std::lround(0.5 * diameter_mm / mm_per_px));
+  const cv::Mat disc =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::Mat centres;
+  cv::erode(a.free, centres, disc);
+  cv::dilate(centres, a.coverable, disc);
+  cv::bitwise_and(a.coverable, a.free, a.coverable);
+  return a;
+}
+
+cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path, double diameter_mm,
+                      const RectifyOptions& raster) {
+  const int w =
+      static_cast<int>(std::ceil((raster.max_mm.x - raster.min_mm.x) / raster.mm_per_px));
+  const int h =
+      static_cast<int>(std::ceil((raster.max_mm.y - raster.min_mm.y) / raster.mm_per_px));
+  cv::Mat counts = cv::Mat::zeros(h, w, CV_16U);
+  const int thick =
+      std::max(1, static_cast<int>(std::lround(diameter_mm / raster.mm_per_px)));
+  const int r = thick / 2;
+  cv::Mat stamp;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (!path[k]) continue;
+    const cv::Point a = ToPx(raster, *path[k]);
+    const cv::Point b =
+        (k + 1 < path.size() && path[k + 1]) ? ToPx(raster, *path[k + 1]) : a;
+    // The segment's footprint once into a patch, then added to the counts, so a
+    // pixel under one segment counts one pass.
+    cv::Rect box =
+        cv::Rect(std::min(a.x, b.x) - r - 1, std::min(a.y, b.y) - r - 1,
+                 std::abs(a.x - b.x) + 2 * r + 3, std::abs(a.y - b.y) + 2 * r + 3) &
+        cv::Rect(0, 0, w, h);
+    if (box.area() == 0) continue;
+    stamp = cv::Mat::zeros(box.size(), CV_16U);
+    cv::line(stamp, a - box.tl(), b - box.tl(), cv::Scalar(1), thick, cv::LINE_8);
+    cv::circle(stamp, a - box.tl(), r, cv::Scalar(1), cv::FILLED);
+    // Only segments whose end moved add a pass; a robot standing still adds none
+    // after its first frame.
+    if (a == b && k > 0 && path[k - 1] && ToPx(raster, *path[k - 1]) == a) continue;
+    counts(box) += stamp;
+  }
+  return counts;
+}
+
+double StripMinimalPath(const ArenaRaster& a, double dx_mm) {
+  if (!(dx_mm > 0)) return 0;
+  const double mm = a.raster.mm_per_px;
+  double total = 0;
+  const int strip_px = std::max(1, static_cast<int>(std::lround(dx_mm / mm)));
+  for (int x0 = 0; x0 < a.coverable.cols; x0 += strip_px) {
+    const cv::Mat strip = a.coverable(
+        cv::Rect(x0, 0, std::min(strip_px, a.coverable.cols - x0), a.coverable.rows));
+    cv::Mat rows;
+    cv::reduce(strip, rows, 1, cv::REDUCE_MAX);
+    total += cv::countNonZero(rows) * mm;
+  }
+  return total;
+}
+
+RealRunMetrics ComputeRealRunMetrics(const ArenaRaster& a, const cv::Mat& composite,
+                                     double path_length_mm, double dx_mm) {
+  RealRunMetrics m;
+  const double px_area = a.raster.mm_per_px * a.raster.mm_per_px;
+  cv::Mat covered = composite > 0;
+  cv::bitwise_and(covered, a.coverable, covered);
+  m.covered_mm2 = cv::countNonZero(covered) * px_area;
+  m.coverable_mm2 = cv::countNonZero(a.coverable) * px_area;
+  m.metrics = ComputePathMetrics(m.covered_mm2, m.coverable_mm2, path_length_mm,
+                                 StripMinimalPath(a, dx_mm));
+  return m;
+}
+
+}  // namespace topocover
