@@ -18,6 +18,7 @@ Runner AddSimCommand(CLI::App& app);
 Runner AddCompareCommand(CLI::App& app);
 Runner AddCalibrateCommand(CLI::App& app);
 Runner AddEmulateCommand(CLI::App& app);
+Runner AddMetricsCommand(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);
 // Registered by AddCalibrateCommand on the calibrate subcommand.

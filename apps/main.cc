@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner calibrate = topocover::cli::AddCalibrateCommand(app);
   const topocover::cli::Runner track_or_render = topocover::cli::AddTrackCommand(app);
   const topocover::cli::Runner emulate = topocover::cli::AddEmulateCommand(app);
+  const topocover::cli::Runner metrics = topocover::cli::AddMetricsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -33,5 +34,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("track") || app.got_subcommand("render"))
     return track_or_render();
   if (app.got_subcommand("emulate")) return emulate();
+  if (app.got_subcommand("metrics")) return metrics();
   return topocover::cli::kExitBadInput;
 }

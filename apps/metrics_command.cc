@@ -1,0 +1,168 @@
+// topocover metrics: C and L of a real run from its path and its arena.
+#include "topocover/evaluation/real_metrics.h"
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/vision/renderer.h"
+
+#include "cli.h"
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace topocover::cli {
+namespace {
+
+struct MetricsArgs {
+  std::string path, truth, arena, out;
+  double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  bool json = false;
+};
+
+int Fail(int code, const std::string& m) {
+  std::cerr << "topocover metrics: " << m << "\n";
+  return code;
+}
+
+// The tracker's path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm.
+Result<std::vector<std::optional<Point2d>>> LoadTrackedPath(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) return Error{"cannot open", file};
+  std::vector<std::optional<Point2d>> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) continue;  // header
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f.size() < 6)
+      return Error{"expected frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm", file,
+                   number};
+    if (f[5] == "1" || f.size() < 8 || f[6].empty() || f[7].empty()) {
+      out.push_back(std::nullopt);
+      continue;
+    }
+    try {
+      out.push_back(Point2d{std::stod(f[6]), std::stod(f[7])});
+    } catch (...) {
+      return Error{"x_mm, y_mm are not numbers", file, number};
+    }
+  }
+  if (out.empty()) return Error{"no positions", file};
+  return out;
+}
+
+int RunMetrics(const MetricsArgs& a) {
+  if (a.path.empty() == a.truth.empty())
+    return Fail(kExitBadInput, "give one of --path or --truth");
+  Result<Environment> env = LoadEnvironmentFile(a.arena);
+  if (!env) return Fail(kExitBadInput, env.error().ToString());
+  Result<ArenaRaster> arena = RasteriseArena(*env, a.mm_per_px, a.diameter_mm);
+  if (!arena) return Fail(kExitBadInput, arena.error().ToString());
+  std::vector<std::optional<Point2d>> path;
+  if (!a.path.empty()) {
+    Result<std::vector<std::optional<Point2d>>> p = LoadTrackedPath(a.path);
+    if (!p) return Fail(kExitBadInput, p.error().ToString());
+    path = std::move(*p);
+  } else {
+    Result<std::vector<TruthPose>> t = LoadTruthCsv(a.truth);
+    if (!t) return Fail(kExitBadInput, t.error().ToString());
+    for (const TruthPose& p : *t) path.push_back(Point2d{p.x_mm, p.y_mm});
+  }
+  double length = 0;
+  int outside = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (!path[k]) continue;
+    const Point2d& p = *path[k];
+    if (p.x < arena->raster.min_mm.x || p.y < arena->raster.min_mm.y ||
+        p.x > arena->raster.max_mm.x || p.y > arena->raster.max_mm.y) {
+      ++outside;
+    }
+    if (k > 0 && path[k - 1]) length += Distance(*path[k - 1], p);
+  }
+  if (outside > static_cast<int>(path.size()) / 10) {
+    return Fail(kExitBadInput,
+                fmt::format("{} of {} positions lie outside the arena {} (does its "
+                            "origin match the floor calibration?)",
+                            outside, path.size(), a.arena));
+  }
+  const cv::Mat composite = PathComposite(path, a.diameter_mm, arena->raster);
+  const RealRunMetrics m = ComputeRealRunMetrics(*arena, composite, length, a.dx_mm);
+  if (!a.out.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.out, ec);
+    cv::Mat shade(composite.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+    for (int y = 0; y < shade.rows; ++y) {
+      for (int x = 0; x < shade.cols; ++x) {
+        const int n = composite.at<std::uint16_t>(y, x);
+        if (!arena->free.at<uchar>(y, x))
+          shade.at<cv::Vec3b>(y, x) = {0, 0, 0};
+        else if (n > 0)
+          shade.at<cv::Vec3b>(y, x) =
+              cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
+                        static_cast<uchar>(std::max(60, 250 - 35 * n)),
+                        static_cast<uchar>(std::max(20, 190 - 40 * n)));
+        else if (!arena->coverable.at<uchar>(y, x))
+          shade.at<cv::Vec3b>(y, x) = {215, 215, 215};
+      }
+    }
+    const std::string png =
+        (std::filesystem::path(a.out) / "path_composite.png").string();
+    if (!cv::imwrite(png, shade)) return Fail(kExitFailure, png + ": cannot write");
+  }
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  if (a.json) {
+    nlohmann::json j;
+    j["C"] = m.metrics.coverage;
+    j["L0"] = opt(m.metrics.l0);
+    j["L"] = opt(m.metrics.l);
+    j["path_length_mm"] = length;
+    j["minimal_path_mm"] = m.metrics.minimal_path_length;
+    j["covered_mm2"] = m.covered_mm2;
+    j["coverable_mm2"] = m.coverable_mm2;
+    j["dx_mm"] = a.dx_mm;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print("topocover metrics: C {:.2f}%  L0 {}  L {}\n", 100 * m.metrics.coverage,
+               m.metrics.l0 ? fmt::format("{:.3f}", *m.metrics.l0) : "n/a",
+               m.metrics.l ? fmt::format("{:.3f}", *m.metrics.l) : "n/a");
+    fmt::print("  path {:.1f} mm, minimal path {:.1f} mm (strips of {:.0f} mm)\n", length,
+               m.metrics.minimal_path_length, a.dx_mm);
+    fmt::print("  covered {:.0f} of {:.0f} mm^2\n", m.covered_mm2, m.coverable_mm2);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner AddMetricsCommand(CLI::App& app) {
+  auto a = std::make_shared<MetricsArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("metrics", "C and L of a real run from its path and arena");
+  cmd->add_option("--path", a->path, "The tracker's path.csv (x_mm, y_mm)");
+  cmd->add_option("--truth", a->truth, "Or a truth CSV (t_s, x_mm, y_mm, theta_rad)");
+  cmd->add_option("--arena", a->arena, "Arena environment (units mm, origin X Y)")
+      ->required();
+  cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--robot-diameter-mm", a->diameter_mm, "Footprint diameter")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mm-per-px", a->mm_per_px, "Raster resolution")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", a->out, "Folder for path_composite.png");
+  cmd->add_flag("--json", a->json, "Print a JSON summary");
+  return [a]() { return RunMetrics(*a); };
+}
+
+}  // namespace topocover::cli

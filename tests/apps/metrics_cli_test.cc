@@ -1,0 +1,56 @@
+// `topocover metrics` end to end.
+#include "cli_runner.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using topocover::testing::Topocover;
+
+TEST(MetricsCli, AZigzagTruthOverASquareArena) {
+  const fs::path dir = fs::temp_directory_path() / "topocover_metrics_cli";
+  fs::create_directories(dir);
+  {
+    std::ofstream env(dir / "arena.env");
+    env << "units mm\nsize 440 440\norigin -220 -220\n";
+    std::ofstream truth(dir / "truth.csv");
+    truth << "t_s,x_mm,y_mm,theta_rad\n";
+    double t = 0;
+    for (int s = 0; s < 8; ++s) {  // 8 strips 55 mm apart, the whole square
+      const double x = -220 + 27.5 + 2 + s * 55.0;
+      for (int k = 0; k <= 190; ++k) {
+        const double y = s % 2 == 0 ? -190.5 + 2 * k : 189.5 - 2 * k;
+        truth << (t += 0.05) << ',' << x << ',' << y << ",0\n";
+      }
+    }
+  }
+  const auto r = Topocover("metrics --truth " + (dir / "truth.csv").string() +
+                               " --arena " + (dir / "arena.env").string() +
+                               " --dx-mm 55 --json --out " + dir.string(),
+                           false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"C", "L", "L0", "path_length_mm", "minimal_path_mm"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_GT(j["C"].get<double>(), 0.95);
+  EXPECT_NEAR(j["L"].get<double>(), 1.0, 0.1);
+  EXPECT_TRUE(fs::exists(dir / "path_composite.png"));
+}
+
+TEST(MetricsCli, BadInputIsNamed) {
+  auto r = Topocover("metrics --truth /nonexistent.csv --arena /nonexistent.env");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("/nonexistent.env"), std::string::npos);
+  const fs::path cells = fs::temp_directory_path() / "topocover_metrics_cells.env";
+  { std::ofstream(cells) << "size 20 20\n"; }
+  r = Topocover("metrics --truth /nonexistent.csv --arena " + cells.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("units mm"), std::string::npos);
+}
+
+}  // namespace
