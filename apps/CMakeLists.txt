@@ -8,6 +8,7 @@ add_executable(topocover
   track_command.cc
   emulate_command.cc
   metrics_command.cc
+  evaluate_command.cc
 )
 target_link_libraries(topocover PRIVATE topocover_evaluation topocover_khepera topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
                                         CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner track_or_render = topocover::cli::AddTrackCommand(app);
   const topocover::cli::Runner emulate = topocover::cli::AddEmulateCommand(app);
   const topocover::cli::Runner metrics = topocover::cli::AddMetricsCommand(app);
+  const topocover::cli::Runner evaluate = topocover::cli::AddEvaluateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,5 +36,6 @@ int main(int argc, char** argv) {
     return track_or_render();
   if (app.got_subcommand("emulate")) return emulate();
   if (app.got_subcommand("metrics")) return metrics();
+  if (app.got_subcommand("evaluate")) return evaluate();
   return topocover::cli::kExitBadInput;
 }

@@ -153,6 +153,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   if (!source) return source.error();
   TrackVideoResult r;
   r.video_fps = source->fps();
+  r.background = background;
   Tracker tracker(o.tracker, background, floor);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;

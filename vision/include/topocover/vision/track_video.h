@@ -46,6 +46,8 @@ struct TrackVideoResult {
   // Set when the video ended before its stated length (truncated or damaged):
   // the points up to there are kept.
   std::optional<std::string> damage;
+  // The background model used (8-bit grey), for composites.
+  cv::Mat background;
 };
 
 Result<TrackVideoResult> TrackVideo(const std::string& path,

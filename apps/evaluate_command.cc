@@ -1,0 +1,221 @@
+// topocover evaluate: a coverage trial's video in, its C and L out, with both
+// composite images compared and a report.
+#include "topocover/calibration/camera_yaml.h"
+#include "topocover/evaluation/appearance_composite.h"
+#include "topocover/evaluation/real_metrics.h"
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/vision/track_video.h"
+
+#include "cli.h"
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace topocover::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvaluateArgs {
+  std::string video, floor, camera, arena, background, out;
+  double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  bool json = false;
+};
+
+int Fail(int code, const std::string& m) {
+  std::cerr << "topocover evaluate: " << m << "\n";
+  return code;
+}
+
+cv::Mat Shade(const cv::Mat& counts, const ArenaRaster& a) {
+  cv::Mat out(counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int y = 0; y < out.rows; ++y) {
+    for (int x = 0; x < out.cols; ++x) {
+      const int n = counts.type() == CV_16U ? counts.at<std::uint16_t>(y, x)
+                                            : (counts.at<uchar>(y, x) ? 1 : 0);
+      if (!a.free.at<uchar>(y, x)) {
+        out.at<cv::Vec3b>(y, x) = {0, 0, 0};
+      } else if (n > 0) {
+        out.at<cv::Vec3b>(y, x) =
+            cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
+                      static_cast<uchar>(std::max(60, 250 - 35 * n)),
+                      static_cast<uchar>(std::max(20, 190 - 40 * n)));
+      } else if (!a.coverable.at<uchar>(y, x)) {
+        out.at<cv::Vec3b>(y, x) = {215, 215, 215};
+      }
+    }
+  }
+  return out;
+}
+
+int RunEvaluate(const EvaluateArgs& a) {
+  Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
+  if (!floor) return Fail(kExitBadInput, floor.error().ToString());
+  if (!a.camera.empty()) {
+    Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
+    if (!c) return Fail(kExitBadInput, c.error().ToString());
+    floor->camera = *c;
+  }
+  Result<Environment> env = LoadEnvironmentFile(a.arena);
+  if (!env) return Fail(kExitBadInput, env.error().ToString());
+  Result<ArenaRaster> arena = RasteriseArena(*env, a.mm_per_px, a.diameter_mm);
+  if (!arena) return Fail(kExitBadInput, arena.error().ToString());
+  // The arena must be in view: its corners project inside the image.
+  for (const Point2d& c : {arena->raster.min_mm, arena->raster.max_mm,
+                           Point2d{arena->raster.min_mm.x, arena->raster.max_mm.y},
+                           Point2d{arena->raster.max_mm.x, arena->raster.min_mm.y}}) {
+    const Point2d px = FloorToImage(*floor, c);
+    if (!(px.x >= 0 && px.y >= 0 && px.x < floor->camera.width &&
+          px.y < floor->camera.height)) {
+      return Fail(kExitBadInput,
+                  fmt::format("the arena's corner ({:.0f}, {:.0f}) mm is outside the "
+                              "camera's view (at pixel {:.0f}, {:.0f}); check its origin",
+                              c.x, c.y, px.x, px.y));
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) return Fail(kExitFailure, a.out + ": cannot create: " + ec.message());
+  TrackVideoOptions o;
+  o.tracker.robot_diameter_mm = a.diameter_mm;
+  o.background_path = a.background;
+  Result<TrackVideoResult> track = TrackVideo(a.video, &*floor, o);
+  if (!track) return Fail(kExitBadInput, track.error().ToString());
+  if (Status s = WritePathCsv((fs::path(a.out) / "path.csv").string(), track->points);
+      !s) {
+    return Fail(kExitFailure, s.error().ToString());
+  }
+  std::vector<std::optional<Point2d>> path;
+  double length = 0;
+  for (std::size_t k = 0; k < track->points.size(); ++k) {
+    path.push_back(track->points[k].lost ? std::nullopt : track->points[k].floor_mm);
+    if (k > 0 && path[k] && path[k - 1]) length += Distance(*path[k - 1], *path[k]);
+  }
+  const cv::Mat path_counts = PathComposite(path, a.diameter_mm, arena->raster);
+  Result<cv::Mat> appearance =
+      AppearanceComposite(a.video, track->background, *floor, arena->raster);
+  if (!appearance) return Fail(kExitBadInput, appearance.error().ToString());
+  const RealRunMetrics by_path =
+      ComputeRealRunMetrics(*arena, path_counts, length, a.dx_mm);
+  const RealRunMetrics by_appearance =
+      ComputeRealRunMetrics(*arena, *appearance, length, a.dx_mm);
+  const double iou = MaskIoU(path_counts > 0, *appearance, arena->coverable);
+  // Images: each composite, and where they disagree (green both, blue path only,
+  // red appearance only).
+  cv::imwrite((fs::path(a.out) / "path_composite.png").string(),
+              Shade(path_counts, *arena));
+  cv::imwrite((fs::path(a.out) / "appearance_composite.png").string(),
+              Shade(*appearance, *arena));
+  cv::Mat dis(path_counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int y = 0; y < dis.rows; ++y) {
+    for (int x = 0; x < dis.cols; ++x) {
+      const bool p = path_counts.at<std::uint16_t>(y, x) > 0,
+                 q = appearance->at<uchar>(y, x) > 0;
+      if (!arena->free.at<uchar>(y, x))
+        dis.at<cv::Vec3b>(y, x) = {0, 0, 0};
+      else if (p && q)
+        dis.at<cv::Vec3b>(y, x) = {120, 200, 120};
+      else if (p)
+        dis.at<cv::Vec3b>(y, x) = {220, 120, 40};
+      else if (q)
+        dis.at<cv::Vec3b>(y, x) = {40, 40, 220};
+    }
+  }
+  cv::imwrite((fs::path(a.out) / "disagreement.png").string(), dis);
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  nlohmann::json j;
+  j["video"] = a.video;
+  j["C"] = by_path.metrics.coverage;
+  j["L0"] = opt(by_path.metrics.l0);
+  j["L"] = opt(by_path.metrics.l);
+  j["path_length_mm"] = length;
+  j["minimal_path_mm"] = by_path.metrics.minimal_path_length;
+  j["composites"] = {
+      {"path", {{"C", by_path.metrics.coverage}}},
+      {"appearance",
+       {{"C", by_appearance.metrics.coverage}, {"L", opt(by_appearance.metrics.l)}}},
+      {"iou", iou}};
+  j["frames"] = track->frames;
+  j["tracked"] = track->tracked;
+  j["lost"] = track->lost;
+  if (track->damage) j["damage"] = *track->damage;
+  {
+    std::ofstream out(fs::path(a.out) / "metrics.json");
+    out << j.dump(2) << "\n";
+  }
+  {
+    std::ofstream html(fs::path(a.out) / "report.html");
+    html << "<!doctype html><meta charset=utf-8><title>topocover evaluation</title>"
+         << "<style>body{font-family:sans-serif;margin:2em}td,th{padding:4px "
+            "10px;text-align:left}"
+         << "img{max-width:45%;margin:4px;border:1px solid #ccc}</style>"
+         << "<h1>Evaluation of " << a.video << "</h1><table>"
+         << fmt::format("<tr><th>C (path composite)</th><td>{:.2f}%</td></tr>",
+                        100 * by_path.metrics.coverage)
+         << fmt::format("<tr><th>C (appearance composite)</th><td>{:.2f}%</td></tr>",
+                        100 * by_appearance.metrics.coverage)
+         << fmt::format("<tr><th>IoU of the composites</th><td>{:.3f}</td></tr>", iou)
+         << fmt::format(
+                "<tr><th>L0</th><td>{}</td></tr>",
+                by_path.metrics.l0 ? fmt::format("{:.3f}", *by_path.metrics.l0) : "n/a")
+         << fmt::format(
+                "<tr><th>L</th><td>{}</td></tr>",
+                by_path.metrics.l ? fmt::format("{:.3f}", *by_path.metrics.l) : "n/a")
+         << fmt::format("<tr><th>path length</th><td>{:.1f} mm</td></tr>", length)
+         << fmt::format(
+                "<tr><th>minimal path (strips of {:.0f} mm)</th><td>{:.1f} mm</td></tr>",
+                a.dx_mm, by_path.metrics.minimal_path_length)
+         << fmt::format("<tr><th>frames tracked</th><td>{} of {}</td></tr>",
+                        track->tracked, track->frames)
+         << "</table><p><img src=path_composite.png alt='path composite'>"
+         << "<img src=appearance_composite.png alt='appearance composite'>"
+         << "<img src=disagreement.png alt='disagreement: green both, blue path only, "
+            "red appearance only'></p>\n";
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print(
+        "topocover evaluate: C {:.2f}% (appearance {:.2f}%, IoU {:.3f}), L {}, path "
+        "{:.0f} mm\n",
+        100 * by_path.metrics.coverage, 100 * by_appearance.metrics.coverage, iou,
+        by_path.metrics.l ? fmt::format("{:.3f}", *by_path.metrics.l) : "n/a", length);
+    fmt::print("  report: {}\n", (fs::path(a.out) / "report.html").string());
+  }
+  if (track->damage) return Fail(kExitFailure, *track->damage);
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner AddEvaluateCommand(CLI::App& app) {
+  auto a = std::make_shared<EvaluateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate", "Track a trial's video, build both composites, compute C and L");
+  cmd->add_option("video", a->video, "The trial's overhead video")->required();
+  cmd->add_option("--floor", a->floor, "floor.yml (camera and floor)")->required();
+  cmd->add_option("--camera", a->camera, "Intrinsics replacing the floor file's");
+  cmd->add_option("--arena", a->arena, "Arena environment (units mm, origin X Y)")
+      ->required();
+  cmd->add_option("--background", a->background,
+                  "Background image (default: median of frames)");
+  cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mm-per-px", a->mm_per_px, "Floor raster resolution")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", a->out, "Folder for the report")->required();
+  cmd->add_flag("--json", a->json, "Print metrics.json");
+  return [a]() { return RunEvaluate(*a); };
+}
+
+}  // namespace topocover::cli

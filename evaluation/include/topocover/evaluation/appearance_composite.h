@@ -1,0 +1,31 @@
+// The appearance composite (our reading of the thesis's section 7.4): the robot
+// segmented in every frame against the background model (pixels that differ by
+// more than a threshold, cleaned by a morphological opening), warped onto the
+// metric floor raster and united over the video. Streaming.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "topocover/calibration/floor.h"
+#include "topocover/calibration/rectify.h"
+#include "topocover/core/error.h"
+
+namespace topocover {
+
+struct AppearanceOptions {
+  int threshold = 25;  // grey levels of difference to the background
+  int open_px = 2;     // radius of the opening that removes noise
+  bool IsValid(std::string* error) const;
+};
+
+// `background` is 8-bit grey, the video's size. Returns CV_8U, 255 where the robot
+// was seen at least once, on `raster`.
+Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& background,
+                                    const FloorCalibration& floor, const RectifyOptions& raster,
+                                    const AppearanceOptions& options = {});
+
+// Intersection over union of two binary masks within `region`.
+double MaskIoU(const cv::Mat& a, const cv::Mat& b, const cv::Mat& region);
+
+}  // namespace topocover
