@@ -66,3 +66,4 @@ topocover_add_test(khepera/khepera_robot khepera/khepera_robot_test.cc LIBS topo
 topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -1,0 +1,72 @@
+// `topocover render` then `topocover evaluate`, end to end.
+#include "cli_runner.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using topocover::testing::Topocover;
+
+const std::string kArena = std::string(TOPOCOVER_DATASETS_DIR) + "/overhead-arena";
+
+TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
+  const fs::path dir = fs::temp_directory_path() / "topocover_evaluate_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream truth(dir / "truth.csv");
+    truth << "t_s,x_mm,y_mm,theta_rad\n";
+    double t = 0;
+    for (int s = 0; s < 4; ++s) {  // 4 strips of 300 mm, 55 mm apart
+      const double x = -110 + s * 55.0;
+      for (int k = 0; k <= 150; ++k) {
+        truth << (t += 1.0 / 15) << ',' << x << ','
+              << (s % 2 == 0 ? -150 + 2 * k : 150 - 2 * k) << ",0\n";
+      }
+    }
+    std::ofstream env(dir / "arena.env");
+    env << "units mm\nsize 330 420\norigin -165 -210\n";
+    std::ofstream far(dir / "far.env");
+    far << "units mm\nsize 300 300\norigin 2000 2000\n";
+  }
+  auto r = Topocover("calibrate floor --points " + kArena +
+                     "/calibrationPoints.xml --out " + (dir / "floor.yml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = Topocover("render --truth " + (dir / "truth.csv").string() + " --floor " +
+                (dir / "floor.yml").string() + " --background " + kArena +
+                "/background.png --out " + (dir / "run.avi").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = Topocover("evaluate " + (dir / "run.avi").string() + " --floor " +
+                    (dir / "floor.yml").string() + " --arena " +
+                    (dir / "arena.env").string() + " --out " + (dir / "ev").string() +
+                    " --json",
+                false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"C", "L", "L0", "path_length_mm", "minimal_path_mm", "composites"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  // 4 strips of 300 mm over an arena of 6 strips of 420 mm (less the walls).
+  EXPECT_GT(j["C"].get<double>(), 0.45);
+  EXPECT_LT(j["C"].get<double>(), 0.75);
+  EXPECT_GT(j["composites"]["iou"].get<double>(), 0.8);
+  EXPECT_NEAR(j["path_length_mm"].get<double>(), 4 * 300 + 3 * 55, 0.05 * 1365);
+  for (const char* f : {"report.html", "metrics.json", "path_composite.png",
+                        "appearance_composite.png", "disagreement.png", "path.csv"}) {
+    EXPECT_TRUE(fs::exists(dir / "ev" / f)) << f;
+  }
+  // An arena placed out of the camera's view is refused, naming the corner.
+  r = Topocover("evaluate " + (dir / "run.avi").string() + " --floor " +
+                (dir / "floor.yml").string() + " --arena " + (dir / "far.env").string() +
+                " --out " + (dir / "ev2").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("outside the camera's view"), std::string::npos) << r.out;
+}
+
+}  // namespace
