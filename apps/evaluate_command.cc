@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 struct EvaluateArgs {
   std::string video, floor, camera, arena, background, out;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  double max_gap_s = 3.0;
   bool json = false;
 };
 
@@ -92,10 +94,31 @@ int RunEvaluate(const EvaluateArgs& a) {
     return Fail(kExitFailure, s.error().ToString());
   }
   std::vector<std::optional<Point2d>> path;
+  for (const TrackPoint& p : track->points)
+    path.push_back(p.lost ? std::nullopt : p.floor_mm);
+  // Short losses (an occlusion, a few missed frames) are bridged by a straight line:
+  // the robot went on moving; longer ones stay gaps.
+  const auto max_gap = static_cast<std::size_t>(
+      std::lround(a.max_gap_s * std::max(1.0, track->video_fps)));
+  for (std::size_t k = 0; k < path.size();) {
+    if (path[k] || k == 0 || !path[k - 1]) {
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    while (e < path.size() && !path[e]) ++e;
+    if (e < path.size() && e - k <= max_gap) {
+      const Point2d from = *path[k - 1], to = *path[e];
+      for (std::size_t m = k; m < e; ++m) {
+        const double t = static_cast<double>(m - k + 1) / static_cast<double>(e - k + 1);
+        path[m] = Point2d{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
+      }
+    }
+    k = e;
+  }
   double length = 0;
-  for (std::size_t k = 0; k < track->points.size(); ++k) {
-    path.push_back(track->points[k].lost ? std::nullopt : track->points[k].floor_mm);
-    if (k > 0 && path[k] && path[k - 1]) length += Distance(*path[k - 1], *path[k]);
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    if (path[k] && path[k - 1]) length += Distance(*path[k - 1], *path[k]);
   }
   const cv::Mat path_counts = PathComposite(path, a.diameter_mm, arena->raster);
   Result<cv::Mat> appearance =
@@ -213,6 +236,9 @@ Runner AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--mm-per-px", a->mm_per_px, "Floor raster resolution")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-gap", a->max_gap_s, "Bridge tracking losses up to this long, s")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", a->out, "Folder for the report")->required();
   cmd->add_flag("--json", a->json, "Print metrics.json");
   return [a]() { return RunEvaluate(*a); };
