@@ -35,27 +35,6 @@ int Fail(int code, const std::string& m) {
   return code;
 }
 
-cv::Mat Shade(const cv::Mat& counts, const ArenaRaster& a) {
-  cv::Mat out(counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
-  for (int y = 0; y < out.rows; ++y) {
-    for (int x = 0; x < out.cols; ++x) {
-      const int n = counts.type() == CV_16U ? counts.at<std::uint16_t>(y, x)
-                                            : (counts.at<uchar>(y, x) ? 1 : 0);
-      if (!a.free.at<uchar>(y, x)) {
-        out.at<cv::Vec3b>(y, x) = {0, 0, 0};
-      } else if (n > 0) {
-        out.at<cv::Vec3b>(y, x) =
-            cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
-                      static_cast<uchar>(std::max(60, 250 - 35 * n)),
-                      static_cast<uchar>(std::max(20, 190 - 40 * n)));
-      } else if (!a.coverable.at<uchar>(y, x)) {
-        out.at<cv::Vec3b>(y, x) = {215, 215, 215};
-      }
-    }
-  }
-  return out;
-}
-
 int RunEvaluate(const EvaluateArgs& a) {
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
   if (!floor) return Fail(kExitBadInput, floor.error().ToString());
@@ -132,9 +111,9 @@ int RunEvaluate(const EvaluateArgs& a) {
   // Images: each composite, and where they disagree (green both, blue path only,
   // red appearance only).
   cv::imwrite((fs::path(a.out) / "path_composite.png").string(),
-              Shade(path_counts, *arena));
+              ShadeComposite(path_counts, *arena));
   cv::imwrite((fs::path(a.out) / "appearance_composite.png").string(),
-              Shade(*appearance, *arena));
+              ShadeComposite(*appearance, *arena));
   cv::Mat dis(path_counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   for (int y = 0; y < dis.rows; ++y) {
     for (int x = 0; x < dis.cols; ++x) {

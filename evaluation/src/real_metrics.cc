@@ -103,6 +103,27 @@ double StripMinimalPath(const ArenaRaster& a, double dx_mm) {
   return total;
 }
 
+cv::Mat ShadeComposite(const cv::Mat& composite, const ArenaRaster& a) {
+  cv::Mat out(composite.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int y = 0; y < out.rows; ++y) {
+    for (int x = 0; x < out.cols; ++x) {
+      const int n = composite.type() == CV_16U ? composite.at<std::uint16_t>(y, x)
+                                               : (composite.at<uchar>(y, x) ? 1 : 0);
+      if (!a.free.at<uchar>(y, x)) {
+        out.at<cv::Vec3b>(y, x) = {0, 0, 0};
+      } else if (n > 0) {
+        out.at<cv::Vec3b>(y, x) =
+            cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
+                      static_cast<uchar>(std::max(60, 250 - 35 * n)),
+                      static_cast<uchar>(std::max(20, 190 - 40 * n)));
+      } else if (!a.coverable.at<uchar>(y, x)) {
+        out.at<cv::Vec3b>(y, x) = {215, 215, 215};
+      }
+    }
+  }
+  return out;
+}
+
 RealRunMetrics ComputeRealRunMetrics(const ArenaRaster& a, const cv::Mat& composite,
                                      double path_length_mm, double dx_mm) {
   RealRunMetrics m;

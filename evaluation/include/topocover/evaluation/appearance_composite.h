@@ -4,12 +4,13 @@
 // metric floor raster and united over the video. Streaming.
 #pragma once
 
-#include <opencv2/core.hpp>
-#include <string>
-
 #include "topocover/calibration/floor.h"
 #include "topocover/calibration/rectify.h"
 #include "topocover/core/error.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
 
 namespace topocover {
 
@@ -22,7 +23,8 @@ struct AppearanceOptions {
 // `background` is 8-bit grey, the video's size. Returns CV_8U, 255 where the robot
 // was seen at least once, on `raster`.
 Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& background,
-                                    const FloorCalibration& floor, const RectifyOptions& raster,
+                                    const FloorCalibration& floor,
+                                    const RectifyOptions& raster,
                                     const AppearanceOptions& options = {});
 
 // Intersection over union of two binary masks within `region`.

@@ -39,6 +39,11 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path_mm,
 // length is the extent (in y) of its coverable pixels; the sum, in mm.
 double StripMinimalPath(const ArenaRaster& arena, double dx_mm);
 
+// A composite (CV_16U pass counts or a CV_8U mask) as a picture: obstacles black,
+// floor the robot cannot sweep light grey, covered floor green, darker the more
+// passes, the rest white.
+cv::Mat ShadeComposite(const cv::Mat& composite, const ArenaRaster& arena);
+
 struct RealRunMetrics {
   double covered_mm2 = 0, coverable_mm2 = 0;
   PathMetrics metrics;  // C, ||Pa||, ||Pm||, L0, L
