@@ -97,21 +97,7 @@ int RunMetrics(const MetricsArgs& a) {
   if (!a.out.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
-    cv::Mat shade(composite.size(), CV_8UC3, cv::Scalar(255, 255, 255));
-    for (int y = 0; y < shade.rows; ++y) {
-      for (int x = 0; x < shade.cols; ++x) {
-        const int n = composite.at<std::uint16_t>(y, x);
-        if (!arena->free.at<uchar>(y, x))
-          shade.at<cv::Vec3b>(y, x) = {0, 0, 0};
-        else if (n > 0)
-          shade.at<cv::Vec3b>(y, x) =
-              cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
-                        static_cast<uchar>(std::max(60, 250 - 35 * n)),
-                        static_cast<uchar>(std::max(20, 190 - 40 * n)));
-        else if (!arena->coverable.at<uchar>(y, x))
-          shade.at<cv::Vec3b>(y, x) = {215, 215, 215};
-      }
-    }
+    const cv::Mat shade = ShadeComposite(composite, *arena);
     const std::string png =
         (std::filesystem::path(a.out) / "path_composite.png").string();
     if (!cv::imwrite(png, shade)) return Fail(kExitFailure, png + ": cannot write");
