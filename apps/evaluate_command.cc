@@ -12,11 +12,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <random>
 
 namespace topocover::cli {
 namespace {
@@ -27,6 +29,8 @@ struct EvaluateArgs {
   std::string video, floor, camera, arena, background, out;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
   double max_gap_s = 3.0;
+  int resamples = 30;
+  double track_sigma_px = 0.3;
   bool json = false;
 };
 
@@ -72,33 +76,52 @@ int RunEvaluate(const EvaluateArgs& a) {
       !s) {
     return Fail(kExitFailure, s.error().ToString());
   }
-  std::vector<std::optional<Point2d>> path;
-  for (const TrackPoint& p : track->points)
-    path.push_back(p.lost ? std::nullopt : p.floor_mm);
   // Short losses (an occlusion, a few missed frames) are bridged by a straight line:
   // the robot went on moving; longer ones stay gaps.
   const auto max_gap = static_cast<std::size_t>(
       std::lround(a.max_gap_s * std::max(1.0, track->video_fps)));
-  for (std::size_t k = 0; k < path.size();) {
-    if (path[k] || k == 0 || !path[k - 1]) {
-      ++k;
-      continue;
-    }
-    std::size_t e = k;
-    while (e < path.size() && !path[e]) ++e;
-    if (e < path.size() && e - k <= max_gap) {
-      const Point2d from = *path[k - 1], to = *path[e];
-      for (std::size_t m = k; m < e; ++m) {
-        const double t = static_cast<double>(m - k + 1) / static_cast<double>(e - k + 1);
-        path[m] = Point2d{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
+  auto floor_path = [&](const FloorCalibration& f, double noise_px, std::mt19937_64* rng,
+                        double* length) {
+    std::normal_distribution<double> n(0.0, noise_px);
+    std::vector<std::optional<Point2d>> path;
+    for (const TrackPoint& p : track->points) {
+      if (p.lost) {
+        path.push_back(std::nullopt);
+        continue;
       }
+      Point2d px{p.u_px, p.v_px};
+      if (rng) {
+        px.x += n(*rng);
+        px.y += n(*rng);
+      }
+      path.push_back(ImageToFloor(f, px));
     }
-    k = e;
-  }
+    for (std::size_t k = 0; k < path.size();) {
+      if (path[k] || k == 0 || !path[k - 1]) {
+        ++k;
+        continue;
+      }
+      std::size_t e = k;
+      while (e < path.size() && !path[e]) ++e;
+      if (e < path.size() && e - k <= max_gap) {
+        const Point2d from = *path[k - 1], to = *path[e];
+        for (std::size_t m = k; m < e; ++m) {
+          const double t =
+              static_cast<double>(m - k + 1) / static_cast<double>(e - k + 1);
+          path[m] = Point2d{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
+        }
+      }
+      k = e;
+    }
+    *length = 0;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      if (path[k] && path[k - 1]) *length += Distance(*path[k - 1], *path[k]);
+    }
+    return path;
+  };
   double length = 0;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    if (path[k] && path[k - 1]) length += Distance(*path[k - 1], *path[k]);
-  }
+  const std::vector<std::optional<Point2d>> path =
+      floor_path(*floor, 0.0, nullptr, &length);
   const cv::Mat path_counts = PathComposite(path, a.diameter_mm, arena->raster);
   Result<cv::Mat> appearance =
       AppearanceComposite(a.video, track->background, *floor, arena->raster);
@@ -108,6 +131,31 @@ int RunEvaluate(const EvaluateArgs& a) {
   const RealRunMetrics by_appearance =
       ComputeRealRunMetrics(*arena, *appearance, length, a.dx_mm);
   const double iou = MaskIoU(path_counts > 0, *appearance, arena->coverable);
+  // Intervals by resampling: calibrations drawn from the fit's covariance, and the
+  // tracker's per-frame error as pixel noise; the central 95% of C and L.
+  std::vector<double> cs, ls;
+  for (int k = 0; k < a.resamples; ++k) {
+    std::mt19937_64 rng(1000 + k);
+    double len = 0;
+    const FloorCalibration f = SampleFloorCalibration(*floor, 2000 + k);
+    // Per-frame noise moves the footprints (C); the length comes from the same
+    // calibration without it, since independent jitter would only lengthen the path.
+    const auto noisy = floor_path(f, a.track_sigma_px, &rng, &len);
+    floor_path(f, 0.0, nullptr, &len);
+    const RealRunMetrics r = ComputeRealRunMetrics(
+        *arena, PathComposite(noisy, a.diameter_mm, arena->raster), len, a.dx_mm);
+    cs.push_back(r.metrics.coverage);
+    if (r.metrics.l) ls.push_back(*r.metrics.l);
+  }
+  auto interval = [](std::vector<double> v) {
+    if (v.empty()) return nlohmann::json(nullptr);
+    std::sort(v.begin(), v.end());
+    const auto at = [&](double q) {
+      return v[std::min(v.size() - 1,
+                        static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+    };
+    return nlohmann::json::array({at(0.025), at(0.975)});
+  };
   // Images: each composite, and where they disagree (green both, blue path only,
   // red appearance only).
   cv::imwrite((fs::path(a.out) / "path_composite.png").string(),
@@ -138,6 +186,9 @@ int RunEvaluate(const EvaluateArgs& a) {
   j["C"] = by_path.metrics.coverage;
   j["L0"] = opt(by_path.metrics.l0);
   j["L"] = opt(by_path.metrics.l);
+  j["C_interval"] = interval(cs);
+  j["L_interval"] = interval(ls);
+  j["resamples"] = a.resamples;
   j["path_length_mm"] = length;
   j["minimal_path_mm"] = by_path.metrics.minimal_path_length;
   j["composites"] = {
@@ -216,6 +267,13 @@ Runner AddEvaluateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-gap", a->max_gap_s, "Bridge tracking losses up to this long, s")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--resamples", a->resamples, "Resamples for the C and L intervals")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--track-sigma-px", a->track_sigma_px,
+                  "Tracker's per-frame error for the intervals")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", a->out, "Folder for the report")->required();

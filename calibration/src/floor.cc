@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace topocover {
@@ -437,6 +438,36 @@ Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& poin
     }
   }
   return s;
+}
+
+FloorCalibration SampleFloorCalibration(const FloorCalibration& f, std::uint64_t seed) {
+  const std::vector<double> p = ToParams(f);
+  const std::size_t m = p.size();
+  if (f.covariance.size() != m * m) return f;
+  // Cholesky of the covariance (fixed parameters have zero rows: skipped).
+  std::vector<double> l(m * m, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j <= i; ++j) {
+      double sum = f.covariance[i * m + j];
+      for (std::size_t k = 0; k < j; ++k) sum -= l[i * m + k] * l[j * m + k];
+      if (i == j) {
+        l[i * m + i] = sum > 1e-300 ? std::sqrt(sum) : 0.0;
+      } else {
+        l[i * m + j] = l[j * m + j] > 0 ? sum / l[j * m + j] : 0.0;
+      }
+    }
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<double> z(m), q = p;
+  for (double& v : z) v = n(rng);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t k = 0; k <= i; ++k) q[i] += l[i * m + k] * z[k];
+  }
+  FloorCalibration out = FromParams(f.model, f.camera, q.data());
+  out.covariance = f.covariance;
+  out.parameter_names = f.parameter_names;
+  return out;
 }
 
 Status WriteFloorYaml(const std::string& path, const FloorSummary& s) {

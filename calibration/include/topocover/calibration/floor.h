@@ -15,6 +15,7 @@
 #include "topocover/core/error.h"
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +80,12 @@ std::optional<Point2d> ImageToFloor(const FloorCalibration& floor, const Point2d
 // parameters' covariance.
 std::array<double, 4> FloorPointCovariance(const FloorCalibration& floor,
                                            const Point2d& pixel);
+
+// A calibration drawn from the fitted parameters' covariance (a multivariate normal
+// around them): for propagating calibration uncertainty by resampling. Returns the
+// calibration itself when it has no covariance.
+FloorCalibration SampleFloorCalibration(const FloorCalibration& floor,
+                                        std::uint64_t seed);
 
 Status WriteFloorYaml(const std::string& path, const FloorSummary& summary);
 Result<FloorCalibration> ReadFloorYaml(const std::string& path);
