@@ -124,7 +124,6 @@ bool FreeSpaceBelief::IsSafe(CellIndex c) const {
     for (int di = -r; di <= r; ++di) {
       const CellIndex n{c.i + di, c.j + dj};
       if (State(n) != CellState::kFree) return false;
-      if (!trust_presumptions_ && IsPresumed(n)) return false;
     }
   }
   return true;
@@ -271,14 +270,11 @@ void FreeSpaceBelief::Resolve(std::size_t id) {
   if (!alive_[id]) return;
   std::vector<CellIndex> unknown;
   std::vector<CellIndex> obstacles;
-  bool presumed_free = false;
   for (const CellIndex& c : constraints_[id]) {
     const CellState s = State(c);
     if (s == CellState::kObstacle) obstacles.push_back(c);
     if (s == CellState::kUnknown) unknown.push_back(c);
-    if (s == CellState::kFree && IsPresumed(c)) presumed_free = true;
   }
-  (void)presumed_free;
   const bool pair = constraints_[id].size() == 2 && options_.presume_continuity;
   if (!obstacles.empty()) {
     // Explained by a known obstacle; a wall pattern may still free the other cell.

@@ -114,33 +114,4 @@ std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief,
   return std::nullopt;
 }
 
-std::optional<std::vector<CellIndex>> PathToNearestUnvisited(
-    const FreeSpaceBelief& belief, CellIndex from) {
-  Scratch& s = ThreadScratch();
-  s.Begin(belief, 1);
-  const long k0 = s.Index(from);
-  if (k0 < 0) return std::nullopt;
-  std::vector<long> queue{k0};
-  s.Set(k0, 0, -1);
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const long k = queue[q];
-    const CellIndex c = s.Cell(k);
-    if (k != k0 && belief.Visits(c) == 0) {
-      std::vector<CellIndex> path;
-      for (long cur = k; cur != k0; cur = s.Parent(cur)) path.push_back(s.Cell(cur));
-      std::reverse(path.begin(), path.end());
-      return path;
-    }
-    for (int d = 0; d < 4; ++d) {
-      const CellIndex step = DirStep(d);
-      const CellIndex n{c.i + step.i, c.j + step.j};
-      const long nk = s.Index(n);
-      if (nk < 0 || s.Seen(nk) || !belief.IsSafe(n)) continue;
-      s.Set(nk, 0, k);
-      queue.push_back(nk);
-    }
-  }
-  return std::nullopt;
-}
-
 }  // namespace topocover

@@ -48,13 +48,5 @@ TEST(SafePath, NoneWhenTheGoalIsWalledOff) {
   EXPECT_FALSE(SafePath(b, {0, 0}, 0, {50, 50}));  // unknown is not safe
 }
 
-TEST(SafePath, NearestUnvisited) {
-  FreeSpaceBelief b = Open(0, 4);
-  for (int u = 0; u <= 4; ++u) b.AddVisit({u, 0});
-  const auto path = PathToNearestUnvisited(b, {0, 0});
-  ASSERT_TRUE(path);
-  EXPECT_EQ(path->back(), (CellIndex{0, 1}));
-}
-
 }  // namespace
 }  // namespace topocover

@@ -72,11 +72,8 @@ class FreeSpaceBelief {
 
   CellState State(CellIndex c) const;
   bool IsFree(CellIndex c) const { return State(c) == CellState::kFree; }
-  // Every cell within clearance known free. Presumed-free cells count unless
-  // TrustPresumptions(false) is in force.
+  // Every cell within clearance known free (proven or presumed).
   bool IsSafe(CellIndex c) const;
-  void TrustPresumptions(bool trust) { trust_presumptions_ = trust; }
-  bool trusts_presumptions() const { return trust_presumptions_; }
   std::uint32_t Visits(CellIndex c) const;
   void AddVisit(CellIndex c);
   bool IsSafeUnvisited(CellIndex c) const { return Visits(c) == 0 && IsSafe(c); }
@@ -131,7 +128,6 @@ class FreeSpaceBelief {
   Grid<std::uint8_t> presumed_;
   std::size_t presumptions_ = 0;
   CellIndex start_cell_;
-  bool trust_presumptions_ = true;
   // Scratch of VisitSafeCellsFrom.
   mutable std::vector<std::uint32_t> search_stamp_;
   mutable std::uint32_t search_generation_ = 0;

@@ -16,9 +16,4 @@ std::optional<std::vector<CellIndex>> SafePath(const FreeSpaceBelief& belief,
                                                CellIndex from, int start_dir,
                                                CellIndex to);
 
-// The nearest cell (fewest moves over safe cells from `from`) that is safe and not
-// yet visited, with the path to it; nullopt when there is none.
-std::optional<std::vector<CellIndex>> PathToNearestUnvisited(
-    const FreeSpaceBelief& belief, CellIndex from);
-
 }  // namespace topocover
