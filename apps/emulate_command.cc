@@ -38,6 +38,7 @@ struct EmulateArgs {
   double speedup = 1.0;
   std::uint64_t seed = 1;
   double duration_s = 0;  // 0: until a signal
+  std::string faults;
 };
 
 Result<khepera::KheperaWorld> WorldFrom(const Environment& env, Pose2d* start) {
@@ -80,6 +81,14 @@ int RunEmulate(const EmulateArgs& a) {
   eo.speedup = a.speedup;
   eo.link = a.link;
   eo.truth_path = a.truth;
+  if (!a.faults.empty()) {
+    Result<khepera::FaultOptions> f = khepera::ParseFaults(a.faults);
+    if (!f) {
+      std::cerr << "topocover emulate: " << f.error().ToString() << "\n";
+      return kExitBadInput;
+    }
+    eo.faults = *f;
+  }
   auto e =
       khepera::Emulator::Open(khepera::KheperaModel(std::move(*world), start, mo), eo);
   if (!e) {
@@ -120,6 +129,10 @@ Runner AddEmulateCommand(CLI::App& app) {
   cmd->add_option("--truth", a->truth,
                   "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad)");
   cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
+  cmd->add_option(
+      "--faults", a->faults,
+      "Faults: drop=P,garble=P,stall=P:SECONDS,disconnect=T,seed=N (rates per reply, "
+      "times in world seconds)");
   cmd->add_option("--duration", a->duration_s,
                   "Stop after this many wall-clock seconds (0: on a signal)")
       ->capture_default_str();

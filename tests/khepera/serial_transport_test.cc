@@ -9,6 +9,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <functional>
 #include <numbers>
 #include <thread>
@@ -159,6 +160,58 @@ TEST(SerialTransport, TalksToTheEmulator) {
   const Result<std::string> n = (*t)->Exchange("N\r");
   ASSERT_TRUE(n.ok());
   EXPECT_EQ(n->substr(0, 2), "n,");
+}
+
+Result<std::unique_ptr<Emulator>> FaultyEmulator(const std::string& faults) {
+  EmulatorOptions eo;
+  eo.speedup = 10;
+  Result<FaultOptions> f = ParseFaults(faults);
+  EXPECT_TRUE(f.ok()) << f.error().ToString();
+  eo.faults = *f;
+  return Emulator::Open(KheperaModel(BoxWorld(600, 600), {300, 300, 0}), eo);
+}
+
+TEST(SerialTransport, SurvivesDroppedAndGarbledReplies) {
+  auto e = FaultyEmulator("drop=0.2,garble=0.2,seed=3");
+  ASSERT_TRUE(e.ok());
+  (*e)->Start();
+  SerialOptions so = Fast();
+  so.timeout_s = 0.05;
+  so.retries = 10;
+  auto t = SerialTransport::Open((*e)->slave_path(), so);
+  ASSERT_TRUE(t.ok());
+  int ok = 0;
+  for (int k = 0; k < 50; ++k) {
+    Result<std::string> r = (*t)->Exchange("H\r");
+    if (r && r->rfind("h,", 0) == 0) ++ok;
+  }
+  EXPECT_GE(ok, 48);  // garbling can still turn a reply into another valid-looking line
+  EXPECT_GT((*t)->stats().retries, 0);
+}
+
+TEST(SerialTransport, ADisconnectDuringARunStopsItWithAnError) {
+  auto e = FaultyEmulator("disconnect=0.5");
+  ASSERT_TRUE(e.ok());
+  (*e)->Start();
+  auto t = SerialTransport::Open((*e)->slave_path(), Fast());
+  ASSERT_TRUE(t.ok());
+  EXPECT_TRUE((*t)->Exchange("B\r").ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // 1.5 s of world time
+  EXPECT_TRUE((*e)->disconnected());
+  EXPECT_FALSE((*t)->Exchange("B\r").ok());
+}
+
+TEST(Faults, ParseAndRefuse) {
+  Result<FaultOptions> f =
+      ParseFaults("drop=0.02,garble=0.01,stall=0.05:1.5,disconnect=30,seed=9");
+  ASSERT_TRUE(f.ok()) << f.error().ToString();
+  EXPECT_DOUBLE_EQ(f->stall_s, 1.5);
+  EXPECT_DOUBLE_EQ(f->disconnect_at_s, 30);
+  EXPECT_EQ(f->seed, 9u);
+  EXPECT_FALSE(ParseFaults("drop=2").ok());
+  EXPECT_FALSE(ParseFaults("smoke=0.1").ok());
+  EXPECT_FALSE(ParseFaults("drop=x").ok());
+  EXPECT_FALSE(ParseFaults("drop").ok());
 }
 
 TEST(SerialTransport, AMissingPortIsNamed) {

@@ -13,10 +13,71 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 namespace topocover::khepera {
 
+bool FaultOptions::IsValid(std::string* error) const {
+  for (double r : {drop_rate, garble_rate, stall_rate}) {
+    if (!(r >= 0 && r <= 1)) {
+      if (error) *error = "fault rates must be in [0, 1]";
+      return false;
+    }
+  }
+  if (!(stall_s >= 0) || !(disconnect_at_s >= 0)) {
+    if (error) *error = "stall and disconnect times must not be negative";
+    return false;
+  }
+  return true;
+}
+
+Result<FaultOptions> ParseFaults(const std::string& text) {
+  FaultOptions f;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string part = text.substr(start, end - start);
+    const std::size_t eq = part.find('=');
+    if (eq == std::string::npos)
+      return Error{"expected key=value, got '" + part + "'", "--faults"};
+    const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
+    try {
+      std::size_t used = 0;
+      if (key == "drop") {
+        f.drop_rate = std::stod(value, &used);
+      } else if (key == "garble") {
+        f.garble_rate = std::stod(value, &used);
+      } else if (key == "stall") {
+        const std::size_t colon = value.find(':');
+        f.stall_rate = std::stod(value.substr(0, colon), &used);
+        if (colon != std::string::npos) {
+          std::size_t more = 0;
+          f.stall_s = std::stod(value.substr(colon + 1), &more);
+          used = colon + 1 + more;
+        }
+      } else if (key == "disconnect") {
+        f.disconnect_at_s = std::stod(value, &used);
+      } else if (key == "seed") {
+        f.seed = std::stoull(value, &used);
+      } else {
+        return Error{"unknown fault '" + key +
+                         "' (expected drop, garble, stall, disconnect, seed)",
+                     "--faults"};
+      }
+      if (used != value.size()) return Error{"bad value in '" + part + "'", "--faults"};
+    } catch (const std::exception&) {
+      return Error{"bad value in '" + part + "'", "--faults"};
+    }
+    start = end + 1;
+  }
+  std::string why;
+  if (!f.IsValid(&why)) return Error{why, "--faults"};
+  return f;
+}
+
 bool EmulatorOptions::IsValid(std::string* error) const {
+  if (!faults.IsValid(error)) return false;
   for (int b : {9600, 19200, 38400, 57600, 115200}) {
     if (baud == b) {
       if (!(speedup > 0 && speedup <= 1000)) {
@@ -105,7 +166,19 @@ void Emulator::Loop() {
   std::deque<Pending> out;
   long long ticks = 0;
   double busy_until = 0;  // the serial line is busy sending until then
+  std::mt19937_64 fault_rng(options_.faults.seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   while (running_) {
+    if (options_.faults.disconnect_at_s > 0 &&
+        model_.time_s() >= options_.faults.disconnect_at_s) {
+      // The cable is pulled: both ends of the pty close, so the client reads EOF.
+      close(master_);
+      master_ = -1;
+      if (spare_slave_ >= 0) close(spare_slave_);
+      spare_slave_ = -1;
+      disconnected_ = true;
+      return;
+    }
     const double now = std::chrono::duration<double>(Clock::now() - start).count();
     // World time follows wall time.
     while ((ticks + 1) * tick_wall_s <= now) {
@@ -135,16 +208,28 @@ void Emulator::Loop() {
         const char c = buf[k];
         if (c == '\r' || c == '\n') {
           if (line.empty()) continue;  // the LF of a CR LF
-          const std::string reply = model_.Handle(line + "\r");
+          std::string reply = model_.Handle(line + "\r");
           ++commands_;
+          line.clear();
+          const FaultOptions& f = options_.faults;
+          if (f.drop_rate > 0 && uniform(fault_rng) < f.drop_rate) continue;
+          if (f.garble_rate > 0 && uniform(fault_rng) < f.garble_rate) {
+            const int garbled = 1 + static_cast<int>(fault_rng() % 3);
+            for (int g = 0; g < garbled; ++g) {
+              reply[fault_rng() % reply.size()] = static_cast<char>(fault_rng() % 256);
+            }
+          }
+          double delay = 0;
+          if (f.stall_rate > 0 && uniform(fault_rng) < f.stall_rate) {
+            delay = f.stall_s / options_.speedup;
+          }
           const double arrival =
               std::chrono::duration<double>(Clock::now() - start).count();
           // Receiving the command took its bytes' time already; the reply goes out
           // when the line is free, byte by byte.
-          const double begin = std::max(arrival, busy_until);
+          const double begin = std::max(arrival + delay, busy_until);
           busy_until = begin + byte_wall_s * static_cast<double>(reply.size());
           out.push_back({busy_until, reply});
-          line.clear();
         } else if (line.size() < 256) {
           line += c;
         }

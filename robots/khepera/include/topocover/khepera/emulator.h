@@ -8,12 +8,30 @@
 #include "topocover/khepera/khepera_model.h"
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <thread>
 
 namespace topocover::khepera {
+
+// Faults to inject, seeded: each reply is dropped, garbled (one to three bytes
+// replaced by random ones) or stalled with the given probability, and the link is cut
+// at a given world time.
+struct FaultOptions {
+  double drop_rate = 0.0;
+  double garble_rate = 0.0;
+  double stall_rate = 0.0;
+  double stall_s = 0.5;          // world seconds a stalled reply is held
+  double disconnect_at_s = 0.0;  // world time of the disconnect; 0 = never
+  std::uint64_t seed = 1;
+  bool IsValid(std::string* error) const;
+};
+
+// Parses "drop=0.02,garble=0.01,stall=0.01:0.5,disconnect=30,seed=7"; errors name the
+// part that is wrong.
+Result<FaultOptions> ParseFaults(const std::string& text);
 
 struct EmulatorOptions {
   int baud = 9600;
@@ -22,6 +40,7 @@ struct EmulatorOptions {
   std::string link;
   // Truth CSV (t_s, x_mm, y_mm, theta_rad) written every 10 ms of world time.
   std::string truth_path;
+  FaultOptions faults;
   bool IsValid(std::string* error) const;
 };
 
@@ -37,6 +56,7 @@ class Emulator {
   void Start();
   void Stop();
   long long commands_handled() const { return commands_; }
+  bool disconnected() const { return disconnected_; }
 
  private:
   Emulator(KheperaModel model, const EmulatorOptions& options);
@@ -50,6 +70,7 @@ class Emulator {
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<long long> commands_{0};
+  std::atomic<bool> disconnected_{false};
 };
 
 }  // namespace topocover::khepera
