@@ -4,6 +4,15 @@
 
 namespace topocover {
 
+Status CheckImageSize(const CameraIntrinsics& c, int cols, int rows,
+                      const std::string& what, const std::string& source) {
+  if (c.width <= 0 || (cols == c.width && rows == c.height)) return OkStatus();
+  return Error{"the " + what + " is " + std::to_string(cols) + " x " +
+                   std::to_string(rows) + " but the camera is " +
+                   std::to_string(c.width) + " x " + std::to_string(c.height),
+               source};
+}
+
 Point2d Project(const CameraIntrinsics& c, const Point3d& p) {
   Point2d out;
   DistortAndProject(c.fx, c.fy, c.cx, c.cy, c.distortion.data(), p.x / p.z, p.y / p.z,

@@ -52,13 +52,10 @@ Result<cv::Mat> RectificationMap(const FloorCalibration& floor, const RectifyOpt
 Result<cv::Mat> RectifyFrame(const cv::Mat& frame, const FloorCalibration& floor,
                              const RectifyOptions& o) {
   if (frame.empty()) return Error{"empty frame", "rectification"};
-  if (floor.camera.width > 0 &&
-      (frame.cols != floor.camera.width || frame.rows != floor.camera.height)) {
-    return Error{"the frame is " + std::to_string(frame.cols) + " x " +
-                     std::to_string(frame.rows) + " but the calibration is for " +
-                     std::to_string(floor.camera.width) + " x " +
-                     std::to_string(floor.camera.height),
-                 "rectification"};
+  if (Status s =
+          CheckImageSize(floor.camera, frame.cols, frame.rows, "frame", "rectification");
+      !s) {
+    return s.error();
   }
   Result<cv::Mat> map = RectificationMap(floor, o);
   if (!map) return map.error();

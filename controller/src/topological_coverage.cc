@@ -417,7 +417,6 @@ void TopologicalCoverage::OpenCell(const CellRun& strip) {
           last.j == strip.column ? EdgeKind::kVertical : EdgeKind::kOpen);
   cell_->first_lo = lo;
   cell_->first_hi = hi;
-  cell_->first_column = strip.column;
   map_.node(lo).bounds_cell = map_.node(hi).bounds_cell = cell_->id;
   last_node_ = pose_.cell.i == strip.lo ? lo : hi;
 }

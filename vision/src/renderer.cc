@@ -187,13 +187,10 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
   if (background.empty() || background.type() != CV_8UC3) {
     return Error{"the background must be an 8-bit colour image", "--background"};
   }
-  if (floor.camera.width > 0 &&
-      (background.cols != floor.camera.width || background.rows != floor.camera.height)) {
-    return Error{"the background is " + std::to_string(background.cols) + " x " +
-                     std::to_string(background.rows) + " but the camera is " +
-                     std::to_string(floor.camera.width) + " x " +
-                     std::to_string(floor.camera.height),
-                 "--background"};
+  if (Status s = CheckImageSize(floor.camera, background.cols, background.rows,
+                                "background", "--background");
+      !s) {
+    return s.error();
   }
   const bool sequence = out.find('%') != std::string::npos;
   cv::VideoWriter writer;

@@ -118,13 +118,11 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   if (!first) return first.error();
   cv::Mat frame;
   if (!first->Read(&frame)) return Error{"the video has no readable frame", path};
-  if (floor && floor->camera.width > 0 &&
-      (frame.cols != floor->camera.width || frame.rows != floor->camera.height)) {
-    return Error{"the video is " + std::to_string(frame.cols) + " x " +
-                     std::to_string(frame.rows) + " but the calibration is for " +
-                     std::to_string(floor->camera.width) + " x " +
-                     std::to_string(floor->camera.height),
-                 path};
+  if (floor) {
+    if (Status s = CheckImageSize(floor->camera, frame.cols, frame.rows, "video", path);
+        !s) {
+      return s.error();
+    }
   }
   // Background: given, or the median of frames spread over the video.
   cv::Mat background;

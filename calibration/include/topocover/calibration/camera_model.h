@@ -4,9 +4,11 @@
 // rendering and composites.
 #pragma once
 
+#include "topocover/core/error.h"
 #include "topocover/core/geometry.h"
 
 #include <array>
+#include <string>
 
 namespace topocover {
 
@@ -33,6 +35,12 @@ void DistortAndProject(const T& fx, const T& fy, const T& cx, const T& cy, const
   *u = fx * xd + cx;
   *v = fy * yd + cy;
 }
+
+// OK when an image of `cols` x `rows` is the camera's size (or the camera's size is
+// unknown, 0); otherwise an Error "the <what> is W x H but the camera is W x H"
+// naming `source`.
+Status CheckImageSize(const CameraIntrinsics& camera, int cols, int rows,
+                      const std::string& what, const std::string& source);
 
 // Pixel of a point in the camera frame (z > 0 in front of the camera).
 Point2d Project(const CameraIntrinsics& camera, const Point3d& point_in_camera);

@@ -119,7 +119,6 @@ class FreeSpaceBelief {
   FreeSpaceBeliefOptions options_;
   // stencils_[sensor][dir]: the field's cells in map offsets, nearest first.
   std::vector<std::array<std::vector<Entry>, 4>> stencils_;
-  std::vector<double> max_range_cells_;
   double max_range_ = 0.0;  // the farthest any sensor sees, in cells
   // Cell (u, v) is stored at (u + origin_u_, v + origin_v_).
   int origin_u_ = 0, origin_v_ = 0;

@@ -100,7 +100,6 @@ class TopologicalCoverage final : public CoveragePlanner {
     int id = 0;
     int sweep = -1;
     NodeId first_lo = 0, first_hi = 0;
-    int first_column = 0;
   };
   struct Strip {
     CellRun run;           // cells of this strip covered so far
