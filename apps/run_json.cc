@@ -116,8 +116,7 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                        {"merges", sum.merges},
                        {"travels", sum.travels},
                        {"frontier_recoveries", sum.frontier_recoveries},
-                       {"probes", sum.probes},
-                       {"presumptions", controller->belief()->presumptions()}};
+                       {"probes", sum.probes}};
   }
   return j;
 }

@@ -54,17 +54,9 @@ void FreeSpaceBelief::VisitSafeCellsFrom(
   }
 }
 
-bool FreeSpaceBelief::IsPresumed(CellIndex c) const {
-  const int gi = c.i + origin_u_, gj = c.j + origin_v_;
-  return presumed_.Contains(gi, gj) && presumed_(gi, gj) != 0;
-}
-
 FreeSpaceBelief::FreeSpaceBelief(const RobotDescription& robot,
                                  const FreeSpaceBeliefOptions& options)
-    : options_(options),
-      state_(64, 64, CellState::kUnknown),
-      visits_(64, 64, 0),
-      presumed_(64, 64, 0) {
+    : options_(options), state_(64, 64, CellState::kUnknown), visits_(64, 64, 0) {
   origin_u_ = 32;
   origin_v_ = 32;
   for (const RangeSensorSpec& spec : robot.sensors) {
@@ -97,17 +89,14 @@ void FreeSpaceBelief::Grow(CellIndex c) {
   const int shift_j = gj < 0 ? -lo_j + (h - (hi_j - lo_j)) / 2 : 0;
   Grid<CellState> state(w, h, CellState::kUnknown);
   Grid<std::uint32_t> visits(w, h, 0);
-  Grid<std::uint8_t> presumed(w, h, 0);
   for (int j = 0; j < state_.height(); ++j) {
     for (int i = 0; i < state_.width(); ++i) {
       state(i + shift_i, j + shift_j) = state_(i, j);
       visits(i + shift_i, j + shift_j) = visits_(i, j);
-      presumed(i + shift_i, j + shift_j) = presumed_(i, j);
     }
   }
   state_ = std::move(state);
   visits_ = std::move(visits);
-  presumed_ = std::move(presumed);
   origin_u_ += shift_i;
   origin_v_ += shift_j;
 }
@@ -150,20 +139,10 @@ void FreeSpaceBelief::SetState(CellIndex c, CellState s) {
 }
 
 void FreeSpaceBelief::AssumeSafe(CellIndex cell) {
-  start_cell_ = cell;
   const int r = options_.clearance_cells;
   for (int dj = -r; dj <= r; ++dj) {
     for (int di = -r; di <= r; ++di) MarkFree({cell.i + di, cell.j + dj});
   }
-}
-
-void FreeSpaceBelief::Presume(CellIndex c, CellState s) {
-  EnsureContains(c);
-  const std::size_t k = state_.Index(c.i + origin_u_, c.j + origin_v_);
-  if (state_.data()[k] != CellState::kUnknown) return;
-  state_.data()[k] = s;
-  presumed_.data()[k] = 1;
-  if (s == CellState::kFree) ReleaseConstraintsOf(c);
 }
 
 void FreeSpaceBelief::ReleaseConstraintsOf(CellIndex c) {
@@ -178,14 +157,8 @@ void FreeSpaceBelief::MarkFree(CellIndex c) {
   EnsureContains(c);
   const std::size_t k = state_.Index(c.i + origin_u_, c.j + origin_v_);
   CellState& s = state_.data()[k];
-  // Proven obstacle evidence wins over free: a conflict can only come from noise,
-  // and standing next to a doubtful cell is what must be avoided. A presumption
-  // gives way to proof.
-  if (presumed_.data()[k]) {
-    presumed_.data()[k] = 0;
-    s = CellState::kFree;
-    return;
-  }
+  // Obstacle evidence wins over free: a conflict can only come from noise, and
+  // standing next to a doubtful cell is what must be avoided.
   if (s != CellState::kUnknown) return;
   s = CellState::kFree;
   ReleaseConstraintsOf(c);
@@ -193,76 +166,17 @@ void FreeSpaceBelief::MarkFree(CellIndex c) {
 
 void FreeSpaceBelief::MarkObstacle(CellIndex c) {
   EnsureContains(c);
-  const std::size_t k = state_.Index(c.i + origin_u_, c.j + origin_v_);
-  const bool was_obstacle = state_.data()[k] == CellState::kObstacle;
-  state_.data()[k] = CellState::kObstacle;
-  presumed_.data()[k] = 0;
-  if (was_obstacle || !options_.presume_continuity) return;
-  // A new obstacle may let a pending tie beside it be presumed.
-  for (int dj = -1; dj <= 1; ++dj) {
-    for (int di = -1; di <= 1; ++di) {
-      if (!di && !dj) continue;
-      auto it = constraints_of_cell_.find(Key({c.i + di, c.j + dj}));
-      if (it == constraints_of_cell_.end()) continue;
-      const std::vector<std::size_t> ids = it->second;  // Resolve may edit the index
-      for (std::size_t id : ids) Resolve(id);
-    }
-  }
+  CellState& s = state_(c.i + origin_u_, c.j + origin_v_);
+  if (s == CellState::kObstacle) return;
+  s = CellState::kObstacle;
+  // The ties this cell was part of are explained now.
+  ReleaseConstraintsOf(c);
 }
 
 void FreeSpaceBelief::Kill(std::size_t id) {
   alive_[id] = false;
   --live_constraints_;
   std::vector<CellIndex>().swap(constraints_[id]);
-}
-
-bool FreeSpaceBelief::TryPresumeWall(std::size_t id, CellIndex a, CellIndex b) {
-  // The robot R, its heading f and the side l of the tie, from A = R + 2f + l and
-  // B = R + f + 2l: the two cells at sqrt(5) in one sector.
-  const CellIndex r = robot_of_[id];
-  if (options_.presume_only_at_start && r != start_cell_) return false;
-  const int ai = a.i - r.i, aj = a.j - r.j, bi = b.i - r.i, bj = b.j - r.j;
-  if (ai * ai + aj * aj != 5 || bi * bi + bj * bj != 5) return false;
-  if ((2 * ai - bi) % 3 != 0 || (2 * aj - bj) % 3 != 0) return false;
-  const CellIndex f{(2 * ai - bi) / 3, (2 * aj - bj) / 3};
-  const CellIndex l{(2 * bi - ai) / 3, (2 * bj - aj) / 3};
-  if (std::abs(f.i) + std::abs(f.j) != 1 || std::abs(l.i) + std::abs(l.j) != 1)
-    return false;
-  auto proven = [&](CellIndex c, CellState s) { return State(c) == s && !IsPresumed(c); };
-  // The way ahead must be clear: three cells straight ahead proven free, and,
-  // where the sensors reach that far, the cell after A along the wall side too (a
-  // wall stepping towards the robot puts an obstacle there).
-  if (!proven({r.i + 3 * f.i, r.j + 3 * f.j}, CellState::kFree)) return false;
-  if (max_range_ >= std::sqrt(10.0) &&
-      !proven({r.i + 3 * f.i + l.i, r.j + 3 * f.j + l.j}, CellState::kFree)) {
-    return false;
-  }
-  // A touches no obstacle but B.
-  for (int dj = -1; dj <= 1; ++dj) {
-    for (int di = -1; di <= 1; ++di) {
-      const CellIndex n{a.i + di, a.j + dj};
-      if ((di || dj) && n != b && State(n) == CellState::kObstacle) return false;
-    }
-  }
-  // P, beside the robot two cells to the side, and the cell behind it.
-  const CellIndex p{r.i + 2 * l.i, r.j + 2 * l.j};
-  const CellIndex behind{p.i - f.i, p.j - f.j};
-  // A wall beside the robot (P proven): it continues through B unless it begins
-  // at P. (A wall end across the robot's side, P free and B the post, is the same
-  // pattern as the rim of a disc; it is left unknown.)
-  // The wall must be seen to run along: the cell behind P proven an obstacle too
-  // (a staircase of a diagonal line or the rim of a disc has it free). Where the
-  // robot starts it has no history, and its start is taken to be on a cell
-  // boundary (the thesis's start state): there an unknown cell behind P will do.
-  if (!proven(p, CellState::kObstacle)) return false;
-  if (!proven(behind, CellState::kObstacle) &&
-      !(r == start_cell_ && State(behind) == CellState::kUnknown)) {
-    return false;
-  }
-  ++presumptions_;
-  if (State(b) == CellState::kUnknown) Presume(b, CellState::kObstacle);
-  Presume(a, CellState::kFree);
-  return true;
 }
 
 void FreeSpaceBelief::Resolve(std::size_t id) {
@@ -274,25 +188,10 @@ void FreeSpaceBelief::Resolve(std::size_t id) {
     if (s == CellState::kObstacle) obstacles.push_back(c);
     if (s == CellState::kUnknown) unknown.push_back(c);
   }
-  const bool pair = constraints_[id].size() == 2 && options_.presume_continuity;
-  if (!obstacles.empty()) {
-    // Explained by a known obstacle; a wall pattern may still free the other cell.
-    if (pair && unknown.size() == 1 && obstacles.size() == 1) {
-      TryPresumeWall(id, unknown[0], obstacles[0]);
-    }
+  if (!obstacles.empty() || unknown.size() <= 1) {
+    // Explained by a known obstacle, or pinned down to the one cell left.
     Kill(id);
-    return;
-  }
-  if (unknown.size() <= 1) {
-    if (unknown.size() == 1) MarkObstacle(unknown[0]);
-    Kill(id);
-    return;
-  }
-  if (pair && unknown.size() == 2) {
-    if (TryPresumeWall(id, unknown[0], unknown[1]) ||
-        TryPresumeWall(id, unknown[1], unknown[0])) {
-      Kill(id);
-    }
+    if (obstacles.empty() && unknown.size() == 1) MarkObstacle(unknown[0]);
   }
 }
 
@@ -315,7 +214,7 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
         const int gi = c.i + origin_u_, gj = c.j + origin_v_;
         if (state_.Contains(gi, gj)) {
           const std::size_t idx = state_.Index(gi, gj);
-          if (state_.data()[idx] == CellState::kFree && !presumed_.data()[idx]) continue;
+          if (state_.data()[idx] == CellState::kFree) continue;
         }
         MarkFree(c);
       } else if (e.distance <= d + tol) {
@@ -327,7 +226,6 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
     if (!reading || tied.empty()) continue;
     created.push_back(constraints_.size());
     constraints_.push_back(std::move(tied));
-    robot_of_.push_back(pose.cell);
     alive_.push_back(true);
     ++live_constraints_;
     const std::size_t id = constraints_.size() - 1;

@@ -56,9 +56,7 @@ TEST(FreeSpaceBelief, ReadingsRotateWithTheRobot) {
 }
 
 TEST(FreeSpaceBelief, ATieWaitsUntilAllButOneCandidateIsSeenFree) {
-  FreeSpaceBeliefOptions o;
-  o.presume_continuity = false;
-  FreeSpaceBelief b(EightSectors(10), o);
+  FreeSpaceBelief b(EightSectors(10), {});
   // Sensor 1 (45 degrees left) at sqrt(5): (2, 1) or (1, 2).
   b.Integrate({{0, 0}, 0}, Readings({{}, std::sqrt(5.0), {}, {}, {}, {}, {}, {}}));
   EXPECT_EQ(b.State({2, 1}), CellState::kUnknown);
@@ -70,33 +68,13 @@ TEST(FreeSpaceBelief, ATieWaitsUntilAllButOneCandidateIsSeenFree) {
   EXPECT_EQ(b.pending_constraints(), 0u);
 }
 
-TEST(FreeSpaceBelief, AWallBesideTheStartIsPresumedToContinue) {
+TEST(FreeSpaceBelief, ACandidateSeenAsAnObstacleExplainsTheTie) {
   FreeSpaceBelief b(EightSectors(10), {});
-  b.AssumeSafe({0, 0});
-  // A wall two cells to the left along the heading: sensor 2 sees (0, 2) at 2, and
-  // sensor 1 sees the tie (2, 1) / (1, 2) at sqrt(5); nothing else near.
-  b.Integrate({{0, 0}, 0},
-              Readings({{}, std::sqrt(5.0), 2.0, std::sqrt(5.0), {}, {}, {}, {}}));
-  EXPECT_EQ(b.State({1, 2}), CellState::kObstacle);
-  EXPECT_TRUE(b.IsPresumed({1, 2}));
-  EXPECT_TRUE(b.IsFree({2, 1}));
-  EXPECT_TRUE(b.IsPresumed({2, 1}));
-  EXPECT_TRUE(b.IsSafe({1, 0}));
-  EXPECT_EQ(b.presumptions(), 1u);
-  // Proof overrides a presumption.
-  b.SetState({2, 1}, CellState::kObstacle);
-  EXPECT_FALSE(b.IsPresumed({2, 1}));
-  EXPECT_FALSE(b.IsSafe({1, 0}));
-}
-
-TEST(FreeSpaceBelief, NoPresumptionWhereTheWallBegins) {
-  FreeSpaceBelief b(EightSectors(10), {});
-  b.AssumeSafe({5, 5});
-  // Away from the start, with (−1, 2) behind the wall cell proven free: a tip.
-  b.SetState({4, 7}, CellState::kFree);
-  b.Integrate({{5, 5}, 0}, Readings({{}, std::sqrt(5.0), 2.0, {}, {}, {}, {}, {}}));
-  EXPECT_EQ(b.State({7, 6}), CellState::kUnknown);
-  EXPECT_FALSE(b.IsSafe({6, 5}));
+  b.Integrate({{0, 0}, 0}, Readings({{}, std::sqrt(5.0), {}, {}, {}, {}, {}, {}}));
+  b.SetState({1, 2}, CellState::kObstacle);
+  // Nothing is learnt of (2, 1): the reading is explained by (1, 2).
+  EXPECT_EQ(b.State({2, 1}), CellState::kUnknown);
+  EXPECT_EQ(b.pending_constraints(), 0u);
 }
 
 TEST(FreeSpaceBelief, GrowsInEveryDirectionAndKeepsWhatItKnew) {

@@ -1,6 +1,5 @@
 // The topological controller over 200 seeded random worlds of lines and circles.
-// These are regression guards at the levels measured in docs/results.md, which
-// also says where they fall short of complete coverage and why.
+// Regression guards at the levels measured in docs/results.md.
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/random_environment.h"
 #include "topocover/gridworld/simulation.h"
@@ -48,12 +47,21 @@ TEST(RandomEnvironments, TheGeneratorIsDeterministic) {
   EXPECT_FALSE(RandomEnvironment(17) == RandomEnvironment(18));
 }
 
+// Measured: every world complete, no bumps, every run finished, median L 1.074 at
+// range 10 and 1.054 at range 3 (docs/results.md).
 TEST(RandomEnvironments, RangeTen) {
   const Tally t = CoverRandomWorlds(10.0);
   EXPECT_EQ(t.runs, 200);
-  // Measured: 197 complete (the other 3 have 2 or 3 reachable cells the robot
-  // cannot prove safe), no bumps, every run finished, median L 1.078.
-  EXPECT_GE(t.complete, 197);
+  EXPECT_EQ(t.complete, 200);
+  EXPECT_EQ(t.bumped, 0);
+  EXPECT_EQ(t.unfinished, 0);
+  EXPECT_LE(t.ls[t.ls.size() / 2], 1.10);
+}
+
+TEST(RandomEnvironments, RangeThree) {
+  const Tally t = CoverRandomWorlds(3.0);
+  EXPECT_EQ(t.runs, 200);
+  EXPECT_EQ(t.complete, 200);
   EXPECT_EQ(t.bumped, 0);
   EXPECT_EQ(t.unfinished, 0);
   EXPECT_LE(t.ls[t.ls.size() / 2], 1.10);

@@ -73,19 +73,24 @@ void ExpectComplete(const CoverRun& run, const std::string& name) {
   EXPECT_FALSE(run.result.failed) << name << ": " << run.result.failure;
 }
 
-TEST(TopologicalCoverage, CoversEveryDatasetEnvironmentCompletelyWithoutBumps) {
+// Range 10 is the thesis's default; range 3 the shortest at which a robot still
+// sees every cell that decides whether its next move keeps clearance.
+class AtSensorRange : public ::testing::TestWithParam<double> {};
+
+TEST_P(AtSensorRange, CoversEveryDatasetEnvironmentCompletelyWithoutBumps) {
   std::vector<double> ls;
   for (const fs::path& f : Environments()) {
-    const CoverRun run = Cover(Load(f));
+    const CoverRun run = Cover(Load(f), GetParam());
     ExpectComplete(run, f.filename().string());
     ls.push_back(*run.result.stats.metrics.l);
   }
   std::sort(ls.begin(), ls.end());
   const double median = 0.5 * (ls[ls.size() / 2] + ls[(ls.size() - 1) / 2]);
-  EXPECT_LE(median, 1.10);  // measured 1.085 (docs/results.md)
+  // Measured 1.059 at range 10, 1.093 at range 3 (docs/results.md).
+  EXPECT_LE(median, 1.10);
 }
 
-TEST(TopologicalCoverage, CoversTheFloorPlansAtThirtyCentimetreCells) {
+TEST_P(AtSensorRange, CoversTheFloorPlansAtThirtyCentimetreCells) {
   OccupancyImageOptions o;
   o.cell_size_m = 0.3;
   for (const char* name : {"lab_ipa.png", "Freiburg52_scan.png", "lab_c_scan.png",
@@ -95,9 +100,11 @@ TEST(TopologicalCoverage, CoversTheFloorPlansAtThirtyCentimetreCells) {
     ASSERT_TRUE(map.ok());
     Result<GridWorld> world = GridWorld::Create(std::move(*map));
     ASSERT_TRUE(world.ok());
-    ExpectComplete(Cover(*world), name);
+    ExpectComplete(Cover(*world, GetParam()), name);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(TenAndThreeCells, AtSensorRange, ::testing::Values(10.0, 3.0));
 
 TEST(TopologicalCoverage, AnEmptyRoomIsOnePerfectZigzag) {
   const CoverRun run = Cover(FromText("size 20 12\n"));

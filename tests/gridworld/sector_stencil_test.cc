@@ -18,23 +18,48 @@ std::vector<RangeReading> Sense(const Grid<std::uint8_t>& g, double range, CellI
   return r;
 }
 
-TEST(SectorStencil, SectorsAreFortyFiveDegreesCounterClockwise) {
-  EXPECT_EQ(SectorStencil::SectorOf(1, 0), 0);    // ahead
+TEST(SectorStencil, SectorKCoversBearingsFromKTimes45Degrees) {
+  EXPECT_EQ(SectorStencil::SectorOf(1, 0), 0);    // ahead, 0
   EXPECT_EQ(SectorStencil::SectorOf(1, 1), 1);    // front-left, 45
   EXPECT_EQ(SectorStencil::SectorOf(0, 1), 2);    // left, 90
   EXPECT_EQ(SectorStencil::SectorOf(-1, 0), 4);   // behind, 180
-  EXPECT_EQ(SectorStencil::SectorOf(0, -1), 6);   // right, -90
-  EXPECT_EQ(SectorStencil::SectorOf(1, -1), 7);   // front-right, -45
-  EXPECT_EQ(SectorStencil::SectorOf(5, 2), 0);    // 21.8 degrees
-  EXPECT_EQ(SectorStencil::SectorOf(12, 5), 1);   // 22.6 degrees
-  EXPECT_EQ(SectorStencil::SectorOf(5, -2), 0);   // -21.8
-  EXPECT_EQ(SectorStencil::SectorOf(12, -5), 7);  // -22.6
+  EXPECT_EQ(SectorStencil::SectorOf(0, -1), 6);   // right, 270
+  EXPECT_EQ(SectorStencil::SectorOf(1, -1), 7);   // front-right, 315
+  EXPECT_EQ(SectorStencil::SectorOf(2, 1), 0);    // 26.6 degrees
+  EXPECT_EQ(SectorStencil::SectorOf(1, 2), 1);    // 63.4 degrees
+  EXPECT_EQ(SectorStencil::SectorOf(2, -1), 7);   // -26.6
+  EXPECT_EQ(SectorStencil::SectorOf(-2, -1), 4);  // 206.6
+  EXPECT_EQ(SectorStencil::SectorOf(-1, -2), 5);  // 243.4
 }
 
 TEST(SectorStencil, ABorderBearingGoesToTheCounterClockwiseSector) {
-  const double t = std::tan(22.5 * std::numbers::pi / 180.0);
-  EXPECT_EQ(SectorStencil::SectorOf(1.0, t), 1);
-  EXPECT_EQ(SectorStencil::SectorOf(1.0, -t * 1.000001), 7);
+  EXPECT_EQ(SectorStencil::SectorOf(7, 7), 1);  // exactly 45
+  EXPECT_EQ(SectorStencil::SectorOf(7, 6.999999), 0);
+  EXPECT_EQ(SectorStencil::SectorOf(7, 0), 0);  // exactly 0
+  EXPECT_EQ(SectorStencil::SectorOf(7, -1e-9), 7);
+  EXPECT_EQ(SectorStencil::SectorOf(0, -3), 6);  // exactly 270
+  EXPECT_EQ(SectorStencil::SectorOf(-3, 0), 4);  // exactly 180
+}
+
+// The cells that decide whether the next move keeps one cell of clearance are at
+// most sqrt(5) away. With sector borders on the grid's axes and diagonals no two
+// centres of one sector are equally far within range 3 (the first tie is at 5,
+// (5, 0) and (4, 3)), so every reading there names its cell.
+TEST(SectorStencil, NoTwoCellsOfASectorAreEquallyFarWithinRangeFour) {
+  SectorStencil stencil(4.9);
+  for (int h = 0; h < 4; ++h) {
+    for (int k = 0; k < 8; ++k) {
+      const auto cells = stencil.Sector(static_cast<Heading>(h), k);
+      for (std::size_t i = 1; i < cells.size(); ++i)
+        EXPECT_LT(cells[i - 1].distance, cells[i].distance) << "sector " << k;
+    }
+  }
+  bool tie_at_five = false;
+  SectorStencil wider(5);
+  const auto s0 = wider.Sector(Heading::kEast, 0);
+  for (std::size_t i = 1; i < s0.size(); ++i)
+    tie_at_five |= s0[i - 1].distance == 5.0 && s0[i].distance == 5.0;
+  EXPECT_TRUE(tie_at_five);
 }
 
 TEST(SectorStencil, SectorsTileTheDiscWithNoOverlapAndNoGap) {
@@ -92,8 +117,10 @@ TEST(SenseSectors, OffsetCellsFallInTheSectorOfTheirBearing) {
   Grid<std::uint8_t> g = Empty(40);
   g(22, 21) = 1;  // east 2, north 1: bearing 26.6 degrees left of east
   const auto facing_east = Sense(g, 3, {20, 20}, Heading::kEast);
-  EXPECT_DOUBLE_EQ(*facing_east[1].distance, std::sqrt(5.0));
-  EXPECT_FALSE(facing_east[0].distance.has_value());
+  EXPECT_DOUBLE_EQ(*facing_east[0].distance, std::sqrt(5.0));
+  EXPECT_FALSE(facing_east[1].distance.has_value());
+  const auto facing_north = Sense(g, 3, {20, 20}, Heading::kNorth);
+  EXPECT_DOUBLE_EQ(*facing_north[6].distance, std::sqrt(5.0));  // 296.6 degrees
 }
 
 TEST(SenseSectors, OutsideTheGridIsSolidAndTheEdgeIsSafe) {

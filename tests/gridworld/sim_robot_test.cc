@@ -89,7 +89,8 @@ TEST(SimRobot, DescribesEightSectorSensorsInCells) {
   EXPECT_EQ(d.length_unit, "cell");
   EXPECT_EQ(d.body_diameter, 1.0);
   ASSERT_EQ(d.sensors.size(), 8u);
-  EXPECT_NEAR(d.sensors[2].bearing_rad, std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(d.sensors[0].bearing_rad, std::numbers::pi / 8, 1e-12);  // 0 to 45
+  EXPECT_NEAR(d.sensors[2].bearing_rad, 5 * std::numbers::pi / 8, 1e-12);
   EXPECT_NEAR(d.sensors[0].half_width_rad, std::numbers::pi / 8, 1e-12);
   EXPECT_EQ(d.sensors[5].max_range, 3.0);
   std::vector<RangeReading> readings;

@@ -11,7 +11,7 @@ namespace topocover {
 namespace {
 
 SectorField Field(int sector, double range_cells) {
-  return {WrapAngle(DegToRad(45.0 * sector)), DegToRad(22.5), range_cells};
+  return {WrapAngle(DegToRad(45.0 * sector + 22.5)), DegToRad(22.5), range_cells};
 }
 
 }  // namespace

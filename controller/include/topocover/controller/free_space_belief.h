@@ -48,14 +48,6 @@ struct FreeSpaceBeliefOptions {
   // How close (length units) a reading must be to a cell centre's distance to
   // name that cell as the obstacle.
   double range_tolerance = 1e-6;
-  // Presume walls continue in the one tie that otherwise stops a robot beside a
-  // wall: two cells beside the robot, the wall's next cell and the cell that
-  // decides its next move, are equally near in one sector at every position, so
-  // the next cell along the wall can never be proven safe (see Resolve).
-  bool presume_continuity = true;
-  // ... but only for readings taken at the start cell, where the robot has no
-  // other way out; elsewhere a cell waits for proof (or a closer look).
-  bool presume_only_at_start = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -83,10 +75,6 @@ class FreeSpaceBelief {
   void VisitSafeCellsFrom(CellIndex from,
                           const std::function<bool(CellIndex)>& visit) const;
 
-  // Whether the cell's state is a presumption (see presume_continuity), not proof.
-  bool IsPresumed(CellIndex c) const;
-  std::size_t presumptions() const { return presumptions_; }
-
   // Test and tool hooks: set a cell's state directly.
   void SetState(CellIndex c, CellState s);
 
@@ -108,8 +96,6 @@ class FreeSpaceBelief {
   void MarkObstacle(CellIndex c);
   void Resolve(std::size_t constraint);
   void Kill(std::size_t constraint);
-  bool TryPresumeWall(std::size_t constraint, CellIndex a, CellIndex b);
-  void Presume(CellIndex c, CellState s);
   void ReleaseConstraintsOf(CellIndex c);
   static std::uint64_t Key(CellIndex c) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i)) << 32) |
@@ -124,15 +110,11 @@ class FreeSpaceBelief {
   int origin_u_ = 0, origin_v_ = 0;
   Grid<CellState> state_;
   Grid<std::uint32_t> visits_;
-  Grid<std::uint8_t> presumed_;
-  std::size_t presumptions_ = 0;
-  CellIndex start_cell_;
   // Scratch of VisitSafeCellsFrom.
   mutable std::vector<std::uint32_t> search_stamp_;
   mutable std::uint32_t search_generation_ = 0;
   // Readings whose obstacle is one of several tied cells, not yet pinned down.
   std::vector<std::vector<CellIndex>> constraints_;
-  std::vector<CellIndex> robot_of_;  // where the robot stood for each constraint
   std::vector<bool> alive_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> constraints_of_cell_;
   std::size_t live_constraints_ = 0;

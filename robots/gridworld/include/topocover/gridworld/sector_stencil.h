@@ -1,14 +1,19 @@
 // The simulated range sensors (source thesis, section 6.2 and its figure 6.3):
 // 8 sensors whose fields tile the disc around the robot with no overlap and no
-// blind spot. Sensor k covers bearings [k*45 - 22.5, k*45 + 22.5) degrees,
-// counter-clockwise from the heading (k = 0 straight ahead). Each reports the
+// blind spot. Sensor k covers bearings [k*45, k*45 + 45) degrees, counter-clockwise
+// from the heading (sensor 0 from straight ahead to front-left). Each reports the
 // Euclidean distance from the robot's cell centre to the nearest obstacle cell
 // centre in its field and within range, or nothing.
 //
-// Sector borders: a cell centre at bearing exactly k*45 + 22.5 belongs to sector
-// k + 1 (fields are half-open, closed at their clockwise edge). On the grid this
-// never happens: tan(22.5 deg) = sqrt(2) - 1 is irrational, so no cell centre other
-// than the robot's own lies on a border; the rule is stated for completeness.
+// Why the borders lie on the grid's axes and diagonals: then no two centres of one
+// sector are equally far within 5 cells, so a reading up to that range names its
+// cell. Sectors centred on the axes instead put the two cells at sqrt(5) beside
+// the heading, (2, 1) and (1, 2), in one sector: beside a wall the cell that decides
+// the next move is hidden by the wall's own cell at every range.
+//
+// Borders: a centre at bearing exactly k*45 belongs to sector k (fields are
+// half-open, closed at their clockwise edge), so the cells straight ahead are
+// sensor 0's and the front-left diagonal sensor 1's.
 #pragma once
 
 #include "topocover/controller/robot.h"
