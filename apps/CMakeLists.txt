@@ -1,5 +1,20 @@
+set(TOPOCOVER_WEB_PAGES ${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html
+                        ${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
+          -DNAMESPACE=topocover::cli "-DNAMES=kViewerHtml\;kEditorHtml"
+          "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${TOPOCOVER_WEB_PAGES} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the browser pages")
+
 add_executable(topocover
   main.cc
+  view_command.cc
+  report_html.cc
+  http_serve.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
   sim_command.cc
   run_json.cc
   compare_command.cc

@@ -20,6 +20,8 @@ Runner AddCalibrateCommand(CLI::App& app);
 Runner AddEmulateCommand(CLI::App& app);
 Runner AddMetricsCommand(CLI::App& app);
 Runner AddEvaluateCommand(CLI::App& app);
+// Registers `view`, `edit` and `env`.
+Runner AddViewCommands(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);
 // Registered by AddCalibrateCommand on the calibrate subcommand.

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner emulate = topocover::cli::AddEmulateCommand(app);
   const topocover::cli::Runner metrics = topocover::cli::AddMetricsCommand(app);
   const topocover::cli::Runner evaluate = topocover::cli::AddEvaluateCommand(app);
+  const topocover::cli::Runner view = topocover::cli::AddViewCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,5 +38,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("emulate")) return emulate();
   if (app.got_subcommand("metrics")) return metrics();
   if (app.got_subcommand("evaluate")) return evaluate();
+  if (app.got_subcommand("view") || app.got_subcommand("edit") ||
+      app.got_subcommand("env"))
+    return view();
   return topocover::cli::kExitBadInput;
 }

@@ -7,6 +7,36 @@ nlohmann::json OptionalNumber(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+// Run-length code of the world's cells, row by row from the south, west to east:
+// a class letter (o obstacle, f free, s standable, r reachable from the start)
+// followed by its run length, e.g. "o52f1r48...".
+std::string WorldCellsRle(const GridWorld& world) {
+  const Grid<std::uint8_t> reachable = world.ReachableFrom(world.start().cell);
+  std::string out;
+  char run_class = 0;
+  long long run = 0;
+  auto flush = [&] {
+    if (run > 0) out.append(1, run_class).append(std::to_string(run));
+  };
+  for (int j = 0; j < world.height(); ++j) {
+    for (int i = 0; i < world.width(); ++i) {
+      const CellIndex c{i, j};
+      const char k = world.IsObstacle(c)    ? 'o'
+                     : reachable[c]         ? 'r'
+                     : world.IsStandable(c) ? 's'
+                                            : 'f';
+      if (k != run_class) {
+        flush();
+        run_class = k;
+        run = 0;
+      }
+      ++run;
+    }
+  }
+  flush();
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
@@ -75,6 +105,9 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                      {"behaviour", result.names[t.behaviour]}});
   }
   j["trace"] = std::move(trace);
+  j["world"] = {{"width", world.width()},
+                {"height", world.height()},
+                {"cells", WorldCellsRle(world)}};
   if (controller) {
     std::vector<MapNodeView> nodes;
     std::vector<MapEdgeView2> edges;
@@ -110,6 +143,22 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                      {"note", e.note}});
     }
     j["log"] = std::move(log);
+    // Node tags are those of "map"; edges removed later appear only here.
+    nlohmann::json events = nlohmann::json::array();
+    for (const MapEvent& e : controller->map_events()) {
+      const bool edge =
+          e.op == MapEvent::Op::kAddEdge || e.op == MapEvent::Op::kRemoveEdge;
+      nlohmann::json ev = {
+          {"step", e.step}, {"op", std::string(ToString(e.op))}, {"tag", e.tag}};
+      if (edge) {
+        ev["other"] = e.other_tag;
+        ev["kind"] = std::string(ToString(e.edge_kind));
+      } else {
+        ev["kind"] = std::string(ToString(e.node_kind));
+      }
+      events.push_back(std::move(ev));
+    }
+    j["map_events"] = std::move(events);
     const TopologicalCoverageSummary& sum = controller->summary();
     j["controller"] = {{"cells", sum.cells},
                        {"splits", sum.splits},

@@ -9,6 +9,7 @@
 #include "topocover/gridworld/world_image.h"
 
 #include "cli.h"
+#include "report_html.h"
 #include "run_json.h"
 #include <fmt/core.h>
 
@@ -128,11 +129,21 @@ Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create output folder: " + ec.message(), dir};
   const std::string json_path = (std::filesystem::path(dir) / "run.json").string();
+  const nlohmann::json run = RunJson(info, world, r, controller);
   {
     std::ofstream out(json_path);
     if (!out) return Error{"cannot write", json_path};
-    out << RunJson(info, world, r, controller).dump() << "\n";
+    out << run.dump() << "\n";
     if (!out) return Error{"write failed", json_path};
+  }
+  {
+    const std::string html_path = (std::filesystem::path(dir) / "report.html").string();
+    Result<std::string> page = BuildRunReport(run, json_path);
+    if (!page) return page.error();
+    std::ofstream out(html_path, std::ios::binary);
+    if (!out) return Error{"cannot write", html_path};
+    out << *page;
+    if (!out) return Error{"write failed", html_path};
   }
   if (Status s = WriteWorldImage((std::filesystem::path(dir) / "world.png").string(),
                                  world, visits, r.path);
@@ -218,7 +229,9 @@ Runner AddSimCommand(CLI::App& app) {
   sim->add_option("--max-steps", args->max_steps,
                   "Budget of motion commands; 0 = 20 x reachable cells + 1000")
       ->capture_default_str();
-  sim->add_option("--out", args->out_dir, "Folder to write world.png and run.json into");
+  sim->add_option("--out", args->out_dir,
+                  "Folder to write world.png, map.png, run.json and report.html (the "
+                  "browser viewer) into");
   sim->add_flag("--json", args->json, "Print one JSON object instead of the table");
   return [args]() { return RunSim(*args); };
 }

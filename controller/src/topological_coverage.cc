@@ -48,6 +48,20 @@ std::string_view ToString(ControllerState state) {
   return "?";
 }
 
+std::string_view ToString(MapEvent::Op op) {
+  switch (op) {
+    case MapEvent::Op::kAddNode:
+      return "add node";
+    case MapEvent::Op::kSetKind:
+      return "set kind";
+    case MapEvent::Op::kAddEdge:
+      return "add edge";
+    case MapEvent::Op::kRemoveEdge:
+      return "remove edge";
+  }
+  return "?";
+}
+
 std::string_view ToString(ControllerBehaviour behaviour) {
   switch (behaviour) {
     case ControllerBehaviour::kForward:
@@ -363,6 +377,8 @@ NodeId TopologicalCoverage::NodeAtOrNew(CellIndex cell, NodeKind kind) {
   data.cell = cell;
   data.position = {static_cast<double>(cell.i), static_cast<double>(cell.j)};
   const NodeId id = map_.AddNode(std::move(data));
+  map_events_.push_back(
+      {commands_, MapEvent::Op::kAddNode, map_.node(id).tag, 0, kind, EdgeKind::kOpen});
   node_at_[CellKey(cell)] = id;
   if (kind == NodeKind::kUncovered) ++live_uncovered_;
   return id;
@@ -379,7 +395,10 @@ void TopologicalCoverage::Connect(NodeId a, NodeId b, EdgeKind kind) {
   e.behaviour = (kind == EdgeKind::kNorth || kind == EdgeKind::kSouth)
                     ? Behaviour::kWallFollow
                     : Behaviour::kForward;
-  map_.AddEdge(a, b, std::move(e));
+  if (map_.AddEdge(a, b, std::move(e))) {
+    map_events_.push_back({commands_, MapEvent::Op::kAddEdge, map_.node(a).tag,
+                           map_.node(b).tag, NodeKind::kObstacle, kind});
+  }
 }
 
 void TopologicalCoverage::RegisterUncovered(const CellRun& run, const CellRun& strip) {
@@ -443,6 +462,8 @@ void TopologicalCoverage::SetKind(NodeId id, NodeKind kind) {
   if (n.kind == NodeKind::kUncovered) --live_uncovered_;
   if (kind == NodeKind::kUncovered) ++live_uncovered_;
   n.kind = kind;
+  map_events_.push_back(
+      {commands_, MapEvent::Op::kSetKind, n.tag, 0, kind, EdgeKind::kOpen});
 }
 
 void TopologicalCoverage::OnVisit(CellIndex cell) {
@@ -588,7 +609,11 @@ void TopologicalCoverage::ContinueTravel() {
   }
   if (!route) route = SafePath(*belief_, pose_.cell, pose_.dir, map_.node(to).cell);
   if (!route) {
-    if (const auto e = map_.FindEdge(from, to)) map_.RemoveEdge(*e);
+    if (const auto e = map_.FindEdge(from, to)) {
+      map_events_.push_back({commands_, MapEvent::Op::kRemoveEdge, map_.node(from).tag,
+                             map_.node(to).tag, NodeKind::kObstacle, map_.edge(*e).kind});
+      map_.RemoveEdge(*e);
+    }
     if (++replans_ > 100000) {
       failure_ = "travel could not reach any uncovered node over known free space";
       return;

@@ -64,6 +64,19 @@ struct ControllerLogEntry {
   std::string note;  // why (a landmark, a goal, ...); may be empty
 };
 
+// One change of the topological map, in order, so a viewer can replay its growth.
+// Nodes are named by tag; nodes are never removed, edges may be.
+struct MapEvent {
+  enum class Op { kAddNode, kSetKind, kAddEdge, kRemoveEdge };
+  long long step = 0;  // motion commands issued before the change
+  Op op = Op::kAddNode;
+  int tag = 0;        // the node (add node, set kind) or an edge's first end
+  int other_tag = 0;  // an edge's second end
+  NodeKind node_kind = NodeKind::kObstacle;  // add node, set kind: the new kind
+  EdgeKind edge_kind = EdgeKind::kOpen;      // add or remove edge
+};
+std::string_view ToString(MapEvent::Op op);
+
 struct TopologicalCoverageSummary {
   int cells = 0;                // decomposition cells opened
   int splits = 0, merges = 0;   // landmark events detected
@@ -88,6 +101,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   // Null before the first Step.
   const FreeSpaceBelief* belief() const { return belief_.get(); }
   const std::vector<ControllerLogEntry>& log() const { return log_; }
+  const std::vector<MapEvent>& map_events() const { return map_events_; }
   const TopologicalCoverageSummary& summary() const { return summary_; }
 
  private:
@@ -155,6 +169,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   long long commands_ = 0;
   std::string failure_;
   std::vector<ControllerLogEntry> log_;
+  std::vector<MapEvent> map_events_;
   TopologicalCoverageSummary summary_;
 
   int default_sweep_ = -1;

@@ -1,0 +1,29 @@
+// The browser views of a run and of an environment: self-contained HTML pages
+// (no network, no build step at view time) with the data embedded
+// (docs/viewer.md).
+#pragma once
+
+#include "topocover/core/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+
+namespace topocover::cli {
+
+// The page's templates (apps/web/*.html, embedded at build time).
+extern const std::string_view kViewerHtml;
+extern const std::string_view kEditorHtml;
+
+// The run viewer for a run.json document (docs/run-json.md): world view, map
+// view, inspector, statistics and replay. `source` names the document in errors,
+// which say which key is missing or wrong.
+Result<std::string> BuildRunReport(const nlohmann::json& run, const std::string& source);
+
+// The environment editor, opened on `env_text` (may be empty: a new 50 x 50 grid)
+// named `name`. `can_run`: the page is served and may ask the server to run it.
+std::string BuildEditorPage(std::string_view env_text, std::string_view name,
+                            bool can_run);
+
+}  // namespace topocover::cli
