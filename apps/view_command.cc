@@ -2,6 +2,7 @@
 // editor; topocover env: check an environment file as the simulator reads it.
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/environment_format.h"
+#include "topocover/gridworld/random_environment.h"
 #include "topocover/gridworld/simulation.h"
 
 #include "cli.h"
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace topocover::cli {
@@ -145,11 +147,23 @@ int RunEdit(const EditArgs& a) {
 
 struct EnvArgs {
   std::string file;
+  std::optional<std::uint64_t> random_seed;
+  int side = 50;
   double cell_size_m = 0.055;
   bool json = false;
 };
 
 int RunEnv(const EnvArgs& a) {
+  if (a.random_seed) {
+    if (a.side < 3 || a.side > kMaxGridSideCells) {
+      return Fail("env", kExitBadInput,
+                  "--side: must be 3 to " + std::to_string(kMaxGridSideCells) + " cells");
+    }
+    std::cout << WriteEnvironment(
+        RandomEnvironment(*a.random_seed, RandomEnvironmentOptions::Scaled(a.side)));
+    return kExitOk;
+  }
+  if (a.file.empty()) return Fail("env", kExitBadInput, "give a FILE or --random SEED");
   Result<Environment> env = LoadEnvironmentFile(a.file);
   if (!env) return Fail("env", kExitBadInput, env.error().ToString());
   RasterOptions r;
@@ -238,7 +252,14 @@ Runner AddViewCommands(CLI::App& app) {
       "env",
       "Check an environment file as the simulator reads it: its canonical text, "
       "shapes and cell counts");
-  n->add_option("file", env->file, "Environment file")->required();
+  auto* file = n->add_option("file", env->file, "Environment file");
+  auto* random = n->add_option("--random", env->random_seed,
+                               "Print a seeded random environment of lines and circles "
+                               "instead (the generator of docs/results.md)");
+  random->excludes(file);
+  n->add_option("--side", env->side,
+                "Grid side for --random, cells (obstacles scale with the area)")
+      ->capture_default_str();
   n->add_option("--cell-size", env->cell_size_m, "Metres per cell for `units mm` files")
       ->capture_default_str();
   n->add_flag("--json", env->json, "Print JSON (shapes, counts, canonical text)");

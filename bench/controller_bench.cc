@@ -92,13 +92,7 @@ BENCHMARK(BM_SimulatorOnlyDefault)->Unit(benchmark::kMillisecond);
 
 void BM_FullRunRandom(benchmark::State& state) {
   const int side = static_cast<int>(state.range(0));
-  const double scale = side / 50.0;
-  RandomEnvironmentOptions o;
-  o.width = o.height = side;
-  o.min_lines = static_cast<int>(1 * scale * scale);
-  o.max_lines = static_cast<int>(6 * scale * scale);
-  o.min_circles = 0;
-  o.max_circles = static_cast<int>(4 * scale * scale);
+  const RandomEnvironmentOptions o = RandomEnvironmentOptions::Scaled(side);
   Result<GridWorld> world = GridWorld::Create(*Rasterize(RandomEnvironment(7, o)));
   RunOnce(state, *world);
 }

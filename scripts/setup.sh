@@ -15,6 +15,7 @@ while read -r pkg; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
   [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
 done < "$root/scripts/debian-packages.txt"
+if ! command -v npm >/dev/null 2>&1; then missing+=(npm); fi
 
 if [[ ${#missing[@]} -gt 0 ]]; then
   echo "setup: installing ${#missing[@]} missing Debian packages: ${missing[*]}" >&2
@@ -25,6 +26,18 @@ if [[ ${#missing[@]} -gt 0 ]]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# playwright-core for the browser tests (no browser download: it drives Debian's
+# chromium). Pinned; installed once per build folder.
+playwright_version=1.66.0
+web_tools="$build_dir/web-tools"
+if [[ ! -f "$web_tools/node_modules/playwright-core/package.json" ]] ||
+   ! grep -q "\"version\": \"$playwright_version\"" "$web_tools/node_modules/playwright-core/package.json"; then
+  echo "setup: installing playwright-core $playwright_version into $web_tools" >&2
+  mkdir -p "$web_tools"
+  npm install --prefix "$web_tools" --no-save --no-audit --no-fund --loglevel=error \
+    "playwright-core@$playwright_version" >/dev/null
 fi
 
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then

@@ -67,3 +67,23 @@ topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+topocover_add_test(apps/view_cli apps/view_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+
+# Browser tests: Debian's chromium driven headless by playwright-core, which
+# scripts/setup.sh installs from the npm registry into build/web-tools.
+find_program(TOPOCOVER_NODE node)
+find_program(TOPOCOVER_CHROMIUM NAMES chromium chromium-browser)
+if(TOPOCOVER_NODE AND TOPOCOVER_CHROMIUM)
+  foreach(page viewer editor)
+    add_test(NAME web/${page}
+             COMMAND ${TOPOCOVER_NODE} --test --test-reporter=spec
+                     ${CMAKE_CURRENT_SOURCE_DIR}/web/${page}.test.mjs)
+    set_tests_properties(web/${page} PROPERTIES
+      LABELS browser
+      TIMEOUT 300
+      ENVIRONMENT "TOPOCOVER_BINARY=$<TARGET_FILE:topocover>;TOPOCOVER_DATASETS_DIR=${TOPOCOVER_DATASETS_DIR};TOPOCOVER_CHROMIUM=${TOPOCOVER_CHROMIUM};TOPOCOVER_NODE_MODULES=${CMAKE_BINARY_DIR}/web-tools/node_modules;TOPOCOVER_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/web-out")
+  endforeach()
+else()
+  message(WARNING "Browser tests are not registered: node or chromium is missing "
+                  "(scripts/setup.sh installs them).")
+endif()

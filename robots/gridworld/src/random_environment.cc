@@ -33,6 +33,17 @@ double Quarter(double v) { return std::round(v * 4.0) / 4.0; }
 
 }  // namespace
 
+RandomEnvironmentOptions RandomEnvironmentOptions::Scaled(int side) {
+  const double area = (side / 50.0) * (side / 50.0);
+  RandomEnvironmentOptions o;
+  o.width = o.height = side;
+  o.min_lines = static_cast<int>(o.min_lines * area);
+  o.max_lines = static_cast<int>(o.max_lines * area);
+  o.min_circles = static_cast<int>(o.min_circles * area);
+  o.max_circles = static_cast<int>(o.max_circles * area);
+  return o;
+}
+
 Environment RandomEnvironment(std::uint64_t seed, const RandomEnvironmentOptions& o) {
   Rng rng(seed);
   Environment env;

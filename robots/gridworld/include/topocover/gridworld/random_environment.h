@@ -18,6 +18,10 @@ struct RandomEnvironmentOptions {
   // Line lengths and circle radii, in cells.
   double min_line_length = 4.0, max_line_length = 20.0;
   double min_radius = 1.0, max_radius = 5.0;
+
+  // A square grid of `side` cells with the default's obstacle counts scaled by the
+  // area (so the density of obstacles stays that of a 50 x 50 world).
+  static RandomEnvironmentOptions Scaled(int side);
 };
 
 // Obstacles may wall off parts of the grid; the start is the default one (the
