@@ -14,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -31,6 +32,9 @@ struct TrackArgs {
   std::string truth;
   std::string out;
   std::string overlay;
+  std::string overlay_video;
+  std::string mark = "none";
+  double mark_offset = 0.45;
   std::string camera;
   int smooth = 1;
   double diameter_mm = 55.0;
@@ -59,7 +63,27 @@ int RunTrack(const TrackArgs& a) {
     floor->camera = *c;
   }
   TrackVideoOptions o;
+  if (a.smooth < 1 || a.smooth % 2 == 0 || a.smooth > 101) {
+    return Fail("track", kExitBadInput,
+                "--smooth: expected an odd number of frames from 1 to 101, got " +
+                    std::to_string(a.smooth));
+  }
   o.smoothing_frames = a.smooth;
+  if (a.mark == "bright") {
+    o.tracker.mark_polarity = 1;
+  } else if (a.mark == "dark") {
+    o.tracker.mark_polarity = -1;
+  } else if (a.mark != "none") {
+    return Fail("track", kExitBadInput,
+                "--mark: expected bright, dark or none, got '" + a.mark + "'");
+  }
+  if (!(a.mark_offset > 0 && a.mark_offset < 1)) {
+    return Fail("track", kExitBadInput,
+                "--mark-offset: expected a fraction of the radius in (0, 1), got " +
+                    fmt::format("{}", a.mark_offset));
+  }
+  o.tracker.mark_offset = a.mark_offset;
+  o.overlay_video_path = a.overlay_video;
   o.tracker.robot_diameter_mm = a.diameter_mm;
   o.tracker.radius_px = a.radius_px;
   o.detector = a.detector == "opencv" ? Detector::kOpenCv : Detector::kTopocover;
@@ -133,6 +157,9 @@ int RunTrack(const TrackArgs& a) {
   j["path_length_px"] = r->path_length_px;
   j["path_length_mm"] =
       r->path_length_mm ? nlohmann::json(*r->path_length_mm) : nlohmann::json(nullptr);
+  j["headings"] =
+      std::count_if(r->points.begin(), r->points.end(),
+                    [](const TrackPoint& p) { return p.heading_rad.has_value(); });
   j["fps"] = r->processing_fps;
   j["video_fps"] = r->video_fps;
   if (r->damage) j["damage"] = *r->damage;
@@ -259,6 +286,15 @@ Runner AddTrackCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--overlay", a->overlay,
                   "PNG with the tracked path drawn over the background");
+  cmd->add_option("--overlay-video", a->overlay_video,
+                  "Write a video (MJPG AVI) of every frame with the detection drawn");
+  cmd->add_option("--mark", a->mark,
+                  "A mark on the robot's top towards its heading: bright, dark or none; "
+                  "with one, path.csv gains the heading")
+      ->capture_default_str();
+  cmd->add_option("--mark-offset", a->mark_offset,
+                  "The mark's centre from the robot's centre, in robot radii")
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   auto r = std::make_shared<RenderArgs>();
   CLI::App* ren = app.add_subcommand(

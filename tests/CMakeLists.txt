@@ -68,6 +68,7 @@ topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
 topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/view_cli apps/view_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+topocover_add_test(apps/track_cli apps/track_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 
 # Browser tests: Debian's chromium driven headless by playwright-core, which
 # scripts/setup.sh installs from the npm registry into build/web-tools.

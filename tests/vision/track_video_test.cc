@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -143,6 +145,53 @@ TEST_F(RenderedArena, ATruncatedVideoKeepsWhatWasTrackedAndSaysSo) {
   ASSERT_TRUE(r->damage.has_value());
   EXPECT_GT(r->tracked, frames_ / 4);
   EXPECT_LT(r->frames, frames_);
+}
+
+TEST_F(RenderedArena, TheMarkGivesTheHeadingOnTheFloor) {
+  TrackVideoOptions o;
+  o.tracker.mark_polarity = 1;  // the renderer's mark is lighter than the body
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, o);
+  ASSERT_TRUE(r.ok());
+  std::vector<double> errors;
+  for (const TrackPoint& p : r->points) {
+    if (p.lost) {
+      EXPECT_FALSE(p.heading_rad.has_value());
+      continue;
+    }
+    ASSERT_TRUE(p.heading_rad.has_value()) << "frame " << p.frame;
+    const double truth = TruthAt(*truth_, p.t_s).theta_rad;
+    errors.push_back(
+        std::abs(std::remainder(*p.heading_rad - truth, 2 * std::numbers::pi)));
+  }
+  ASSERT_FALSE(errors.empty());
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2], worst = errors.back();
+  std::printf("heading error: median %.2f, max %.2f degrees over %zu frames\n",
+              median * 180 / std::numbers::pi, worst * 180 / std::numbers::pi,
+              errors.size());
+  EXPECT_LT(median, 3.0 * std::numbers::pi / 180);
+  EXPECT_LT(worst, 12.0 * std::numbers::pi / 180);
+  // Without a mark there is no heading.
+  Result<TrackVideoResult> plain = TrackVideo(video_, floor_, TrackVideoOptions{});
+  for (const TrackPoint& p : plain->points) EXPECT_FALSE(p.heading_rad.has_value());
+}
+
+TEST_F(RenderedArena, TheOverlayVideoHasEveryFrame) {
+  TrackVideoOptions o;
+  o.overlay_video_path =
+      (fs::temp_directory_path() / "topocover_overlay_test.avi").string();
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, o);
+  ASSERT_TRUE(r.ok());
+  cv::VideoCapture cap(o.overlay_video_path, cv::CAP_FFMPEG);
+  ASSERT_TRUE(cap.isOpened());
+  long long n = 0;
+  cv::Mat frame;
+  while (cap.read(frame)) ++n;
+  EXPECT_EQ(n, r->frames);
+  o.overlay_video_path = "/nonexistent/dir/overlay.avi";
+  Result<TrackVideoResult> bad = TrackVideo(video_, floor_, o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().ToString().find("overlay"), std::string::npos);
 }
 
 TEST(TrackVideo, FootageWithoutARobotFindsNone) {

@@ -85,6 +85,39 @@ cv::Mat Grey(const cv::Mat& frame) {
   return g;
 }
 
+// One frame of the overlay video: the detection drawn over the frame.
+void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
+                      const FloorCalibration* floor, cv::VideoWriter* out) {
+  cv::Mat canvas;
+  if (frame.channels() == 1) {
+    cv::cvtColor(frame, canvas, cv::COLOR_GRAY2BGR);
+  } else {
+    canvas = frame.clone();
+  }
+  if (p.lost) {
+    cv::putText(canvas, "lost", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.7, {0, 0, 255}, 2);
+  } else {
+    const cv::Point2d c(p.u_px, p.v_px);
+    cv::circle(canvas, c, static_cast<int>(std::lround(radius)), {0, 220, 0}, 1,
+               cv::LINE_AA);
+    cv::drawMarker(canvas, c, {0, 0, 255}, cv::MARKER_CROSS, 7, 1);
+    if (p.heading_rad) {
+      cv::Point2d tip = c + cv::Point2d(radius * std::cos(*p.heading_rad),
+                                        radius * std::sin(*p.heading_rad));
+      if (floor && p.floor_mm) {
+        const Point2d f =
+            FloorToImage(*floor, {p.floor_mm->x + 25 * std::cos(*p.heading_rad),
+                                  p.floor_mm->y + 25 * std::sin(*p.heading_rad)});
+        tip = {f.x, f.y};
+      }
+      cv::line(canvas, c, tip, {255, 0, 0}, 2, cv::LINE_AA);
+    }
+  }
+  cv::putText(canvas, std::to_string(p.frame), {8, canvas.rows - 8},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1);
+  out->write(canvas);
+}
+
 }  // namespace
 
 bool TrackVideoOptions::IsValid(std::string* error) const {
@@ -160,6 +193,22 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     const auto c = ImageToFloor(*floor, {floor->camera.cx, floor->camera.cy});
     radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm) : 10.0;
   }
+  cv::VideoWriter overlay;
+  if (!o.overlay_video_path.empty()) {
+    const std::filesystem::path dir =
+        std::filesystem::path(o.overlay_video_path).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+      return Error{"cannot write the overlay video: no folder " + dir.string(),
+                   o.overlay_video_path};
+    }
+    overlay.open(o.overlay_video_path, cv::CAP_FFMPEG,
+                 cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), source->fps(), frame.size(),
+                 true);
+    if (!overlay.isOpened()) {
+      return Error{"cannot write the overlay video", o.overlay_video_path};
+    }
+  }
   for (long long k = 0; source->Read(&frame); ++k) {
     const double t = source->TimeOf(k);
     TrackPoint p;
@@ -186,6 +235,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       }
     }
     r.points.push_back(p);
+    if (overlay.isOpened()) DrawOverlayFrame(frame, p, radius, floor, &overlay);
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
       o.progress(k + 1, source->total(), std::chrono::duration<double>(now - t0).count());
@@ -251,12 +301,12 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
 Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points) {
   std::ofstream out(path);
   if (!out) return Error{"cannot write", path};
-  out << "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm\n";
+  out << "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad\n";
   out.precision(10);
   for (const TrackPoint& p : points) {
     out << p.frame << ',' << p.t_s << ',';
     if (p.lost) {
-      out << ",,0,1,,\n";
+      out << ",,0,1,,,\n";
       continue;
     }
     out << p.u_px << ',' << p.v_px << ',' << p.confidence << ",0,";
@@ -264,6 +314,8 @@ Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& poin
       out << p.floor_mm->x << ',' << p.floor_mm->y;
     else
       out << ',';
+    out << ',';
+    if (p.heading_rad) out << *p.heading_rad;
     out << '\n';
   }
   return out ? OkStatus() : Status(Error{"write failed", path});
@@ -281,7 +333,9 @@ Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& poin
     if (p.lost) continue;
     const double x = p.floor_mm ? p.floor_mm->x / 1000.0 : p.u_px;
     const double y = p.floor_mm ? p.floor_mm->y / 1000.0 : p.v_px;
-    if (prev) {
+    if (p.heading_rad) {
+      yaw = *p.heading_rad;
+    } else if (prev) {
       const double px = prev->floor_mm ? prev->floor_mm->x / 1000.0 : prev->u_px;
       const double py = prev->floor_mm ? prev->floor_mm->y / 1000.0 : prev->v_px;
       if (std::hypot(x - px, y - py) > 1e-9) yaw = std::atan2(y - py, x - px);

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -22,7 +23,50 @@ bool TrackerOptions::IsValid(std::string* error) const {
     if (error) *error = "minimum confidence must be in (0, 1]";
     return false;
   }
+  if (mark_polarity < -1 || mark_polarity > 1 || !(mark_offset > 0 && mark_offset < 1) ||
+      !(mark_min_contrast >= 0)) {
+    if (error)
+      *error = "the mark: polarity -1, 0 or 1, offset in (0, 1) radii, contrast >= 0";
+    return false;
+  }
   return true;
+}
+
+std::optional<double> MarkDirection(const cv::Mat& grey, const Point2d& centre,
+                                    double ring_px, int polarity, double min_contrast) {
+  constexpr int kSamples = 72;
+  std::array<double, kSamples> v{};
+  double lo = 1e9, hi = -1e9;
+  for (int k = 0; k < kSamples; ++k) {
+    const double a = 2 * std::numbers::pi * k / kSamples;
+    const double x = centre.x + ring_px * std::cos(a),
+                 y = centre.y + ring_px * std::sin(a);
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= grey.cols || y0 + 1 >= grey.rows)
+      return std::nullopt;
+    const double fx = x - x0, fy = y - y0;
+    auto at = [&](int i, int j) {
+      return static_cast<double>(grey.at<std::uint8_t>(j, i));
+    };
+    v[k] = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+           fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+    lo = std::min(lo, v[k]);
+    hi = std::max(hi, v[k]);
+  }
+  if (hi - lo < min_contrast) return std::nullopt;
+  // The circular mean of the samples on the mark's side of the ring's midpoint,
+  // weighted by how far they are past it.
+  const double mid = 0.5 * (lo + hi);
+  double sx = 0, sy = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double w = polarity * (v[k] - mid);
+    if (w <= 0) continue;
+    const double a = 2 * std::numbers::pi * k / kSamples;
+    sx += w * std::cos(a);
+    sy += w * std::sin(a);
+  }
+  if (std::hypot(sx, sy) < 1e-9) return std::nullopt;
+  return std::atan2(sy, sx);
 }
 
 double ImageRadius(const FloorCalibration& floor, const Point2d& c, double diameter_mm) {
@@ -162,6 +206,23 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
   p.confidence = d->confidence;
   p.lost = false;
   if (floor_) p.floor_mm = ImageToFloor(*floor_, d->centre_px);
+  if (options_.mark_polarity != 0) {
+    const Point2d local{d->centre_px.x - roi.x, d->centre_px.y - roi.y};
+    if (const std::optional<double> a =
+            MarkDirection(grey_, local, options_.mark_offset * d->radius_px,
+                          options_.mark_polarity, options_.mark_min_contrast)) {
+      if (floor_ && p.floor_mm) {
+        // The image direction carried onto the floor through the calibration.
+        const Point2d ahead{d->centre_px.x + 0.5 * d->radius_px * std::cos(*a),
+                            d->centre_px.y + 0.5 * d->radius_px * std::sin(*a)};
+        if (const std::optional<Point2d> f = ImageToFloor(*floor_, ahead)) {
+          p.heading_rad = std::atan2(f->y - p.floor_mm->y, f->x - p.floor_mm->x);
+        }
+      } else {
+        p.heading_rad = *a;
+      }
+    }
+  }
   recent_.push_back(p);
   if (recent_.size() > 2) recent_.erase(recent_.begin());
   return p;

@@ -30,6 +30,10 @@ struct TrackVideoOptions {
   // 1 = none), within runs of consecutive tracked frames; applied to the path
   // lengths and the positions written.
   int smoothing_frames = 1;
+  // An overlay video (MJPG AVI at the video's frame rate) of every frame with the
+  // detection drawn: the circle, the centre, the heading from the mark, "lost" when
+  // lost. Empty = none.
+  std::string overlay_video_path;
   // Called about every 0.25 s with (frames done, frames in total or 0, seconds).
   std::function<void(long long, long long, double)> progress;
 
@@ -54,10 +58,12 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
                                     const FloorCalibration* floor,
                                     const TrackVideoOptions& options);
 
-// path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm.
+// path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad (the last
+// empty without a mark).
 Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points);
 // TUM: "t x y z qx qy qz qw" per tracked frame, metres on the floor (pixels when
-// there is no floor calibration), z = 0, the heading from the motion as a yaw.
+// there is no floor calibration), z = 0, the yaw from the mark where read, else from
+// the motion.
 Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& points);
 
 struct TruthComparison {

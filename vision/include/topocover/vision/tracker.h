@@ -28,6 +28,14 @@ struct TrackerOptions {
   double min_confidence = 0.85;
   // A detection farther than this many radii from the prediction is a jump: lost.
   double max_jump_radii = 2.5;
+  // A mark on the robot's top, off its centre towards its heading, from which the
+  // heading is read: +1 a mark brighter than the body, -1 darker, 0 no mark (the
+  // heading then comes from the motion, in the TUM output only). Its centre lies
+  // `mark_offset` robot radii from the robot's centre; a frame whose ring through
+  // the mark shows less than `mark_min_contrast` grey levels gets no heading.
+  int mark_polarity = 0;
+  double mark_offset = 0.45;
+  double mark_min_contrast = 12.0;
 
   bool IsValid(std::string* error) const;
 };
@@ -39,7 +47,16 @@ struct TrackPoint {
   double confidence = 0.0;
   bool lost = true;
   std::optional<Point2d> floor_mm;
+  // From the mark: on the floor (radians, counter-clockwise from +x) with a floor
+  // calibration, else in the image (atan2(dv, du), v pointing down).
+  std::optional<double> heading_rad;
 };
+
+// The direction of the mark seen from `centre` on the ring of `ring_px` in an 8-bit
+// grey image (image angle, atan2(dv, du)), or nullopt when the ring's contrast is
+// below `min_contrast`. `polarity`: +1 the mark is the brightest part, -1 the darkest.
+std::optional<double> MarkDirection(const cv::Mat& grey, const Point2d& centre,
+                                    double ring_px, int polarity, double min_contrast);
 
 class Tracker {
  public:

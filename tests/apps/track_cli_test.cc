@@ -1,0 +1,80 @@
+// `topocover render` then `topocover track`, end to end: the heading from the mark,
+// the overlay video, and the flags a user can get wrong.
+#include "cli_runner.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using topocover::testing::Topocover;
+
+const std::string kArena = std::string(TOPOCOVER_DATASETS_DIR) + "/overhead-arena";
+
+class TrackCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / "topocover_track_cli";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    {
+      std::ofstream truth(dir_ / "truth.csv");
+      truth << "t_s,x_mm,y_mm,theta_rad\n";
+      for (int k = 0; k <= 60; ++k) truth << k / 15.0 << ',' << -100 + 3 * k << ",0,0\n";
+    }
+    auto r = Topocover("calibrate floor --points " + kArena +
+                       "/calibrationPoints.xml --out " + (dir_ / "floor.yml").string());
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    r = Topocover("render --truth " + (dir_ / "truth.csv").string() + " --floor " +
+                  (dir_ / "floor.yml").string() + " --background " + kArena +
+                  "/background.png --out " + (dir_ / "run.avi").string());
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+  }
+  std::string Track(const std::string& extra) const {
+    return "track " + (dir_ / "run.avi").string() + " --floor " +
+           (dir_ / "floor.yml").string() + " --out " + (dir_ / "out").string() + " " +
+           extra;
+  }
+  static fs::path dir_;
+};
+fs::path TrackCli::dir_;
+
+TEST_F(TrackCli, TheMarkGivesAHeadingInPathCsvAndTheOverlayVideoIsWritten) {
+  const auto r = Topocover(Track("--mark bright --overlay-video " +
+                                 (dir_ / "overlay.avi").string() + " --json"),
+                           false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["headings"], j["tracked"]);
+  EXPECT_GT(j["tracked"].get<int>(), 50);
+  EXPECT_GT(fs::file_size(dir_ / "overlay.avi"), 10000u);
+  std::ifstream csv(dir_ / "out" / "path.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad");
+  std::getline(csv, row);
+  const double heading = std::stod(row.substr(row.rfind(',') + 1));
+  EXPECT_NEAR(heading, 0.0, 0.15);  // the truth faces +x
+}
+
+TEST_F(TrackCli, BadFlagsAreNamed) {
+  auto r = Topocover(Track("--mark purple"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--mark: expected bright, dark or none, got 'purple'"),
+            std::string::npos)
+      << r.out;
+  r = Topocover(Track("--smooth 4"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--smooth"), std::string::npos) << r.out;
+  r = Topocover(Track("--mark dark --mark-offset 1.5"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--mark-offset"), std::string::npos) << r.out;
+  r = Topocover(Track("--overlay-video /nonexistent/dir/o.avi"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("overlay video"), std::string::npos) << r.out;
+}
+
+}  // namespace
