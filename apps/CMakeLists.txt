@@ -22,6 +22,7 @@ add_executable(topocover
   floor_command.cc
   track_command.cc
   emulate_command.cc
+  khepera_command.cc
   metrics_command.cc
   evaluate_command.cc
 )

@@ -18,6 +18,7 @@ Runner AddSimCommand(CLI::App& app);
 Runner AddCompareCommand(CLI::App& app);
 Runner AddCalibrateCommand(CLI::App& app);
 Runner AddEmulateCommand(CLI::App& app);
+Runner AddKheperaCommand(CLI::App& app);
 Runner AddMetricsCommand(CLI::App& app);
 Runner AddEvaluateCommand(CLI::App& app);
 // Registers `view`, `edit` and `env`.

@@ -122,6 +122,15 @@ int RunEvaluate(const EvaluateArgs& a) {
   double length = 0;
   const std::vector<std::optional<Point2d>> path =
       floor_path(*floor, 0.0, nullptr, &length);
+  // C counts the floor the disc can reach from where the robot was first seen (the
+  // whole arena when that position does not fit: the coverable area is then an
+  // upper bound).
+  for (const std::optional<Point2d>& p : path) {
+    if (p) {
+      RestrictToReachable(&*arena, *p, a.diameter_mm);
+      break;
+    }
+  }
   const cv::Mat path_counts = PathComposite(path, a.diameter_mm, arena->raster);
   Result<cv::Mat> appearance =
       AppearanceComposite(a.video, track->background, *floor, arena->raster);

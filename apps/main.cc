@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner calibrate = topocover::cli::AddCalibrateCommand(app);
   const topocover::cli::Runner track_or_render = topocover::cli::AddTrackCommand(app);
   const topocover::cli::Runner emulate = topocover::cli::AddEmulateCommand(app);
+  const topocover::cli::Runner khepera = topocover::cli::AddKheperaCommand(app);
   const topocover::cli::Runner metrics = topocover::cli::AddMetricsCommand(app);
   const topocover::cli::Runner evaluate = topocover::cli::AddEvaluateCommand(app);
   const topocover::cli::Runner view = topocover::cli::AddViewCommands(app);
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("track") || app.got_subcommand("render"))
     return track_or_render();
   if (app.got_subcommand("emulate")) return emulate();
+  if (app.got_subcommand("khepera")) return khepera();
   if (app.got_subcommand("metrics")) return metrics();
   if (app.got_subcommand("evaluate")) return evaluate();
   if (app.got_subcommand("view") || app.got_subcommand("edit") ||

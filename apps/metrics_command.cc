@@ -75,6 +75,18 @@ int RunMetrics(const MetricsArgs& a) {
     if (!t) return Fail(kExitBadInput, t.error().ToString());
     for (const TruthPose& p : *t) path.push_back(Point2d{p.x_mm, p.y_mm});
   }
+  // C counts the floor the disc can reach from where the robot was first seen.
+  for (const std::optional<Point2d>& p : path) {
+    if (!p) continue;
+    if (!RestrictToReachable(&*arena, *p, a.diameter_mm)) {
+      return Fail(
+          kExitBadInput,
+          fmt::format("the path's first position ({:.0f}, {:.0f}) mm is not where "
+                      "the robot fits in the arena; check the arena's origin",
+                      p->x, p->y));
+    }
+    break;
+  }
   double length = 0;
   int outside = 0;
   for (std::size_t k = 0; k < path.size(); ++k) {

@@ -223,6 +223,15 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
         break;
       }
     }
+    if (reading && tied.empty() && d + tol < entries.front().distance) {
+      // Nearer than every cell of the field (a short sensor and something inside
+      // the robot's own cell's reach): the obstacle is between the robot and the
+      // field's nearest cells, which are blocked.
+      for (const Entry& e : entries) {
+        if (e.distance > entries.front().distance) break;
+        tied.push_back({pose.cell.i + e.du, pose.cell.j + e.dv});
+      }
+    }
     if (!reading || tied.empty()) continue;
     created.push_back(constraints_.size());
     constraints_.push_back(std::move(tied));

@@ -164,9 +164,16 @@ void TopologicalCoverage::Sense(Robot& robot) {
 PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
   MotionOutcome outcome;
   switch (action.act) {
-    case Act::kForward:
-      outcome = robot.Forward(dx_);
+    case Act::kForward: {
+      // To the centre of the next map cell as odometry sees it, so that the
+      // small errors of a real robot's moves do not add up.
+      const Pose2d at = robot.Odometry();
+      const CellIndex step = DirStep(pose_.dir);
+      const double tx = (pose_.cell.i + step.i) * dx_, ty = (pose_.cell.j + step.j) * dx_;
+      const double along = (tx - at.x) * step.i + (ty - at.y) * step.j;
+      outcome = robot.Forward(std::clamp(along, 0.5 * dx_, 1.5 * dx_));
       break;
+    }
     case Act::kLeft:
       outcome = robot.TurnLeft();
       break;
@@ -178,9 +185,26 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
   pose_ = PoseFromOdometry(robot);
   if (action.act == Act::kForward) {
     if (outcome.bumped) {
-      failure_ = "bumped at map cell (" + std::to_string(pose_.cell.i) + ", " +
-                 std::to_string(pose_.cell.j) + ") that the belief held safe";
-      return PlannerStatus::kFailed;
+      if (!options_.continue_after_bump) {
+        failure_ = "bumped at map cell (" + std::to_string(pose_.cell.i) + ", " +
+                   std::to_string(pose_.cell.j) + ") that the belief held safe";
+        return PlannerStatus::kFailed;
+      }
+      // Stopped short: whatever stopped it is in the cell ahead of where it stands.
+      ++summary_.contacts;
+      const CellIndex step = DirStep(pose_.dir);
+      belief_->SetState({pose_.cell.i + step.i, pose_.cell.j + step.j},
+                        CellState::kObstacle);
+      queue_.clear();
+      planned_ = pose_;
+      if (belief_->Visits(pose_.cell) == 0) {
+        belief_->AddVisit(pose_.cell);
+        OnVisit(pose_.cell);
+      }
+      log_.push_back(
+          {commands_, state_, behaviour_, "contact: the cell ahead is blocked"});
+      Sense(robot);
+      return PlannerStatus::kRunning;
     }
     belief_->AddVisit(pose_.cell);
     OnVisit(pose_.cell);

@@ -54,6 +54,40 @@ Result<ArenaRaster> RasteriseArena(const Environment& arena, double mm_per_px,
   return a;
 }
 
+bool RestrictToReachable(ArenaRaster* a, const Point2d& start_mm, double diameter_mm) {
+  const int r = static_cast<int>(std::lround(0.5 * diameter_mm / a->raster.mm_per_px));
+  const cv::Mat disc =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::Mat centres;
+  cv::erode(a->free, centres, disc);
+  // The centre pixel nearest the start, within a radius (the start may sit a little
+  // off where the raster's walls let a centre be).
+  const cv::Point s = ToPx(a->raster, start_mm);
+  cv::Point seed(-1, -1);
+  double best = 1e18;
+  for (int y = std::max(0, s.y - r); y <= std::min(centres.rows - 1, s.y + r); ++y) {
+    for (int x = std::max(0, s.x - r); x <= std::min(centres.cols - 1, s.x + r); ++x) {
+      const double d = std::hypot(x - s.x, y - s.y);
+      if (centres.at<uchar>(y, x) && d <= r && d < best) {
+        best = d;
+        seed = {x, y};
+      }
+    }
+  }
+  if (seed.x < 0) return false;
+  cv::Mat mask = cv::Mat::zeros(centres.rows + 2, centres.cols + 2, CV_8U);
+  cv::floodFill(centres, mask, seed, cv::Scalar(255), nullptr, cv::Scalar(0),
+                cv::Scalar(0), 4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+  // Only the filled pixels (255): OpenCV marks others in the mask as it works.
+  const cv::Mat reached = mask(cv::Rect(1, 1, centres.cols, centres.rows)) == 255;
+  // New buffers: copies of the raster share the old one.
+  cv::Mat grown, coverable;
+  cv::dilate(reached, grown, disc);
+  cv::bitwise_and(grown, a->free, coverable);
+  a->coverable = coverable;
+  return true;
+}
+
 cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path, double diameter_mm,
                       const RectifyOptions& raster) {
   const int w =

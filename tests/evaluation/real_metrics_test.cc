@@ -50,6 +50,29 @@ TEST(RealMetrics, APerfectZigzagOfARectangleGivesCOneAndLNearOne) {
   EXPECT_NEAR(*m.metrics.l, length / (12 * 436.0), 0.05);
 }
 
+TEST(RealMetrics, AClosedOffRoomIsNotCoverable) {
+  // 600 x 600 mm with its north-east quarter walled off, as khepera_l_shape.env.
+  const Environment env = Arena(
+      "units mm\nsize 600 600\nline 300 600 300 300\nline 300 300 600 300\n");
+  Result<ArenaRaster> a = RasteriseArena(env, 2.0, 55.0, 2.0);
+  ASSERT_TRUE(a.ok());
+  const double all = cv::countNonZero(a->coverable);
+  ArenaRaster from_l = *a;
+  ASSERT_TRUE(RestrictToReachable(&from_l, {60, 60}, 55.0));
+  const double l_part = cv::countNonZero(from_l.coverable);
+  ArenaRaster from_room = *a;
+  ASSERT_TRUE(RestrictToReachable(&from_room, {450, 450}, 55.0));
+  const double room = cv::countNonZero(from_room.coverable);
+
+  EXPECT_NEAR(l_part / all, 0.75, 0.02);
+  EXPECT_NEAR(room / all, 0.25, 0.02);
+  EXPECT_NEAR(l_part + room, all, 0.001 * all);
+  // Inside a wall the robot cannot be: nothing changes.
+  ArenaRaster inside = *a;
+  EXPECT_FALSE(RestrictToReachable(&inside, {300, 450}, 55.0));
+  EXPECT_EQ(cv::countNonZero(inside.coverable), all);
+}
+
 TEST(RealMetrics, HalfTheArenaIsHalfTheCoverageAndDoubleTheL) {
   const Environment env = Arena("units mm\nsize 660 440\n");
   Result<ArenaRaster> a = RasteriseArena(env, 2.0, 55.0, 2.0);

@@ -113,9 +113,10 @@ std::array<int, 8> KheperaModel::ReadSensors() {
   for (int k = 0; k < 8; ++k) {
     const Pose2d& m = SensorPoses()[k];
     const Point2d at{pose_.x + c * m.x - s * m.y, pose_.y + s * m.x + c * m.y};
-    // The sensor's cone: the nearest of three rays 10 degrees apart.
+    // The sensor's cone, +/-20 degrees (the field KheperaRobot describes): the
+    // nearest of five rays 10 degrees apart.
     double d = 1e9;
-    for (double a : {-0.17, 0.0, 0.17})
+    for (double a : {-0.349, -0.175, 0.0, 0.175, 0.349})
       d = std::min(d, RayDistance(at, pose_.theta + m.theta + a));
     const double v = Response(d) * (1.0 + noise(rng_));
     out[k] = static_cast<int>(std::clamp(std::lround(v), 0L, 1023L));

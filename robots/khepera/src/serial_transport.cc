@@ -9,6 +9,14 @@ namespace topocover::khepera {
 
 namespace asio = boost::asio;
 
+namespace {
+double NowS() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
 struct SerialTransport::Impl {
   asio::io_context io;
   asio::serial_port port{io};
@@ -54,6 +62,7 @@ Result<std::unique_ptr<SerialTransport>> SerialTransport::Open(
   t->impl_->port.set_option(sp::stop_bits(sp::stop_bits::two), ec);
   t->impl_->port.set_option(sp::flow_control(sp::flow_control::none), ec);
   t->impl_->port.set_option(sp::parity(sp::parity::none), ec);
+  t->opened_at_s_ = NowS();
   return t;
 }
 
@@ -61,11 +70,35 @@ Result<std::string> SerialTransport::Exchange(const std::string& command) {
   if (command.empty() || !std::isupper(static_cast<unsigned char>(command[0]))) {
     return Error{"a command starts with an upper-case letter", port_};
   }
+  const double t0 = NowS();
+  const long long dropped = stats_.dropped_lines;
+  int attempts = 0;
+  Result<std::string> r = ExchangeOnce(command, &attempts);
+  if (observer_) {
+    ExchangeRecord rec;
+    rec.command = command.substr(0, command.find('\r'));
+    if (r) {
+      rec.reply = *r;
+    } else {
+      rec.error = r.error().message;
+    }
+    rec.start_s = t0 - opened_at_s_;
+    rec.duration_s = NowS() - t0;
+    rec.attempts = attempts;
+    rec.dropped_lines = stats_.dropped_lines - dropped;
+    observer_(rec);
+  }
+  return r;
+}
+
+Result<std::string> SerialTransport::ExchangeOnce(const std::string& command,
+                                                  int* attempts) {
   ++stats_.commands;
   const char expected =
       static_cast<char>(std::tolower(static_cast<unsigned char>(command[0])));
   Impl& im = *impl_;
   for (int attempt = 0; attempt <= options_.retries; ++attempt) {
+    *attempts = attempt + 1;
     if (attempt > 0) ++stats_.retries;
     boost::system::error_code ec;
     asio::write(im.port, asio::buffer(command), ec);

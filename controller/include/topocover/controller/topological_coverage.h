@@ -40,6 +40,10 @@ struct TopologicalCoverageOptions {
   // In travel, leave the map path for a direct route over known free space to the
   // goal when that route is no longer than the rest of the path.
   bool shortcut_travel = true;
+  // A forward move the robot stops short (a bump: contact, or a proximity stop on a
+  // real robot) fails the run (false), or marks the cell ahead blocked and goes on
+  // (true). On the grid a bump means the belief was wrong, so it fails there.
+  bool continue_after_bump = false;
 
   bool IsValid(std::string* error) const;
 };
@@ -84,6 +88,7 @@ struct TopologicalCoverageSummary {
   int frontier_recoveries = 0;  // uncovered cells found by the final sweep of the belief
   int probes = 0;               // trips to look closer at cells that may be safe
   int shortcuts = 0;            // travels that left the map path for a direct route
+  int contacts = 0;             // forward moves the robot stopped short (a bump)
 };
 
 class TopologicalCoverage final : public CoveragePlanner {

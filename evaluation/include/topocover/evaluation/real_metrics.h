@@ -29,6 +29,12 @@ struct ArenaRaster {
 Result<ArenaRaster> RasteriseArena(const Environment& arena, double mm_per_px,
                                    double robot_diameter_mm, double wall_mm = 10.0);
 
+// Keeps of the coverable area only what the disc can reach from `start_mm` (floor
+// mm; the robot's first position): the arena's closed-off parts drop out. Returns
+// false, changing nothing, when no disc centre fits within a radius of `start_mm`.
+bool RestrictToReachable(ArenaRaster* arena, const Point2d& start_mm,
+                         double robot_diameter_mm);
+
 // Path composite: a count per pixel of how many path segments' footprints (a disc
 // of the robot's diameter swept between consecutive positions, so fast motion
 // leaves no gaps) cover it. CV_16U on the arena's raster. Positions are floor mm.

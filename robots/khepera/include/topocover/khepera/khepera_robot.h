@@ -8,6 +8,8 @@
 #include "topocover/core/error.h"
 #include "topocover/khepera/serial_transport.h"
 
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +30,18 @@ struct KheperaRobotOptions {
   // reports from its own position (the response curve's range), mm.
   double sensor_half_width_deg = 20.0;
   double sensor_range_mm = 50.0;
+  // The last millimetres of a forward move run at this slower speed, so the move
+  // ends within a fraction of a millimetre of its target.
+  int approach_speed = 1;
+  double approach_mm = 4.0;
+  // Re-ask a command this many times when its reply is malformed (a garbled line
+  // that still starts with the right letter), and re-read the encoders when a wheel
+  // seems to have jumped more than `max_encoder_jump` pulses since the last read.
+  int malformed_retries = 3;
+  int max_encoder_jump = 400;
+  // Turns end on the nearest multiple of 90 degrees of the start heading as the
+  // odometry sees it, so turning errors do not add up.
+  bool snap_turns = true;
   // Give up a motion after this long without reaching its target, seconds.
   double motion_timeout_s = 30.0;
   bool IsValid(std::string* error) const;
@@ -51,15 +65,36 @@ class KheperaRobot final : public Robot {
   Status Stop();
   // The last link failure, if any (the interface's calls cannot return one).
   const std::optional<Error>& link_error() const { return link_error_; }
-  // Encoder path length so far (mean of the two wheels), mm.
+  // Encoder path length so far: the distance the centre travelled (the mean of the
+  // two wheels' signed travel, summed in absolute value), mm.
   double encoder_distance_mm() const { return encoder_distance_mm_; }
   // Distance from a sensor's reading, mm from the sensor; nullopt at ambient.
   static std::optional<double> ReadingToDistance(int reading, int ambient);
+
+  // A flag (set by a signal handler, say) that stops any motion in progress with
+  // D,0,0 and fails every later call with link_error() "stopped".
+  void SetCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  // Called with every sensor sample: the raw readings and the distances from the
+  // robot's centre (nullopt at ambient), with the odometry at that moment.
+  struct SensorSample {
+    std::array<int, 8> raw{};
+    std::vector<RangeReading> distances;
+    Pose2d odometry;
+  };
+  void SetSampleObserver(std::function<void(const SensorSample&)> observer) {
+    sample_observer_ = std::move(observer);
+  }
+  long long malformed_replies() const { return malformed_; }
+  long long contacts() const { return contacts_; }
 
  private:
   KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o);
   bool UpdateOdometry();
   MotionOutcome Turn(int quarter_turns);
+  // Sends `command` and parses its reply, re-asking on a malformed one.
+  template <class T, class Parse>
+  std::optional<T> Ask(const std::string& command, Parse parse);
+  bool Cancelled();
 
   SerialTransport* transport_;
   KheperaRobotOptions options_;
@@ -69,6 +104,10 @@ class KheperaRobot final : public Robot {
   double encoder_distance_mm_ = 0;
   bool last_bumped_ = false;
   std::optional<Error> link_error_;
+  const std::atomic<bool>* cancel_ = nullptr;
+  std::function<void(const SensorSample&)> sample_observer_;
+  long long malformed_ = 0;
+  long long contacts_ = 0;
 };
 
 }  // namespace topocover::khepera

@@ -7,7 +7,9 @@
 
 #include "topocover/core/error.h"
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace topocover::khepera {
@@ -28,6 +30,17 @@ struct TransportStats {
   long long dropped_lines = 0;  // lines discarded while resynchronising
 };
 
+// One command and what came of it, for trial logs.
+struct ExchangeRecord {
+  std::string command;               // without its CR
+  std::optional<std::string> reply;  // the reply line, or nullopt on failure
+  std::string error;                 // why there is no reply
+  double start_s = 0.0;              // since the transport was opened
+  double duration_s = 0.0;
+  int attempts = 1;
+  long long dropped_lines = 0;  // lines dropped while resynchronising
+};
+
 class SerialTransport {
  public:
   static Result<std::unique_ptr<SerialTransport>> Open(const std::string& port,
@@ -38,14 +51,21 @@ class SerialTransport {
   // stripped) that starts with the lower case of the command's letter.
   Result<std::string> Exchange(const std::string& command);
   const TransportStats& stats() const { return stats_; }
+  // Called after every exchange, successful or not.
+  void SetObserver(std::function<void(const ExchangeRecord&)> observer) {
+    observer_ = std::move(observer);
+  }
 
  private:
   SerialTransport();
   struct Impl;
   std::unique_ptr<Impl> impl_;
   SerialOptions options_;
+  Result<std::string> ExchangeOnce(const std::string& command, int* attempts);
   TransportStats stats_;
   std::string port_;
+  std::function<void(const ExchangeRecord&)> observer_;
+  double opened_at_s_ = 0.0;
 };
 
 }  // namespace topocover::khepera

@@ -1,0 +1,268 @@
+// topocover khepera: a coverage trial with the topological controller on a Khepera
+// behind a serial port (a real one, or `topocover emulate`'s pty).
+#include "topocover/controller/topological_coverage.h"
+#include "topocover/khepera/khepera_robot.h"
+#include "topocover/khepera/serial_transport.h"
+
+#include "cli.h"
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace topocover::cli {
+namespace {
+
+std::atomic<bool> g_cancel{false};
+std::atomic<int> g_signal{0};
+void OnSignal(int sig) {
+  g_signal = sig;
+  g_cancel = true;
+}
+
+struct KheperaArgs {
+  std::string port;
+  int baud = 9600;
+  double timeout_s = 0.5;
+  int retries = 2;
+  std::string log;
+  bool json = false;
+  double strip_step_mm = 0;  // 0 = the body diameter
+  int clearance_cells = 0;
+  double range_tolerance_mm = 35;
+  int forward_speed = 5;
+  long long max_steps = 20000;
+};
+
+// The trial's JSON-lines log, one object a line, flushed as written so a run killed
+// at any moment leaves a valid log of everything up to then.
+class TrialLog {
+ public:
+  bool Open(const std::string& path) {
+    if (path.empty()) return true;
+    file_ = std::fopen(path.c_str(), "w");
+    return file_ != nullptr;
+  }
+  ~TrialLog() {
+    if (file_) std::fclose(file_);
+  }
+  void Write(const nlohmann::json& j) {
+    if (!file_) return;
+    const std::string line = j.dump() + "\n";
+    std::fwrite(line.data(), 1, line.size(), file_);
+    std::fflush(file_);
+  }
+
+ private:
+  std::FILE* file_ = nullptr;
+};
+
+nlohmann::json Distances(const std::vector<RangeReading>& r) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const RangeReading& x : r)
+    a.push_back(x.distance ? nlohmann::json(*x.distance) : nlohmann::json(nullptr));
+  return a;
+}
+
+int RunKhepera(const KheperaArgs& a) {
+  auto fail = [](int code, const std::string& m) {
+    std::cerr << "topocover khepera: " << m << "\n";
+    return code;
+  };
+  khepera::SerialOptions so;
+  so.baud = a.baud;
+  so.timeout_s = a.timeout_s;
+  so.retries = a.retries;
+  std::string why;
+  if (!so.IsValid(&why)) return fail(kExitBadInput, why);
+  TopologicalCoverageOptions co;
+  co.strip_step = a.strip_step_mm;
+  co.clearance_cells = a.clearance_cells;
+  co.range_tolerance = a.range_tolerance_mm;
+  co.continue_after_bump = true;
+  if (!co.IsValid(&why)) return fail(kExitBadInput, why);
+  khepera::KheperaRobotOptions ro;
+  ro.forward_speed = a.forward_speed;
+  if (!ro.IsValid(&why)) return fail(kExitBadInput, "--forward-speed: " + why);
+  if (a.max_steps < 1) return fail(kExitBadInput, "--max-steps must be at least 1");
+
+  TrialLog log;
+  if (!log.Open(a.log)) return fail(kExitBadInput, a.log + ": cannot write the log");
+  Result<std::unique_ptr<khepera::SerialTransport>> transport =
+      khepera::SerialTransport::Open(a.port, so);
+  if (!transport) return fail(kExitBadInput, transport.error().ToString());
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  log.Write({{"type", "start"},
+             {"port", a.port},
+             {"baud", a.baud},
+             {"strip_step_mm", a.strip_step_mm},
+             {"clearance_cells", a.clearance_cells},
+             {"range_tolerance_mm", a.range_tolerance_mm}});
+  (*transport)->SetObserver([&](const khepera::ExchangeRecord& r) {
+    nlohmann::json j = {{"type", "exchange"},     {"t", r.start_s},
+                        {"dt", r.duration_s},     {"command", r.command},
+                        {"attempts", r.attempts}, {"dropped_lines", r.dropped_lines}};
+    if (r.reply) {
+      j["reply"] = *r.reply;
+    } else {
+      j["error"] = r.error;
+    }
+    log.Write(j);
+  });
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  Result<std::unique_ptr<khepera::KheperaRobot>> connected =
+      khepera::KheperaRobot::Connect(transport->get(), ro);
+  if (!connected) {
+    log.Write({{"type", "end"}, {"reason", connected.error().ToString()}});
+    return fail(kExitFailure,
+                "cannot talk to the robot: " + connected.error().ToString());
+  }
+  khepera::KheperaRobot& robot = **connected;
+  robot.SetCancelFlag(&g_cancel);
+  robot.SetSampleObserver([&](const khepera::KheperaRobot::SensorSample& s) {
+    log.Write({{"type", "sample"},
+               {"t", elapsed()},
+               {"raw", s.raw},
+               {"distance_mm", Distances(s.distances)},
+               {"odometry",
+                {{"x_mm", s.odometry.x},
+                 {"y_mm", s.odometry.y},
+                 {"theta_rad", s.odometry.theta}}}});
+  });
+
+  TopologicalCoverage controller(co);
+  const bool tty = isatty(STDERR_FILENO);
+  double last_progress = 0;
+  std::size_t logged = 0;
+  long long steps = 0;
+  std::string reason;
+  bool finished = false;
+  while (true) {
+    if (g_cancel) {
+      reason = g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT";
+      break;
+    }
+    const PlannerStatus status = controller.Step(robot);
+    ++steps;
+    for (; logged < controller.log().size(); ++logged) {
+      const ControllerLogEntry& e = controller.log()[logged];
+      log.Write({{"type", "state"},
+                 {"t", elapsed()},
+                 {"step", e.step},
+                 {"state", std::string(ToString(e.state))},
+                 {"behaviour", std::string(ToString(e.behaviour))},
+                 {"note", e.note}});
+    }
+    if (robot.link_error()) {
+      reason = g_cancel
+                   ? (g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT")
+                   : "link error: " + robot.link_error()->ToString();
+      break;
+    }
+    if (status == PlannerStatus::kFinished) {
+      finished = true;
+      reason = "coverage complete";
+      break;
+    }
+    if (status == PlannerStatus::kFailed) {
+      reason = "controller failed: " + controller.FailureReason();
+      break;
+    }
+    if (steps >= a.max_steps) {
+      reason = "the step budget of " + std::to_string(a.max_steps) + " ended the run";
+      break;
+    }
+    if (tty && elapsed() - last_progress >= 1.0) {
+      last_progress = elapsed();
+      std::cerr << fmt::format("\r{:7.1f} s  {:8.0f} mm  step {:5d}  {} / {}      ",
+                               last_progress, robot.encoder_distance_mm(), steps,
+                               controller.State(), controller.Behaviour());
+    }
+  }
+  if (tty) std::cerr << "\n";
+  // Whatever ended the run, the motors stop (the link may be gone: then it fails).
+  const Status stopped = robot.Stop();
+  const khepera::TransportStats& ts = (*transport)->stats();
+  const double duration = elapsed();
+  nlohmann::json summary = {{"type", "end"},
+                            {"reason", reason},
+                            {"finished", finished},
+                            {"motors_stopped", stopped.ok()},
+                            {"steps", steps},
+                            {"encoder_path_mm", robot.encoder_distance_mm()},
+                            {"duration_s", duration},
+                            {"commands", ts.commands},
+                            {"retries", ts.retries},
+                            {"timeouts", ts.timeouts},
+                            {"dropped_lines", ts.dropped_lines},
+                            {"malformed_replies", robot.malformed_replies()},
+                            {"contacts", controller.summary().contacts},
+                            {"state", std::string(controller.State())},
+                            {"map_nodes", controller.map().NodeCount()},
+                            {"map_edges", controller.map().EdgeCount()}};
+  log.Write(summary);
+  summary.erase("type");
+  if (a.json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    fmt::print("topocover khepera: {}\n", reason);
+    fmt::print("  encoder path ||Pa||   {:9.1f} mm\n", robot.encoder_distance_mm());
+    fmt::print("  duration              {:9.1f} s\n", duration);
+    fmt::print("  steps                 {:9d}\n", steps);
+    fmt::print("  commands / retries / timeouts  {} / {} / {}\n", ts.commands, ts.retries,
+               ts.timeouts);
+    fmt::print("  motors                {}\n",
+               stopped.ok() ? "stopped (D,0,0)" : "NOT confirmed stopped");
+  }
+  return finished ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+Runner AddKheperaCommand(CLI::App& app) {
+  auto a = std::make_shared<KheperaArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "khepera",
+      "Run a coverage trial with the topological controller on a Khepera behind a serial "
+      "port (or `topocover emulate`'s pty)");
+  cmd->add_option("--port", a->port,
+                  "Serial port, e.g. /dev/ttyUSB0 or the emulator's pty")
+      ->required();
+  cmd->add_option("--baud", a->baud, "Baud rate (8N2)")->capture_default_str();
+  cmd->add_option("--timeout", a->timeout_s, "Deadline for one reply, s")
+      ->capture_default_str();
+  cmd->add_option("--retries", a->retries, "Further attempts after a timeout")
+      ->capture_default_str();
+  cmd->add_option("--log", a->log,
+                  "JSON-lines log of every exchange, sensor sample and state change");
+  cmd->add_flag("--json", a->json, "Print the summary as JSON");
+  cmd->add_option("--strip-step", a->strip_step_mm,
+                  "Distance between strips, mm (0: the body diameter)")
+      ->capture_default_str();
+  cmd->add_option("--clearance", a->clearance_cells,
+                  "Map cells of clearance kept from obstacles (the IR sensors see less "
+                  "than one cell beyond the next)")
+      ->capture_default_str();
+  cmd->add_option("--range-tolerance", a->range_tolerance_mm,
+                  "How far a reading may be from a cell's distance to name it, mm")
+      ->capture_default_str();
+  cmd->add_option("--forward-speed", a->forward_speed,
+                  "Forward speed, pulses per 10 ms (8 mm/s each)")
+      ->capture_default_str();
+  cmd->add_option("--max-steps", a->max_steps, "Safety cap on controller steps")
+      ->capture_default_str();
+  return [a]() { return RunKhepera(*a); };
+}
+
+}  // namespace topocover::cli
