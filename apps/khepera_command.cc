@@ -29,8 +29,10 @@ void OnSignal(int sig) {
 struct KheperaArgs {
   std::string port;
   int baud = 9600;
-  double timeout_s = 0.5;
-  int retries = 2;
+  // The longest reply, N at 9600 baud, takes about 52 ms: a lost one is noticed
+  // (and the command sent again) before the robot has moved far.
+  double timeout_s = 0.15;
+  int retries = 5;  // at 3% lost replies, six losses in a row: about 1e-9
   std::string log;
   bool json = false;
   double strip_step_mm = 0;  // 0 = the body diameter
@@ -62,6 +64,20 @@ class TrialLog {
  private:
   std::FILE* file_ = nullptr;
 };
+
+// A line as the log shows it: printable ASCII as is, any other byte (garbage on
+// the link) as \xNN, so every log line stays valid JSON and shows what came.
+std::string Printable(const std::string& line) {
+  std::string out;
+  for (unsigned char c : line) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += fmt::format("\\x{:02x}", c);
+    }
+  }
+  return out;
+}
 
 nlohmann::json Distances(const std::vector<RangeReading>& r) {
   nlohmann::json a = nlohmann::json::array();
@@ -112,9 +128,9 @@ int RunKhepera(const KheperaArgs& a) {
                         {"dt", r.duration_s},     {"command", r.command},
                         {"attempts", r.attempts}, {"dropped_lines", r.dropped_lines}};
     if (r.reply) {
-      j["reply"] = *r.reply;
+      j["reply"] = Printable(*r.reply);
     } else {
-      j["error"] = r.error;
+      j["error"] = Printable(r.error);
     }
     log.Write(j);
   });
@@ -124,7 +140,7 @@ int RunKhepera(const KheperaArgs& a) {
   Result<std::unique_ptr<khepera::KheperaRobot>> connected =
       khepera::KheperaRobot::Connect(transport->get(), ro);
   if (!connected) {
-    log.Write({{"type", "end"}, {"reason", connected.error().ToString()}});
+    log.Write({{"type", "end"}, {"reason", Printable(connected.error().ToString())}});
     return fail(kExitFailure,
                 "cannot talk to the robot: " + connected.error().ToString());
   }
@@ -207,10 +223,12 @@ int RunKhepera(const KheperaArgs& a) {
                             {"timeouts", ts.timeouts},
                             {"dropped_lines", ts.dropped_lines},
                             {"malformed_replies", robot.malformed_replies()},
+                            {"suspicious_encoder_reads", robot.suspicious_counts()},
                             {"contacts", controller.summary().contacts},
                             {"state", std::string(controller.State())},
                             {"map_nodes", controller.map().NodeCount()},
                             {"map_edges", controller.map().EdgeCount()}};
+  summary["reason"] = Printable(reason);
   log.Write(summary);
   summary.erase("type");
   if (a.json) {

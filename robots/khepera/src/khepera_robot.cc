@@ -94,7 +94,7 @@ Result<bool> Ack(std::string_view line, char letter) {
 }
 }  // namespace
 
-bool KheperaRobot::UpdateOdometry() {
+bool KheperaRobot::UpdateOdometry(Motion motion) {
   // 32-bit counters: the difference wraps.
   auto delta = [](std::int64_t now, std::int64_t before) {
     return static_cast<std::int64_t>(
@@ -104,11 +104,15 @@ bool KheperaRobot::UpdateOdometry() {
   for (int read = 0; read < 3; ++read) {
     p = Ask<WheelPair>(FormatReadPosition(), ParsePosition);
     if (!p) return false;
-    // A garbled digit looks like a jump: read again.
-    if (std::abs(delta(p->left, last_left_)) <= options_.max_encoder_jump &&
-        std::abs(delta(p->right, last_right_)) <= options_.max_encoder_jump) {
+    const std::int64_t l = delta(p->left, last_left_), r = delta(p->right, last_right_);
+    const std::int64_t mismatch = motion == Motion::kStraight ? std::abs(l - r)
+                                  : motion == Motion::kTurn   ? std::abs(l + r)
+                                                              : 0;
+    if (std::abs(l) <= options_.max_encoder_jump &&
+        std::abs(r) <= options_.max_encoder_jump && mismatch <= options_.wheel_mismatch) {
       break;
     }
+    ++suspicious_counts_;
   }
   const double dl = delta(p->left, last_left_) * options_.mm_per_pulse;
   const double dr = delta(p->right, last_right_) * options_.mm_per_pulse;
@@ -173,7 +177,7 @@ MotionOutcome KheperaRobot::Forward(double distance_mm) {
       ++contacts_;
       break;
     }
-    if (!UpdateOdometry()) break;
+    if (!UpdateOdometry(Motion::kStraight)) break;
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
         options_.motion_timeout_s) {
       link_error_ = Error{"a forward move did not finish in time", "khepera"};
@@ -182,7 +186,7 @@ MotionOutcome KheperaRobot::Forward(double distance_mm) {
   }
   // Stop whatever happened (a failed link gets one more try).
   if (Status stopped = Stop(); !stopped && !link_error_) link_error_ = stopped.error();
-  if (!link_error_) UpdateOdometry();
+  if (!link_error_) UpdateOdometry(Motion::kStraight);
   out.achieved = Distance({start.x, start.y}, {pose_.x, pose_.y});
   out.bumped = last_bumped_;
   return out;
@@ -193,39 +197,46 @@ MotionOutcome KheperaRobot::Turn(int quarter_turns) {
   last_bumped_ = false;
   if (Cancelled()) return out;
   const double start = pose_.theta;
-  double angle = quarter_turns * (std::numbers::pi / 2);
+  double target = start + quarter_turns * (std::numbers::pi / 2);
   if (options_.snap_turns) {
-    // To the nearest multiple of 90 degrees of the start heading past this turn.
-    const double target =
-        std::round((start + angle) / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
-    angle = std::remainder(target - start, 2 * std::numbers::pi);
+    // The nearest multiple of 90 degrees of the start heading past this turn.
+    target = std::round(target / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
   }
-  // Each wheel travels the arc of half the wheel base.
-  const double pulses = angle * (options_.wheel_base_mm / 2) / options_.mm_per_pulse;
-  const std::int64_t dl = -std::llround(pulses), dr = std::llround(pulses);
-  Result<std::string> c = FormatSetPosition(last_left_ + dl, last_right_ + dr);
-  if (!c || !Ask<bool>(*c, [](std::string_view l) { return Ack(l, 'c'); })) {
-    if (!link_error_) link_error_ = Error{"cannot start the turn", "khepera"};
-    return out;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!Cancelled()) {
-    const std::optional<std::array<int, 6>> st =
-        Ask<std::array<int, 6>>(FormatReadStatus(), ParseStatus);
-    if (!st) break;
-    if ((*st)[0] == 1 && (*st)[3] == 1) break;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-        options_.motion_timeout_s) {
-      link_error_ = Error{"a turn did not finish in time", "khepera"};
+  const double tolerance = DegToRad(options_.turn_tolerance_deg);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const double angle = std::remainder(target - pose_.theta, 2 * std::numbers::pi);
+    if (attempt > 0 && std::abs(angle) <= tolerance) break;
+    // Each wheel travels the arc of half the wheel base.
+    const double pulses = angle * (options_.wheel_base_mm / 2) / options_.mm_per_pulse;
+    const std::int64_t dl = -std::llround(pulses), dr = std::llround(pulses);
+    Result<std::string> c = FormatSetPosition(last_left_ + dl, last_right_ + dr);
+    if (!c || !Ask<bool>(*c, [](std::string_view l) { return Ack(l, 'c'); })) {
+      if (!link_error_) link_error_ = Error{"cannot start the turn", "khepera"};
       break;
     }
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!Cancelled()) {
+      // The encoders too, so that no read sees more than one poll's motion.
+      if (!UpdateOdometry(Motion::kTurn)) break;
+      const std::optional<std::array<int, 6>> st =
+          Ask<std::array<int, 6>>(FormatReadStatus(), ParseStatus);
+      if (!st) break;
+      if ((*st)[0] == 1 && (*st)[3] == 1) break;
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+          options_.motion_timeout_s) {
+        link_error_ = Error{"a turn did not finish in time", "khepera"};
+        break;
+      }
+    }
+    if (link_error_) break;
+    // A garbled status can end the wait early: the encoders say where it is.
+    if (!UpdateOdometry(Motion::kTurn)) break;
   }
   if (link_error_) {
     // The link error is what the caller sees; the stop is a best effort.
     static_cast<void>(Stop());
     return out;
   }
-  UpdateOdometry();
   out.achieved = WrapAngle(pose_.theta - start);
   return out;
 }

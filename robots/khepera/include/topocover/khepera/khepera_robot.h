@@ -35,10 +35,17 @@ struct KheperaRobotOptions {
   int approach_speed = 1;
   double approach_mm = 4.0;
   // Re-ask a command this many times when its reply is malformed (a garbled line
-  // that still starts with the right letter), and re-read the encoders when a wheel
-  // seems to have jumped more than `max_encoder_jump` pulses since the last read.
+  // that still starts with the right letter). Re-read the encoders (up to twice)
+  // when a wheel seems to have jumped more than `max_encoder_jump` pulses since the
+  // last read, or when the two wheels disagree with the motion by more than
+  // `wheel_mismatch` pulses (equal steps going straight, opposite ones turning): a
+  // garbled digit changes one wheel's count only.
   int malformed_retries = 3;
-  int max_encoder_jump = 400;
+  int max_encoder_jump = 250;
+  int wheel_mismatch = 24;
+  // A turn that ends farther than this from its target heading (by the encoders)
+  // is corrected, up to twice.
+  double turn_tolerance_deg = 1.0;
   // Turns end on the nearest multiple of 90 degrees of the start heading as the
   // odometry sees it, so turning errors do not add up.
   bool snap_turns = true;
@@ -85,11 +92,14 @@ class KheperaRobot final : public Robot {
     sample_observer_ = std::move(observer);
   }
   long long malformed_replies() const { return malformed_; }
+  // Encoder reads that looked garbled and were read again.
+  long long suspicious_counts() const { return suspicious_counts_; }
   long long contacts() const { return contacts_; }
 
  private:
   KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o);
-  bool UpdateOdometry();
+  enum class Motion { kAny, kStraight, kTurn };
+  bool UpdateOdometry(Motion motion = Motion::kAny);
   MotionOutcome Turn(int quarter_turns);
   // Sends `command` and parses its reply, re-asking on a malformed one.
   template <class T, class Parse>
@@ -107,6 +117,7 @@ class KheperaRobot final : public Robot {
   const std::atomic<bool>* cancel_ = nullptr;
   std::function<void(const SensorSample&)> sample_observer_;
   long long malformed_ = 0;
+  long long suspicious_counts_ = 0;
   long long contacts_ = 0;
 };
 

@@ -1,0 +1,207 @@
+// Coverage trials end to end: `topocover emulate` on a pty, `topocover khepera` on
+// it, C and L from the emulator's truth by `topocover metrics` (the code the video
+// pipeline uses). Regression guards at the levels measured in docs/khepera.md.
+#include "cli_runner.h"
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using topocover::testing::Topocover;
+
+const fs::path kArenas = fs::path(TOPOCOVER_DATASETS_DIR) / "arenas";
+
+// A child process (argv split on spaces), stopped with SIGINT when dropped.
+class Child {
+ public:
+  explicit Child(const std::string& args) {
+    std::vector<std::string> words{TOPOCOVER_BINARY};
+    std::stringstream ss(args);
+    for (std::string w; ss >> w;) words.push_back(w);
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    if (posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&fa);
+  }
+  ~Child() { Stop(SIGINT); }
+  int Stop(int sig) {
+    if (pid_ <= 0) return -1;
+    kill(pid_, sig);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  // Waits for the process to end by itself; its exit code.
+  int Wait() {
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+struct Trial {
+  int exit_code = -1;
+  nlohmann::json summary;             // the log's last line
+  std::vector<nlohmann::json> lines;  // the whole log, every line parsed
+  nlohmann::json metrics;             // C and L from the truth
+};
+
+fs::path Fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("topocover_khepera_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void WaitFor(const fs::path& p) {
+  for (int k = 0; k < 100 && !fs::exists(p); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+}
+
+std::vector<nlohmann::json> ReadLog(const fs::path& log) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << "not JSON: " << line;
+    lines.push_back(std::move(j));
+  }
+  return lines;
+}
+
+// Emulator at 10 times real time; replies are awaited 15 ms (0.15 s of robot time).
+Trial RunTrial(const std::string& name, const fs::path& arena,
+               const std::string& faults) {
+  const fs::path dir = Fresh(name);
+  Trial t;
+  {
+    Child emulator("emulate --arena " + arena.string() +
+                   " --speedup 10 --baud 115200 --link " + (dir / "kh").string() +
+                   " --truth " + (dir / "truth.csv").string() +
+                   (faults.empty() ? "" : " --faults " + faults));
+    WaitFor(dir / "kh");
+    const auto r = Topocover("khepera --port " + (dir / "kh").string() +
+                                 " --baud 115200 --timeout 0.015 --log " +
+                                 (dir / "trial.jsonl").string() + " --json",
+                             false);
+    t.exit_code = r.exit_code;
+  }
+  t.lines = ReadLog(dir / "trial.jsonl");
+  if (!t.lines.empty()) t.summary = t.lines.back();
+  const auto m = Topocover("metrics --truth " + (dir / "truth.csv").string() +
+                               " --arena " + arena.string() + " --json",
+                           false);
+  if (m.exit_code == 0) t.metrics = nlohmann::json::parse(m.out);
+  return t;
+}
+
+void ExpectCompleteTrial(const Trial& t, double min_c, double max_l) {
+  EXPECT_EQ(t.exit_code, 0) << t.summary.dump();
+  ASSERT_FALSE(t.lines.empty());
+  EXPECT_EQ(t.lines.front()["type"], "start");
+  EXPECT_EQ(t.summary["type"], "end");
+  EXPECT_EQ(t.summary["reason"], "coverage complete");
+  EXPECT_EQ(t.summary["motors_stopped"], true);
+  ASSERT_TRUE(t.metrics.contains("C")) << t.metrics.dump();
+  const double c = t.metrics["C"], l = t.metrics["L"];
+  std::printf("C %.3f L %.3f encoder %.0f mm truth %.0f mm, %.1f s, %lld retries\n", c, l,
+              t.summary["encoder_path_mm"].get<double>(),
+              t.metrics["path_length_mm"].get<double>(),
+              t.summary["duration_s"].get<double>(),
+              t.summary["retries"].get<long long>());
+  EXPECT_GE(c, min_c);
+  EXPECT_LE(l, max_l);
+  // The encoders' path and the true one agree (no wheel slip: no collision).
+  EXPECT_NEAR(t.summary["encoder_path_mm"].get<double>(),
+              t.metrics["path_length_mm"].get<double>(),
+              0.02 * t.metrics["path_length_mm"].get<double>());
+}
+
+TEST(KheperaTrial, TheEmbeddedArena) {
+  ExpectCompleteTrial(RunTrial("box", kArenas / "khepera_box_cylinder.env", ""), 0.80,
+                      1.15);
+}
+
+TEST(KheperaTrial, TwoRoomsAndADoor) {
+  ExpectCompleteTrial(RunTrial("rooms", kArenas / "khepera_two_rooms.env", ""), 0.78,
+                      1.12);
+}
+
+TEST(KheperaTrial, FourPillars) {
+  ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.72,
+                      1.6);
+}
+
+TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
+  const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
+                           "drop=0.02,garble=0.01,seed=3");
+  ExpectCompleteTrial(t, 0.80, 1.15);
+  EXPECT_GT(t.summary["retries"].get<long long>(), 50);
+}
+
+TEST(KheperaTrial, ADisconnectStopsTheTrialWithItsLogIntact) {
+  const Trial t =
+      RunTrial("disconnect", kArenas / "khepera_box_cylinder.env", "disconnect=30");
+  EXPECT_EQ(t.exit_code, 1);
+  ASSERT_GT(t.lines.size(), 100u);
+  EXPECT_EQ(t.summary["type"], "end");
+  EXPECT_NE(t.summary["reason"].get<std::string>().find("disconnected"),
+            std::string::npos)
+      << t.summary.dump();
+  EXPECT_EQ(t.summary["finished"], false);
+  // The stop was tried: the last exchange is D,0,0, which the cut cable refused.
+  const nlohmann::json* last = nullptr;
+  for (const nlohmann::json& j : t.lines)
+    if (j["type"] == "exchange") last = &j;
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ((*last)["command"], "D,0,0");
+}
+
+TEST(KheperaTrial, SigintStopsTheMotors) {
+  const fs::path dir = Fresh("sigint");
+  Child emulator("emulate --speedup 10 --baud 115200 --link " + (dir / "kh").string());
+  WaitFor(dir / "kh");
+  Child trial("khepera --port " + (dir / "kh").string() +
+              " --baud 115200 --timeout 0.015" + " --log " +
+              (dir / "trial.jsonl").string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  EXPECT_EQ(trial.Stop(SIGINT), 1);
+  const std::vector<nlohmann::json> lines = ReadLog(dir / "trial.jsonl");
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back()["reason"], "stopped by SIGINT");
+  EXPECT_EQ(lines.back()["motors_stopped"], true);
+  const nlohmann::json& stop = lines[lines.size() - 2];
+  EXPECT_EQ(stop["command"], "D,0,0");
+  EXPECT_EQ(stop["reply"], "d");
+}
+
+TEST(KheperaTrial, ABadPortIsNamed) {
+  const auto r = Topocover("khepera --port /nonexistent/tty");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("/nonexistent/tty"), std::string::npos) << r.out;
+  EXPECT_EQ(Topocover("khepera --port /dev/null --baud 1234").exit_code, 2);
+}
+
+}  // namespace
