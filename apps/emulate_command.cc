@@ -18,10 +18,12 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
-// The embedded arena: 600 x 600 mm with a box and a cylinder.
+// The embedded arena: 600 x 600 mm with a box and a cylinder, centred on the
+// overhead-arena camera's floor origin (datasets/arenas/khepera_box_cylinder.env).
 constexpr const char* kDefaultArena = R"(# topocover's embedded Khepera arena (mm)
 units mm
 size 600 600
+origin -300 -300
 line 150 380 260 380
 line 260 380 260 450
 line 260 450 150 450
@@ -81,6 +83,7 @@ int RunEmulate(const EmulateArgs& a) {
   eo.speedup = a.speedup;
   eo.link = a.link;
   eo.truth_path = a.truth;
+  if (env->origin) eo.truth_origin = *env->origin;
   if (!a.faults.empty()) {
     Result<khepera::FaultOptions> f = khepera::ParseFaults(a.faults);
     if (!f) {
@@ -127,7 +130,8 @@ Runner AddEmulateCommand(CLI::App& app) {
   cmd->add_option("--speedup", a->speedup, "Run the world N times faster")
       ->capture_default_str();
   cmd->add_option("--truth", a->truth,
-                  "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad)");
+                  "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad; on the "
+                  "floor, shifted by the arena's origin)");
   cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
   cmd->add_option(
       "--faults", a->faults,

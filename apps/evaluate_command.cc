@@ -7,6 +7,7 @@
 #include "topocover/vision/track_video.h"
 
 #include "cli.h"
+#include "trial_log.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -26,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvaluateArgs {
-  std::string video, floor, camera, arena, background, out;
+  std::string video, floor, camera, arena, background, out, log;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
   double max_gap_s = 3.0;
   int resamples = 30;
@@ -42,6 +43,12 @@ int Fail(int code, const std::string& m) {
 int RunEvaluate(const EvaluateArgs& a) {
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
   if (!floor) return Fail(kExitBadInput, floor.error().ToString());
+  std::optional<TrialLogSummary> trial;
+  if (!a.log.empty()) {
+    Result<TrialLogSummary> t = ReadTrialLog(a.log);
+    if (!t) return Fail(kExitBadInput, t.error().ToString());
+    trial = *t;
+  }
   if (!a.camera.empty()) {
     Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
     if (!c) return Fail(kExitBadInput, c.error().ToString());
@@ -205,6 +212,16 @@ int RunEvaluate(const EvaluateArgs& a) {
       {"appearance",
        {{"C", by_appearance.metrics.coverage}, {"L", opt(by_appearance.metrics.l)}}},
       {"iou", iou}};
+  if (trial) {
+    // ||Pa|| both ways: the video's (used for L, as for every run) and the encoders'.
+    j["encoder_path_mm"] = trial->encoder_path_mm;
+    j["path_difference_mm"] = trial->encoder_path_mm - length;
+    j["L_encoder"] = opt(ComputePathMetrics(by_path.covered_mm2, by_path.coverable_mm2,
+                                            trial->encoder_path_mm,
+                                            by_path.metrics.minimal_path_length)
+                             .l);
+    j["log_partial"] = trial->partial;
+  }
   j["frames"] = track->frames;
   j["tracked"] = track->tracked;
   j["lost"] = track->lost;
@@ -235,6 +252,10 @@ int RunEvaluate(const EvaluateArgs& a) {
          << fmt::format(
                 "<tr><th>minimal path (strips of {:.0f} mm)</th><td>{:.1f} mm</td></tr>",
                 a.dx_mm, by_path.metrics.minimal_path_length)
+         << (trial ? fmt::format("<tr><th>encoder path (trial log)</th><td>{:.1f} mm "
+                                 "({:+.1f} mm against the video's)</td></tr>",
+                                 trial->encoder_path_mm, trial->encoder_path_mm - length)
+                   : std::string())
          << fmt::format("<tr><th>frames tracked</th><td>{} of {}</td></tr>",
                         track->tracked, track->frames)
          << "</table><p><img src=path_composite.png alt='path composite'>"
@@ -285,6 +306,10 @@ Runner AddEvaluateCommand(CLI::App& app) {
                   "Tracker's per-frame error for the intervals")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option(
+      "--log", a->log,
+      "The trial's topocover khepera log: its encoder path is reported beside "
+      "the video's");
   cmd->add_option("--out", a->out, "Folder for the report")->required();
   cmd->add_flag("--json", a->json, "Print metrics.json");
   return [a]() { return RunEvaluate(*a); };

@@ -4,6 +4,7 @@
 #include "topocover/vision/renderer.h"
 
 #include "cli.h"
+#include "trial_log.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -18,7 +19,7 @@ namespace topocover::cli {
 namespace {
 
 struct MetricsArgs {
-  std::string path, truth, arena, out;
+  std::string path, truth, arena, out, log;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
   bool json = false;
 };
@@ -61,6 +62,12 @@ Result<std::vector<std::optional<Point2d>>> LoadTrackedPath(const std::string& f
 int RunMetrics(const MetricsArgs& a) {
   if (a.path.empty() == a.truth.empty())
     return Fail(kExitBadInput, "give one of --path or --truth");
+  std::optional<TrialLogSummary> trial;
+  if (!a.log.empty()) {
+    Result<TrialLogSummary> t = ReadTrialLog(a.log);
+    if (!t) return Fail(kExitBadInput, t.error().ToString());
+    trial = *t;
+  }
   Result<Environment> env = LoadEnvironmentFile(a.arena);
   if (!env) return Fail(kExitBadInput, env.error().ToString());
   Result<ArenaRaster> arena = RasteriseArena(*env, a.mm_per_px, a.diameter_mm);
@@ -105,7 +112,9 @@ int RunMetrics(const MetricsArgs& a) {
                             outside, path.size(), a.arena));
   }
   const cv::Mat composite = PathComposite(path, a.diameter_mm, arena->raster);
-  const RealRunMetrics m = ComputeRealRunMetrics(*arena, composite, length, a.dx_mm);
+  // ||Pa||: the trial's encoders when its log is given, else the path's length.
+  const double pa = trial ? trial->encoder_path_mm : length;
+  const RealRunMetrics m = ComputeRealRunMetrics(*arena, composite, pa, a.dx_mm);
   if (!a.out.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
@@ -122,7 +131,14 @@ int RunMetrics(const MetricsArgs& a) {
     j["C"] = m.metrics.coverage;
     j["L0"] = opt(m.metrics.l0);
     j["L"] = opt(m.metrics.l);
-    j["path_length_mm"] = length;
+    j["path_length_mm"] = pa;
+    j["path_source"] = trial ? "encoders" : (a.truth.empty() ? "path" : "truth");
+    if (trial) {
+      j["encoder_path_mm"] = trial->encoder_path_mm;
+      j["floor_path_mm"] = length;
+      j["path_difference_mm"] = trial->encoder_path_mm - length;
+      j["log_partial"] = trial->partial;
+    }
     j["minimal_path_mm"] = m.metrics.minimal_path_length;
     j["covered_mm2"] = m.covered_mm2;
     j["coverable_mm2"] = m.coverable_mm2;
@@ -132,8 +148,13 @@ int RunMetrics(const MetricsArgs& a) {
     fmt::print("topocover metrics: C {:.2f}%  L0 {}  L {}\n", 100 * m.metrics.coverage,
                m.metrics.l0 ? fmt::format("{:.3f}", *m.metrics.l0) : "n/a",
                m.metrics.l ? fmt::format("{:.3f}", *m.metrics.l) : "n/a");
-    fmt::print("  path {:.1f} mm, minimal path {:.1f} mm (strips of {:.0f} mm)\n", length,
-               m.metrics.minimal_path_length, a.dx_mm);
+    fmt::print("  path {:.1f} mm ({}), minimal path {:.1f} mm (strips of {:.0f} mm)\n",
+               pa, trial ? "encoders" : "floor path", m.metrics.minimal_path_length,
+               a.dx_mm);
+    if (trial) {
+      fmt::print("  floor path {:.1f} mm: the encoders say {:+.1f} mm more\n", length,
+                 trial->encoder_path_mm - length);
+    }
     fmt::print("  covered {:.0f} of {:.0f} mm^2\n", m.covered_mm2, m.coverable_mm2);
   }
   return kExitOk;
@@ -147,6 +168,9 @@ Runner AddMetricsCommand(CLI::App& app) {
       app.add_subcommand("metrics", "C and L of a real run from its path and arena");
   cmd->add_option("--path", a->path, "The tracker's path.csv (x_mm, y_mm)");
   cmd->add_option("--truth", a->truth, "Or a truth CSV (t_s, x_mm, y_mm, theta_rad)");
+  cmd->add_option("--log", a->log,
+                  "A topocover khepera trial log: ||Pa|| from its encoders (the floor "
+                  "path's length is reported beside it)");
   cmd->add_option("--arena", a->arena, "Arena environment (units mm, origin X Y)")
       ->required();
   cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")

@@ -186,7 +186,8 @@ void Emulator::Loop() {
       ++ticks;
       if (truth) {
         const Pose2d p = model_.pose();
-        truth << model_.time_s() << ',' << p.x << ',' << p.y << ',' << p.theta << '\n';
+        truth << model_.time_s() << ',' << p.x + options_.truth_origin.x << ','
+              << p.y + options_.truth_origin.y << ',' << p.theta << '\n';
       }
     }
     while (!out.empty() && out.front().due_s <= now) {

@@ -38,8 +38,10 @@ struct EmulatorOptions {
   double speedup = 1.0;
   // A stable symlink to the pty's slave (empty: none).
   std::string link;
-  // Truth CSV (t_s, x_mm, y_mm, theta_rad) written every 10 ms of world time.
+  // Truth CSV (t_s, x_mm, y_mm, theta_rad) written every 10 ms of world time, with
+  // `truth_origin` added to the positions (the arena's `origin`: truth in floor mm).
   std::string truth_path;
+  Point2d truth_origin;
   FaultOptions faults;
   bool IsValid(std::string* error) const;
 };
