@@ -90,3 +90,21 @@ else()
   message(WARNING "Browser tests are not registered: node or chromium is missing "
                   "(scripts/setup.sh installs them).")
 endif()
+
+# The regression trials (datasets/trials/manifest.json), one CTest each so they run
+# in parallel; label `regression` (scripts/test.sh -L regression runs them alone).
+add_executable(test_regression_trials regression/trials_test.cc)
+target_link_libraries(test_regression_trials PRIVATE nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_regression_trials PRIVATE
+  TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}"
+  TOPOCOVER_BINARY="$<TARGET_FILE:topocover>")
+topocover_set_warnings(test_regression_trials)
+foreach(trial box_cylinder two_rooms pillars l_shape diagonal)
+  add_test(NAME regression/${trial} COMMAND test_regression_trials
+           --gtest_filter=Datasets/Trial.TheVideoGivesTheExpectedCAndL/${trial})
+  set_tests_properties(regression/${trial} PROPERTIES LABELS regression TIMEOUT 600)
+endforeach()
+add_test(NAME regression/manifest COMMAND test_regression_trials
+         --gtest_filter=TrialManifest.*)
+set_tests_properties(regression/manifest PROPERTIES LABELS regression)
