@@ -5,6 +5,7 @@
 #include "topocover/khepera/serial_transport.h"
 
 #include "cli.h"
+#include "report_html.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -13,8 +14,11 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <numbers>
 
 namespace topocover::cli {
 namespace {
@@ -40,7 +44,108 @@ struct KheperaArgs {
   double range_tolerance_mm = 35;
   int forward_speed = 5;
   long long max_steps = 20000;
+  std::string out_dir;
 };
+
+struct TraceEntry {
+  long long step;
+  CellIndex cell;  // map cell (u, v) of the start frame
+  int dir;
+  std::string state, behaviour;
+};
+
+// The run for the browser viewer (docs/viewer.md): the world is what the robot
+// knows, its belief grid (map cells dx across, u east, v north on the screen).
+nlohmann::json RunForViewer(const TopologicalCoverage& controller,
+                            const std::vector<TraceEntry>& trace,
+                            const std::string& port) {
+  const FreeSpaceBelief& b = *controller.belief();
+  // The part of the belief grid that is known or was driven on, with a margin.
+  int lo_u = 0, hi_u = 0, lo_v = 0, hi_v = 0;
+  bool any = false;
+  auto include = [&](CellIndex c) {
+    lo_u = any ? std::min(lo_u, c.i) : c.i;
+    hi_u = any ? std::max(hi_u, c.i) : c.i;
+    lo_v = any ? std::min(lo_v, c.j) : c.j;
+    hi_v = any ? std::max(hi_v, c.j) : c.j;
+    any = true;
+  };
+  for (int j = 0; j < b.height(); ++j) {
+    for (int i = 0; i < b.width(); ++i) {
+      const CellIndex c{i - b.origin().i, j - b.origin().j};
+      if (b.State(c) != CellState::kUnknown) include(c);
+    }
+  }
+  for (const TraceEntry& t : trace) include(t.cell);
+  const CellIndex o{1 - lo_u, 1 - lo_v};  // world cell = map cell + o
+  const int w = hi_u - lo_u + 3, h = hi_v - lo_v + 3;
+  std::vector<char> cls(static_cast<std::size_t>(w) * h, 'u');
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const CellIndex c{i - o.i, j - o.j};
+      const CellState st = b.State(c);
+      cls[static_cast<std::size_t>(j) * w + i] = st == CellState::kObstacle ? 'o'
+                                                 : st == CellState::kFree
+                                                     ? (b.IsSafe(c) ? 's' : 'f')
+                                                     : 'u';
+    }
+  }
+  if (!trace.empty()) {
+    b.VisitSafeCellsFrom(trace.front().cell, [&](CellIndex c) {
+      cls[static_cast<std::size_t>(c.j + o.j) * w + (c.i + o.i)] = 'r';
+      return true;
+    });
+  }
+  std::string rle;
+  for (std::size_t k = 0; k < cls.size();) {
+    std::size_t e = k;
+    while (e < cls.size() && cls[e] == cls[k]) ++e;
+    rle += cls[k] + std::to_string(e - k);
+    k = e;
+  }
+  static constexpr const char* kHeading[4] = {"E", "N", "W", "S"};
+  nlohmann::json jt = nlohmann::json::array();
+  for (const TraceEntry& t : trace) {
+    jt.push_back({{"step", t.step},
+                  {"x", t.cell.i + o.i},
+                  {"y", t.cell.j + o.j},
+                  {"heading", kHeading[((t.dir % 4) + 4) % 4]},
+                  {"state", t.state},
+                  {"behaviour", t.behaviour}});
+  }
+  const TopologicalMap& map = controller.map();
+  nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
+  for (NodeId id : map.Nodes()) {
+    const NodeData& n = map.node(id);
+    nodes.push_back({{"id", id},
+                     {"tag", n.tag},
+                     {"kind", std::string(ToString(n.kind))},
+                     {"x", n.position.x + o.i},
+                     {"y", n.position.y + o.j}});
+  }
+  for (const MapEdgeView& e : map.Edges()) {
+    edges.push_back({{"source", e.source},
+                     {"target", e.target},
+                     {"kind", std::string(ToString(e.data->kind))}});
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const MapEvent& e : controller.map_events()) {
+    nlohmann::json ev = {
+        {"step", e.step}, {"op", std::string(ToString(e.op))}, {"tag", e.tag}};
+    const bool edge = e.op == MapEvent::Op::kAddEdge || e.op == MapEvent::Op::kRemoveEdge;
+    if (edge) ev["other"] = e.other_tag;
+    ev["kind"] =
+        edge ? std::string(ToString(e.edge_kind)) : std::string(ToString(e.node_kind));
+    events.push_back(std::move(ev));
+  }
+  return {{"env", "khepera on " + port + " (the robot's belief, map cells)"},
+          {"planner", "topological"},
+          {"sensor_range", 0},
+          {"world", {{"width", w}, {"height", h}, {"cells", rle}}},
+          {"trace", std::move(jt)},
+          {"map", {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}}},
+          {"map_events", std::move(events)}};
+}
 
 // The trial's JSON-lines log, one object a line, flushed as written so a run killed
 // at any moment leaves a valid log of everything up to then.
@@ -158,6 +263,20 @@ int RunKhepera(const KheperaArgs& a) {
   });
 
   TopologicalCoverage controller(co);
+  std::vector<TraceEntry> trace;
+  const double dx = a.strip_step_mm > 0 ? a.strip_step_mm : ro.body_diameter_mm;
+  auto record = [&](long long step) {
+    if (a.out_dir.empty()) return;
+    const Pose2d p = robot.Odometry();
+    const long q = std::lround(p.theta / (std::numbers::pi / 2));
+    trace.push_back({step,
+                     {static_cast<int>(std::lround(p.x / dx)),
+                      static_cast<int>(std::lround(p.y / dx))},
+                     static_cast<int>(((q % 4) + 4) % 4),
+                     std::string(controller.State()),
+                     std::string(controller.Behaviour())});
+  };
+  record(0);
   const bool tty = isatty(STDERR_FILENO);
   double last_progress = 0;
   std::size_t logged = 0;
@@ -171,6 +290,7 @@ int RunKhepera(const KheperaArgs& a) {
     }
     const PlannerStatus status = controller.Step(robot);
     ++steps;
+    record(steps);
     for (; logged < controller.log().size(); ++logged) {
       const ControllerLogEntry& e = controller.log()[logged];
       log.Write({{"type", "state"},
@@ -231,6 +351,22 @@ int RunKhepera(const KheperaArgs& a) {
   summary["reason"] = Printable(reason);
   log.Write(summary);
   summary.erase("type");
+  if (!a.out_dir.empty() && controller.belief()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.out_dir, ec);
+    const nlohmann::json run = RunForViewer(controller, trace, a.port);
+    const std::string json_path =
+        (std::filesystem::path(a.out_dir) / "run.json").string();
+    std::ofstream(json_path) << run.dump() << "\n";
+    Result<std::string> page = BuildRunReport(run, json_path);
+    if (page) {
+      std::ofstream((std::filesystem::path(a.out_dir) / "report.html").string(),
+                    std::ios::binary)
+          << *page;
+    } else {
+      std::cerr << "topocover khepera: " << page.error().ToString() << "\n";
+    }
+  }
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
@@ -280,6 +416,9 @@ Runner AddKheperaCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-steps", a->max_steps, "Safety cap on controller steps")
       ->capture_default_str();
+  cmd->add_option("--out", a->out_dir,
+                  "Folder for run.json and report.html: the run in the browser viewer "
+                  "(the robot's belief, its map, the replay)");
   return [a]() { return RunKhepera(*a); };
 }
 
