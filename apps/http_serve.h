@@ -18,6 +18,13 @@ struct HttpReply {
 using HttpHandler = std::function<HttpReply(
     const std::string& method, const std::string& path, const std::string& body)>;
 
+// A request for the page itself (GET / or /index.html).
+inline bool IsPageRequest(const std::string& method, const std::string& path) {
+  return method == "GET" && (path == "/" || path == "/index.html");
+}
+
+inline HttpReply NotFound() { return {404, "text/plain", "not found"}; }
+
 // Serves on 127.0.0.1:`port` (0 = any free port). Prints the URL once listening.
 Status ServeLocal(int port, const HttpHandler& handler);
 

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "report_html.h"
+#include "run_json.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -128,23 +129,13 @@ nlohmann::json RunForViewer(const TopologicalCoverage& controller,
                      {"target", e.target},
                      {"kind", std::string(ToString(e.data->kind))}});
   }
-  nlohmann::json events = nlohmann::json::array();
-  for (const MapEvent& e : controller.map_events()) {
-    nlohmann::json ev = {
-        {"step", e.step}, {"op", std::string(ToString(e.op))}, {"tag", e.tag}};
-    const bool edge = e.op == MapEvent::Op::kAddEdge || e.op == MapEvent::Op::kRemoveEdge;
-    if (edge) ev["other"] = e.other_tag;
-    ev["kind"] =
-        edge ? std::string(ToString(e.edge_kind)) : std::string(ToString(e.node_kind));
-    events.push_back(std::move(ev));
-  }
   return {{"env", "khepera on " + port + " (the robot's belief, map cells)"},
           {"planner", "topological"},
           {"sensor_range", 0},
           {"world", {{"width", w}, {"height", h}, {"cells", rle}}},
           {"trace", std::move(jt)},
           {"map", {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}}},
-          {"map_events", std::move(events)}};
+          {"map_events", MapEventsJson(controller)}};
 }
 
 // The trial's JSON-lines log, one object a line, flushed as written so a run killed

@@ -70,6 +70,22 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   return j;
 }
 
+nlohmann::json MapEventsJson(const TopologicalCoverage& controller) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const MapEvent& e : controller.map_events()) {
+    nlohmann::json ev = {
+        {"step", e.step}, {"op", std::string(ToString(e.op))}, {"tag", e.tag}};
+    if (e.op == MapEvent::Op::kAddEdge || e.op == MapEvent::Op::kRemoveEdge) {
+      ev["other"] = e.other_tag;
+      ev["kind"] = std::string(ToString(e.edge_kind));
+    } else {
+      ev["kind"] = std::string(ToString(e.node_kind));
+    }
+    events.push_back(std::move(ev));
+  }
+  return events;
+}
+
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
                 std::vector<MapNodeView>* nodes, std::vector<MapEdgeView2>* edges) {
   const TopologicalMap& map = controller.map();
@@ -144,21 +160,7 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
     }
     j["log"] = std::move(log);
     // Node tags are those of "map"; edges removed later appear only here.
-    nlohmann::json events = nlohmann::json::array();
-    for (const MapEvent& e : controller->map_events()) {
-      const bool edge =
-          e.op == MapEvent::Op::kAddEdge || e.op == MapEvent::Op::kRemoveEdge;
-      nlohmann::json ev = {
-          {"step", e.step}, {"op", std::string(ToString(e.op))}, {"tag", e.tag}};
-      if (edge) {
-        ev["other"] = e.other_tag;
-        ev["kind"] = std::string(ToString(e.edge_kind));
-      } else {
-        ev["kind"] = std::string(ToString(e.node_kind));
-      }
-      events.push_back(std::move(ev));
-    }
-    j["map_events"] = std::move(events);
+    j["map_events"] = MapEventsJson(*controller);
     const TopologicalCoverageSummary& sum = controller->summary();
     j["controller"] = {{"cells", sum.cells},
                        {"splits", sum.splits},

@@ -29,6 +29,9 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                        const SimulationResult& result,
                        const TopologicalCoverage* controller);
 
+// run.json's "map_events": the controller's map changes in order (docs/run-json.md).
+nlohmann::json MapEventsJson(const TopologicalCoverage& controller);
+
 // The controller's map in world cells (its map frame is the robot's start frame).
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
                 std::vector<MapNodeView>* nodes, std::vector<MapEdgeView2>* edges);

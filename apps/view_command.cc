@@ -74,9 +74,9 @@ int RunView(const ViewArgs& a) {
   Status s = ServeLocal(a.port,
                         [&](const std::string& method, const std::string& path,
                             const std::string&) -> HttpReply {
-                          if (method == "GET" && (path == "/" || path == "/index.html"))
+                          if (IsPageRequest(method, path))
                             return {200, "text/html; charset=utf-8", html};
-                          return {404, "text/plain", "not found"};
+                          return NotFound();
                         });
   return s ? kExitOk : Fail("view", kExitBadInput, s.error().ToString());
 }
@@ -130,8 +130,7 @@ int RunEdit(const EditArgs& a) {
       a.port,
       [&](const std::string& method, const std::string& path,
           const std::string& body) -> HttpReply {
-        if (method == "GET" && (path == "/" || path == "/index.html"))
-          return {200, "text/html; charset=utf-8", page};
+        if (IsPageRequest(method, path)) return {200, "text/html; charset=utf-8", page};
         if (method == "POST" && path == "/run") {
           Result<nlohmann::json> run = SimulateText(body, name);
           if (!run) return {400, "text/plain; charset=utf-8", run.error().ToString()};
@@ -140,7 +139,7 @@ int RunEdit(const EditArgs& a) {
             return {400, "text/plain; charset=utf-8", report.error().ToString()};
           return {200, "text/html; charset=utf-8", std::move(*report)};
         }
-        return {404, "text/plain", "not found"};
+        return NotFound();
       });
   return s ? kExitOk : Fail("edit", kExitBadInput, s.error().ToString());
 }
