@@ -213,6 +213,12 @@ int RunEvaluate(const EvaluateArgs& a) {
        {{"C", by_appearance.metrics.coverage}, {"L", opt(by_appearance.metrics.l)}}},
       {"iou", iou}};
   if (trial) {
+    // Checked once the path is written (path.csv): nothing computed is lost.
+    if (Status same = CheckSameRun(*trial, a.log, length, a.video); !same) {
+      return Fail(kExitBadInput, same.error().ToString());
+    }
+  }
+  if (trial) {
     // ||Pa|| both ways: the video's (used for L, as for every run) and the encoders'.
     j["encoder_path_mm"] = trial->encoder_path_mm;
     j["path_difference_mm"] = trial->encoder_path_mm - length;

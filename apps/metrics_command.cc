@@ -19,7 +19,7 @@ namespace topocover::cli {
 namespace {
 
 struct MetricsArgs {
-  std::string path, truth, arena, out, log;
+  std::string path, truth, arena, out, log, composite;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
   bool json = false;
 };
@@ -60,8 +60,13 @@ Result<std::vector<std::optional<Point2d>>> LoadTrackedPath(const std::string& f
 }
 
 int RunMetrics(const MetricsArgs& a) {
-  if (a.path.empty() == a.truth.empty())
-    return Fail(kExitBadInput, "give one of --path or --truth");
+  if (!a.path.empty() && !a.truth.empty())
+    return Fail(kExitBadInput, "give --path or --truth, not both");
+  if (a.path.empty() && a.truth.empty() && (a.composite.empty() || a.log.empty())) {
+    return Fail(kExitBadInput,
+                "give --path or --truth (C and ||Pa|| from the path), or --composite "
+                "IMG with --log FILE (C from the image, ||Pa|| from the encoders)");
+  }
   std::optional<TrialLogSummary> trial;
   if (!a.log.empty()) {
     Result<TrialLogSummary> t = ReadTrialLog(a.log);
@@ -73,7 +78,13 @@ int RunMetrics(const MetricsArgs& a) {
   Result<ArenaRaster> arena = RasteriseArena(*env, a.mm_per_px, a.diameter_mm);
   if (!arena) return Fail(kExitBadInput, arena.error().ToString());
   std::vector<std::optional<Point2d>> path;
-  if (!a.path.empty()) {
+  if (a.path.empty() && a.truth.empty()) {
+    // No path: the robot's start from the arena file, if it says.
+    if (env->start) {
+      const Point2d o = env->origin.value_or(Point2d{});
+      path.push_back(Point2d{o.x + env->start->x, o.y + env->start->y});
+    }
+  } else if (!a.path.empty()) {
     Result<std::vector<std::optional<Point2d>>> p = LoadTrackedPath(a.path);
     if (!p) return Fail(kExitBadInput, p.error().ToString());
     path = std::move(*p);
@@ -105,13 +116,36 @@ int RunMetrics(const MetricsArgs& a) {
     }
     if (k > 0 && path[k - 1]) length += Distance(*path[k - 1], p);
   }
-  if (outside > static_cast<int>(path.size()) / 10) {
+  if (!path.empty() && outside > static_cast<int>(path.size()) / 10) {
     return Fail(kExitBadInput,
                 fmt::format("{} of {} positions lie outside the arena {} (does its "
                             "origin match the floor calibration?)",
                             outside, path.size(), a.arena));
   }
-  const cv::Mat composite = PathComposite(path, a.diameter_mm, arena->raster);
+  cv::Mat composite;
+  if (!a.composite.empty()) {
+    // A composite image on the arena's raster (evaluate's path_composite.png or
+    // appearance_composite.png, or one made elsewhere): covered where not white.
+    const cv::Mat img = cv::imread(a.composite, cv::IMREAD_GRAYSCALE);
+    if (img.empty()) return Fail(kExitBadInput, a.composite + ": cannot read the image");
+    if (img.size() != arena->free.size()) {
+      return Fail(kExitBadInput,
+                  fmt::format("{}: the composite is {} x {} px but the arena's raster at "
+                              "{} mm/px is {} x {}",
+                              a.composite, img.cols, img.rows, a.mm_per_px,
+                              arena->free.cols, arena->free.rows));
+    }
+    composite = img < 250;
+  } else {
+    composite = PathComposite(path, a.diameter_mm, arena->raster);
+  }
+  if (trial && path.size() > 1) {
+    if (Status same =
+            CheckSameRun(*trial, a.log, length, a.truth.empty() ? a.path : a.truth);
+        !same) {
+      return Fail(kExitBadInput, same.error().ToString());
+    }
+  }
   // ||Pa||: the trial's encoders when its log is given, else the path's length.
   const double pa = trial ? trial->encoder_path_mm : length;
   const RealRunMetrics m = ComputeRealRunMetrics(*arena, composite, pa, a.dx_mm);
@@ -133,6 +167,8 @@ int RunMetrics(const MetricsArgs& a) {
     j["L"] = opt(m.metrics.l);
     j["path_length_mm"] = pa;
     j["path_source"] = trial ? "encoders" : (a.truth.empty() ? "path" : "truth");
+    j["coverage_source"] =
+        !a.composite.empty() ? "composite" : (a.truth.empty() ? "path" : "truth");
     if (trial) {
       j["encoder_path_mm"] = trial->encoder_path_mm;
       j["floor_path_mm"] = length;
@@ -168,6 +204,9 @@ Runner AddMetricsCommand(CLI::App& app) {
       app.add_subcommand("metrics", "C and L of a real run from its path and arena");
   cmd->add_option("--path", a->path, "The tracker's path.csv (x_mm, y_mm)");
   cmd->add_option("--truth", a->truth, "Or a truth CSV (t_s, x_mm, y_mm, theta_rad)");
+  cmd->add_option("--composite", a->composite,
+                  "C from a composite image on the arena's raster (covered: not white), "
+                  "e.g. evaluate's appearance_composite.png");
   cmd->add_option("--log", a->log,
                   "A topocover khepera trial log: ||Pa|| from its encoders (the floor "
                   "path's length is reported beside it)");

@@ -59,4 +59,18 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
   return s;
 }
 
+Status CheckSameRun(const TrialLogSummary& log, const std::string& log_path,
+                    double floor_path_mm, const std::string& floor_source,
+                    double tolerance) {
+  const double d = log.encoder_path_mm - floor_path_mm;
+  if (floor_path_mm > 0 && std::abs(d) <= tolerance * floor_path_mm) return OkStatus();
+  return Error{
+      "the trial log's encoder path (" +
+          std::to_string(std::lround(log.encoder_path_mm)) + " mm) and " + floor_source +
+          "'s path (" + std::to_string(std::lround(floor_path_mm)) +
+          " mm) differ by more than " + std::to_string(std::lround(100 * tolerance)) +
+          "%: the log seems to be from another run",
+      log_path};
+}
+
 }  // namespace topocover::cli

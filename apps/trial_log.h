@@ -20,4 +20,12 @@ struct TrialLogSummary {
 // Errors name the file and the line.
 Result<TrialLogSummary> ReadTrialLog(const std::string& path);
 
+// An error when the log's encoder path and a path measured on the floor (from a
+// video or a truth) differ by more than `tolerance` (a fraction): the log is then
+// from another run. Wheel slip makes the encoders count more, never 25% more in a
+// trial that did not fail.
+Status CheckSameRun(const TrialLogSummary& log, const std::string& log_path,
+                    double floor_path_mm, const std::string& floor_source,
+                    double tolerance = 0.25);
+
 }  // namespace topocover::cli

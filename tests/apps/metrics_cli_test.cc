@@ -53,4 +53,76 @@ TEST(MetricsCli, BadInputIsNamed) {
   EXPECT_NE(r.out.find("units mm"), std::string::npos);
 }
 
+// The regression trials' truths and logs (datasets/trials).
+const fs::path kTrials = fs::path(TOPOCOVER_DATASETS_DIR) / "trials";
+const fs::path kArenas = fs::path(TOPOCOVER_DATASETS_DIR) / "arenas";
+
+TEST(MetricsCli, TheLogGivesTheEncoderPathBesideTheFloorPath) {
+  const auto r = Topocover(
+      "metrics --truth " + (kTrials / "box_cylinder/truth.csv").string() + " --log " +
+          (kTrials / "box_cylinder/trial.jsonl").string() + " --arena " +
+          (kArenas / "khepera_box_cylinder.env").string() + " --json",
+      false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["path_source"], "encoders");
+  EXPECT_NEAR(j["path_difference_mm"].get<double>(), 0.0,
+              0.01 * j["floor_path_mm"].get<double>());
+}
+
+TEST(MetricsCli, ACompositeImageGivesC) {
+  const fs::path dir = fs::temp_directory_path() / "topocover_metrics_composite";
+  fs::remove_all(dir);
+  const std::string arena = (kArenas / "khepera_box_cylinder.env").string();
+  auto r = Topocover("metrics --truth " + (kTrials / "box_cylinder/truth.csv").string() +
+                         " --arena " + arena + " --out " + dir.string() + " --json",
+                     false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const double c_truth = nlohmann::json::parse(r.out)["C"];
+  r = Topocover("metrics --composite " + (dir / "path_composite.png").string() +
+                    " --log " + (kTrials / "box_cylinder/trial.jsonl").string() +
+                    " --arena " + arena + " --json",
+                false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["coverage_source"], "composite");
+  EXPECT_NEAR(j["C"].get<double>(), c_truth, 0.002);
+  // A composite of another size is named.
+  r = Topocover("metrics --composite " + (dir / "path_composite.png").string() +
+                " --log " + (kTrials / "box_cylinder/trial.jsonl").string() +
+                " --arena " + arena + " --mm-per-px 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("the composite is"), std::string::npos) << r.out;
+}
+
+TEST(MetricsCli, ALogFromAnotherRunIsRefused) {
+  const auto r =
+      Topocover("metrics --truth " + (kTrials / "box_cylinder/truth.csv").string() +
+                " --log " + (kTrials / "l_shape/trial.jsonl").string() + " --arena " +
+                (kArenas / "khepera_box_cylinder.env").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("from another run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("l_shape/trial.jsonl"), std::string::npos) << r.out;
+}
+
+TEST(MetricsCli, ABadLogNamesItsLine) {
+  const fs::path log = fs::temp_directory_path() / "topocover_metrics_bad.jsonl";
+  { std::ofstream(log) << "{\"type\":\"start\"}\nnot json\n"; }
+  auto r = Topocover("metrics --truth " + (kTrials / "box_cylinder/truth.csv").string() +
+                     " --log " + log.string() + " --arena " +
+                     (kArenas / "khepera_box_cylinder.env").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find(log.string() + ":2"), std::string::npos) << r.out;
+  { std::ofstream(log) << ""; }
+  r = Topocover("metrics --truth " + (kTrials / "box_cylinder/truth.csv").string() +
+                " --log " + log.string() + " --arena " +
+                (kArenas / "khepera_box_cylinder.env").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("empty"), std::string::npos) << r.out;
+  r = Topocover("metrics --log " + log.string() + " --arena " +
+                (kArenas / "khepera_box_cylinder.env").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--composite"), std::string::npos) << r.out;
+}
+
 }  // namespace
