@@ -70,7 +70,9 @@ topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_jso
 topocover_add_test(apps/view_cli apps/view_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/track_cli apps/track_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/khepera_cli apps/khepera_cli_test.cc LIBS nlohmann_json::nlohmann_json)
-set_tests_properties(apps/khepera_cli PROPERTIES TIMEOUT 600)
+# RUN_SERIAL: the emulator runs 10 times faster than real time, so a test beside it
+# that loads both cores would stretch its replies past the deadlines.
+set_tests_properties(apps/khepera_cli PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
 # Browser tests: Debian's chromium driven headless by playwright-core, which
 # scripts/setup.sh installs from the npm registry into build/web-tools.

@@ -94,9 +94,10 @@ std::vector<nlohmann::json> ReadLog(const fs::path& log) {
   return lines;
 }
 
-// Emulator at 10 times real time; replies are awaited 15 ms (0.15 s of robot time).
+// Emulator at 10 times real time; replies are awaited 50 ms of wall time, 8 more
+// times (a loaded machine can starve the emulator for a while).
 Trial RunTrial(const std::string& name, const fs::path& arena, const std::string& faults,
-               const std::string& extra = "") {
+               const std::string& extra = "", const std::string& timeout = "0.05") {
   const fs::path dir = Fresh(name);
   Trial t;
   {
@@ -105,10 +106,11 @@ Trial RunTrial(const std::string& name, const fs::path& arena, const std::string
                    " --truth " + (dir / "truth.csv").string() +
                    (faults.empty() ? "" : " --faults " + faults));
     WaitFor(dir / "kh");
-    const auto r = Topocover("khepera --port " + (dir / "kh").string() +
-                                 " --baud 115200 --timeout 0.015 --log " +
-                                 (dir / "trial.jsonl").string() + " --json " + extra,
-                             false);
+    const auto r =
+        Topocover("khepera --port " + (dir / "kh").string() +
+                      " --baud 115200 --timeout " + timeout + " --retries 10 --log " +
+                      (dir / "trial.jsonl").string() + " --json " + extra,
+                  false);
     t.exit_code = r.exit_code;
   }
   t.lines = ReadLog(dir / "trial.jsonl");
@@ -170,8 +172,9 @@ TEST(KheperaTrial, FourPillars) {
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
+  // A lost reply is waited for 20 ms (0.2 s of robot time, 8 mm of travel).
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
-                           "drop=0.02,garble=0.01,seed=3");
+                           "drop=0.02,garble=0.01,seed=3", "", "0.02");
   ExpectCompleteTrial(t, 0.75, 1.35);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
@@ -199,7 +202,7 @@ TEST(KheperaTrial, SigintStopsTheMotors) {
   Child emulator("emulate --speedup 10 --baud 115200 --link " + (dir / "kh").string());
   WaitFor(dir / "kh");
   Child trial("khepera --port " + (dir / "kh").string() +
-              " --baud 115200 --timeout 0.015" + " --log " +
+              " --baud 115200 --timeout 0.05 --retries 8" + " --log " +
               (dir / "trial.jsonl").string());
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   EXPECT_EQ(trial.Stop(SIGINT), 1);
