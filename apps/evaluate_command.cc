@@ -214,7 +214,7 @@ int RunEvaluate(const EvaluateArgs& a) {
       {"iou", iou}};
   if (trial) {
     // Checked once the path is written (path.csv): nothing computed is lost.
-    if (Status same = CheckSameRun(*trial, a.log, length, a.video); !same) {
+    if (Status same = CheckSameRun(*trial, a.log, path, length, a.video); !same) {
       return Fail(kExitBadInput, same.error().ToString());
     }
   }

@@ -141,7 +141,7 @@ int RunMetrics(const MetricsArgs& a) {
   }
   if (trial && path.size() > 1) {
     if (Status same =
-            CheckSameRun(*trial, a.log, length, a.truth.empty() ? a.path : a.truth);
+            CheckSameRun(*trial, a.log, path, length, a.truth.empty() ? a.path : a.truth);
         !same) {
       return Fail(kExitBadInput, same.error().ToString());
     }

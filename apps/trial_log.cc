@@ -1,5 +1,7 @@
 #include "trial_log.h"
 
+#include "topocover/evaluation/path_shape.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -38,6 +40,7 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
       const std::pair<double, double> p{o["x_mm"], o["y_mm"]};
       if (last) odometry_mm += std::hypot(p.first - last->first, p.second - last->second);
       last = p;
+      s.odometry_mm.push_back({p.first, p.second});
     } else if (type == "end") {
       if (!j.contains("encoder_path_mm") || !j["encoder_path_mm"].is_number()) {
         return Error{"the \"end\" record has no encoder_path_mm", path, number};
@@ -60,17 +63,35 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
 }
 
 Status CheckSameRun(const TrialLogSummary& log, const std::string& log_path,
+                    const std::vector<std::optional<Point2d>>& floor_path,
                     double floor_path_mm, const std::string& floor_source,
-                    double tolerance) {
+                    double length_tolerance, double shape_tolerance_mm) {
   const double d = log.encoder_path_mm - floor_path_mm;
-  if (floor_path_mm > 0 && std::abs(d) <= tolerance * floor_path_mm) return OkStatus();
-  return Error{
-      "the trial log's encoder path (" +
-          std::to_string(std::lround(log.encoder_path_mm)) + " mm) and " + floor_source +
-          "'s path (" + std::to_string(std::lround(floor_path_mm)) +
-          " mm) differ by more than " + std::to_string(std::lround(100 * tolerance)) +
-          "%: the log seems to be from another run",
-      log_path};
+  if (!(floor_path_mm > 0) || std::abs(d) > length_tolerance * floor_path_mm) {
+    return Error{"the trial log's encoder path (" +
+                     std::to_string(std::lround(log.encoder_path_mm)) + " mm) and " +
+                     floor_source + "'s path (" +
+                     std::to_string(std::lround(floor_path_mm)) +
+                     " mm) differ by more than " +
+                     std::to_string(std::lround(100 * length_tolerance)) +
+                     "%: the log seems to be from another run",
+                 log_path};
+  }
+  if (log.odometry_mm.size() < 2) return OkStatus();
+  std::vector<Point2d> seen;
+  for (const std::optional<Point2d>& p : floor_path)
+    if (p) seen.push_back(*p);
+  const std::optional<double> rms = AlignedPathRms(seen, log.odometry_mm);
+  if (rms && *rms > shape_tolerance_mm) {
+    return Error{"the trial log's odometry and " + floor_source +
+                     "'s path do not have the same shape (" +
+                     std::to_string(std::lround(*rms)) +
+                     " mm RMS apart once aligned, more than " +
+                     std::to_string(std::lround(shape_tolerance_mm)) +
+                     "): the log seems to be from another run",
+                 log_path};
+  }
+  return OkStatus();
 }
 
 }  // namespace topocover::cli

@@ -65,6 +65,8 @@ topocover_add_test(khepera/serial_transport khepera/serial_transport_test.cc LIB
 topocover_add_test(khepera/khepera_robot khepera/khepera_robot_test.cc LIBS topocover_khepera)
 topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
+topocover_add_test(evaluation/path_shape evaluation/path_shape_test.cc
+                   LIBS topocover_evaluation)
 topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/view_cli apps/view_cli_test.cc LIBS nlohmann_json::nlohmann_json)

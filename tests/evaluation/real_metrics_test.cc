@@ -52,8 +52,8 @@ TEST(RealMetrics, APerfectZigzagOfARectangleGivesCOneAndLNearOne) {
 
 TEST(RealMetrics, AClosedOffRoomIsNotCoverable) {
   // 600 x 600 mm with its north-east quarter walled off, as khepera_l_shape.env.
-  const Environment env = Arena(
-      "units mm\nsize 600 600\nline 300 600 300 300\nline 300 300 600 300\n");
+  const Environment env =
+      Arena("units mm\nsize 600 600\nline 300 600 300 300\nline 300 300 600 300\n");
   Result<ArenaRaster> a = RasteriseArena(env, 2.0, 55.0, 2.0);
   ASSERT_TRUE(a.ok());
   const double all = cv::countNonZero(a->coverable);
