@@ -7,6 +7,7 @@
 #include "topocover/vision/track_video.h"
 
 #include "cli.h"
+#include "footprint_flags.h"
 #include "trial_log.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -29,6 +30,7 @@ namespace fs = std::filesystem;
 struct EvaluateArgs {
   std::string video, floor, camera, arena, background, out, log;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  FootprintFlags footprint;
   double max_gap_s = 3.0;
   int resamples = 30;
   double track_sigma_px = 0.3;
@@ -41,6 +43,8 @@ int Fail(int code, const std::string& m) {
 }
 
 int RunEvaluate(const EvaluateArgs& a) {
+  const Result<Footprint> footprint = FootprintFrom(a.footprint, a.diameter_mm);
+  if (!footprint) return Fail(kExitBadInput, footprint.error().ToString());
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
   if (!floor) return Fail(kExitBadInput, floor.error().ToString());
   std::optional<TrialLogSummary> trial;
@@ -138,7 +142,7 @@ int RunEvaluate(const EvaluateArgs& a) {
       break;
     }
   }
-  const cv::Mat path_counts = PathComposite(path, a.diameter_mm, arena->raster);
+  const cv::Mat path_counts = PathComposite(path, *footprint, arena->raster);
   Result<cv::Mat> appearance =
       AppearanceComposite(a.video, track->background, *floor, arena->raster);
   if (!appearance) return Fail(kExitBadInput, appearance.error().ToString());
@@ -159,7 +163,7 @@ int RunEvaluate(const EvaluateArgs& a) {
     const auto noisy = floor_path(f, a.track_sigma_px, &rng, &len);
     floor_path(f, 0.0, nullptr, &len);
     const RealRunMetrics r = ComputeRealRunMetrics(
-        *arena, PathComposite(noisy, a.diameter_mm, arena->raster), len, a.dx_mm);
+        *arena, PathComposite(noisy, *footprint, arena->raster), len, a.dx_mm);
     cs.push_back(r.metrics.coverage);
     if (r.metrics.l) ls.push_back(*r.metrics.l);
   }
@@ -296,6 +300,11 @@ Runner AddEvaluateCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--background", a->background,
                   "Background image (default: median of frames)");
+  cmd->add_option("--robot-diameter-mm", a->diameter_mm,
+                  "The robot's diameter on the floor")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  AddFootprintFlags(cmd, &a->footprint);
   cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

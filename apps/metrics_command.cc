@@ -4,6 +4,7 @@
 #include "topocover/vision/renderer.h"
 
 #include "cli.h"
+#include "footprint_flags.h"
 #include "trial_log.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,7 @@ namespace {
 struct MetricsArgs {
   std::string path, truth, arena, out, log, composite;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  FootprintFlags footprint;
   bool json = false;
 };
 
@@ -60,6 +62,8 @@ Result<std::vector<std::optional<Point2d>>> LoadTrackedPath(const std::string& f
 }
 
 int RunMetrics(const MetricsArgs& a) {
+  const Result<Footprint> footprint = FootprintFrom(a.footprint, a.diameter_mm);
+  if (!footprint) return Fail(kExitBadInput, footprint.error().ToString());
   if (!a.path.empty() && !a.truth.empty())
     return Fail(kExitBadInput, "give --path or --truth, not both");
   if (a.path.empty() && a.truth.empty() && (a.composite.empty() || a.log.empty())) {
@@ -137,7 +141,7 @@ int RunMetrics(const MetricsArgs& a) {
     }
     composite = img < 250;
   } else {
-    composite = PathComposite(path, a.diameter_mm, arena->raster);
+    composite = PathComposite(path, *footprint, arena->raster);
   }
   if (trial && path.size() > 1) {
     if (Status same =
@@ -218,6 +222,7 @@ Runner AddMetricsCommand(CLI::App& app) {
   cmd->add_option("--robot-diameter-mm", a->diameter_mm, "Footprint diameter")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  AddFootprintFlags(cmd, &a->footprint);
   cmd->add_option("--mm-per-px", a->mm_per_px, "Raster resolution")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

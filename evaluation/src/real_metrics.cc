@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <cmath>
 
 namespace topocover {
@@ -88,22 +89,44 @@ bool RestrictToReachable(ArenaRaster* a, const Point2d& start_mm, double diamete
   return true;
 }
 
+bool Footprint::IsValid(std::string* error) const {
+  const bool ok = shape == Shape::kDisc
+                      ? diameter_mm > 0 && std::isfinite(diameter_mm)
+                      : width_mm > 0 && length_mm > 0 && std::isfinite(width_mm) &&
+                            std::isfinite(length_mm);
+  if (!ok && error) *error = "the footprint's sizes must be positive millimetres";
+  return ok;
+}
+
 cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path, double diameter_mm,
                       const RectifyOptions& raster) {
+  Footprint f;
+  f.diameter_mm = diameter_mm;
+  return PathComposite(path, f, raster);
+}
+
+cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
+                      const Footprint& footprint, const RectifyOptions& raster) {
   const int w =
       static_cast<int>(std::ceil((raster.max_mm.x - raster.min_mm.x) / raster.mm_per_px));
   const int h =
       static_cast<int>(std::ceil((raster.max_mm.y - raster.min_mm.y) / raster.mm_per_px));
   cv::Mat counts = cv::Mat::zeros(h, w, CV_16U);
-  const int thick =
-      std::max(1, static_cast<int>(std::lround(diameter_mm / raster.mm_per_px)));
-  const int r = thick / 2;
+  const bool disc = footprint.shape == Footprint::Shape::kDisc;
+  const double reach_mm = disc
+                              ? 0.5 * footprint.diameter_mm
+                              : 0.5 * std::hypot(footprint.width_mm, footprint.length_mm);
+  const int thick = std::max(
+      1, static_cast<int>(std::lround(footprint.diameter_mm / raster.mm_per_px)));
+  const int r =
+      disc ? thick / 2 : static_cast<int>(std::ceil(reach_mm / raster.mm_per_px)) + 1;
   cv::Mat stamp;
+  Point2d heading{1, 0};  // of a rectangle: the last direction of motion
   for (std::size_t k = 0; k < path.size(); ++k) {
     if (!path[k]) continue;
     const cv::Point a = ToPx(raster, *path[k]);
-    const cv::Point b =
-        (k + 1 < path.size() && path[k + 1]) ? ToPx(raster, *path[k + 1]) : a;
+    const bool has_next = k + 1 < path.size() && path[k + 1];
+    const cv::Point b = has_next ? ToPx(raster, *path[k + 1]) : a;
     // The segment's footprint once into a patch, then added to the counts, so a
     // pixel under one segment counts one pass.
     cv::Rect box =
@@ -112,8 +135,34 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path, double di
         cv::Rect(0, 0, w, h);
     if (box.area() == 0) continue;
     stamp = cv::Mat::zeros(box.size(), CV_16U);
-    cv::line(stamp, a - box.tl(), b - box.tl(), cv::Scalar(1), thick, cv::LINE_8);
-    cv::circle(stamp, a - box.tl(), r, cv::Scalar(1), cv::FILLED);
+    if (disc) {
+      cv::line(stamp, a - box.tl(), b - box.tl(), cv::Scalar(1), thick, cv::LINE_8);
+      cv::circle(stamp, a - box.tl(), r, cv::Scalar(1), cv::FILLED);
+    } else {
+      // A rectangle moving along its own heading sweeps a rectangle as wide as it
+      // and as long as it plus the segment.
+      if (has_next && Distance(*path[k], *path[k + 1]) > 1e-9) {
+        const double len = Distance(*path[k], *path[k + 1]);
+        heading = {(path[k + 1]->x - path[k]->x) / len,
+                   (path[k + 1]->y - path[k]->y) / len};
+      }
+      const Point2d from = *path[k], to = has_next ? *path[k + 1] : *path[k];
+      // Half a pixel in from each side: the polygon fill includes its boundary.
+      const double half_px = 0.5 * raster.mm_per_px;
+      const double hl = std::max(0.0, 0.5 * footprint.length_mm - half_px);
+      const double hw = std::max(0.0, 0.5 * footprint.width_mm - half_px);
+      const Point2d across{-heading.y, heading.x};
+      const Point2d back{from.x - hl * heading.x, from.y - hl * heading.y};
+      const Point2d front{to.x + hl * heading.x, to.y + hl * heading.y};
+      const std::array<Point2d, 4> corners{
+          Point2d{back.x + hw * across.x, back.y + hw * across.y},
+          Point2d{front.x + hw * across.x, front.y + hw * across.y},
+          Point2d{front.x - hw * across.x, front.y - hw * across.y},
+          Point2d{back.x - hw * across.x, back.y - hw * across.y}};
+      std::vector<cv::Point> poly;
+      for (const Point2d& c : corners) poly.push_back(ToPx(raster, c) - box.tl());
+      cv::fillConvexPoly(stamp, poly, cv::Scalar(1), cv::LINE_8);
+    }
     // Only segments whose end moved add a pass; a robot standing still adds none
     // after its first frame.
     if (a == b && k > 0 && path[k - 1] && ToPx(raster, *path[k - 1]) == a) continue;

@@ -73,6 +73,34 @@ TEST(RealMetrics, AClosedOffRoomIsNotCoverable) {
   EXPECT_EQ(cv::countNonZero(inside.coverable), all);
 }
 
+TEST(RealMetrics, TheFootprintIsADiscOrARectangleAlongTheMotion) {
+  RectifyOptions r;
+  r.mm_per_px = 1.0;
+  r.min_mm = {0, 0};
+  r.max_mm = {600, 300};
+  std::vector<std::optional<Point2d>> path;
+  for (double x = 100; x <= 400; x += 5) path.push_back(Point2d{x, 150});
+  // The disc's raster includes its boundary pixels: one more pixel across.
+  const double disc = cv::countNonZero(PathComposite(path, 55.0, r));
+  EXPECT_NEAR(disc, 300 * 56 + 3.14159 * 28 * 28, 0.025 * disc);
+  Footprint tool;
+  tool.shape = Footprint::Shape::kRectangle;
+  tool.width_mm = 30;
+  tool.length_mm = 55;
+  const double rect = cv::countNonZero(PathComposite(path, tool, r));
+  EXPECT_NEAR(rect, (300 + 55) * 30, 0.015 * rect);
+  // Moving along y, the rectangle turns with the motion.
+  std::vector<std::optional<Point2d>> up;
+  for (double y = 50; y <= 250; y += 5) up.push_back(Point2d{300, y});
+  const cv::Mat along_y = PathComposite(up, tool, r);
+  EXPECT_NEAR(cv::countNonZero(along_y), (200 + 55) * 30, 0.015 * (255 * 30));
+  EXPECT_EQ(along_y.at<std::uint16_t>(150, 300 + 20), 0);  // 20 mm aside: outside
+  EXPECT_GT(along_y.at<std::uint16_t>(150, 300 + 10), 0);
+  std::string why;
+  tool.width_mm = 0;
+  EXPECT_FALSE(tool.IsValid(&why));
+}
+
 TEST(RealMetrics, HalfTheArenaIsHalfTheCoverageAndDoubleTheL) {
   const Environment env = Arena("units mm\nsize 660 440\n");
   Result<ArenaRaster> a = RasteriseArena(env, 2.0, 55.0, 2.0);

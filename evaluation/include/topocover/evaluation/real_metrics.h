@@ -35,9 +35,23 @@ Result<ArenaRaster> RasteriseArena(const Environment& arena, double mm_per_px,
 bool RestrictToReachable(ArenaRaster* arena, const Point2d& start_mm,
                          double robot_diameter_mm);
 
-// Path composite: a count per pixel of how many path segments' footprints (a disc
-// of the robot's diameter swept between consecutive positions, so fast motion
-// leaves no gaps) cover it. CV_16U on the arena's raster. Positions are floor mm.
+// What the robot sweeps as it moves: a disc of its diameter (default), or a
+// rectangle `width_mm` across and `length_mm` along its direction of motion (a
+// square or rectangular robot, or a tool of its own width).
+struct Footprint {
+  enum class Shape { kDisc, kRectangle };
+  Shape shape = Shape::kDisc;
+  double diameter_mm = 55.0;
+  double width_mm = 55.0, length_mm = 55.0;
+  bool IsValid(std::string* error) const;
+};
+
+// Path composite: a count per pixel of how many path segments' footprints (the
+// footprint swept between consecutive positions, so fast motion leaves no gaps) cover
+// it. CV_16U on the arena's raster. Positions are floor mm.
+cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path_mm,
+                      const Footprint& footprint, const RectifyOptions& raster);
+// The same with a disc of `diameter_mm`.
 cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path_mm,
                       double diameter_mm, const RectifyOptions& raster);
 
