@@ -44,24 +44,24 @@ Status WriteText(const std::string& path, const std::string& text) {
   return OkStatus();
 }
 
-struct ViewArgs {
-  std::string run_file;
+// A page written to a file, served, or both.
+struct PageArgs {
+  std::string input;  // run.json for view, an environment file for edit
   std::string out;
   bool serve = false;
   int port = 8080;
+  bool IsValid() const { return !out.empty() || serve; }
 };
 
-int RunView(const ViewArgs& a) {
-  if (a.out.empty() && !a.serve) {
-    return Fail("view", kExitBadInput, "give --out FILE or --serve");
-  }
-  Result<std::string> text = ReadText(a.run_file, "run file");
+int RunView(const PageArgs& a) {
+  if (!a.IsValid()) return Fail("view", kExitBadInput, "give --out FILE or --serve");
+  Result<std::string> text = ReadText(a.input, "run file");
   if (!text) return Fail("view", kExitBadInput, text.error().ToString());
   nlohmann::json run = nlohmann::json::parse(*text, nullptr, false);
   if (run.is_discarded()) {
-    return Fail("view", kExitBadInput, a.run_file + ": not valid JSON");
+    return Fail("view", kExitBadInput, a.input + ": not valid JSON");
   }
-  Result<std::string> page = BuildRunReport(run, a.run_file);
+  Result<std::string> page = BuildRunReport(run, a.input);
   if (!page) return Fail("view", kExitBadInput, page.error().ToString());
   if (!a.out.empty()) {
     if (Status s = WriteText(a.out, *page); !s) {
@@ -99,25 +99,16 @@ Result<nlohmann::json> SimulateText(const std::string& text, const std::string& 
                  *world, result, &controller);
 }
 
-struct EditArgs {
-  std::string file;
-  std::string out;
-  bool serve = false;
-  int port = 8080;
-};
-
-int RunEdit(const EditArgs& a) {
-  if (a.out.empty() && !a.serve) {
-    return Fail("edit", kExitBadInput, "give --out FILE or --serve");
-  }
+int RunEdit(const PageArgs& a) {
+  if (!a.IsValid()) return Fail("edit", kExitBadInput, "give --out FILE or --serve");
   std::string text;
-  if (!a.file.empty()) {
-    Result<std::string> t = ReadText(a.file, "environment file");
+  if (!a.input.empty()) {
+    Result<std::string> t = ReadText(a.input, "environment file");
     if (!t) return Fail("edit", kExitBadInput, t.error().ToString());
     text = std::move(*t);
   }
   const std::string name =
-      a.file.empty() ? "new.env" : std::filesystem::path(a.file).filename().string();
+      a.input.empty() ? "new.env" : std::filesystem::path(a.input).filename().string();
   if (!a.out.empty()) {
     if (Status s = WriteText(a.out, BuildEditorPage(text, name, false)); !s) {
       return Fail("edit", kExitFailure, s.error().ToString());
@@ -221,24 +212,24 @@ int RunEnv(const EnvArgs& a) {
 }  // namespace
 
 Runner AddViewCommands(CLI::App& app) {
-  auto view = std::make_shared<ViewArgs>();
+  auto view = std::make_shared<PageArgs>();
   CLI::App* v = app.add_subcommand(
       "view",
       "Open a run (run.json) in the browser viewer: world and map views, node "
       "inspector, statistics and replay");
-  v->add_option("run", view->run_file, "run.json written by `topocover sim --out DIR`")
+  v->add_option("run", view->input, "run.json written by `topocover sim --out DIR`")
       ->required();
   v->add_option("--out", view->out, "Write the viewer as one self-contained HTML file");
   v->add_flag("--serve", view->serve, "Serve the viewer on 127.0.0.1 until Ctrl-C");
   v->add_option("--port", view->port, "Port for --serve (0: any free port)")
       ->capture_default_str();
 
-  auto edit = std::make_shared<EditArgs>();
+  auto edit = std::make_shared<PageArgs>();
   CLI::App* e = app.add_subcommand(
       "edit",
       "The environment editor in a browser: draw lines and circles, set the "
       "start, import and export the text format");
-  e->add_option("file", edit->file,
+  e->add_option("file", edit->input,
                 "Environment file to open (default: a new 50 x 50 grid)");
   e->add_option("--out", edit->out, "Write the editor as one self-contained HTML file");
   e->add_flag("--serve", edit->serve,
