@@ -45,6 +45,7 @@ struct KheperaArgs {
   double range_tolerance_mm = 35;
   int forward_speed = 5;
   long long max_steps = 20000;
+  bool approach = true;
   std::string out_dir;
 };
 
@@ -198,6 +199,7 @@ int RunKhepera(const KheperaArgs& a) {
   co.clearance_cells = a.clearance_cells;
   co.range_tolerance = a.range_tolerance_mm;
   co.continue_after_bump = true;
+  co.approach_obstacles = a.approach;
   if (!co.IsValid(&why)) return fail(kExitBadInput, why);
   khepera::KheperaRobotOptions ro;
   ro.forward_speed = a.forward_speed;
@@ -336,6 +338,7 @@ int RunKhepera(const KheperaArgs& a) {
                             {"malformed_replies", robot.malformed_replies()},
                             {"suspicious_encoder_reads", robot.suspicious_counts()},
                             {"contacts", controller.summary().contacts},
+                            {"approaches", controller.summary().approaches},
                             {"state", std::string(controller.State())},
                             {"map_nodes", controller.map().NodeCount()},
                             {"map_edges", controller.map().EdgeCount()}};
@@ -404,6 +407,9 @@ Runner AddKheperaCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--forward-speed", a->forward_speed,
                   "Forward speed, pulses per 10 ms (8 mm/s each)")
+      ->capture_default_str();
+  cmd->add_option("--approach", a->approach,
+                  "Creep up to obstacles seen ahead at strip ends (true/false)")
       ->capture_default_str();
   cmd->add_option("--max-steps", a->max_steps, "Safety cap on controller steps")
       ->capture_default_str();

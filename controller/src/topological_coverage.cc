@@ -174,6 +174,36 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       outcome = robot.Forward(std::clamp(along, 0.5 * dx_, 1.5 * dx_));
       break;
     }
+    case Act::kApproach: {
+      // The obstacle straight ahead, as the forward sensors saw it: only a face
+      // that every forward sensor sees at about one distance (a wall across the
+      // strip), not a corner or a post that one of them catches.
+      const RobotDescription& d = robot.Description();
+      std::optional<double> ahead, farthest;
+      bool all_see = true;
+      for (std::size_t k = 0; k < d.sensors.size() && k < readings_.size(); ++k) {
+        if (std::abs(d.sensors[k].bearing_rad) >= 0.2) continue;
+        if (!readings_[k].distance) {
+          all_see = false;
+          continue;
+        }
+        const double r = *readings_[k].distance;
+        ahead = ahead ? std::min(*ahead, r) : r;
+        farthest = farthest ? std::max(*farthest, r) : r;
+      }
+      if (!all_see || (ahead && *farthest - *ahead > 0.15 * dx_)) ahead.reset();
+      const double go =
+          ahead ? std::min(*ahead - 0.5 * d.body_diameter - options_.approach_gap,
+                           0.45 * dx_)
+                : 0.0;
+      ++commands_;
+      if (go > 0.02 * dx_) {
+        ++summary_.approaches;
+        robot.Forward(go);  // a contact stop ends it early: what it is for
+        off_centre_ = true;
+      }
+      return PlannerStatus::kRunning;
+    }
     case Act::kLeft:
       outcome = robot.TurnLeft();
       break;
@@ -209,7 +239,8 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
     belief_->AddVisit(pose_.cell);
     OnVisit(pose_.cell);
   }
-  Sense(robot);
+  if (action.act == Act::kForward) off_centre_ = false;
+  if (!off_centre_) Sense(robot);
   return PlannerStatus::kRunning;
 }
 
@@ -283,6 +314,11 @@ void TopologicalCoverage::ContinueStrip() {
         RegisterUncovered(*rest, strip_.run);
       }
       go = false;
+    }
+    if (!go && options_.approach_obstacles && planned_.cell == pose_.cell &&
+        belief_->State(next) != CellState::kFree && belief_->Visits(next) == 0) {
+      QueueFace(AlongDir(strip_.dir), ControllerBehaviour::kForward);
+      queue_.push_back({Act::kApproach, ControllerBehaviour::kForward});
     }
     if (go) {
       QueueFace(AlongDir(strip_.dir), ControllerBehaviour::kForward);

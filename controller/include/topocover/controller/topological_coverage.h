@@ -44,6 +44,13 @@ struct TopologicalCoverageOptions {
   // real robot) fails the run (false), or marks the cell ahead blocked and goes on
   // (true). On the grid a bump means the belief was wrong, so it fails there.
   bool continue_after_bump = false;
+  // At a strip end blocked by something the forward sensors see, creep up to it
+  // (to `approach_gap` of it, at most 0.45 strip steps, so the robot stays in its
+  // map cell) before turning, then on along the next strip: the floor between the
+  // cell and the obstacle is swept. For a robot whose obstacles do not fall on the
+  // map grid (a Khepera); on the grid there is nothing to gain.
+  bool approach_obstacles = false;
+  double approach_gap = 6.0;  // length units
 
   bool IsValid(std::string* error) const;
 };
@@ -89,6 +96,7 @@ struct TopologicalCoverageSummary {
   int probes = 0;               // trips to look closer at cells that may be safe
   int shortcuts = 0;            // travels that left the map path for a direct route
   int contacts = 0;             // forward moves the robot stopped short (a bump)
+  int approaches = 0;           // strip ends crept up to
 };
 
 class TopologicalCoverage final : public CoveragePlanner {
@@ -110,7 +118,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   const TopologicalCoverageSummary& summary() const { return summary_; }
 
  private:
-  enum class Act { kForward, kLeft, kRight };
+  enum class Act { kForward, kLeft, kRight, kApproach };
   struct Action {
     Act act;
     ControllerBehaviour behaviour;
@@ -168,6 +176,9 @@ class TopologicalCoverage final : public CoveragePlanner {
   MapPose pose_;
   MapPose planned_;  // the pose once the queued actions have run
   std::vector<RangeReading> readings_;
+  // The robot stands off its cell's centre after an approach: readings are not
+  // folded into the belief until the next forward move brings it back.
+  bool off_centre_ = false;
   std::deque<Action> queue_;
   ControllerState state_ = ControllerState::kBoundary;
   ControllerBehaviour behaviour_ = ControllerBehaviour::kNone;
