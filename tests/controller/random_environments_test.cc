@@ -49,8 +49,10 @@ TEST(RandomEnvironments, TheGeneratorIsDeterministic) {
 
 // Measured: every world complete, no bumps, every run finished, median L 1.074 at
 // range 10 and 1.054 at range 3 (docs/results.md).
-TEST(RandomEnvironments, RangeTen) {
-  const Tally t = CoverRandomWorlds(10.0);
+class AtRange : public ::testing::TestWithParam<double> {};
+
+TEST_P(AtRange, EveryWorldIsCoveredWithoutBumps) {
+  const Tally t = CoverRandomWorlds(GetParam());
   EXPECT_EQ(t.runs, 200);
   EXPECT_EQ(t.complete, 200);
   EXPECT_EQ(t.bumped, 0);
@@ -58,14 +60,7 @@ TEST(RandomEnvironments, RangeTen) {
   EXPECT_LE(t.ls[t.ls.size() / 2], 1.10);
 }
 
-TEST(RandomEnvironments, RangeThree) {
-  const Tally t = CoverRandomWorlds(3.0);
-  EXPECT_EQ(t.runs, 200);
-  EXPECT_EQ(t.complete, 200);
-  EXPECT_EQ(t.bumped, 0);
-  EXPECT_EQ(t.unfinished, 0);
-  EXPECT_LE(t.ls[t.ls.size() / 2], 1.10);
-}
+INSTANTIATE_TEST_SUITE_P(TenAndThreeCells, AtRange, ::testing::Values(10.0, 3.0));
 
 }  // namespace
 }  // namespace topocover
