@@ -98,13 +98,6 @@ nlohmann::json RunForViewer(const TopologicalCoverage& controller,
       return true;
     });
   }
-  std::string rle;
-  for (std::size_t k = 0; k < cls.size();) {
-    std::size_t e = k;
-    while (e < cls.size() && cls[e] == cls[k]) ++e;
-    rle += cls[k] + std::to_string(e - k);
-    k = e;
-  }
   static constexpr const char* kHeading[4] = {"E", "N", "W", "S"};
   nlohmann::json jt = nlohmann::json::array();
   for (const TraceEntry& t : trace) {
@@ -133,7 +126,7 @@ nlohmann::json RunForViewer(const TopologicalCoverage& controller,
   return {{"env", "khepera on " + port + " (the robot's belief, map cells)"},
           {"planner", "topological"},
           {"sensor_range", 0},
-          {"world", {{"width", w}, {"height", h}, {"cells", rle}}},
+          {"world", {{"width", w}, {"height", h}, {"cells", RunLengthCells(cls)}}},
           {"trace", std::move(jt)},
           {"map", {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}}},
           {"map_events", MapEventsJson(controller)}};

@@ -7,34 +7,22 @@ nlohmann::json OptionalNumber(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-// Run-length code of the world's cells, row by row from the south, west to east:
-// a class letter (o obstacle, f free, s standable, r reachable from the start)
-// followed by its run length, e.g. "o52f1r48...".
-std::string WorldCellsRle(const GridWorld& world) {
+// The world's cell classes, row by row from the south, west to east (o obstacle,
+// f free, s standable, r reachable from the start).
+std::vector<char> WorldCellClasses(const GridWorld& world) {
   const Grid<std::uint8_t> reachable = world.ReachableFrom(world.start().cell);
-  std::string out;
-  char run_class = 0;
-  long long run = 0;
-  auto flush = [&] {
-    if (run > 0) out.append(1, run_class).append(std::to_string(run));
-  };
+  std::vector<char> classes;
+  classes.reserve(static_cast<std::size_t>(world.width()) * world.height());
   for (int j = 0; j < world.height(); ++j) {
     for (int i = 0; i < world.width(); ++i) {
       const CellIndex c{i, j};
-      const char k = world.IsObstacle(c)    ? 'o'
-                     : reachable[c]         ? 'r'
-                     : world.IsStandable(c) ? 's'
-                                            : 'f';
-      if (k != run_class) {
-        flush();
-        run_class = k;
-        run = 0;
-      }
-      ++run;
+      classes.push_back(world.IsObstacle(c)    ? 'o'
+                        : reachable[c]         ? 'r'
+                        : world.IsStandable(c) ? 's'
+                                               : 'f');
     }
   }
-  flush();
-  return out;
+  return classes;
 }
 
 }  // namespace
@@ -68,6 +56,17 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   j["failed"] = result.failed;
   j["failure"] = result.failure;
   return j;
+}
+
+std::string RunLengthCells(const std::vector<char>& classes) {
+  std::string out;
+  for (std::size_t k = 0; k < classes.size();) {
+    std::size_t e = k;
+    while (e < classes.size() && classes[e] == classes[k]) ++e;
+    out.append(1, classes[k]).append(std::to_string(e - k));
+    k = e;
+  }
+  return out;
 }
 
 nlohmann::json MapEventsJson(const TopologicalCoverage& controller) {
@@ -123,7 +122,7 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
   j["trace"] = std::move(trace);
   j["world"] = {{"width", world.width()},
                 {"height", world.height()},
-                {"cells", WorldCellsRle(world)}};
+                {"cells", RunLengthCells(WorldCellClasses(world))}};
   if (controller) {
     std::vector<MapNodeView> nodes;
     std::vector<MapEdgeView2> edges;

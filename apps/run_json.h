@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace topocover::cli {
 
@@ -28,6 +29,10 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
 nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                        const SimulationResult& result,
                        const TopologicalCoverage* controller);
+
+// run.json's world "cells": a class letter per cell, row by row from the south, west
+// to east, run-length coded ("o52f1r48..."; docs/run-json.md).
+std::string RunLengthCells(const std::vector<char>& classes);
 
 // run.json's "map_events": the controller's map changes in order (docs/run-json.md).
 nlohmann::json MapEventsJson(const TopologicalCoverage& controller);

@@ -87,6 +87,10 @@ bool TopologicalCoverageOptions::IsValid(std::string* error) const {
     if (error) *error = "strip step must be a non-negative length (0 = body diameter)";
     return false;
   }
+  if (!(approach_gap >= 0.0) || !std::isfinite(approach_gap)) {
+    if (error) *error = "the approach gap must be a non-negative length";
+    return false;
+  }
   FreeSpaceBeliefOptions belief;
   belief.clearance_cells = clearance_cells;
   belief.range_tolerance = range_tolerance;
