@@ -1,6 +1,8 @@
 // Tracking throughput on a 640 x 480 video, as ratios in one run: decode only, our
 // tracker (decode included), OpenCV's HoughCircles on every frame (decode
-// included). The video is rendered at start-up through the overhead-arena camera.
+// included), for the same footage in several codecs; and the two detectors alone
+// on frames already in memory. The video is rendered at start-up through the
+// overhead-arena camera (MJPG) and re-encoded into the other codecs.
 // Run: build/bench/bench_vision
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
@@ -18,10 +20,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
+struct Codec {
+  const char* name;       // as the benchmark's label
+  const char* extension;  // the container
+  int fourcc;
+};
+// MJPG: what `topocover render` writes; MPEG-4 part 2 (FMP4, as DivX / Xvid
+// cameras write) and H.264 (most cameras now); uncompressed I420 (lab capture
+// cards).
+const Codec kCodecs[] = {
+    {"MJPG", "avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')},
+    {"MPEG-4", "avi", cv::VideoWriter::fourcc('F', 'M', 'P', '4')},
+    {"H.264", "mkv", cv::VideoWriter::fourcc('H', '2', '6', '4')},
+    {"raw I420", "avi", cv::VideoWriter::fourcc('I', '4', '2', '0')},
+};
+constexpr int kCodecCount = static_cast<int>(std::size(kCodecs));
+
 struct Fixture {
-  std::string video;
+  std::vector<std::string> videos;  // per codec; empty when it cannot be written
+  std::string background;           // the median background as a file
   FloorCalibration floor;
-  long long frames = 0;
+  double radius_px = 0;
+  std::vector<cv::Mat> frames;  // the first frames, decoded, for detector-only runs
 };
 
 const Fixture& Video() {
@@ -31,57 +51,83 @@ const Fixture& Video() {
     Result<std::vector<FloorCorrespondence>> pts =
         LoadFloorPoints((arena / "calibrationPoints.xml").string());
     x.floor = CalibrateFloor(*pts, FloorOptions{}, nullptr, false)->calibration;
+    x.radius_px = ImageRadius(x.floor, {0, 0}, 55.0);
     std::vector<TruthPose> truth;
     for (int k = 0; k <= 600; ++k) {
       const double t = k / 30.0;
       truth.push_back({t, 250 * std::cos(t / 3), 250 * std::sin(t / 3),
                        t / 3 + std::numbers::pi / 2});
     }
-    x.video = (fs::temp_directory_path() / "topocover_bench_vision.avi").string();
-    RenderOptions o;
-    x.frames = RenderVideo(truth, x.floor,
-                           cv::imread((arena / "background.png").string()), o, x.video)
-                   ->frames;
+    const fs::path tmp = fs::temp_directory_path();
+    x.videos.assign(kCodecCount, "");
+    x.videos[0] = (tmp / "topocover_bench_vision.avi").string();
+    if (!RenderVideo(truth, x.floor, cv::imread((arena / "background.png").string()),
+                     RenderOptions{}, x.videos[0])) {
+      std::abort();
+    }
+    std::vector<cv::Mat> samples;
+    std::vector<cv::VideoWriter> writers(kCodecCount);
+    cv::VideoCapture cap(x.videos[0], cv::CAP_FFMPEG);
+    const double fps = cap.get(cv::CAP_PROP_FPS);
+    cv::Mat frame, grey;
+    for (long long k = 0; cap.read(frame); ++k) {
+      if (k == 0) {
+        for (int c = 1; c < kCodecCount; ++c) {
+          const std::string path =
+              (tmp / (std::string("topocover_bench_vision_") + std::to_string(c) + "." +
+                      kCodecs[c].extension))
+                  .string();
+          if (writers[c].open(path, cv::CAP_FFMPEG, kCodecs[c].fourcc, fps, frame.size()))
+            x.videos[c] = path;
+        }
+      }
+      for (int c = 1; c < kCodecCount; ++c)
+        if (writers[c].isOpened()) writers[c].write(frame);
+      if (k % 20 == 0) {
+        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+        samples.push_back(grey.clone());
+      }
+      if (x.frames.size() < 100) x.frames.push_back(frame.clone());
+    }
+    // The background as a file, so each timing is one decoding pass, like decode
+    // only.
+    x.background = (tmp / "topocover_bench_bg.png").string();
+    cv::imwrite(x.background, MedianBackground(samples));
     return x;
   }();
   return f;
 }
 
+bool Skip(benchmark::State& state, const Fixture& f) {
+  const int c = static_cast<int>(state.range(0));
+  state.SetLabel(kCodecs[c].name);
+  if (!f.videos[c].empty()) return false;
+  state.SkipWithError("this codec cannot be written here");
+  return true;
+}
+
 void BM_DecodeOnly(benchmark::State& state) {
   const Fixture& f = Video();
+  if (Skip(state, f)) return;
   long long n = 0;
   for (auto _ : state) {
-    cv::VideoCapture cap(f.video, cv::CAP_FFMPEG);
+    cv::VideoCapture cap(f.videos[state.range(0)], cv::CAP_FFMPEG);
     cv::Mat frame;
     while (cap.read(frame)) ++n;
   }
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DecodeOnly)->Unit(benchmark::kMillisecond);
 
 void Track(benchmark::State& state, Detector detector) {
   const Fixture& f = Video();
-  // The background as a file, so the timing is one decoding pass, like decode only.
-  const std::string bg = (fs::temp_directory_path() / "topocover_bench_bg.png").string();
-  {
-    cv::VideoCapture cap(f.video, cv::CAP_FFMPEG);
-    std::vector<cv::Mat> samples;
-    cv::Mat frame, grey;
-    for (long long k = 0; cap.read(frame); ++k) {
-      if (k % 20 == 0) {
-        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-        samples.push_back(grey.clone());
-      }
-    }
-    cv::imwrite(bg, MedianBackground(samples));
-  }
+  if (Skip(state, f)) return;
   TrackVideoOptions o;
   o.detector = detector;
-  o.background_path = bg;
+  o.background_path = f.background;
   long long n = 0, tracked = 0;
   for (auto _ : state) {
-    Result<TrackVideoResult> r = TrackVideo(f.video, &f.floor, o);
+    Result<TrackVideoResult> r = TrackVideo(f.videos[state.range(0)], &f.floor, o);
     n += r->frames;
     tracked = r->tracked;
   }
@@ -93,8 +139,53 @@ void BM_TrackTopocover(benchmark::State& state) { Track(state, Detector::kTopoco
 void BM_TrackOpenCvHoughCircles(benchmark::State& state) {
   Track(state, Detector::kOpenCv);
 }
-BENCHMARK(BM_TrackTopocover)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TrackOpenCvHoughCircles)->Unit(benchmark::kMillisecond);
+// One codec after another, each codec's three benchmarks together.
+void Codecs(benchmark::internal::Benchmark* b) {
+  for (int c = 0; c < kCodecCount; ++c) b->Arg(c);
+}
+// Wall time: FFmpeg decodes some codecs on several threads.
+BENCHMARK(BM_DecodeOnly)->Apply(Codecs)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackTopocover)->Apply(Codecs)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackOpenCvHoughCircles)
+    ->Apply(Codecs)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The detectors alone, on 100 decoded frames in memory (a fresh tracker each pass,
+// so each pass starts with a whole-frame search, like a video).
+void BM_DetectOnlyTopocover(benchmark::State& state) {
+  const Fixture& f = Video();
+  const cv::Mat background = cv::imread(f.background, cv::IMREAD_GRAYSCALE);
+  long long n = 0, tracked = 0;
+  for (auto _ : state) {
+    Tracker tracker(TrackerOptions{}, background, &f.floor);
+    tracked = 0;
+    for (std::size_t k = 0; k < f.frames.size(); ++k) {
+      tracked +=
+          tracker.Process(f.frames[k], static_cast<long long>(k), k / 15.0).lost ? 0 : 1;
+      ++n;
+    }
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
+  state.counters["tracked"] = static_cast<double>(tracked);
+}
+void BM_DetectOnlyHoughCircles(benchmark::State& state) {
+  const Fixture& f = Video();
+  long long n = 0, tracked = 0;
+  for (auto _ : state) {
+    tracked = 0;
+    for (const cv::Mat& frame : f.frames) {
+      tracked += HoughCirclesBaseline(frame, f.radius_px) ? 1 : 0;
+      ++n;
+    }
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
+  state.counters["tracked"] = static_cast<double>(tracked);
+}
+BENCHMARK(BM_DetectOnlyTopocover)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectOnlyHoughCircles)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace topocover

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -14,27 +15,49 @@ struct Edge {
   double gx, gy;  // unit gradient
 };
 
-// Edge points of `image` within `roi`: local maxima of the gradient magnitude along
-// the gradient direction, located to sub-pixel by a parabola through three samples.
-std::vector<Edge> Edges(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& mag,
-                        cv::Rect roi, double threshold) {
+// Edge points of the gradients (Sobel 3 x 3, 16-bit) within `roi`: local maxima of
+// the gradient magnitude along the gradient direction, located to sub-pixel by a
+// parabola through three samples. `threshold` is on the Sobel magnitude.
+std::vector<Edge> Edges(const cv::Mat& gx, const cv::Mat& gy, cv::Rect roi,
+                        double threshold) {
+  // The squared magnitude in integers, one pass the compiler vectorises; square
+  // roots only where a pixel passes the threshold and for the samples around it.
+  // Each row's largest value too, so rows without an edge are skipped.
+  cv::Mat mag2(gx.size(), CV_32S);
+  std::vector<int> row_max(static_cast<std::size_t>(gx.rows));
+  const int cols = gx.cols;  // a local, so the stores below cannot alias it
+  for (int y = 0; y < gx.rows; ++y) {
+    const short* __restrict dx = gx.ptr<short>(y);
+    const short* __restrict dy = gy.ptr<short>(y);
+    int* __restrict m = mag2.ptr<int>(y);
+    int top = 0;
+    for (int x = 0; x < cols; ++x) {
+      m[x] = dx[x] * dx[x] + dy[x] * dy[x];
+      top = std::max(top, m[x]);
+    }
+    row_max[static_cast<std::size_t>(y)] = top;
+  }
   std::vector<Edge> edges;
   auto sample = [&](double x, double y) {
     const int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
-    if (xi < 0 || yi < 0 || xi + 1 >= mag.cols || yi + 1 >= mag.rows) return 0.0f;
-    const float ax = static_cast<float>(x - xi), ay = static_cast<float>(y - yi);
-    const float* r0 = mag.ptr<float>(yi);
-    const float* r1 = mag.ptr<float>(yi + 1);
-    return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
-           ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
+    if (xi < 0 || yi < 0 || xi + 1 >= mag2.cols || yi + 1 >= mag2.rows) return 0.0;
+    const double ax = x - xi, ay = y - yi;
+    const int* r0 = mag2.ptr<int>(yi);
+    const int* r1 = mag2.ptr<int>(yi + 1);
+    return (1 - ay) * ((1 - ax) * std::sqrt(r0[xi]) + ax * std::sqrt(r0[xi + 1])) +
+           ay * ((1 - ax) * std::sqrt(r1[xi]) + ax * std::sqrt(r1[xi + 1]));
   };
-  for (int y = std::max(roi.y, 1); y < std::min(roi.y + roi.height, mag.rows - 1); ++y) {
-    const float* m = mag.ptr<float>(y);
-    const float* dx = gx.ptr<float>(y);
-    const float* dy = gy.ptr<float>(y);
-    for (int x = std::max(roi.x, 1); x < std::min(roi.x + roi.width, mag.cols - 1); ++x) {
-      const float g = m[x];
-      if (g < threshold) continue;
+  const double t = std::max(0.0, threshold);
+  const int t2 = static_cast<int>(std::ceil(t * t));
+  for (int y = std::max(roi.y, 1); y < std::min(roi.y + roi.height, mag2.rows - 1); ++y) {
+    if (row_max[static_cast<std::size_t>(y)] < t2) continue;
+    const int* m = mag2.ptr<int>(y);
+    const short* dx = gx.ptr<short>(y);
+    const short* dy = gy.ptr<short>(y);
+    const int x1 = std::min(roi.x + roi.width, mag2.cols - 1);
+    for (int x = std::max(roi.x, 1); x < x1; ++x) {
+      if (m[x] < t2 || m[x] == 0) continue;
+      const double g = std::sqrt(m[x]);
       const double ux = dx[x] / g, uy = dy[x] / g;
       const double before = sample(x - ux, y - uy), after = sample(x + ux, y + uy);
       if (g < before || g <= after) continue;  // not the ridge
@@ -44,6 +67,46 @@ std::vector<Edge> Edges(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& mag
     }
   }
   return edges;
+}
+
+// The accumulator's peak after smoothing with a 5 x 5 Gaussian (sigma 1 cell),
+// evaluated only at and around the cells with at least a quarter of the largest
+// count (elsewhere the smoothed value cannot be the largest); nullopt without votes.
+std::optional<cv::Point> SmoothedPeak(const cv::Mat& acc, const std::vector<int>& voted) {
+  float top = 0;
+  for (int i : voted) top = std::max(top, acc.ptr<float>()[i]);
+  if (top <= 0) return std::nullopt;
+  static constexpr float kW[5] = {0.1353f, 0.6065f, 1.0f, 0.6065f, 0.1353f};
+  auto smoothed = [&](int x, int y) {
+    float sum = 0;
+    for (int j = -2; j <= 2; ++j) {
+      if (y + j < 0 || y + j >= acc.rows) continue;
+      const float* row = acc.ptr<float>(y + j);
+      for (int i = -2; i <= 2; ++i) {
+        if (x + i < 0 || x + i >= acc.cols) continue;
+        sum += kW[j + 2] * kW[i + 2] * row[x + i];
+      }
+    }
+    return sum;
+  };
+  float best = -1;
+  cv::Point peak;
+  std::vector<std::uint8_t> seen(acc.total(), 0);  // `voted` repeats cells
+  for (int i : voted) {
+    if (seen[i] || acc.ptr<float>()[i] < 0.25f * top) continue;
+    seen[i] = 1;
+    const int x0 = i % acc.cols, y0 = i / acc.cols;
+    for (int y = std::max(0, y0 - 1); y <= std::min(acc.rows - 1, y0 + 1); ++y) {
+      for (int x = std::max(0, x0 - 1); x <= std::min(acc.cols - 1, x0 + 1); ++x) {
+        const float v = smoothed(x, y);
+        if (v > best || (v == best && (y < peak.y || (y == peak.y && x < peak.x)))) {
+          best = v;
+          peak = {x, y};
+        }
+      }
+    }
+  }
+  return peak;
 }
 
 }  // namespace
@@ -77,59 +140,70 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   const cv::Rect area = cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad,
                                  window.height + 2 * pad) &
                         full;
-  cv::Mat roi = image(area), gx, gy, mag;
-  cv::Sobel(roi, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(roi, gy, CV_32F, 0, 1, 3);
-  cv::magnitude(gx, gy, mag);
-  // Sobel 3 x 3 has gain 8 over a unit step: scale to grey levels.
-  mag *= 0.125f;
-  gx *= 0.125f;
-  gy *= 0.125f;
+  cv::Mat gx, gy;
+  cv::spatialGradient(image(area), gx, gy, 3);
+  // Sobel 3 x 3 has gain 8 over a unit step: the threshold in grey levels is scaled
+  // up rather than the gradients down (edge positions and directions do not change).
   const std::vector<Edge> edges =
-      Edges(gx, gy, mag, cv::Rect(0, 0, area.width, area.height), o.edge_threshold);
+      Edges(gx, gy, cv::Rect(0, 0, area.width, area.height), 8.0 * o.edge_threshold);
   if (edges.empty()) return std::nullopt;
 
   // Votes, both ways along the gradient (the robot may be darker or lighter than the
   // floor), for radii across the tolerance; the accumulator is the window.
   cv::Mat acc = cv::Mat::zeros(window.height, window.width, CV_32F);
+  std::vector<int> voted;  // indices of the cells voted for (with repeats)
+  voted.reserve(edges.size() * 8);
   const double wx = window.x - area.x, wy = window.y - area.y;
   const int steps = std::max(1, static_cast<int>(std::ceil(2 * o.radius_tolerance_px)));
+  float* cells = acc.ptr<float>();
   for (const Edge& e : edges) {
     for (int s = 0; s <= steps; ++s) {
       const double r =
           o.radius_px - o.radius_tolerance_px + 2 * o.radius_tolerance_px * s / steps;
       for (int sign : {-1, 1}) {
-        const int cx = static_cast<int>(std::lround(e.x + sign * r * e.gx - wx));
-        const int cy = static_cast<int>(std::lround(e.y + sign * r * e.gy - wy));
-        if (cx >= 0 && cy >= 0 && cx < acc.cols && cy < acc.rows)
-          acc.at<float>(cy, cx) += 1.0f;
+        // floor(v + 0.5), for v >= -1.5, by truncation after adding 1.5 (std::lround
+        // is a library call; this is one instruction); below that it is out anyway.
+        const int cx = static_cast<int>(e.x + sign * r * e.gx - wx + 1.5) - 1;
+        const int cy = static_cast<int>(e.y + sign * r * e.gy - wy + 1.5) - 1;
+        if (cx >= 0 && cy >= 0 && cx < acc.cols && cy < acc.rows) {
+          cells[cy * acc.cols + cx] += 1.0f;
+          voted.push_back(cy * acc.cols + cx);
+        }
       }
     }
   }
-  cv::GaussianBlur(acc, acc, cv::Size(5, 5), 1.0);
-  cv::Point peak;
-  double best = 0;
-  cv::minMaxLoc(acc, nullptr, &best, nullptr, &peak);
-  if (best <= 0) return std::nullopt;
+  const std::optional<cv::Point> found = SmoothedPeak(acc, voted);
+  if (!found) return std::nullopt;
+  const cv::Point peak = *found;
 
   // Refine: the edge points near the peak's circle whose gradient is radial, then a
   // geometric least-squares circle fit (Gauss-Newton on centre and radius).
   double cx = peak.x + wx, cy = peak.y + wy, r = o.radius_px;
-  std::vector<const Edge*> support;
+  // The candidates: edge points that can be within 2 px of a circle the fit can
+  // reach (centre within 3 px of the peak, radius within the tolerance + 1).
+  std::vector<const Edge*> near, support;
+  {
+    const double lo = std::max(0.0, r - o.radius_tolerance_px - 6.0),
+                 hi = r + o.radius_tolerance_px + 6.0;
+    for (const Edge& e : edges) {
+      const double dx = e.x - cx, dy = e.y - cy, d2 = dx * dx + dy * dy;
+      if (d2 >= lo * lo && d2 <= hi * hi) near.push_back(&e);
+    }
+  }
   for (int it = 0; it < 10; ++it) {
     support.clear();
-    for (const Edge& e : edges) {
-      const double dx = e.x - cx, dy = e.y - cy, d = std::hypot(dx, dy);
+    for (const Edge* e : near) {
+      const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
       if (d < 1e-9 || std::abs(d - r) > 2.0) continue;
-      if (std::abs(dx * e.gx + dy * e.gy) / d < 0.8) continue;  // not radial
-      support.push_back(&e);
+      if (std::abs(dx * e->gx + dy * e->gy) / d < 0.8) continue;  // not radial
+      support.push_back(e);
     }
     if (support.size() < 8) return std::nullopt;
     // Normal equations of the linearised distances d_i - r.
     cv::Matx33d a = cv::Matx33d::zeros();
     cv::Vec3d b(0, 0, 0);
     for (const Edge* e : support) {
-      const double dx = e->x - cx, dy = e->y - cy, d = std::hypot(dx, dy);
+      const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
       const cv::Vec3d j(-dx / d, -dy / d, -1.0);
       const double res = d - r;
       a += j * j.t();
@@ -141,12 +215,16 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
     cy += step[1];
     r += step[2];
     if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) < 1e-4) break;
+    const double ox = cx - peak.x - wx, oy = cy - peak.y - wy;
+    if (ox * ox + oy * oy > 9.0)
+      return std::nullopt;  // wandered off: not this peak's circle
   }
   if (std::abs(r - o.radius_px) > o.radius_tolerance_px + 1.0) return std::nullopt;
   // A real circle's edge fits it tightly; a round-ish blob's does not.
   double residual = 0;
   for (const Edge* e : support)
-    residual += std::abs(std::hypot(e->x - cx, e->y - cy) - r);
+    residual +=
+        std::abs(std::sqrt((e->x - cx) * (e->x - cx) + (e->y - cy) * (e->y - cy)) - r);
   residual /= static_cast<double>(support.size());
   if (residual > o.max_fit_residual_px) return std::nullopt;
   // Confidence: the fraction of 64 sectors of the circumference with support.

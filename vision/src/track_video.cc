@@ -180,8 +180,13 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     }
     background = MedianBackground(samples);
   }
-  Result<FrameSource> source = FrameSource::Open(path, o.sequence_fps);
+  // With a given background the first pass is not needed: go on from the frame
+  // already read (one decoding pass in all).
+  const bool first_pass = o.background_path.empty();
+  Result<FrameSource> source =
+      first_pass ? FrameSource::Open(path, o.sequence_fps) : std::move(first);
   if (!source) return source.error();
+  bool have_frame = !first_pass;  // `frame` holds frame 0, not processed yet
   TrackVideoResult r;
   r.video_fps = source->fps();
   r.background = background;
@@ -209,29 +214,22 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       return Error{"cannot write the overlay video", o.overlay_video_path};
     }
   }
-  for (long long k = 0; source->Read(&frame); ++k) {
+  for (long long k = 0; have_frame || source->Read(&frame); ++k) {
+    have_frame = false;
     const double t = source->TimeOf(k);
     TrackPoint p;
     if (o.detector == Detector::kTopocover) {
       p = tracker.Process(frame, k, t);
     } else {
-      // The baseline: cv::HoughCircles on every full frame (7 x 7 blur), the
-      // strongest circle of about the robot's radius.
       p.frame = k;
       p.t_s = t;
       p.u_px = p.v_px = std::nan("");
-      cv::Mat g = Grey(frame), blurred;
-      cv::GaussianBlur(g, blurred, cv::Size(7, 7), 1.5);
-      std::vector<cv::Vec3f> circles;
-      cv::HoughCircles(blurred, circles, cv::HOUGH_GRADIENT, 1, g.cols, 100, 20,
-                       static_cast<int>(radius * 0.8),
-                       static_cast<int>(std::ceil(radius * 1.2)));
-      if (!circles.empty()) {
-        p.u_px = circles[0][0];
-        p.v_px = circles[0][1];
+      if (const std::optional<Point2d> c = HoughCirclesBaseline(frame, radius)) {
+        p.u_px = c->x;
+        p.v_px = c->y;
         p.confidence = 1.0;
         p.lost = false;
-        if (floor) p.floor_mm = ImageToFloor(*floor, {p.u_px, p.v_px});
+        if (floor) p.floor_mm = ImageToFloor(*floor, *c);
       }
     }
     r.points.push_back(p);

@@ -14,9 +14,12 @@ bool TrackerOptions::IsValid(std::string* error) const {
     if (error) *error = "--robot-diameter-mm must be positive";
     return false;
   }
-  if (!(radius_px >= 0) || !(window_radii >= 1.5) || !(max_jump_radii > 0)) {
+  if (!(radius_px >= 0) || !(min_window_radii >= 1.5) ||
+      !(window_radii >= min_window_radii) || !(max_jump_radii > 0)) {
     if (error)
-      *error = "radius must be >= 0, the window at least 1.5 radii, the jump limit > 0";
+      *error =
+          "radius must be >= 0, the window at least 1.5 radii (and its largest at least "
+          "its smallest), the jump limit > 0";
     return false;
   }
   if (!(min_confidence > 0 && min_confidence <= 1)) {
@@ -82,6 +85,21 @@ double ImageRadius(const FloorCalibration& floor, const Point2d& c, double diame
   return sum / n;
 }
 
+std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_px) {
+  cv::Mat grey, blurred;
+  if (frame.channels() == 3)
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = frame;
+  cv::GaussianBlur(grey, blurred, cv::Size(7, 7), 1.5);
+  std::vector<cv::Vec3f> circles;
+  cv::HoughCircles(blurred, circles, cv::HOUGH_GRADIENT, 1, grey.cols, 100, 20,
+                   static_cast<int>(radius_px * 0.8),
+                   static_cast<int>(std::ceil(radius_px * 1.2)));
+  if (circles.empty()) return std::nullopt;
+  return Point2d{circles[0][0], circles[0][1]};
+}
+
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
   CV_Assert(!frames.empty());
   cv::Mat out(frames[0].size(), CV_8UC1);
@@ -104,17 +122,19 @@ bool IsForegroundDisc(const cv::Mat& diff, const CircleDetection& d) {
   int n_in = 0, n_out = 0;
   const double r = d.radius_px;
   const int reach = static_cast<int>(std::ceil(1.7 * r));
-  for (int dy = -reach; dy <= reach; ++dy) {
-    for (int dx = -reach; dx <= reach; ++dx) {
-      const int x = static_cast<int>(std::lround(d.centre_px.x)) + dx;
-      const int y = static_cast<int>(std::lround(d.centre_px.y)) + dy;
-      if (x < 0 || y < 0 || x >= diff.cols || y >= diff.rows) continue;
-      const double q = std::hypot(x - d.centre_px.x, y - d.centre_px.y);
-      if (q < 0.8 * r) {
-        inside += diff.at<uchar>(y, x);
+  const double in2 = 0.64 * r * r, out_lo2 = 1.69 * r * r, out_hi2 = 2.89 * r * r;
+  const int x0 = static_cast<int>(std::lround(d.centre_px.x)),
+            y0 = static_cast<int>(std::lround(d.centre_px.y));
+  for (int y = std::max(0, y0 - reach); y <= std::min(diff.rows - 1, y0 + reach); ++y) {
+    const uchar* row = diff.ptr<uchar>(y);
+    const double ddy = y - d.centre_px.y;
+    for (int x = std::max(0, x0 - reach); x <= std::min(diff.cols - 1, x0 + reach); ++x) {
+      const double ddx = x - d.centre_px.x, q2 = ddx * ddx + ddy * ddy;
+      if (q2 < in2) {
+        inside += row[x];
         ++n_in;
-      } else if (q > 1.3 * r && q < 1.7 * r) {
-        outside += diff.at<uchar>(y, x);
+      } else if (q2 > out_lo2 && q2 < out_hi2) {
+        outside += row[x];
         ++n_out;
       }
     }
@@ -131,11 +151,25 @@ Tracker::Tracker(const TrackerOptions& options, cv::Mat background,
   if (floor) floor_ = *floor;
 }
 
-double Tracker::RadiusAt(const std::optional<Point2d>& pixel) const {
+double Tracker::RadiusAt(const std::optional<Point2d>& pixel) {
   if (options_.radius_px > 0 || !floor_) return options_.radius_px;
   const Point2d at = pixel ? *pixel : Point2d{floor_->camera.cx, floor_->camera.cy};
-  const std::optional<Point2d> f = ImageToFloor(*floor_, at);
-  return f ? ImageRadius(*floor_, *f, options_.robot_diameter_mm) : options_.radius_px;
+  // The image radius changes slowly over the frame: computed once per block of
+  // kRadiusBlock x kRadiusBlock pixels (at the block's centre) and kept.
+  const int cols = floor_->camera.width / kRadiusBlock + 1,
+            rows = floor_->camera.height / kRadiusBlock + 1;
+  const int bx = std::clamp(static_cast<int>(at.x) / kRadiusBlock, 0, cols - 1),
+            by = std::clamp(static_cast<int>(at.y) / kRadiusBlock, 0, rows - 1);
+  if (radius_cache_.empty())
+    radius_cache_.assign(static_cast<std::size_t>(cols * rows), -1.0);
+  double& cached = radius_cache_[static_cast<std::size_t>(by * cols + bx)];
+  if (cached < 0) {
+    const Point2d centre{(bx + 0.5) * kRadiusBlock, (by + 0.5) * kRadiusBlock};
+    const std::optional<Point2d> f = ImageToFloor(*floor_, centre);
+    cached =
+        f ? ImageRadius(*floor_, *f, options_.robot_diameter_mm) : options_.radius_px;
+  }
+  return cached;
 }
 
 TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
@@ -168,10 +202,18 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
   const cv::Rect full(0, 0, frame.cols, frame.rows);
   cv::Rect roi = full, window;
   if (predicted) {
-    const int half = static_cast<int>(std::ceil(options_.window_radii * h.radius_px));
+    const double most = options_.window_radii * h.radius_px;
+    const double gated = recent_.size() == 2 ? options_.min_window_radii * h.radius_px +
+                                                   4.0 * last_error_px_
+                                             : most;
+    const int half = static_cast<int>(std::ceil(std::min(most, gated)));
     window = cv::Rect(static_cast<int>(predicted->x) - half,
                       static_cast<int>(predicted->y) - half, 2 * half + 1, 2 * half + 1);
-    const int pad = static_cast<int>(std::ceil(2.0 * h.radius_px)) + 4;
+    // Room around the window for the detector's gradients (radius + tolerance) and
+    // the foreground check (1.7 radii).
+    const int pad = static_cast<int>(std::ceil(std::max(
+                        1.7 * h.radius_px, h.radius_px + h.radius_tolerance_px + 2.0))) +
+                    2;
     roi = cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad,
                    window.height + 2 * pad) &
           full;
@@ -201,6 +243,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
     recent_.clear();  // lost: search the whole frame next time
     return p;
   }
+  last_error_px_ = predicted ? Distance(d->centre_px, *predicted) : 0.0;
   p.u_px = d->centre_px.x;
   p.v_px = d->centre_px.y;
   p.confidence = d->confidence;

@@ -21,8 +21,12 @@ struct TrackerOptions {
   // Its radius in pixels; 0 = from the floor calibration where the robot is (then
   // the calibration is required).
   double radius_px = 0.0;
-  // The search window's half side, in robot radii, around the prediction.
+  // The search window's half side, in robot radii, around the prediction: at most
+  // `window_radii`; once the motion model has velocity, `min_window_radii` plus
+  // four times the last prediction error (gating: a well-predicted robot is
+  // searched for where it can be, not everywhere).
   double window_radii = 3.0;
+  double min_window_radii = 1.5;
   // Edge threshold (grey levels per pixel) and minimum confidence of the detector.
   double edge_threshold = 8.0;
   double min_confidence = 0.85;
@@ -67,18 +71,27 @@ class Tracker {
   TrackPoint Process(const cv::Mat& frame, long long index, double t_s);
 
  private:
-  double RadiusAt(const std::optional<Point2d>& pixel) const;
+  double RadiusAt(const std::optional<Point2d>& pixel);
+
+  static constexpr int kRadiusBlock = 16;
 
   TrackerOptions options_;
   cv::Mat background_;
   std::optional<FloorCalibration> floor_;
   std::vector<TrackPoint> recent_;  // the last two tracked points
+  double last_error_px_ = 0.0;      // |detection - prediction| at the last one
   cv::Mat grey_, diff_;
+  std::vector<double> radius_cache_;  // per block; < 0 = not computed yet
 };
 
 // Whether a detection in the foreground image is a disc that differs from the
 // background inside and not outside (used to reject round-looking edge patterns).
 bool IsForegroundDisc(const cv::Mat& foreground, const CircleDetection& detection);
+
+// The OpenCV baseline on one frame (BGR or grey): cv::HoughCircles (gradient
+// method) on the whole frame after a 7 x 7 Gaussian blur, for radii within 20% of
+// `radius_px`; the strongest circle's centre, or nullopt.
+std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_px);
 
 // The median of sampled frames (8-bit grey), per pixel.
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
