@@ -46,6 +46,8 @@ struct KheperaArgs {
   int forward_speed = 5;
   long long max_steps = 20000;
   bool approach = true;
+  bool follow_walls = true;
+  double wall_gap_mm = 8;
   std::string out_dir;
 };
 
@@ -193,6 +195,8 @@ int RunKhepera(const KheperaArgs& a) {
   co.range_tolerance = a.range_tolerance_mm;
   co.continue_after_bump = true;
   co.approach_obstacles = a.approach;
+  co.follow_side_walls = a.follow_walls;
+  co.wall_gap = a.wall_gap_mm;
   if (!co.IsValid(&why)) return fail(kExitBadInput, why);
   khepera::KheperaRobotOptions ro;
   ro.forward_speed = a.forward_speed;
@@ -332,6 +336,7 @@ int RunKhepera(const KheperaArgs& a) {
                             {"suspicious_encoder_reads", robot.suspicious_counts()},
                             {"contacts", controller.summary().contacts},
                             {"approaches", controller.summary().approaches},
+                            {"wall_follows", controller.summary().wall_follows},
                             {"state", std::string(controller.State())},
                             {"map_nodes", controller.map().NodeCount()},
                             {"map_edges", controller.map().EdgeCount()}};
@@ -403,6 +408,13 @@ Runner AddKheperaCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--approach", a->approach,
                   "Creep up to obstacles seen ahead at strip ends (true/false)")
+      ->capture_default_str();
+  cmd->add_option("--follow-walls", a->follow_walls,
+                  "Follow obstacles beside a strip with the side sensors, up to "
+                  "--wall-gap of them (true/false)")
+      ->capture_default_str();
+  cmd->add_option("--wall-gap", a->wall_gap_mm,
+                  "Gap kept between the body and a wall it follows, mm")
       ->capture_default_str();
   cmd->add_option("--max-steps", a->max_steps, "Safety cap on controller steps")
       ->capture_default_str();

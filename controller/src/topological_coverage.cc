@@ -87,6 +87,10 @@ bool TopologicalCoverageOptions::IsValid(std::string* error) const {
     if (error) *error = "strip step must be a non-negative length (0 = body diameter)";
     return false;
   }
+  if (!(wall_gap >= 0.0) || !std::isfinite(wall_gap)) {
+    if (error) *error = "the wall gap must be a non-negative length";
+    return false;
+  }
   if (!(approach_gap >= 0.0) || !std::isfinite(approach_gap)) {
     if (error) *error = "the approach gap must be a non-negative length";
     return false;
@@ -141,6 +145,7 @@ void TopologicalCoverage::Start(Robot& robot) {
     belief_ = std::make_unique<FreeSpaceBelief>(d, b);
   }
   default_sweep_ = options_.sweep_right ? -1 : 1;
+  if (options_.follow_side_walls) AnchorLattice(robot);
   pose_ = PoseFromOdometry(robot);
   belief_->AssumeSafe(pose_.cell);
   belief_->AddVisit(pose_.cell);
@@ -152,16 +157,59 @@ void TopologicalCoverage::Start(Robot& robot) {
   pending_enter_ = true;
 }
 
+void TopologicalCoverage::AnchorLattice(Robot& robot) {
+  // A wall beside the start, on the side the sweep leaves behind: the strips are
+  // laid so that the first one runs `wall_gap` from it (shifted by at most 0.45
+  // strip steps, so the robot starts in the cell it stands in). The strips are
+  // then one body apart from the wall on: nothing is left between it and the first.
+  const int behind = -default_sweep_;  // +1: the left of the start heading
+  const RobotDescription& d = robot.Description();
+  robot.Sense(&readings_);
+  std::optional<double> wall;
+  for (std::size_t k = 0; k < d.sensors.size() && k < readings_.size(); ++k) {
+    if (std::abs(d.sensors[k].bearing_rad - behind * std::numbers::pi / 2) > 0.2)
+      continue;
+    if (readings_[k].distance)
+      wall = wall ? std::min(*wall, *readings_[k].distance) : *readings_[k].distance;
+  }
+  if (!wall) return;
+  const double shift =
+      std::min(*wall - 0.5 * d.body_diameter - options_.wall_gap, 0.45 * dx_);
+  if (shift > 0.02 * dx_) {
+    const Pose2d at = robot.Odometry();
+    origin_ = {at.x - behind * shift * std::sin(at.theta),
+               at.y + behind * shift * std::cos(at.theta)};
+    origin_.x = std::remainder(origin_.x, dx_);
+    origin_.y = std::remainder(origin_.y, dx_);
+  }
+}
+
 MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
   const Pose2d p = robot.Odometry();
   const long q = std::lround(p.theta / (std::numbers::pi / 2));
-  return MapPose{{static_cast<int>(std::lround(p.x / dx_)),
-                  static_cast<int>(std::lround(p.y / dx_))},
+  return MapPose{{static_cast<int>(std::lround((p.x - origin_.x) / dx_)),
+                  static_cast<int>(std::lround((p.y - origin_.y) / dx_))},
                  static_cast<int>(((q % 4) + 4) % 4)};
 }
 
 void TopologicalCoverage::Sense(Robot& robot) {
   robot.Sense(&readings_);
+  // Readings are referred to the centre of the robot's map cell: a robot off it
+  // (a real one, by a little; one following a wall, by up to 0.45 cells) sees an
+  // obstacle in a sensor's direction nearer or farther by its offset projected on
+  // that direction.
+  const Pose2d at = robot.Odometry();
+  const Point2d centre = CentreOf(pose_.cell);
+  const double ox = at.x - centre.x, oy = at.y - centre.y;
+  if (ox != 0.0 || oy != 0.0) {
+    const RobotDescription& d = robot.Description();
+    for (std::size_t k = 0; k < readings_.size() && k < d.sensors.size(); ++k) {
+      if (!readings_[k].distance) continue;
+      const double b = at.theta + d.sensors[k].bearing_rad;
+      readings_[k].distance =
+          std::max(0.0, *readings_[k].distance + ox * std::cos(b) + oy * std::sin(b));
+    }
+  }
   belief_->Integrate(pose_, readings_);
 }
 
@@ -173,9 +221,30 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // small errors of a real robot's moves do not add up.
       const Pose2d at = robot.Odometry();
       const CellIndex step = DirStep(pose_.dir);
-      const double tx = (pose_.cell.i + step.i) * dx_, ty = (pose_.cell.j + step.j) * dx_;
-      const double along = (tx - at.x) * step.i + (ty - at.y) * step.j;
+      const Point2d t = CentreOf({pose_.cell.i + step.i, pose_.cell.j + step.j});
+      const double along = (t.x - at.x) * step.i + (t.y - at.y) * step.j;
       outcome = robot.Forward(std::clamp(along, 0.5 * dx_, 1.5 * dx_));
+      break;
+    }
+    case Act::kFollowWall: {
+      // As a forward move, with the obstacle beside followed. The robot comes to its
+      // cells' centre line (or to the gap, if the obstacle is nearer); it goes past
+      // the line towards the obstacle, up to 0.45 strip steps, only when the cell on
+      // the other side is blocked too: elsewhere the next strip over would leave
+      // uncovered what it gained.
+      const Pose2d at = robot.Odometry();
+      const CellIndex step = DirStep(pose_.dir);
+      const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
+      const CellIndex next{pose_.cell.i + step.i, pose_.cell.j + step.j};
+      const Point2d t = CentreOf(next), here = CentreOf(pose_.cell);
+      const double along = (t.x - at.x) * step.i + (t.y - at.y) * step.j;
+      const double off = (at.x - here.x) * side.i + (at.y - here.y) * side.j;
+      const bool other_blocked =
+          belief_->State({next.i - side.i, next.j - side.j}) == CellState::kObstacle;
+      const double limit = other_blocked ? 0.45 * dx_ : 0.0;
+      ++summary_.wall_follows;
+      outcome = robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
+                                 options_.wall_gap, std::max(0.0, limit - off));
       break;
     }
     case Act::kApproach: {
@@ -217,7 +286,8 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
   }
   ++commands_;
   pose_ = PoseFromOdometry(robot);
-  if (action.act == Act::kForward) {
+  const bool forward = action.act == Act::kForward || action.act == Act::kFollowWall;
+  if (forward) {
     if (outcome.bumped) {
       if (!options_.continue_after_bump) {
         failure_ = "bumped at map cell (" + std::to_string(pose_.cell.i) + ", " +
@@ -243,7 +313,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
     belief_->AddVisit(pose_.cell);
     OnVisit(pose_.cell);
   }
-  if (action.act == Act::kForward) off_centre_ = false;
+  if (forward) off_centre_ = false;
   if (!off_centre_) Sense(robot);
   return PlannerStatus::kRunning;
 }
@@ -326,7 +396,11 @@ void TopologicalCoverage::ContinueStrip() {
     }
     if (go) {
       QueueFace(AlongDir(strip_.dir), ControllerBehaviour::kForward);
-      queue_.push_back({Act::kForward, ControllerBehaviour::kForward});
+      const int wall =
+          options_.follow_side_walls ? WallSide(next, AlongDir(strip_.dir)) : 0;
+      queue_.push_back(wall != 0
+                           ? Action{Act::kFollowWall, ControllerBehaviour::kForward, wall}
+                           : Action{Act::kForward, ControllerBehaviour::kForward});
       planned_.cell = next;
       strip_.run.lo = std::min(strip_.run.lo, next.i);
       strip_.run.hi = std::max(strip_.run.hi, next.i);
@@ -344,6 +418,25 @@ void TopologicalCoverage::ContinueStrip() {
     }
   }
   OnStripComplete();
+}
+
+int TopologicalCoverage::WallSide(CellIndex next, int dir) const {
+  // The side towards the sweep first: the obstacle the next strip would not pass.
+  const int sweep = cell_ ? cell_->sweep : default_sweep_;
+  const int first = DirStep(dir + 1).j == sweep ? 1 : -1;  // strips run along u
+  // Beside the next cell, or beside this one and not known to end there (the
+  // forward sensors do not reach the next cell's side).
+  const CellIndex here{next.i - DirStep(dir).i, next.j - DirStep(dir).j};
+  for (int side : {first, -first}) {
+    const CellIndex n = DirStep(dir + (side > 0 ? 1 : 3));
+    const CellState beside_next = belief_->State({next.i + n.i, next.j + n.j});
+    const CellState beside_here = belief_->State({here.i + n.i, here.j + n.j});
+    if (beside_next == CellState::kObstacle ||
+        (beside_here == CellState::kObstacle && beside_next != CellState::kFree)) {
+      return side;
+    }
+  }
+  return 0;
 }
 
 void TopologicalCoverage::QueueFace(int dir, ControllerBehaviour behaviour) {

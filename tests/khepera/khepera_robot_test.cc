@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 namespace topocover::khepera {
 namespace {
@@ -17,11 +21,12 @@ struct Rig {
   Emulator* operator->() { return emulator.get(); }
 };
 
-Rig Connect(Pose2d start) {
+Rig Connect(Pose2d start, const std::string& truth_path = "") {
   const KheperaWorld w = BoxWorld(600, 600);
   EmulatorOptions eo;
   eo.speedup = 20;
   eo.baud = 115200;
+  eo.truth_path = truth_path;
   Rig r;
   r.emulator = Emulator::Open(KheperaModel(w, start), eo).value();
   r.emulator->Start();
@@ -72,6 +77,61 @@ TEST(KheperaRobot, SeesAWallAheadAndBumpsIntoIt) {
   EXPECT_TRUE(f.bumped);
   EXPECT_TRUE(rig.robot->LastMoveBumped());
   EXPECT_LT(f.achieved, 60);
+}
+
+// The true pose at the end of the emulator's truth file (x_mm, y_mm, theta_rad).
+Pose2d LastTruth(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::replace(last.begin(), last.end(), ',', ' ');
+  std::istringstream fields(last);
+  double t = 0;
+  Pose2d p;
+  fields >> t >> p.x >> p.y >> p.theta;
+  return p;
+}
+
+std::string TruthFile(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("topocover_" + name + ".csv"))
+      .string();
+}
+
+// Wall following: heading north 60 mm from the west wall (on its left), the robot
+// moves sideways until its body is the gap from the wall and ends facing north.
+TEST(KheperaRobot, FollowsAWallBesideItToTheGap) {
+  const std::string truth = TruthFile("follow_gap");
+  Rig rig = Connect({60, 200, std::numbers::pi / 2}, truth);
+  const MotionOutcome f = rig.robot->FollowWall(165, +1, 8.0, 40.0);
+  EXPECT_FALSE(f.bumped);
+  EXPECT_NEAR(f.achieved, 165, 8);  // along the start heading
+  const Pose2d odo = rig.robot->Odometry();
+  EXPECT_NEAR(odo.y, 60 - 27.5 - 8, 3.0);  // to the left in the start frame
+  EXPECT_NEAR(odo.theta, 0, DegToRad(1.5));
+  rig.emulator->Stop();
+  const Pose2d real = LastTruth(truth);
+  EXPECT_NEAR(real.x, 27.5 + 8, 3.0);  // the body 8 mm from the wall at x = 0
+  EXPECT_NEAR(real.theta, std::numbers::pi / 2, DegToRad(1.5));
+  EXPECT_FALSE(rig.robot->link_error().has_value());
+}
+
+// It never goes farther sideways than it is allowed, and with no room allowed it
+// keeps its line, on either side.
+TEST(KheperaRobot, FollowingAWallKeepsToTheAllowedShift) {
+  {
+    Rig rig = Connect({60, 200, std::numbers::pi / 2});
+    rig.robot->FollowWall(165, +1, 8.0, 10.0);
+    EXPECT_NEAR(rig.robot->Odometry().y, 10.0, 2.5);
+  }
+  {
+    const std::string truth = TruthFile("follow_keep");
+    Rig rig = Connect({560, 200, std::numbers::pi / 2}, truth);  // east wall on the right
+    rig.robot->FollowWall(165, -1, 8.0, 0.0);
+    EXPECT_NEAR(rig.robot->Odometry().y, 0.0, 2.0);
+    rig.emulator->Stop();
+    EXPECT_NEAR(LastTruth(truth).x, 560, 2.5);
+  }
 }
 
 TEST(KheperaRobot, ReadingToDistanceInvertsTheCurve) {

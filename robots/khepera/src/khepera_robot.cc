@@ -14,7 +14,10 @@ bool KheperaRobotOptions::IsValid(std::string* error) const {
   if (!(mm_per_pulse > 0) || !(wheel_base_mm > 0) || !(body_diameter_mm > 0) ||
       forward_speed < 1 || forward_speed > kMaxSpeed || approach_speed < 1 ||
       approach_speed > forward_speed || !(approach_mm >= 0) || malformed_retries < 0 ||
-      max_encoder_jump < 1 || !(motion_timeout_s > 0)) {
+      max_encoder_jump < 1 || !(motion_timeout_s > 0) || !(follow_lateral_gain >= 0) ||
+      !(follow_max_angle_deg >= 0 && follow_max_angle_deg <= 60) ||
+      !(follow_heading_gain >= 0) || follow_max_delta < 0 ||
+      follow_max_delta >= forward_speed || !(follow_settle_mm >= 0)) {
     if (error) *error = "Khepera robot options out of range";
     return false;
   }
@@ -92,9 +95,35 @@ Result<bool> Ack(std::string_view line, char letter) {
   if (Status s = ParseAck(line, letter); !s) return s.error();
   return true;
 }
+
+// How far the count pair p lies from every non-negative mix of the speed pairs a
+// and b, scaled so that against equal speeds it is |left - right| (pulses).
+double MixMismatch(Point2d p, Point2d a, Point2d b) {
+  const double na = std::hypot(a.x, a.y), nb = std::hypot(b.x, b.y);
+  if (na == 0 && nb == 0) return 0.0;
+  if (na == 0) a = b;
+  if (nb == 0) b = a;
+  const Point2d ua{a.x / std::hypot(a.x, a.y), a.y / std::hypot(a.x, a.y)},
+      ub{b.x / std::hypot(b.x, b.y), b.y / std::hypot(b.x, b.y)};
+  auto to_ray = [&](Point2d u) {
+    const double t = p.x * u.x + p.y * u.y;
+    return t <= 0 ? std::hypot(p.x, p.y) : std::hypot(p.x - t * u.x, p.y - t * u.y);
+  };
+  const double cross = ua.x * ub.y - ua.y * ub.x;
+  double d = std::min(to_ray(ua), to_ray(ub));
+  if (std::abs(cross) > 1e-9) {
+    // Inside the cone between the two rays: p = alpha ua + beta ub, both >= 0.
+    const double alpha = (p.x * ub.y - p.y * ub.x) / cross,
+                 beta = (ua.x * p.y - ua.y * p.x) / cross;
+    if (alpha >= 0 && beta >= 0) d = 0;
+  } else if (ua.x * ub.x + ua.y * ub.y < 0) {
+    d = std::abs(p.x * ua.y - p.y * ua.x);  // opposite rays: the whole line
+  }
+  return std::sqrt(2.0) * d;
+}
 }  // namespace
 
-bool KheperaRobot::UpdateOdometry(Motion motion) {
+bool KheperaRobot::UpdateOdometry(const SpeedSpan& speeds) {
   // 32-bit counters: the difference wraps.
   auto delta = [](std::int64_t now, std::int64_t before) {
     return static_cast<std::int64_t>(
@@ -105,9 +134,9 @@ bool KheperaRobot::UpdateOdometry(Motion motion) {
     p = Ask<WheelPair>(FormatReadPosition(), ParsePosition);
     if (!p) return false;
     const std::int64_t l = delta(p->left, last_left_), r = delta(p->right, last_right_);
-    const std::int64_t mismatch = motion == Motion::kStraight ? std::abs(l - r)
-                                  : motion == Motion::kTurn   ? std::abs(l + r)
-                                                              : 0;
+    const double mismatch = MixMismatch({static_cast<double>(l), static_cast<double>(r)},
+                                        {speeds.left_before, speeds.right_before},
+                                        {speeds.left_now, speeds.right_now});
     if (std::abs(l) <= options_.max_encoder_jump &&
         std::abs(r) <= options_.max_encoder_jump && mismatch <= options_.wheel_mismatch) {
       break;
@@ -145,39 +174,98 @@ void KheperaRobot::Sense(std::vector<RangeReading>* readings) {
 }
 
 MotionOutcome KheperaRobot::Forward(double distance_mm) {
+  return Drive(distance_mm, nullptr);
+}
+
+MotionOutcome KheperaRobot::FollowWall(double distance_mm, int side, double gap_mm,
+                                       double max_shift_mm) {
+  if (side != 1 && side != -1) return Drive(distance_mm, nullptr);
+  const Following f{side, std::max(0.0, gap_mm), std::max(0.0, max_shift_mm)};
+  return Drive(distance_mm, &f);
+}
+
+MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
   MotionOutcome out;
   last_bumped_ = false;
   if (!(distance_mm > 0) || Cancelled()) return out;
   const Pose2d start = pose_;
   const double start_encoders = encoder_distance_mm_;
-  int speed = 0;
-  auto set_speed = [&](int v) {
-    if (v == speed) return true;
-    Result<std::string> d = FormatSetSpeed(v, v);
-    if (!d || !Ask<bool>(*d, [](std::string_view l) { return Ack(l, 'd'); }))
+  // Following a wall: progress and the sideways offset are measured on the move's
+  // start heading (a quarter of the start frame's when turns are snapped).
+  const double quarter = std::numbers::pi / 2;
+  const double heading =
+      options_.snap_turns ? std::round(start.theta / quarter) * quarter : start.theta;
+  const Point2d along{std::cos(heading), std::sin(heading)};
+  const Point2d toward =
+      follow ? Point2d{-follow->side * along.y, follow->side * along.x} : Point2d{};
+  auto progress = [&] {
+    if (!follow) return encoder_distance_mm_ - start_encoders;
+    return (pose_.x - start.x) * along.x + (pose_.y - start.y) * along.y;
+  };
+  int left = 0, right = 0;
+  SpeedSpan span;  // the speeds since the last encoder read and those set since
+  auto set_speeds = [&](int l, int r) {
+    if (l == left && r == right) return true;
+    Result<std::string> d = FormatSetSpeed(l, r);
+    if (!d || !Ask<bool>(*d, [](std::string_view line) { return Ack(line, 'd'); }))
       return false;
-    speed = v;
+    left = l;
+    right = r;
+    span.left_now = l;
+    span.right_now = r;
     return true;
   };
+  std::optional<std::array<int, 8>> sensors;
+  double target = 0.0;    // wanted sideways offset towards the wall, mm
+  double residual = 0.0;  // of the speed difference, carried between polls
   const auto t0 = std::chrono::steady_clock::now();
   while (!Cancelled()) {
-    const double remaining = distance_mm - (encoder_distance_mm_ - start_encoders);
+    const double remaining = distance_mm - progress();
     if (remaining <= 0) break;
-    if (!set_speed(remaining > options_.approach_mm ? options_.forward_speed
-                                                    : options_.approach_speed)) {
-      break;
+    const int base = remaining > options_.approach_mm ? options_.forward_speed
+                                                      : options_.approach_speed;
+    int turn = 0;  // pulses per 10 ms added to the right wheel, taken from the left
+    if (follow && base == options_.forward_speed) {
+      const double lateral =
+          (pose_.x - start.x) * toward.x + (pose_.y - start.y) * toward.y;
+      const double off = WrapAngle(pose_.theta - heading);  // + = anticlockwise
+      const int k = follow->side > 0 ? 0 : 5;               // the side sensor
+      if (sensors) {
+        if (const std::optional<double> d =
+                ReadingToDistance((*sensors)[k], options_.ambient_reading)) {
+          // The wall's offset from the start line, through the sensor's position.
+          const Pose2d& m = KheperaModel::SensorPoses()[k];
+          const double wall = lateral + (std::abs(m.y) + *d) * std::cos(off);
+          target = std::clamp(wall - 0.5 * options_.body_diameter_mm - follow->gap_mm,
+                              -follow->max_shift_mm, follow->max_shift_mm);
+        }
+      }
+      const double max_angle = DegToRad(options_.follow_max_angle_deg);
+      const double want =
+          remaining > options_.follow_settle_mm
+              ? std::clamp(options_.follow_lateral_gain * (target - lateral), -max_angle,
+                           max_angle)
+              : 0.0;
+      // Towards the wall is anticlockwise on the left, clockwise on the right.
+      residual += options_.follow_heading_gain * (follow->side * want - off);
+      turn = std::clamp(static_cast<int>(std::lround(residual)),
+                        -options_.follow_max_delta, options_.follow_max_delta);
+      residual = std::clamp(residual - turn, -1.0, 1.0);
     }
-    // Contact: a sensor of the front half saturated.
-    const std::optional<std::array<int, 8>> s =
-        Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
-    if (!s) break;
-    // Sensors 1 to 4 face the front half: 45, 0, 0 and -45 degrees.
-    if (std::max({(*s)[1], (*s)[2], (*s)[3], (*s)[4]}) >= options_.contact_reading) {
+    if (!set_speeds(base - turn, base + turn)) break;
+    sensors = Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
+    if (!sensors) break;
+    // Contact: a sensor of the front half saturated. Sensors 1 to 4 face the front
+    // half: 45, 0, 0 and -45 degrees.
+    if (std::max({(*sensors)[1], (*sensors)[2], (*sensors)[3], (*sensors)[4]}) >=
+        options_.contact_reading) {
       last_bumped_ = true;
       ++contacts_;
       break;
     }
-    if (!UpdateOdometry(Motion::kStraight)) break;
+    if (!UpdateOdometry(span)) break;
+    span.left_before = span.left_now;
+    span.right_before = span.right_now;
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
         options_.motion_timeout_s) {
       link_error_ = Error{"a forward move did not finish in time", "khepera"};
@@ -186,8 +274,14 @@ MotionOutcome KheperaRobot::Forward(double distance_mm) {
   }
   // Stop whatever happened (a failed link gets one more try).
   if (Status stopped = Stop(); !stopped && !link_error_) link_error_ = stopped.error();
-  if (!link_error_) UpdateOdometry(Motion::kStraight);
-  out.achieved = Distance({start.x, start.y}, {pose_.x, pose_.y});
+  span.left_now = span.right_now = 0;
+  if (!link_error_) UpdateOdometry(span);
+  if (follow && !link_error_ &&
+      std::abs(WrapAngle(pose_.theta - heading)) >
+          DegToRad(options_.turn_tolerance_deg)) {
+    RotateTo(heading);  // face the start heading again
+  }
+  out.achieved = follow ? progress() : Distance({start.x, start.y}, {pose_.x, pose_.y});
   out.bumped = last_bumped_;
   return out;
 }
@@ -202,6 +296,16 @@ MotionOutcome KheperaRobot::Turn(int quarter_turns) {
     // The nearest multiple of 90 degrees of the start heading past this turn.
     target = std::round(target / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
   }
+  if (!RotateTo(target)) {
+    // The link error is what the caller sees; the stop is a best effort.
+    static_cast<void>(Stop());
+    return out;
+  }
+  out.achieved = WrapAngle(pose_.theta - start);
+  return out;
+}
+
+bool KheperaRobot::RotateTo(double target) {
   const double tolerance = DegToRad(options_.turn_tolerance_deg);
   for (int attempt = 0; attempt < 3; ++attempt) {
     const double angle = std::remainder(target - pose_.theta, 2 * std::numbers::pi);
@@ -214,10 +318,13 @@ MotionOutcome KheperaRobot::Turn(int quarter_turns) {
       if (!link_error_) link_error_ = Error{"cannot start the turn", "khepera"};
       break;
     }
+    // The wheels turn opposite ways.
+    const double sign = angle >= 0 ? 1.0 : -1.0;
+    const SpeedSpan turning{-sign, sign, -sign, sign};
     const auto t0 = std::chrono::steady_clock::now();
     while (!Cancelled()) {
       // The encoders too, so that no read sees more than one poll's motion.
-      if (!UpdateOdometry(Motion::kTurn)) break;
+      if (!UpdateOdometry(turning)) break;
       const std::optional<std::array<int, 6>> st =
           Ask<std::array<int, 6>>(FormatReadStatus(), ParseStatus);
       if (!st) break;
@@ -230,15 +337,9 @@ MotionOutcome KheperaRobot::Turn(int quarter_turns) {
     }
     if (link_error_) break;
     // A garbled status can end the wait early: the encoders say where it is.
-    if (!UpdateOdometry(Motion::kTurn)) break;
+    if (!UpdateOdometry(turning)) break;
   }
-  if (link_error_) {
-    // The link error is what the caller sees; the stop is a best effort.
-    static_cast<void>(Stop());
-    return out;
-  }
-  out.achieved = WrapAngle(pose_.theta - start);
-  return out;
+  return !link_error_;
 }
 
 MotionOutcome KheperaRobot::TurnLeft() { return Turn(1); }

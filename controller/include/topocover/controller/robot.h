@@ -58,6 +58,20 @@ class Robot {
 
   // Moves forward by `distance` length units (> 0) along the heading.
   virtual MotionOutcome Forward(double distance) = 0;
+  // Moves forward by `distance` along the heading, as Forward does, following a
+  // wall on one side with the side range sensors: `side` +1 = the wall is on the
+  // left, -1 = on the right. The robot steers sideways towards the wall until its
+  // body is `gap` from it, but never more than `max_shift` sideways from where the
+  // move began, keeps that, and ends the move facing its start heading; `achieved`
+  // is the distance along the start heading. Robots that cannot steer by their side
+  // sensors (the grid simulator: walls fill whole cells) drive straight.
+  virtual MotionOutcome FollowWall(double distance, int side, double gap,
+                                   double max_shift) {
+    static_cast<void>(side);
+    static_cast<void>(gap);
+    static_cast<void>(max_shift);
+    return Forward(distance);
+  }
   // Turns in place by 90 degrees.
   virtual MotionOutcome TurnLeft() = 0;
   virtual MotionOutcome TurnRight() = 0;

@@ -51,6 +51,14 @@ struct TopologicalCoverageOptions {
   // map grid (a Khepera); on the grid there is nothing to gain.
   bool approach_obstacles = false;
   double approach_gap = 6.0;  // length units
+  // Along a strip with an obstacle in the map cells beside it, follow it with the
+  // robot's side sensors (Robot::FollowWall): the robot moves sideways to
+  // `wall_gap` of it, but stays within 0.45 strip steps of its cells' centre line,
+  // so it stays in its map cells; readings taken off a cell's centre are referred
+  // to it. The floor between the strip and the obstacle is swept. For a robot whose
+  // obstacles do not fall on the map grid (a Khepera).
+  bool follow_side_walls = false;
+  double wall_gap = 8.0;  // length units
 
   bool IsValid(std::string* error) const;
 };
@@ -97,6 +105,7 @@ struct TopologicalCoverageSummary {
   int shortcuts = 0;            // travels that left the map path for a direct route
   int contacts = 0;             // forward moves the robot stopped short (a bump)
   int approaches = 0;           // strip ends crept up to
+  int wall_follows = 0;         // strip moves that followed an obstacle beside them
 };
 
 class TopologicalCoverage final : public CoveragePlanner {
@@ -118,10 +127,11 @@ class TopologicalCoverage final : public CoveragePlanner {
   const TopologicalCoverageSummary& summary() const { return summary_; }
 
  private:
-  enum class Act { kForward, kLeft, kRight, kApproach };
+  enum class Act { kForward, kLeft, kRight, kApproach, kFollowWall };
   struct Action {
     Act act;
     ControllerBehaviour behaviour;
+    int side = 0;  // kFollowWall: +1 the obstacle is on the left, -1 on the right
   };
   struct CellRecord {
     int id = 0;
@@ -136,6 +146,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   };
 
   void Start(Robot& robot);
+  void AnchorLattice(Robot& robot);
   PlannerStatus Execute(Robot& robot, const Action& action);
   void Sense(Robot& robot);
   MapPose PoseFromOdometry(const Robot& robot) const;
@@ -149,6 +160,14 @@ class TopologicalCoverage final : public CoveragePlanner {
   void ContinueStrip();
   void OnStripComplete();
   void QueueFace(int dir, ControllerBehaviour behaviour);
+  // The centre of a map cell in the start frame (the lattice may be shifted, see
+  // follow_side_walls).
+  Point2d CentreOf(CellIndex c) const {
+    return {origin_.x + c.i * dx_, origin_.y + c.j * dx_};
+  }
+  // +1 / -1 when the map cell left / right of `next` (a strip move in `dir`) is an
+  // obstacle (the sweep's side first), else 0.
+  int WallSide(CellIndex next, int dir) const;
   void QueueMoves(const std::vector<CellIndex>& cells, ControllerBehaviour behaviour);
 
   // Map building.
@@ -190,6 +209,7 @@ class TopologicalCoverage final : public CoveragePlanner {
 
   int default_sweep_ = -1;
   std::optional<CellRecord> cell_;
+  Point2d origin_;  // the lattice point of map cell (0, 0), start frame
   Strip strip_;
   bool pending_enter_ = false;  // the next decision starts a strip where the robot is
   bool enter_lateral_ = false;  // ... which it reached by a next-strip move

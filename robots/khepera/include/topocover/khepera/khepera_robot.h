@@ -1,7 +1,8 @@
 // The robot interface on a Khepera over its serial link, in millimetres: infra-red
 // readings to obstacle distances through the response curve, encoders to odometry,
-// forward moves by the speed command with encoder feedback, 90 degree turns by the
-// position command while polling the motion controller's status.
+// forward moves by the speed command with encoder feedback (optionally following a
+// wall with a controller on the side sensors), 90 degree turns by the position
+// command while polling the motion controller's status.
 #pragma once
 
 #include "topocover/controller/robot.h"
@@ -49,6 +50,17 @@ struct KheperaRobotOptions {
   // Turns end on the nearest multiple of 90 degrees of the start heading as the
   // odometry sees it, so turning errors do not add up.
   bool snap_turns = true;
+  // Wall following (FollowWall): the lateral error sets the wanted heading off the
+  // move's start heading, `follow_lateral_gain` rad per mm, at most
+  // `follow_max_angle_deg`; the heading error sets the wheels' speed difference,
+  // `follow_heading_gain` pulses per 10 ms per rad on each wheel, at most
+  // `follow_max_delta`; the last `follow_settle_mm` of a move steer back to the
+  // start heading (a turn in place corrects what is left beyond turn_tolerance_deg).
+  double follow_lateral_gain = 0.02;
+  double follow_max_angle_deg = 25.0;
+  double follow_heading_gain = 6.0;
+  int follow_max_delta = 3;
+  double follow_settle_mm = 15.0;
   // Give up a motion after this long without reaching its target, seconds.
   double motion_timeout_s = 30.0;
   bool IsValid(std::string* error) const;
@@ -64,6 +76,8 @@ class KheperaRobot final : public Robot {
   void Sense(std::vector<RangeReading>* readings) override;
   Pose2d Odometry() const override { return pose_; }
   MotionOutcome Forward(double distance_mm) override;
+  MotionOutcome FollowWall(double distance_mm, int side, double gap_mm,
+                           double max_shift_mm) override;
   MotionOutcome TurnLeft() override;
   MotionOutcome TurnRight() override;
   bool LastMoveBumped() const override { return last_bumped_; }
@@ -98,9 +112,21 @@ class KheperaRobot final : public Robot {
 
  private:
   KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o);
-  enum class Motion { kAny, kStraight, kTurn };
-  bool UpdateOdometry(Motion motion = Motion::kAny);
+  // The wheel speeds (pulses per 10 ms) in force since the last encoder read and
+  // those set since: a read's counts must be a non-negative mix of the two (a
+  // garbled digit changes one wheel's count only). Both zero: no check.
+  struct SpeedSpan {
+    double left_before = 0, right_before = 0, left_now = 0, right_now = 0;
+  };
+  bool UpdateOdometry(const SpeedSpan& speeds);
+  struct Following {
+    int side = 1;
+    double gap_mm = 0, max_shift_mm = 0;
+  };
+  MotionOutcome Drive(double distance_mm, const Following* follow);
   MotionOutcome Turn(int quarter_turns);
+  // Turns in place to `target` (odometry heading), correcting up to twice.
+  bool RotateTo(double target);
   // Sends `command` and parses its reply, re-asking on a malformed one.
   template <class T, class Parse>
   std::optional<T> Ask(const std::string& command, Parse parse);
