@@ -130,6 +130,8 @@ PlannerStatus TopologicalCoverage::Step(Robot& robot) {
 void TopologicalCoverage::Start(Robot& robot) {
   started_ = true;
   const RobotDescription& d = robot.Description();
+  sensors_ = d.sensors;
+  body_ = d.body_diameter;
   dx_ = options_.strip_step > 0.0 ? options_.strip_step : d.body_diameter;
   std::string why;
   if (!options_.IsValid(&why) || !(dx_ > 0.0)) {
@@ -188,7 +190,8 @@ MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
   const Pose2d p = robot.Odometry();
   const long q = std::lround(p.theta / (std::numbers::pi / 2));
   return MapPose{{static_cast<int>(std::lround((p.x - origin_.x) / dx_)),
-                  static_cast<int>(std::lround((p.y - origin_.y) / dx_))},
+                  hold_column_ ? *hold_column_
+                               : static_cast<int>(std::lround((p.y - origin_.y) / dx_))},
                  static_cast<int>(((q % 4) + 4) % 4)};
 }
 
@@ -246,6 +249,52 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       outcome = robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
                                  options_.wall_gap, std::max(0.0, limit - off));
       break;
+    }
+    case Act::kBandMove: {
+      // Back along the strip, following the obstacle beside it past the centre line.
+      const Pose2d at = robot.Odometry();
+      const CellIndex step = DirStep(pose_.dir);
+      const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
+      const Point2d t = CentreOf({pose_.cell.i + step.i, pose_.cell.j + step.j}),
+                    here = CentreOf(pose_.cell);
+      const double along = (t.x - at.x) * step.i + (t.y - at.y) * step.j;
+      const double off = (at.x - here.x) * side.i + (at.y - here.y) * side.j;
+      hold_column_ = pose_.cell.j;
+      ++commands_;
+      const MotionOutcome m =
+          robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
+                           options_.wall_gap, std::max(0.0, 0.9 * dx_ - off));
+      pose_ = PoseFromOdometry(robot);
+      belief_->AddVisit(pose_.cell);
+      off_centre_ = true;
+      if (m.bumped) {
+        // Something in the way: the rest of the pass is dropped, the return kept.
+        ++summary_.contacts;
+        while (!queue_.empty() && queue_.front().act == Act::kBandMove)
+          queue_.pop_front();
+        log_.push_back({commands_, state_, behaviour_, "contact: band pass cut short"});
+      }
+      return PlannerStatus::kRunning;
+    }
+    case Act::kReturnToLine: {
+      // Sideways back onto the centre line: turn away from the obstacle, move by the
+      // offset, turn back.
+      const Pose2d at = robot.Odometry();
+      const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
+      const Point2d here = CentreOf(pose_.cell);
+      const double off = (at.x - here.x) * side.i + (at.y - here.y) * side.j;
+      if (off > 0.02 * dx_) {
+        commands_ += 3;
+        const bool left = action.side > 0;
+        left ? robot.TurnRight() : robot.TurnLeft();
+        robot.Forward(off);
+        left ? robot.TurnLeft() : robot.TurnRight();
+      }
+      hold_column_.reset();
+      pose_ = PoseFromOdometry(robot);
+      off_centre_ = false;
+      Sense(robot);
+      return PlannerStatus::kRunning;
     }
     case Act::kApproach: {
       // The obstacle straight ahead, as the forward sensors saw it: only a face
@@ -375,6 +424,10 @@ void TopologicalCoverage::EnterStrip() {
 }
 
 void TopologicalCoverage::ContinueStrip() {
+  if (strip_.band_passed) {
+    OnStripComplete();
+    return;
+  }
   if (strip_.dir != 0) {
     const CellIndex next{pose_.cell.i + strip_.dir, pose_.cell.j};
     const bool own = strip_.turned && next.i >= strip_.run.lo && next.i <= strip_.run.hi;
@@ -417,7 +470,45 @@ void TopologicalCoverage::ContinueStrip() {
       }
     }
   }
+  if (QueueBandPass()) return;
   OnStripComplete();
+}
+
+bool TopologicalCoverage::QueueBandPass() {
+  if (!options_.follow_side_walls || !options_.band_passes || strip_.dir == 0)
+    return false;
+  const int sweep = cell_ ? cell_->sweep : default_sweep_;
+  const CellRun& run = strip_.run;
+  const int length = run.hi - run.lo + 1;
+  if (length < 2) return false;
+  int walled = 0;
+  for (int u = run.lo; u <= run.hi; ++u)
+    if (belief_->State({u, run.column + sweep}) == CellState::kObstacle) ++walled;
+  if (walled < 0.6 * length) return false;
+  // The band: from the side sensor facing the obstacle, at this end of the strip.
+  const int dir = pose_.dir;
+  if (dir != 0 && dir != 2) return false;
+  const int side = DirStep(dir + 1).j == sweep ? 1 : -1;  // +1: the obstacle on the left
+  std::optional<double> wall;
+  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+    if (std::abs(sensors_[k].bearing_rad - side * std::numbers::pi / 2) > 0.2) continue;
+    if (readings_[k].distance)
+      wall = wall ? std::min(*wall, *readings_[k].distance) : *readings_[k].distance;
+  }
+  if (!wall || *wall - 0.5 * body_ - options_.wall_gap < 0.1 * dx_) return false;
+  strip_.band_passed = true;
+  ++summary_.band_passes;
+  log_.push_back({commands_, state_, ControllerBehaviour::kWallFollow,
+                  "band pass along the obstacle beside the strip"});
+  const int back = (dir + 2) % 4;
+  QueueFace(back, ControllerBehaviour::kWallFollow);
+  const int step = DirStep(back).i;
+  for (int u = pose_.cell.i + step; u >= run.lo && u <= run.hi; u += step) {
+    queue_.push_back({Act::kBandMove, ControllerBehaviour::kWallFollow, -side});
+    planned_.cell = {u, pose_.cell.j};
+  }
+  queue_.push_back({Act::kReturnToLine, ControllerBehaviour::kWallFollow, -side});
+  return true;
 }
 
 int TopologicalCoverage::WallSide(CellIndex next, int dir) const {

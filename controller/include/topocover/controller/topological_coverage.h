@@ -59,6 +59,13 @@ struct TopologicalCoverageOptions {
   // obstacles do not fall on the map grid (a Khepera).
   bool follow_side_walls = false;
   double wall_gap = 8.0;  // length units
+  // With follow_side_walls: a strip that ends the sweep against an obstacle beside
+  // it (on the side the next strip would go, along at least 60% of it) leaves a
+  // band of up to a strip step between its disc and the obstacle. When the side
+  // sensor says the band is wider than 0.1 strip steps, the robot drives the strip
+  // back along the obstacle, up to 0.9 strip steps off its centre line (its map cell
+  // held meanwhile, readings not folded in), then returns to the line.
+  bool band_passes = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -106,6 +113,7 @@ struct TopologicalCoverageSummary {
   int contacts = 0;             // forward moves the robot stopped short (a bump)
   int approaches = 0;           // strip ends crept up to
   int wall_follows = 0;         // strip moves that followed an obstacle beside them
+  int band_passes = 0;          // strips driven back along the obstacle beside them
 };
 
 class TopologicalCoverage final : public CoveragePlanner {
@@ -127,7 +135,15 @@ class TopologicalCoverage final : public CoveragePlanner {
   const TopologicalCoverageSummary& summary() const { return summary_; }
 
  private:
-  enum class Act { kForward, kLeft, kRight, kApproach, kFollowWall };
+  enum class Act {
+    kForward,
+    kLeft,
+    kRight,
+    kApproach,
+    kFollowWall,
+    kBandMove,
+    kReturnToLine
+  };
   struct Action {
     Act act;
     ControllerBehaviour behaviour;
@@ -139,10 +155,11 @@ class TopologicalCoverage final : public CoveragePlanner {
     NodeId first_lo = 0, first_hi = 0;
   };
   struct Strip {
-    CellRun run;           // cells of this strip covered so far
-    int dir = 1;           // +1 along +u, -1 along -u
-    bool turned = false;   // the turn around at the first end is done
-    bool lateral = false;  // entered from the previous strip by a next-strip move
+    CellRun run;               // cells of this strip covered so far
+    int dir = 1;               // +1 along +u, -1 along -u
+    bool turned = false;       // the turn around at the first end is done
+    bool lateral = false;      // entered from the previous strip by a next-strip move
+    bool band_passed = false;  // driven back along the obstacle beside it
   };
 
   void Start(Robot& robot);
@@ -159,6 +176,9 @@ class TopologicalCoverage final : public CoveragePlanner {
   void EnterStrip();
   void ContinueStrip();
   void OnStripComplete();
+  // Queues the band pass of the strip just finished when it is due (see
+  // band_passes); false when not.
+  bool QueueBandPass();
   void QueueFace(int dir, ControllerBehaviour behaviour);
   // The centre of a map cell in the start frame (the lattice may be shifted, see
   // follow_side_walls).
@@ -210,6 +230,11 @@ class TopologicalCoverage final : public CoveragePlanner {
   int default_sweep_ = -1;
   std::optional<CellRecord> cell_;
   Point2d origin_;  // the lattice point of map cell (0, 0), start frame
+  // During a band pass: the map column (v) the robot counts as standing in, whatever
+  // its sideways offset.
+  std::optional<int> hold_column_;
+  std::vector<RangeSensorSpec> sensors_;  // the robot's, from Start
+  double body_ = 0.0;                     // its body diameter
   Strip strip_;
   bool pending_enter_ = false;  // the next decision starts a strip where the robot is
   bool enter_lateral_ = false;  // ... which it reached by a next-strip move
