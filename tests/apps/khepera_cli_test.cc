@@ -149,7 +149,7 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   fs::remove_all(run);
   ExpectCompleteTrial(
       RunTrial("box", kArenas / "khepera_box_cylinder.env", "", "--out " + run.string()),
-      0.82, 1.35);
+      0.86, 1.30);
   // --out: the run for the browser viewer, which topocover view reads too.
   EXPECT_TRUE(fs::exists(run / "report.html"));
   const auto v = Topocover("view " + (run / "run.json").string() + " --out " +
@@ -162,20 +162,20 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  ExpectCompleteTrial(RunTrial("rooms", kArenas / "khepera_two_rooms.env", ""), 0.82,
-                      1.35);
+  ExpectCompleteTrial(RunTrial("rooms", kArenas / "khepera_two_rooms.env", ""), 0.89,
+                      1.20);
 }
 
 TEST(KheperaTrial, FourPillars) {
-  ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.74,
-                      1.8);
+  ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.80,
+                      1.45);
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
   // A lost reply is waited for 20 ms (0.2 s of robot time, 8 mm of travel).
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  ExpectCompleteTrial(t, 0.82, 1.35);
+  ExpectCompleteTrial(t, 0.85, 1.30);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
 
