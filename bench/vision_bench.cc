@@ -2,7 +2,8 @@
 // tracker (decode included), OpenCV's HoughCircles on every frame (decode
 // included), for the same footage in several codecs; and the two detectors alone
 // on frames already in memory. The video is rendered at start-up through the
-// overhead-arena camera (MJPG) and re-encoded into the other codecs.
+// overhead-arena camera (MJPG, a minute at 15 frames/s) and re-encoded into the
+// other codecs.
 // Run: build/bench/bench_vision
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
@@ -53,7 +54,9 @@ const Fixture& Video() {
     x.floor = CalibrateFloor(*pts, FloorOptions{}, nullptr, false)->calibration;
     x.radius_px = ImageRadius(x.floor, {0, 0}, 55.0);
     std::vector<TruthPose> truth;
-    for (int k = 0; k <= 600; ++k) {
+    // A minute of motion (900 frames at the renderer's 15 frames/s): three loops
+    // of a 250 mm circle.
+    for (int k = 0; k <= 1800; ++k) {
       const double t = k / 30.0;
       truth.push_back({t, 250 * std::cos(t / 3), 250 * std::sin(t / 3),
                        t / 3 + std::numbers::pi / 2});
