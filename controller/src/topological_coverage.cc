@@ -247,7 +247,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       const double limit = other_blocked ? 0.45 * dx_ : 0.0;
       ++summary_.wall_follows;
       outcome = robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
-                                 options_.wall_gap, std::max(0.0, limit - off));
+                                 options_.wall_gap, limit - off);
       break;
     }
     case Act::kBandMove: {
@@ -263,7 +263,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       ++commands_;
       const MotionOutcome m =
           robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
-                           options_.wall_gap, std::max(0.0, 0.9 * dx_ - off));
+                           options_.wall_gap, 0.9 * dx_ - off);
       pose_ = PoseFromOdometry(robot);
       belief_->AddVisit(pose_.cell);
       off_centre_ = true;

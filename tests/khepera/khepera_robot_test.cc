@@ -127,7 +127,7 @@ TEST(KheperaRobot, FollowingAWallKeepsToTheAllowedShift) {
   {
     const std::string truth = TruthFile("follow_keep");
     Rig rig = Connect({560, 200, std::numbers::pi / 2}, truth);  // east wall on the right
-    rig.robot->FollowWall(165, -1, 8.0, 0.0);
+    rig.robot->FollowWall(165, -1, 8.0, 0.0);  // no shift towards the wall
     EXPECT_NEAR(rig.robot->Odometry().y, 0.0, 2.0);
     rig.emulator->Stop();
     EXPECT_NEAR(LastTruth(truth).x, 560, 2.5);

@@ -180,7 +180,7 @@ MotionOutcome KheperaRobot::Forward(double distance_mm) {
 MotionOutcome KheperaRobot::FollowWall(double distance_mm, int side, double gap_mm,
                                        double max_shift_mm) {
   if (side != 1 && side != -1) return Drive(distance_mm, nullptr);
-  const Following f{side, std::max(0.0, gap_mm), std::max(0.0, max_shift_mm)};
+  const Following f{side, std::max(0.0, gap_mm), max_shift_mm};
   return Drive(distance_mm, &f);
 }
 
@@ -216,7 +216,9 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
     return true;
   };
   std::optional<std::array<int, 8>> sensors;
-  double target = 0.0;    // wanted sideways offset towards the wall, mm
+  // Wanted sideways offset towards the wall, mm: none towards an obstacle not seen
+  // yet (but away from it if asked), then as the side sensor allows.
+  double target = follow ? std::min(follow->max_shift_mm, 0.0) : 0.0;
   double residual = 0.0;  // of the speed difference, carried between polls
   const auto t0 = std::chrono::steady_clock::now();
   while (!Cancelled()) {
@@ -236,8 +238,8 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
           // The wall's offset from the start line, through the sensor's position.
           const Pose2d& m = KheperaModel::SensorPoses()[k];
           const double wall = lateral + (std::abs(m.y) + *d) * std::cos(off);
-          target = std::clamp(wall - 0.5 * options_.body_diameter_mm - follow->gap_mm,
-                              -follow->max_shift_mm, follow->max_shift_mm);
+          target = std::min(wall - 0.5 * options_.body_diameter_mm - follow->gap_mm,
+                            follow->max_shift_mm);
         }
       }
       const double max_angle = DegToRad(options_.follow_max_angle_deg);

@@ -60,11 +60,12 @@ class Robot {
   virtual MotionOutcome Forward(double distance) = 0;
   // Moves forward by `distance` along the heading, as Forward does, following a
   // wall on one side with the side range sensors: `side` +1 = the wall is on the
-  // left, -1 = on the right. The robot steers sideways towards the wall until its
-  // body is `gap` from it, but never more than `max_shift` sideways from where the
-  // move began, keeps that, and ends the move facing its start heading; `achieved`
-  // is the distance along the start heading. Robots that cannot steer by their side
-  // sensors (the grid simulator: walls fill whole cells) drive straight.
+  // left, -1 = on the right. The robot steers sideways to end `max_shift` towards
+  // the wall from where the move began (negative: away from it), or nearer, where
+  // its body is `gap` from the wall, and keeps that; it ends the move facing its
+  // start heading; `achieved` is the distance along the start heading. Robots that
+  // cannot steer by their side sensors (the grid simulator: walls fill whole cells)
+  // drive straight.
   virtual MotionOutcome FollowWall(double distance, int side, double gap,
                                    double max_shift) {
     static_cast<void>(side);
