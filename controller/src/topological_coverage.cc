@@ -480,22 +480,31 @@ bool TopologicalCoverage::QueueBandPass() {
   const int sweep = cell_ ? cell_->sweep : default_sweep_;
   const CellRun& run = strip_.run;
   const int length = run.hi - run.lo + 1;
-  if (length < 2) return false;
-  int walled = 0;
-  for (int u = run.lo; u <= run.hi; ++u)
-    if (belief_->State({u, run.column + sweep}) == CellState::kObstacle) ++walled;
-  if (walled < 0.6 * length) return false;
-  // The band: from the side sensor facing the obstacle, at this end of the strip.
   const int dir = pose_.dir;
-  if (dir != 0 && dir != 2) return false;
-  const int side = DirStep(dir + 1).j == sweep ? 1 : -1;  // +1: the obstacle on the left
-  std::optional<double> wall;
-  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
-    if (std::abs(sensors_[k].bearing_rad - side * std::numbers::pi / 2) > 0.2) continue;
-    if (readings_[k].distance)
-      wall = wall ? std::min(*wall, *readings_[k].distance) : *readings_[k].distance;
+  if (length < 2 || (dir != 0 && dir != 2)) return false;
+  // Either side: the obstacle the sweep ends against, or one the first strip of a
+  // cell starts beside (the lattice fell where it fell); the wider band if both.
+  int side = 0;  // +1: the obstacle on the left of the robot's heading
+  double band = 0.1 * dx_;
+  for (int towards : {sweep, -sweep}) {
+    int walled = 0;
+    for (int u = run.lo; u <= run.hi; ++u)
+      if (belief_->State({u, run.column + towards}) == CellState::kObstacle) ++walled;
+    if (walled < 0.6 * length) continue;
+    // The band, from the side sensor facing the obstacle at this end of the strip.
+    const int s = DirStep(dir + 1).j == towards ? 1 : -1;
+    std::optional<double> wall;
+    for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+      if (std::abs(sensors_[k].bearing_rad - s * std::numbers::pi / 2) > 0.2) continue;
+      if (readings_[k].distance)
+        wall = wall ? std::min(*wall, *readings_[k].distance) : *readings_[k].distance;
+    }
+    if (wall && *wall - 0.5 * body_ - options_.wall_gap >= band) {
+      band = *wall - 0.5 * body_ - options_.wall_gap;
+      side = s;
+    }
   }
-  if (!wall || *wall - 0.5 * body_ - options_.wall_gap < 0.1 * dx_) return false;
+  if (side == 0) return false;
   strip_.band_passed = true;
   ++summary_.band_passes;
   log_.push_back({commands_, state_, ControllerBehaviour::kWallFollow,

@@ -59,12 +59,13 @@ struct TopologicalCoverageOptions {
   // obstacles do not fall on the map grid (a Khepera).
   bool follow_side_walls = false;
   double wall_gap = 8.0;  // length units
-  // With follow_side_walls: a strip that ends the sweep against an obstacle beside
-  // it (on the side the next strip would go, along at least 60% of it) leaves a
-  // band of up to a strip step between its disc and the obstacle. When the side
-  // sensor says the band is wider than 0.1 strip steps, the robot drives the strip
-  // back along the obstacle, up to 0.9 strip steps off its centre line (its map cell
-  // held meanwhile, readings not folded in), then returns to the line.
+  // With follow_side_walls: a strip with an obstacle beside it along at least 60%
+  // of it (the one that ends the sweep against it, or the first of a cell that
+  // starts beside one) leaves a band of up to a strip step between its disc and the
+  // obstacle. When the side sensor says the band is wider than 0.1 strip steps, the
+  // robot drives the strip back along the obstacle, up to 0.9 strip steps off its
+  // centre line (its map cell held meanwhile, readings not folded in), then returns
+  // to the line.
   bool band_passes = true;
 
   bool IsValid(std::string* error) const;
