@@ -162,7 +162,9 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  ExpectCompleteTrial(RunTrial("rooms", kArenas / "khepera_two_rooms.env", ""), 0.89,
+  // Measured 0.952-0.953 and 1.10: the goals (95%, 1.2), guarded a little
+  // below for the run-to-run spread.
+  ExpectCompleteTrial(RunTrial("rooms", kArenas / "khepera_two_rooms.env", ""), 0.93,
                       1.20);
 }
 
