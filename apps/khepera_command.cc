@@ -337,6 +337,7 @@ int RunKhepera(const KheperaArgs& a) {
                             {"contacts", controller.summary().contacts},
                             {"approaches", controller.summary().approaches},
                             {"wall_follows", controller.summary().wall_follows},
+                            {"band_passes", controller.summary().band_passes},
                             {"state", std::string(controller.State())},
                             {"map_nodes", controller.map().NodeCount()},
                             {"map_edges", controller.map().EdgeCount()}};

@@ -163,9 +163,12 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
   // Measured 0.952-0.953 and 1.10: the goals (95%, 1.2), guarded a little
-  // below for the run-to-run spread.
-  ExpectCompleteTrial(RunTrial("rooms", kArenas / "khepera_two_rooms.env", ""), 0.93,
-                      1.20);
+  // below for the run-to-run spread. The room beyond the door starts 70 mm from the
+  // dividing wall: its first strip follows the wall and is driven back along it.
+  const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
+  ExpectCompleteTrial(t, 0.93, 1.20);
+  EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
+  EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }
 
 TEST(KheperaTrial, FourPillars) {
