@@ -415,7 +415,9 @@ Runner AddKheperaCommand(CLI::App& app) {
                   "--wall-gap of them (true/false)")
       ->capture_default_str();
   cmd->add_option("--wall-gap", a->wall_gap_mm,
-                  "Gap kept between the body and a wall it follows, mm")
+                  "Gap kept between the body and a wall it follows, mm (0 to 45: the "
+                  "side sensors see about 45 mm past the body)")
+      ->check(CLI::Range(0, 45))
       ->capture_default_str();
   cmd->add_option("--max-steps", a->max_steps, "Safety cap on controller steps")
       ->capture_default_str();

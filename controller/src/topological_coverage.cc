@@ -165,18 +165,10 @@ void TopologicalCoverage::AnchorLattice(Robot& robot) {
   // strip steps, so the robot starts in the cell it stands in). The strips are
   // then one body apart from the wall on: nothing is left between it and the first.
   const int behind = -default_sweep_;  // +1: the left of the start heading
-  const RobotDescription& d = robot.Description();
   robot.Sense(&readings_);
-  std::optional<double> wall;
-  for (std::size_t k = 0; k < d.sensors.size() && k < readings_.size(); ++k) {
-    if (std::abs(d.sensors[k].bearing_rad - behind * std::numbers::pi / 2) > 0.2)
-      continue;
-    if (readings_[k].distance)
-      wall = wall ? std::min(*wall, *readings_[k].distance) : *readings_[k].distance;
-  }
+  const std::optional<double> wall = NearestBeside(behind);
   if (!wall) return;
-  const double shift =
-      std::min(*wall - 0.5 * d.body_diameter - options_.wall_gap, 0.45 * dx_);
+  const double shift = std::min(*wall - 0.5 * body_ - options_.wall_gap, 0.45 * dx_);
   if (shift > 0.02 * dx_) {
     const Pose2d at = robot.Odometry();
     origin_ = {at.x - behind * shift * std::sin(at.theta),
@@ -184,6 +176,28 @@ void TopologicalCoverage::AnchorLattice(Robot& robot) {
     origin_.x = std::remainder(origin_.x, dx_);
     origin_.y = std::remainder(origin_.y, dx_);
   }
+}
+
+std::optional<double> TopologicalCoverage::NearestBeside(int side) const {
+  std::optional<double> nearest;
+  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+    if (std::abs(sensors_[k].bearing_rad - side * std::numbers::pi / 2) > 0.2) continue;
+    if (readings_[k].distance)
+      nearest =
+          nearest ? std::min(*nearest, *readings_[k].distance) : *readings_[k].distance;
+  }
+  return nearest;
+}
+
+TopologicalCoverage::Offsets TopologicalCoverage::OffsetsFrom(const Robot& robot,
+                                                              int side) const {
+  const Pose2d at = robot.Odometry();
+  const CellIndex step = DirStep(pose_.dir);
+  const CellIndex across = DirStep(pose_.dir + (side > 0 ? 1 : 3));
+  const Point2d next = CentreOf({pose_.cell.i + step.i, pose_.cell.j + step.j}),
+                here = CentreOf(pose_.cell);
+  return {(next.x - at.x) * step.i + (next.y - at.y) * step.j,
+          (at.x - here.x) * across.i + (at.y - here.y) * across.j};
 }
 
 MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
@@ -205,10 +219,9 @@ void TopologicalCoverage::Sense(Robot& robot) {
   const Point2d centre = CentreOf(pose_.cell);
   const double ox = at.x - centre.x, oy = at.y - centre.y;
   if (ox != 0.0 || oy != 0.0) {
-    const RobotDescription& d = robot.Description();
-    for (std::size_t k = 0; k < readings_.size() && k < d.sensors.size(); ++k) {
+    for (std::size_t k = 0; k < readings_.size() && k < sensors_.size(); ++k) {
       if (!readings_[k].distance) continue;
-      const double b = at.theta + d.sensors[k].bearing_rad;
+      const double b = at.theta + sensors_[k].bearing_rad;
       readings_[k].distance =
           std::max(0.0, *readings_[k].distance + ox * std::cos(b) + oy * std::sin(b));
     }
@@ -222,11 +235,8 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
     case Act::kForward: {
       // To the centre of the next map cell as odometry sees it, so that the
       // small errors of a real robot's moves do not add up.
-      const Pose2d at = robot.Odometry();
-      const CellIndex step = DirStep(pose_.dir);
-      const Point2d t = CentreOf({pose_.cell.i + step.i, pose_.cell.j + step.j});
-      const double along = (t.x - at.x) * step.i + (t.y - at.y) * step.j;
-      outcome = robot.Forward(std::clamp(along, 0.5 * dx_, 1.5 * dx_));
+      outcome =
+          robot.Forward(std::clamp(OffsetsFrom(robot, 1).along, 0.5 * dx_, 1.5 * dx_));
       break;
     }
     case Act::kFollowWall: {
@@ -235,35 +245,26 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // the line towards the obstacle, up to 0.45 strip steps, only when the cell on
       // the other side is blocked too: elsewhere the next strip over would leave
       // uncovered what it gained.
-      const Pose2d at = robot.Odometry();
+      const Offsets o = OffsetsFrom(robot, action.side);
       const CellIndex step = DirStep(pose_.dir);
       const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
-      const CellIndex next{pose_.cell.i + step.i, pose_.cell.j + step.j};
-      const Point2d t = CentreOf(next), here = CentreOf(pose_.cell);
-      const double along = (t.x - at.x) * step.i + (t.y - at.y) * step.j;
-      const double off = (at.x - here.x) * side.i + (at.y - here.y) * side.j;
       const bool other_blocked =
-          belief_->State({next.i - side.i, next.j - side.j}) == CellState::kObstacle;
+          belief_->State({pose_.cell.i + step.i - side.i,
+                          pose_.cell.j + step.j - side.j}) == CellState::kObstacle;
       const double limit = other_blocked ? 0.45 * dx_ : 0.0;
       ++summary_.wall_follows;
-      outcome = robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
-                                 options_.wall_gap, limit - off);
+      outcome = robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.5 * dx_), action.side,
+                                 options_.wall_gap, limit - o.across);
       break;
     }
     case Act::kBandMove: {
       // Back along the strip, following the obstacle beside it past the centre line.
-      const Pose2d at = robot.Odometry();
-      const CellIndex step = DirStep(pose_.dir);
-      const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
-      const Point2d t = CentreOf({pose_.cell.i + step.i, pose_.cell.j + step.j}),
-                    here = CentreOf(pose_.cell);
-      const double along = (t.x - at.x) * step.i + (t.y - at.y) * step.j;
-      const double off = (at.x - here.x) * side.i + (at.y - here.y) * side.j;
+      const Offsets o = OffsetsFrom(robot, action.side);
       hold_column_ = pose_.cell.j;
       ++commands_;
       const MotionOutcome m =
-          robot.FollowWall(std::clamp(along, 0.5 * dx_, 1.5 * dx_), action.side,
-                           options_.wall_gap, 0.9 * dx_ - off);
+          robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.5 * dx_), action.side,
+                           options_.wall_gap, 0.9 * dx_ - o.across);
       pose_ = PoseFromOdometry(robot);
       belief_->AddVisit(pose_.cell);
       off_centre_ = true;
@@ -279,10 +280,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
     case Act::kReturnToLine: {
       // Sideways back onto the centre line: turn away from the obstacle, move by the
       // offset, turn back.
-      const Pose2d at = robot.Odometry();
-      const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
-      const Point2d here = CentreOf(pose_.cell);
-      const double off = (at.x - here.x) * side.i + (at.y - here.y) * side.j;
+      const double off = OffsetsFrom(robot, action.side).across;
       if (off > 0.02 * dx_) {
         commands_ += 3;
         const bool left = action.side > 0;
@@ -493,12 +491,7 @@ bool TopologicalCoverage::QueueBandPass() {
     if (walled < 0.6 * length) continue;
     // The band, from the side sensor facing the obstacle at this end of the strip.
     const int s = DirStep(dir + 1).j == towards ? 1 : -1;
-    std::optional<double> wall;
-    for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
-      if (std::abs(sensors_[k].bearing_rad - s * std::numbers::pi / 2) > 0.2) continue;
-      if (readings_[k].distance)
-        wall = wall ? std::min(*wall, *readings_[k].distance) : *readings_[k].distance;
-    }
+    const std::optional<double> wall = NearestBeside(s);
     if (wall && *wall - 0.5 * body_ - options_.wall_gap >= band) {
       band = *wall - 0.5 * body_ - options_.wall_gap;
       side = s;

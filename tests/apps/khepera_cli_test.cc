@@ -225,6 +225,9 @@ TEST(KheperaTrial, ABadPortIsNamed) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("/nonexistent/tty"), std::string::npos) << r.out;
   EXPECT_EQ(Topocover("khepera --port /dev/null --baud 1234").exit_code, 2);
+  const auto gap = Topocover("khepera --port /dev/null --wall-gap -3");
+  EXPECT_EQ(gap.exit_code, 2);
+  EXPECT_NE(gap.out.find("--wall-gap"), std::string::npos) << gap.out;
 }
 
 }  // namespace

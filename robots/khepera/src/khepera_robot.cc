@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 namespace topocover::khepera {
 
@@ -99,12 +101,11 @@ Result<bool> Ack(std::string_view line, char letter) {
 // How far the count pair p lies from every non-negative mix of the speed pairs a
 // and b, scaled so that against equal speeds it is |left - right| (pulses).
 double MixMismatch(Point2d p, Point2d a, Point2d b) {
-  const double na = std::hypot(a.x, a.y), nb = std::hypot(b.x, b.y);
+  double na = std::hypot(a.x, a.y), nb = std::hypot(b.x, b.y);
   if (na == 0 && nb == 0) return 0.0;
-  if (na == 0) a = b;
-  if (nb == 0) b = a;
-  const Point2d ua{a.x / std::hypot(a.x, a.y), a.y / std::hypot(a.x, a.y)},
-      ub{b.x / std::hypot(b.x, b.y), b.y / std::hypot(b.x, b.y)};
+  if (na == 0) std::tie(a, na) = std::pair{b, nb};
+  if (nb == 0) std::tie(b, nb) = std::pair{a, na};
+  const Point2d ua{a.x / na, a.y / na}, ub{b.x / nb, b.y / nb};
   auto to_ray = [&](Point2d u) {
     const double t = p.x * u.x + p.y * u.y;
     return t <= 0 ? std::hypot(p.x, p.y) : std::hypot(p.x - t * u.x, p.y - t * u.y);
@@ -120,6 +121,11 @@ double MixMismatch(Point2d p, Point2d a, Point2d b) {
     d = std::abs(p.x * ua.y - p.y * ua.x);  // opposite rays: the whole line
   }
   return std::sqrt(2.0) * d;
+}
+// The nearest multiple of 90 degrees: the start frame's quarter headings.
+double NearestQuarter(double theta) {
+  const double quarter = std::numbers::pi / 2;
+  return std::round(theta / quarter) * quarter;
 }
 }  // namespace
 
@@ -192,9 +198,7 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
   const double start_encoders = encoder_distance_mm_;
   // Following a wall: progress and the sideways offset are measured on the move's
   // start heading (a quarter of the start frame's when turns are snapped).
-  const double quarter = std::numbers::pi / 2;
-  const double heading =
-      options_.snap_turns ? std::round(start.theta / quarter) * quarter : start.theta;
+  const double heading = options_.snap_turns ? NearestQuarter(start.theta) : start.theta;
   const Point2d along{std::cos(heading), std::sin(heading)};
   const Point2d toward =
       follow ? Point2d{-follow->side * along.y, follow->side * along.x} : Point2d{};
@@ -295,8 +299,7 @@ MotionOutcome KheperaRobot::Turn(int quarter_turns) {
   const double start = pose_.theta;
   double target = start + quarter_turns * (std::numbers::pi / 2);
   if (options_.snap_turns) {
-    // The nearest multiple of 90 degrees of the start heading past this turn.
-    target = std::round(target / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
+    target = NearestQuarter(target);  // of the start frame, past this turn
   }
   if (!RotateTo(target)) {
     // The link error is what the caller sees; the stop is a best effort.

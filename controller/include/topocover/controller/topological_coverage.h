@@ -165,6 +165,16 @@ class TopologicalCoverage final : public CoveragePlanner {
 
   void Start(Robot& robot);
   void AnchorLattice(Robot& robot);
+  // The nearest of the last readings of the sensors facing `side` (+1 left, -1
+  // right of the heading), referred to the cell centre; nullopt when they saw nothing.
+  std::optional<double> NearestBeside(int side) const;
+  // Where odometry puts the robot: `along`, how far the next map cell's centre is
+  // along the heading; `across`, how far it stands off its cell's centre line
+  // towards `side` (+1 left, -1 right).
+  struct Offsets {
+    double along = 0.0, across = 0.0;
+  };
+  Offsets OffsetsFrom(const Robot& robot, int side) const;
   PlannerStatus Execute(Robot& robot, const Action& action);
   void Sense(Robot& robot);
   MapPose PoseFromOdometry(const Robot& robot) const;
