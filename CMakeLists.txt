@@ -32,6 +32,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(pugixml REQUIRED)
+# FFmpeg's libraries (the ones OpenCV's video I/O is built on), for reading video
+# frames as luma without a colour conversion.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 
 # Where the project's datasets live, compiled into tests and tools that need them.
 set(TOPOCOVER_DATASETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/datasets)

@@ -4,6 +4,8 @@ topocover_add_library(topocover_vision SOURCES
   src/tracker.cc
   src/renderer.cc
   src/track_video.cc
+  src/video_reader.cc
 )
 target_link_libraries(topocover_vision
-  PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS})
+  PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS}
+  PRIVATE PkgConfig::LIBAV)

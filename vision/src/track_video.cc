@@ -1,5 +1,7 @@
 #include "topocover/vision/track_video.h"
 
+#include "topocover/vision/video_reader.h"
+
 #include <glob.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,7 +16,7 @@
 namespace topocover {
 namespace {
 
-// Frames from a video file or an image sequence.
+// Frames, as 8-bit grey, from a video file or an image sequence.
 class FrameSource {
  public:
   static Result<FrameSource> Open(const std::string& path, double sequence_fps) {
@@ -31,59 +33,38 @@ class FrameSource {
       s.total_ = static_cast<long long>(s.files_.size());
       return s;
     }
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      return Error{"no such video file", path};
-    try {
-      s.capture_.open(path, cv::CAP_FFMPEG);
-    } catch (const cv::Exception& e) {
-      return Error{std::string("cannot open the video: ") + e.what(), path};
-    }
-    if (!s.capture_.isOpened())
-      return Error{"cannot open the video (not a format FFmpeg reads)", path};
-    s.fps_ = s.capture_.get(cv::CAP_PROP_FPS);
+    Result<VideoReader> video = VideoReader::Open(path);
+    if (!video) return video.error();
+    s.fps_ = video->fps();
     if (!(s.fps_ > 0 && s.fps_ < 10000)) s.fps_ = sequence_fps;
-    s.total_ = static_cast<long long>(s.capture_.get(cv::CAP_PROP_FRAME_COUNT));
+    s.total_ = video->frame_count();
+    s.video_.emplace(std::move(*video));
     return s;
   }
+  // The next frame (valid until the next call).
   bool Read(cv::Mat* frame) {
-    if (!files_.empty()) {
-      if (next_ >= files_.size()) return false;
-      *frame = cv::imread(files_[next_++], cv::IMREAD_COLOR);
-      return !frame->empty();
-    }
-    try {
-      return capture_.read(*frame) && !frame->empty();
-    } catch (const cv::Exception&) {
-      return false;
-    }
+    if (video_) return video_->Read(frame);
+    if (next_ >= files_.size()) return false;
+    *frame = cv::imread(files_[next_++], cv::IMREAD_GRAYSCALE);
+    return !frame->empty();
   }
   double fps() const { return fps_; }
   // The time of the frame last read, from the container when it says, else from
   // the frame rate.
   double TimeOf(long long index) const {
-    if (files_.empty()) {
-      const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
-      if (ms > 0 || (index == 0 && ms == 0)) return ms / 1000.0;
-    }
-    return index / fps_;
+    return video_ ? video_->time_s() : index / fps_;
   }
   long long total() const { return total_ > 0 ? total_ : 0; }
+  // Why the video stopped early, if it did.
+  std::string damage() const { return video_ ? video_->damage() : std::string(); }
 
  private:
   std::vector<std::string> files_;
   std::size_t next_ = 0;
-  cv::VideoCapture capture_;
+  std::optional<VideoReader> video_;
   double fps_ = 0;
   long long total_ = 0;
 };
-
-cv::Mat Grey(const cv::Mat& frame) {
-  if (frame.channels() == 1) return frame;
-  cv::Mat g;
-  cv::cvtColor(frame, g, cv::COLOR_BGR2GRAY);
-  return g;
-}
 
 // One frame of the overlay video: the detection drawn over the frame.
 void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
@@ -172,11 +153,11 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   } else {
     const long long total = first->total();
     const long long step = std::max<long long>(1, total / o.background_samples);
-    std::vector<cv::Mat> samples{Grey(frame).clone()};
+    std::vector<cv::Mat> samples{frame.clone()};
     long long index = 1;
     while (static_cast<int>(samples.size()) < o.background_samples &&
            first->Read(&frame)) {
-      if (index++ % step == 0) samples.push_back(Grey(frame).clone());
+      if (index++ % step == 0) samples.push_back(frame.clone());
     }
     background = MedianBackground(samples);
   }
@@ -244,7 +225,11 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.frames = static_cast<long long>(r.points.size());
   r.processing_fps = seconds > 0 ? r.frames / seconds : 0.0;
-  if (source->total() > 0 && r.frames + 1 < source->total()) {
+  if (!source->damage().empty()) {
+    r.damage = "the video ended at frame " + std::to_string(r.frames) +
+               (source->total() > 0 ? " of " + std::to_string(source->total()) : "") +
+               " (" + source->damage() + "); the path up to there is kept";
+  } else if (source->total() > 0 && r.frames + 1 < source->total()) {
     r.damage = "the video ended at frame " + std::to_string(r.frames) + " of " +
                std::to_string(source->total()) +
                " (truncated or damaged); the path up to there is kept";
