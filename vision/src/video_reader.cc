@@ -218,6 +218,7 @@ bool VideoReader::Read(cv::Mat* grey) {
   const int dst_stride[] = {static_cast<int>(s.converted.step)};
   sws_scale(s.sws, f.data, f.linesize, 0, f.height, dst, dst_stride);
   *grey = s.converted;
+  return true;
 }
 
 double VideoReader::time_s() const { return s_->time_s; }
