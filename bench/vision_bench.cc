@@ -7,6 +7,7 @@
 // Run: build/bench/bench_vision
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
+#include "topocover/vision/video_reader.h"
 
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
@@ -42,7 +43,7 @@ struct Fixture {
   std::string background;           // the median background as a file
   FloorCalibration floor;
   double radius_px = 0;
-  std::vector<cv::Mat> frames;  // the first frames, decoded, for detector-only runs
+  std::vector<cv::Mat> frames;  // the first frames, decoded, grey, for detector-only runs
 };
 
 const Fixture& Video() {
@@ -86,11 +87,10 @@ const Fixture& Video() {
       }
       for (int c = 1; c < kCodecCount; ++c)
         if (writers[c].isOpened()) writers[c].write(frame);
-      if (k % 20 == 0) {
-        cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-        samples.push_back(grey.clone());
-      }
-      if (x.frames.size() < 100) x.frames.push_back(frame.clone());
+      cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+      if (k % 20 == 0) samples.push_back(grey.clone());
+      // Grey, as the pipeline gives the detectors.
+      if (x.frames.size() < 100) x.frames.push_back(grey.clone());
     }
     // The background as a file, so each timing is one decoding pass, like decode
     // only.
@@ -109,7 +109,22 @@ bool Skip(benchmark::State& state, const Fixture& f) {
   return true;
 }
 
+// Decode only, as the tracking pipeline reads (luma through libavcodec).
 void BM_DecodeOnly(benchmark::State& state) {
+  const Fixture& f = Video();
+  if (Skip(state, f)) return;
+  long long n = 0;
+  for (auto _ : state) {
+    Result<VideoReader> reader = VideoReader::Open(f.videos[state.range(0)]);
+    cv::Mat frame;
+    while (reader->Read(&frame)) ++n;
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
+}
+// Decode only, as OpenCV reads (colour frames from cv::VideoCapture), for
+// reference.
+void BM_DecodeOnlyOpenCvCapture(benchmark::State& state) {
   const Fixture& f = Video();
   if (Skip(state, f)) return;
   long long n = 0;
@@ -148,6 +163,10 @@ void Codecs(benchmark::internal::Benchmark* b) {
 }
 // Wall time: FFmpeg decodes some codecs on several threads.
 BENCHMARK(BM_DecodeOnly)->Apply(Codecs)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DecodeOnlyOpenCvCapture)
+    ->Apply(Codecs)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_TrackTopocover)->Apply(Codecs)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackOpenCvHoughCircles)
     ->Apply(Codecs)

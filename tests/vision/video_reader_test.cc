@@ -48,6 +48,7 @@ Written Write(const std::string& name, int fourcc) {
 struct Codec {
   const char* file;
   int fourcc;
+  LumaRange range;  // what FFmpeg's encoder writes from OpenCV's colour frames
 };
 
 struct Errors {
@@ -76,11 +77,17 @@ TEST_P(VideoReaderCodecs, FramesEqualOpenCvsDecodeTurnedGrey) {
   EXPECT_EQ(reader->frame_count(), v.frames);
   cv::VideoCapture cap(v.path, cv::CAP_FFMPEG);
   ASSERT_TRUE(cap.isOpened());
-  cv::Mat colour, opencv_grey, grey, source_grey;
+  cv::Mat colour, opencv_grey, luma, grey, source_grey;
   int n = 0;
-  while (reader->Read(&grey)) {
+  while (reader->Read(&luma)) {
     ASSERT_TRUE(cap.read(colour)) << "frame " << n;
-    ASSERT_EQ(grey.type(), CV_8UC1);
+    ASSERT_EQ(luma.type(), CV_8UC1);
+    ASSERT_EQ(luma.size(), cv::Size(320, 240));
+    EXPECT_EQ(reader->range(), GetParam().range) << "frame " << n;
+    if (reader->range() == LumaRange::kLimited)
+      StretchToFullRange(luma, &grey);
+    else
+      grey = luma;
     cv::cvtColor(colour, opencv_grey, cv::COLOR_BGR2GRAY);
     cv::cvtColor(Pattern(n), source_grey, cv::COLOR_BGR2GRAY);
     // Against the grey of what was encoded: no bias beyond rounding, and no worse
@@ -103,13 +110,18 @@ TEST_P(VideoReaderCodecs, FramesEqualOpenCvsDecodeTurnedGrey) {
 INSTANTIATE_TEST_SUITE_P(
     CamerasAndCaptureCards, VideoReaderCodecs,
     ::testing::Values(
-        Codec{"topocover_vr_mjpg.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')},
-        Codec{"topocover_vr_fmp4.avi", cv::VideoWriter::fourcc('F', 'M', 'P', '4')},
-        Codec{"topocover_vr_h264.mkv", cv::VideoWriter::fourcc('H', '2', '6', '4')},
-        Codec{"topocover_vr_i420.avi", cv::VideoWriter::fourcc('I', '4', '2', '0')},
-        Codec{"topocover_vr_png.avi", cv::VideoWriter::fourcc('M', 'P', 'N', 'G')}),
-    [](const ::testing::TestParamInfo<Codec>& info) {
-      std::string name = info.param.file + std::string("topocover_vr_").size();
+        Codec{"topocover_vr_mjpg.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+              LumaRange::kFull},
+        Codec{"topocover_vr_fmp4.avi", cv::VideoWriter::fourcc('F', 'M', 'P', '4'),
+              LumaRange::kLimited},
+        Codec{"topocover_vr_h264.mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'),
+              LumaRange::kLimited},
+        Codec{"topocover_vr_i420.avi", cv::VideoWriter::fourcc('I', '4', '2', '0'),
+              LumaRange::kLimited},
+        Codec{"topocover_vr_png.avi", cv::VideoWriter::fourcc('M', 'P', 'N', 'G'),
+              LumaRange::kFull}),
+    [](const ::testing::TestParamInfo<Codec>& param) {
+      std::string name = param.param.file + std::string("topocover_vr_").size();
       return name.substr(0, name.find('.'));
     });
 

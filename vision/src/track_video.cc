@@ -41,12 +41,22 @@ class FrameSource {
     s.video_.emplace(std::move(*video));
     return s;
   }
-  // The next frame (valid until the next call).
+  // The next frame (valid until the next call), grey in range().
   bool Read(cv::Mat* frame) {
     if (video_) return video_->Read(frame);
     if (next_ >= files_.size()) return false;
     *frame = cv::imread(files_[next_++], cv::IMREAD_GRAYSCALE);
     return !frame->empty();
+  }
+  LumaRange range() const { return video_ ? video_->range() : LumaRange::kFull; }
+  // The frame last read in full range (a copy).
+  cv::Mat FullRange(const cv::Mat& frame) const {
+    cv::Mat full;
+    if (range() == LumaRange::kLimited)
+      StretchToFullRange(frame, &full);
+    else
+      full = frame.clone();
+    return full;
   }
   double fps() const { return fps_; }
   // The time of the frame last read, from the container when it says, else from
@@ -153,11 +163,11 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   } else {
     const long long total = first->total();
     const long long step = std::max<long long>(1, total / o.background_samples);
-    std::vector<cv::Mat> samples{frame.clone()};
+    std::vector<cv::Mat> samples{first->FullRange(frame)};
     long long index = 1;
     while (static_cast<int>(samples.size()) < o.background_samples &&
            first->Read(&frame)) {
-      if (index++ % step == 0) samples.push_back(frame.clone());
+      if (index++ % step == 0) samples.push_back(first->FullRange(frame));
     }
     background = MedianBackground(samples);
   }
@@ -200,12 +210,13 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     const double t = source->TimeOf(k);
     TrackPoint p;
     if (o.detector == Detector::kTopocover) {
-      p = tracker.Process(frame, k, t);
+      p = tracker.Process(frame, k, t, source->range());
     } else {
       p.frame = k;
       p.t_s = t;
       p.u_px = p.v_px = std::nan("");
-      if (const std::optional<Point2d> c = HoughCirclesBaseline(frame, radius)) {
+      if (const std::optional<Point2d> c =
+              HoughCirclesBaseline(frame, radius, source->range())) {
         p.u_px = c->x;
         p.v_px = c->y;
         p.confidence = 1.0;
@@ -214,7 +225,8 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       }
     }
     r.points.push_back(p);
-    if (overlay.isOpened()) DrawOverlayFrame(frame, p, radius, floor, &overlay);
+    if (overlay.isOpened())
+      DrawOverlayFrame(source->FullRange(frame), p, radius, floor, &overlay);
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
       o.progress(k + 1, source->total(), std::chrono::duration<double>(now - t0).count());

@@ -85,10 +85,13 @@ double ImageRadius(const FloorCalibration& floor, const Point2d& c, double diame
   return sum / n;
 }
 
-std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_px) {
+std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_px,
+                                            LumaRange range) {
   cv::Mat grey, blurred;
   if (frame.channels() == 3)
     cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+  else if (range == LumaRange::kLimited)
+    StretchToFullRange(frame, &grey);
   else
     grey = frame;
   cv::GaussianBlur(grey, blurred, cv::Size(7, 7), 1.5);
@@ -172,7 +175,8 @@ double Tracker::RadiusAt(const std::optional<Point2d>& pixel) {
   return cached;
 }
 
-TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
+TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
+                            LumaRange range) {
   TrackPoint p;
   p.frame = index;
   p.t_s = t_s;
@@ -225,6 +229,8 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s) {
   }
   if (frame.channels() == 3) {
     cv::cvtColor(frame(roi), grey_, cv::COLOR_BGR2GRAY);
+  } else if (range == LumaRange::kLimited) {
+    StretchToFullRange(frame(roi), &grey_);
   } else {
     grey_ = frame(roi);
   }

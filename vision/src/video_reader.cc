@@ -55,6 +55,11 @@ bool HasLumaPlane(AVPixelFormat format) {
 
 }  // namespace
 
+void StretchToFullRange(const cv::Mat& limited, cv::Mat* full) {
+  // convertTo is vectorised and rounds and saturates as asked.
+  limited.convertTo(*full, CV_8U, 255.0 / 219.0, -16.0 * 255.0 / 219.0);
+}
+
 struct VideoReader::State {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
@@ -72,8 +77,8 @@ struct VideoReader::State {
   bool draining = false;  // the demuxer is done; the decoder gives what it holds
   int bad_packets = 0;    // consecutive packets the decoder refused
   std::string damage;
-  cv::Mat converted;  // limited-range luma stretched, or swscale's grey
-  cv::Mat stretch;    // the 256-entry table from limited to full range
+  LumaRange range = LumaRange::kFull;  // of the frame last read
+  cv::Mat converted;                   // swscale's grey
 
   ~State() {
     sws_freeContext(sws);
@@ -134,13 +139,10 @@ Result<VideoReader> VideoReader::Open(const std::string& path) {
       seconds = static_cast<double>(s->format->duration) / AV_TIME_BASE;
     s->frame_count = static_cast<long long>(std::floor(seconds * s->fps + 0.5));
   }
-  s->stretch.create(1, 256, CV_8U);
-  for (int y = 0; y < 256; ++y)
-    s->stretch.at<uchar>(y) = cv::saturate_cast<uchar>((y - 16) * 255.0 / 219.0);
   return VideoReader(std::move(s));
 }
 
-bool VideoReader::Read(cv::Mat* grey) {
+bool VideoReader::Read(cv::Mat* luma) {
   State& s = *s_;
   for (;;) {
     const int got = avcodec_receive_frame(s.codec, s.frame);
@@ -183,14 +185,9 @@ bool VideoReader::Read(cv::Mat* grey) {
                                    : 0.0;
   const auto format = static_cast<AVPixelFormat>(f.format);
   if (HasLumaPlane(format)) {
-    const cv::Mat y(f.height, f.width, CV_8UC1, f.data[0],
+    *luma = cv::Mat(f.height, f.width, CV_8UC1, f.data[0],
                     static_cast<std::size_t>(f.linesize[0]));
-    if (IsFullRange(f)) {
-      *grey = y;
-    } else {
-      cv::LUT(y, s.stretch, s.converted);
-      *grey = s.converted;
-    }
+    s.range = IsFullRange(f) ? LumaRange::kFull : LumaRange::kLimited;
     return true;
   }
   if (!s.sws || s.sws_format != f.format) {
@@ -217,10 +214,12 @@ bool VideoReader::Read(cv::Mat* grey) {
   uint8_t* dst[] = {s.converted.data};
   const int dst_stride[] = {static_cast<int>(s.converted.step)};
   sws_scale(s.sws, f.data, f.linesize, 0, f.height, dst, dst_stride);
-  *grey = s.converted;
+  *luma = s.converted;
+  s.range = LumaRange::kFull;
   return true;
 }
 
+LumaRange VideoReader::range() const { return s_->range; }
 double VideoReader::time_s() const { return s_->time_s; }
 double VideoReader::fps() const { return s_->fps; }
 long long VideoReader::frame_count() const { return s_->frame_count; }

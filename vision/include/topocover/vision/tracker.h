@@ -8,6 +8,7 @@
 #include "topocover/calibration/floor.h"
 #include "topocover/core/error.h"
 #include "topocover/vision/circle_hough.h"
+#include "topocover/vision/video_reader.h"
 
 #include <optional>
 #include <string>
@@ -68,7 +69,10 @@ class Tracker {
   Tracker(const TrackerOptions& options, cv::Mat background,
           const FloorCalibration* floor);
 
-  TrackPoint Process(const cv::Mat& frame, long long index, double t_s);
+  // One frame: BGR, or grey in `range` (limited-range luma is stretched, only
+  // where the tracker looks).
+  TrackPoint Process(const cv::Mat& frame, long long index, double t_s,
+                     LumaRange range = LumaRange::kFull);
 
  private:
   double RadiusAt(const std::optional<Point2d>& pixel);
@@ -88,10 +92,11 @@ class Tracker {
 // background inside and not outside (used to reject round-looking edge patterns).
 bool IsForegroundDisc(const cv::Mat& foreground, const CircleDetection& detection);
 
-// The OpenCV baseline on one frame (BGR or grey): cv::HoughCircles (gradient
-// method) on the whole frame after a 7 x 7 Gaussian blur, for radii within 20% of
-// `radius_px`; the strongest circle's centre, or nullopt.
-std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_px);
+// The OpenCV baseline on one frame (BGR, or grey in `range`): cv::HoughCircles
+// (gradient method) on the whole frame after a 7 x 7 Gaussian blur, for radii
+// within 20% of `radius_px`; the strongest circle's centre, or nullopt.
+std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_px,
+                                            LumaRange range = LumaRange::kFull);
 
 // The median of sampled frames (8-bit grey), per pixel.
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);

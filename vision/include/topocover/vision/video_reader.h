@@ -1,10 +1,12 @@
-// Reads a video file's frames as 8-bit grey (luma), straight from the decoder's
-// luma plane through libavcodec: the tracker needs brightness only, so the colour
+// Reads a video file's frames as 8-bit luma, straight from the decoder's luma
+// plane through libavcodec: the tracker needs brightness only, so the colour
 // conversion that cv::VideoCapture does on every frame (YUV to BGR, then BGR back
-// to grey) is skipped. Limited-range ("TV", 16 to 235) luma is stretched to full
-// range, so the frames equal cv::cvtColor(BGR2GRAY) of the colour frames to within
-// rounding and match a background image taken from the same camera. Pixel formats
-// without a luma plane (RGB, palettes, packed YUV) go through swscale to grey.
+// to grey) is skipped. Most cameras' video is limited-range ("TV", luma 16 to 235):
+// the reader says so per frame and leaves the stretch to full range to the reader's
+// user, who may need only a part of the frame (StretchToFullRange); stretched, the
+// frames equal the grey of what was encoded to within rounding, and so match a
+// background image taken from the same camera. Pixel formats without a luma plane
+// (RGB, palettes, packed YUV) go through swscale to full-range grey.
 // Streaming: one decoded frame is kept at a time.
 #pragma once
 
@@ -17,6 +19,13 @@
 
 namespace topocover {
 
+// The range of 8-bit luma: full (0 to 255, as images and MJPEG) or limited (16 to
+// 235, as most video).
+enum class LumaRange { kFull, kLimited };
+
+// Limited-range luma to full range (y - 16) * 255 / 219, rounded and saturated.
+void StretchToFullRange(const cv::Mat& limited, cv::Mat* full);
+
 class VideoReader {
  public:
   // Any file FFmpeg demuxes and decodes (its best video stream).
@@ -26,9 +35,12 @@ class VideoReader {
   VideoReader& operator=(VideoReader&&) noexcept;
   ~VideoReader();
 
-  // The next frame as CV_8UC1 (valid until the next call); false at the end of the
-  // stream or when the file cannot be read further (then `damage()` says why).
-  bool Read(cv::Mat* grey);
+  // The next frame's luma as CV_8UC1 (valid until the next call), in range(); false
+  // at the end of the stream or when the file cannot be read further (then
+  // `damage()` says why).
+  bool Read(cv::Mat* luma);
+  // The range of the frame last read.
+  LumaRange range() const;
   // Seconds from the stream's start of the frame last read (its presentation time),
   // or the frame's index over the frame rate when the container has no time.
   double time_s() const;
