@@ -15,50 +15,66 @@ struct Edge {
   double gx, gy;  // unit gradient
 };
 
+// Buffers kept from call to call (per thread): a tracker calls the detector on
+// windows of about the same size every frame, and fresh allocations of these sizes
+// cost page faults each time.
+struct Scratch {
+  cv::Mat gx, gy, fx, fy, mag;  // grown as needed, used through views
+  std::vector<float> acc;       // the accumulator, continuous
+  std::vector<Edge> edges;
+  std::vector<int> voted;
+  std::vector<std::uint8_t> seen;
+};
+Scratch& ThreadScratch() {
+  thread_local Scratch s;
+  return s;
+}
+// A rows x cols view of `buffer` of `type`, growing the buffer when it is smaller;
+// OpenCV functions writing to a view of the right size and type write in place.
+cv::Mat View(cv::Mat& buffer, int rows, int cols, int type) {
+  if (buffer.type() != type || buffer.rows < rows || buffer.cols < cols) {
+    buffer.create(std::max(rows, buffer.type() == type ? buffer.rows : 0),
+                  std::max(cols, buffer.type() == type ? buffer.cols : 0), type);
+  }
+  return buffer(cv::Rect(0, 0, cols, rows));
+}
+
 // Edge points of the gradients (Sobel 3 x 3, 16-bit) within `roi`: local maxima of
 // the gradient magnitude along the gradient direction, located to sub-pixel by a
 // parabola through three samples. `threshold` is on the Sobel magnitude.
-std::vector<Edge> Edges(const cv::Mat& gx, const cv::Mat& gy, cv::Rect roi,
-                        double threshold) {
-  // The squared magnitude in integers, one pass the compiler vectorises; square
-  // roots only where a pixel passes the threshold and for the samples around it.
-  // Each row's largest value too, so rows without an edge are skipped.
-  cv::Mat mag2(gx.size(), CV_32S);
-  std::vector<int> row_max(static_cast<std::size_t>(gx.rows));
-  const int cols = gx.cols;  // a local, so the stores below cannot alias it
-  for (int y = 0; y < gx.rows; ++y) {
-    const short* __restrict dx = gx.ptr<short>(y);
-    const short* __restrict dy = gy.ptr<short>(y);
-    int* __restrict m = mag2.ptr<int>(y);
-    int top = 0;
-    for (int x = 0; x < cols; ++x) {
-      m[x] = dx[x] * dx[x] + dy[x] * dy[x];
-      top = std::max(top, m[x]);
-    }
-    row_max[static_cast<std::size_t>(y)] = top;
-  }
-  std::vector<Edge> edges;
+void Edges(const cv::Mat& gx, const cv::Mat& gy, cv::Rect roi, double threshold,
+           Scratch* scratch) {
+  // The magnitude through OpenCV's vectorised kernels (dispatched to the CPU's
+  // widest instructions at run time).
+  cv::Mat fx = View(scratch->fx, gx.rows, gx.cols, CV_32F),
+          fy = View(scratch->fy, gx.rows, gx.cols, CV_32F),
+          mag = View(scratch->mag, gx.rows, gx.cols, CV_32F);
+  gx.convertTo(fx, CV_32F);
+  gy.convertTo(fy, CV_32F);
+  cv::magnitude(fx, fy, mag);
+  std::vector<Edge>& edges = scratch->edges;
+  edges.clear();
+  // Bilinear, at x, y >= 0 (candidates are at least a pixel inside and step a
+  // pixel at most), where truncation is floor.
   auto sample = [&](double x, double y) {
-    const int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
-    if (xi < 0 || yi < 0 || xi + 1 >= mag2.cols || yi + 1 >= mag2.rows) return 0.0;
+    const int xi = static_cast<int>(x), yi = static_cast<int>(y);
+    if (x < 0 || y < 0 || xi + 1 >= mag.cols || yi + 1 >= mag.rows) return 0.0;
     const double ax = x - xi, ay = y - yi;
-    const int* r0 = mag2.ptr<int>(yi);
-    const int* r1 = mag2.ptr<int>(yi + 1);
-    return (1 - ay) * ((1 - ax) * std::sqrt(r0[xi]) + ax * std::sqrt(r0[xi + 1])) +
-           ay * ((1 - ax) * std::sqrt(r1[xi]) + ax * std::sqrt(r1[xi + 1]));
+    const float* r0 = mag.ptr<float>(yi);
+    const float* r1 = mag.ptr<float>(yi + 1);
+    return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
+           ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
   };
-  const double t = std::max(0.0, threshold);
-  const int t2 = static_cast<int>(std::ceil(t * t));
-  for (int y = std::max(roi.y, 1); y < std::min(roi.y + roi.height, mag2.rows - 1); ++y) {
-    if (row_max[static_cast<std::size_t>(y)] < t2) continue;
-    const int* m = mag2.ptr<int>(y);
+  const float t = static_cast<float>(std::max(0.0, threshold));
+  for (int y = std::max(roi.y, 1); y < std::min(roi.y + roi.height, mag.rows - 1); ++y) {
+    const float* m = mag.ptr<float>(y);
     const short* dx = gx.ptr<short>(y);
     const short* dy = gy.ptr<short>(y);
-    const int x1 = std::min(roi.x + roi.width, mag2.cols - 1);
+    const int x1 = std::min(roi.x + roi.width, mag.cols - 1);
     for (int x = std::max(roi.x, 1); x < x1; ++x) {
-      if (m[x] < t2 || m[x] == 0) continue;
-      const double g = std::sqrt(m[x]);
-      const double ux = dx[x] / g, uy = dy[x] / g;
+      if (m[x] < t || m[x] == 0) continue;
+      const double g = m[x], inv = 1.0 / g;
+      const double ux = dx[x] * inv, uy = dy[x] * inv;
       const double before = sample(x - ux, y - uy), after = sample(x + ux, y + uy);
       if (g < before || g <= after) continue;  // not the ridge
       const double denom = before - 2.0 * g + after;
@@ -66,13 +82,13 @@ std::vector<Edge> Edges(const cv::Mat& gx, const cv::Mat& gy, cv::Rect roi,
       edges.push_back({x + offset * ux, y + offset * uy, ux, uy});
     }
   }
-  return edges;
 }
 
 // The accumulator's peak after smoothing with a 5 x 5 Gaussian (sigma 1 cell),
 // evaluated only at and around the cells with at least a quarter of the largest
 // count (elsewhere the smoothed value cannot be the largest); nullopt without votes.
-std::optional<cv::Point> SmoothedPeak(const cv::Mat& acc, const std::vector<int>& voted) {
+std::optional<cv::Point> SmoothedPeak(const cv::Mat& acc, const std::vector<int>& voted,
+                                      std::vector<std::uint8_t>* seen_buffer) {
   float top = 0;
   for (int i : voted) top = std::max(top, acc.ptr<float>()[i]);
   if (top <= 0) return std::nullopt;
@@ -91,7 +107,8 @@ std::optional<cv::Point> SmoothedPeak(const cv::Mat& acc, const std::vector<int>
   };
   float best = -1;
   cv::Point peak;
-  std::vector<std::uint8_t> seen(acc.total(), 0);  // `voted` repeats cells
+  std::vector<std::uint8_t>& seen = *seen_buffer;  // `voted` repeats cells
+  seen.assign(acc.total(), 0);
   for (int i : voted) {
     if (seen[i] || acc.ptr<float>()[i] < 0.25f * top) continue;
     seen[i] = 1;
@@ -140,19 +157,23 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   const cv::Rect area = cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad,
                                  window.height + 2 * pad) &
                         full;
-  cv::Mat gx, gy;
+  Scratch& scratch = ThreadScratch();
+  cv::Mat gx = View(scratch.gx, area.height, area.width, CV_16S),
+          gy = View(scratch.gy, area.height, area.width, CV_16S);
   cv::spatialGradient(image(area), gx, gy, 3);
   // Sobel 3 x 3 has gain 8 over a unit step: the threshold in grey levels is scaled
   // up rather than the gradients down (edge positions and directions do not change).
-  const std::vector<Edge> edges =
-      Edges(gx, gy, cv::Rect(0, 0, area.width, area.height), 8.0 * o.edge_threshold);
+  Edges(gx, gy, cv::Rect(0, 0, area.width, area.height), 8.0 * o.edge_threshold,
+        &scratch);
+  const std::vector<Edge>& edges = scratch.edges;
   if (edges.empty()) return std::nullopt;
 
   // Votes, both ways along the gradient (the robot may be darker or lighter than the
   // floor), for radii across the tolerance; the accumulator is the window.
-  cv::Mat acc = cv::Mat::zeros(window.height, window.width, CV_32F);
-  std::vector<int> voted;  // indices of the cells voted for (with repeats)
-  voted.reserve(edges.size() * 8);
+  scratch.acc.assign(static_cast<std::size_t>(window.area()), 0.0f);
+  cv::Mat acc(window.height, window.width, CV_32F, scratch.acc.data());
+  std::vector<int>& voted = scratch.voted;  // cells voted for (with repeats)
+  voted.clear();
   const double wx = window.x - area.x, wy = window.y - area.y;
   const int steps = std::max(1, static_cast<int>(std::ceil(2 * o.radius_tolerance_px)));
   float* cells = acc.ptr<float>();
@@ -172,7 +193,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
       }
     }
   }
-  const std::optional<cv::Point> found = SmoothedPeak(acc, voted);
+  const std::optional<cv::Point> found = SmoothedPeak(acc, voted, &scratch.seen);
   if (!found) return std::nullopt;
   const cv::Point peak = *found;
 
