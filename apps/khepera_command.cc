@@ -46,6 +46,7 @@ struct KheperaArgs {
   int forward_speed = 5;
   long long max_steps = 20000;
   bool approach = true;
+  double approach_gap_mm = 2;
   bool follow_walls = true;
   double wall_gap_mm = 8;
   std::string out_dir;
@@ -195,6 +196,7 @@ int RunKhepera(const KheperaArgs& a) {
   co.range_tolerance = a.range_tolerance_mm;
   co.continue_after_bump = true;
   co.approach_obstacles = a.approach;
+  co.approach_gap = a.approach_gap_mm;
   co.follow_side_walls = a.follow_walls;
   co.wall_gap = a.wall_gap_mm;
   if (!co.IsValid(&why)) return fail(kExitBadInput, why);
@@ -409,6 +411,11 @@ Runner AddKheperaCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--approach", a->approach,
                   "Creep up to obstacles seen ahead at strip ends (true/false)")
+      ->capture_default_str();
+  cmd->add_option("--approach-gap", a->approach_gap_mm,
+                  "Gap left to a wall crept up to, mm (0 to 20; under about 7 mm by "
+                  "odometry from a reading where the sensors still resolve distance)")
+      ->check(CLI::Range(0, 20))
       ->capture_default_str();
   cmd->add_option("--follow-walls", a->follow_walls,
                   "Follow obstacles beside a strip with the side sensors, up to "

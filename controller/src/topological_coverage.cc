@@ -147,11 +147,25 @@ void TopologicalCoverage::Start(Robot& robot) {
     belief_ = std::make_unique<FreeSpaceBelief>(d, b);
   }
   default_sweep_ = options_.sweep_right ? -1 : 1;
-  if (options_.follow_side_walls) AnchorLattice(robot);
+  const bool anchored = options_.follow_side_walls && AnchorLattice(robot);
   pose_ = PoseFromOdometry(robot);
   belief_->AssumeSafe(pose_.cell);
   belief_->AddVisit(pose_.cell);
   Sense(robot);
+  // The start's own strip: first sideways onto the line the lattice was laid on
+  // (towards the wall beside the start), then, with a wall behind the start, the
+  // floor between it and the start cell (the strip runs ahead from the start and
+  // never comes back to it).
+  if (anchored)
+    queue_.push_back({Act::kReturnToLine, ControllerBehaviour::kForward, default_sweep_});
+  if (options_.approach_obstacles) {
+    const CellIndex step = DirStep(pose_.dir);
+    if (belief_->State({pose_.cell.i - step.i, pose_.cell.j - step.j}) ==
+        CellState::kObstacle) {
+      for (Act a : {Act::kLeft, Act::kLeft, Act::kApproach, Act::kRight, Act::kRight})
+        queue_.push_back({a, ControllerBehaviour::kForward});
+    }
+  }
   last_node_ = NodeAtOrNew(pose_.cell, NodeKind::kJoint);
   cell_ = CellRecord{summary_.cells++};
   SetState(ControllerState::kBoundary, ControllerBehaviour::kForward, "start");
@@ -159,7 +173,7 @@ void TopologicalCoverage::Start(Robot& robot) {
   pending_enter_ = true;
 }
 
-void TopologicalCoverage::AnchorLattice(Robot& robot) {
+bool TopologicalCoverage::AnchorLattice(Robot& robot) {
   // A wall beside the start, on the side the sweep leaves behind: the strips are
   // laid so that the first one runs `wall_gap` from it (shifted by at most 0.45
   // strip steps, so the robot starts in the cell it stands in). The strips are
@@ -167,15 +181,15 @@ void TopologicalCoverage::AnchorLattice(Robot& robot) {
   const int behind = -default_sweep_;  // +1: the left of the start heading
   robot.Sense(&readings_);
   const std::optional<double> wall = NearestBeside(behind);
-  if (!wall) return;
+  if (!wall) return false;
   const double shift = std::min(*wall - 0.5 * body_ - options_.wall_gap, 0.45 * dx_);
-  if (shift > 0.02 * dx_) {
-    const Pose2d at = robot.Odometry();
-    origin_ = {at.x - behind * shift * std::sin(at.theta),
-               at.y + behind * shift * std::cos(at.theta)};
-    origin_.x = std::remainder(origin_.x, dx_);
-    origin_.y = std::remainder(origin_.y, dx_);
-  }
+  if (!(shift > 0.02 * dx_)) return false;
+  const Pose2d at = robot.Odometry();
+  origin_ = {at.x - behind * shift * std::sin(at.theta),
+             at.y + behind * shift * std::cos(at.theta)};
+  origin_.x = std::remainder(origin_.x, dx_);
+  origin_.y = std::remainder(origin_.y, dx_);
+  return true;
 }
 
 std::optional<double> TopologicalCoverage::NearestBeside(int side) const {
@@ -319,7 +333,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       ++commands_;
       if (go > 0.02 * dx_) {
         ++summary_.approaches;
-        robot.Forward(go);  // a contact stop ends it early: what it is for
+        robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
         off_centre_ = true;
       }
       return PlannerStatus::kRunning;

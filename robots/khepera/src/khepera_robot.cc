@@ -19,7 +19,8 @@ bool KheperaRobotOptions::IsValid(std::string* error) const {
       max_encoder_jump < 1 || !(motion_timeout_s > 0) || !(follow_lateral_gain >= 0) ||
       !(follow_max_angle_deg >= 0 && follow_max_angle_deg <= 60) ||
       !(follow_heading_gain >= 0) || follow_max_delta < 0 ||
-      follow_max_delta >= forward_speed || !(follow_settle_mm >= 0)) {
+      follow_max_delta >= forward_speed || !(follow_settle_mm >= 0) ||
+      !(close_in_measure_mm > 0) || close_in_reads < 1 || !(close_in_agree_mm >= 0)) {
     if (error) *error = "Khepera robot options out of range";
     return false;
   }
@@ -190,7 +191,47 @@ MotionOutcome KheperaRobot::FollowWall(double distance_mm, int side, double gap_
   return Drive(distance_mm, &f);
 }
 
-MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
+MotionOutcome KheperaRobot::CloseIn(double distance_mm, double gap_mm) {
+  MotionOutcome out;
+  if (!(distance_mm > 0) || Cancelled()) return out;
+  // The surface is about distance + gap ahead (the caller's estimate): first to
+  // where the sensors measure well.
+  const double first = distance_mm + gap_mm - options_.close_in_measure_mm;
+  if (first > 0.5) {
+    out = Drive(first, nullptr);
+    if (out.bumped || link_error_ || Cancelled()) return out;
+  }
+  // The gap ahead by the two forward sensors (2 and 3), their readings averaged.
+  std::array<double, 2> sum{0, 0};
+  int reads = 0;
+  for (int k = 0; k < options_.close_in_reads; ++k) {
+    const auto n = Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
+    if (!n) return out;
+    sum[0] += (*n)[2];
+    sum[1] += (*n)[3];
+    ++reads;
+  }
+  std::array<double, 2> gaps{};
+  for (int k = 0; k < 2; ++k) {
+    const int mean = static_cast<int>(std::lround(sum[k] / reads));
+    if (mean >= options_.contact_reading) return out;  // nearer than it can tell
+    const std::optional<double> d = ReadingToDistance(mean, options_.ambient_reading);
+    if (!d) return out;  // a corner or a post: only one sensor sees it
+    const Pose2d& m = KheperaModel::SensorPoses()[2 + k];
+    gaps[k] = *d + m.x - 0.5 * options_.body_diameter_mm;
+  }
+  if (std::abs(gaps[0] - gaps[1]) > options_.close_in_agree_mm) return out;
+  const double creep =
+      std::min(std::min(gaps[0], gaps[1]) - gap_mm, distance_mm - out.achieved);
+  if (creep > 0.3) {
+    const MotionOutcome last = Drive(creep, nullptr, /*creep=*/true);
+    out.achieved += last.achieved;
+  }
+  return out;
+}
+
+MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow,
+                                  bool creep) {
   MotionOutcome out;
   last_bumped_ = false;
   if (!(distance_mm > 0) || Cancelled()) return out;
@@ -228,8 +269,8 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
   while (!Cancelled()) {
     const double remaining = distance_mm - progress();
     if (remaining <= 0) break;
-    const int base = remaining > options_.approach_mm ? options_.forward_speed
-                                                      : options_.approach_speed;
+    const int base = remaining > options_.approach_mm && !creep ? options_.forward_speed
+                                                                : options_.approach_speed;
     int turn = 0;  // pulses per 10 ms added to the right wheel, taken from the left
     if (follow && base == options_.forward_speed) {
       const double lateral =
@@ -263,8 +304,8 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow) {
     if (!sensors) break;
     // Contact: a sensor of the front half saturated. Sensors 1 to 4 face the front
     // half: 45, 0, 0 and -45 degrees.
-    if (std::max({(*sensors)[1], (*sensors)[2], (*sensors)[3], (*sensors)[4]}) >=
-        options_.contact_reading) {
+    if (!creep && std::max({(*sensors)[1], (*sensors)[2], (*sensors)[3],
+                            (*sensors)[4]}) >= options_.contact_reading) {
       last_bumped_ = true;
       ++contacts_;
       break;

@@ -73,6 +73,15 @@ class Robot {
     static_cast<void>(max_shift);
     return Forward(distance);
   }
+  // Moves straight on towards the surface ahead until the body is `gap` from it,
+  // by at most `distance`: a robot that can measure the last millimetres itself
+  // (a Khepera: its forward sensors resolve distance to about 10 mm, odometry the
+  // rest) goes nearer than its contact stop lets a Forward go. Robots that cannot
+  // move Forward(distance).
+  virtual MotionOutcome CloseIn(double distance, double gap) {
+    static_cast<void>(gap);
+    return Forward(distance);
+  }
   // Turns in place by 90 degrees.
   virtual MotionOutcome TurnLeft() = 0;
   virtual MotionOutcome TurnRight() = 0;

@@ -164,7 +164,8 @@ class TopologicalCoverage final : public CoveragePlanner {
   };
 
   void Start(Robot& robot);
-  void AnchorLattice(Robot& robot);
+  // Lays the lattice by a wall beside the start; whether it moved it.
+  bool AnchorLattice(Robot& robot);
   // The nearest of the last readings of the sensors facing `side` (+1 left, -1
   // right of the heading), referred to the cell centre; nullopt when they saw nothing.
   std::optional<double> NearestBeside(int side) const;

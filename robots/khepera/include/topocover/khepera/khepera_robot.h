@@ -61,6 +61,15 @@ struct KheperaRobotOptions {
   double follow_heading_gain = 6.0;
   int follow_max_delta = 3;
   double follow_settle_mm = 15.0;
+  // CloseIn: the body first comes to `close_in_measure_mm` of the surface ahead
+  // (where the forward sensors still resolve distance well: about 14 mm from
+  // them), reads them `close_in_reads` times at rest, and covers what is left to
+  // the gap asked for by odometry at the approach speed, the contact stop off (both
+  // forward sensors must see the surface, within `close_in_agree_mm` of each other:
+  // a face, not a corner).
+  double close_in_measure_mm = 11.0;
+  int close_in_reads = 3;
+  double close_in_agree_mm = 4.0;
   // Give up a motion after this long without reaching its target, seconds.
   double motion_timeout_s = 30.0;
   bool IsValid(std::string* error) const;
@@ -76,6 +85,7 @@ class KheperaRobot final : public Robot {
   void Sense(std::vector<RangeReading>* readings) override;
   Pose2d Odometry() const override { return pose_; }
   MotionOutcome Forward(double distance_mm) override;
+  MotionOutcome CloseIn(double distance_mm, double gap_mm) override;
   MotionOutcome FollowWall(double distance_mm, int side, double gap_mm,
                            double max_shift_mm) override;
   MotionOutcome TurnLeft() override;
@@ -123,7 +133,9 @@ class KheperaRobot final : public Robot {
     int side = 1;
     double gap_mm = 0, max_shift_mm = 0;
   };
-  MotionOutcome Drive(double distance_mm, const Following* follow);
+  // `creep`: the whole move at the approach speed with the contact stop off (the
+  // last millimetres to a surface measured just before).
+  MotionOutcome Drive(double distance_mm, const Following* follow, bool creep = false);
   MotionOutcome Turn(int quarter_turns);
   // Turns in place to `target` (odometry heading), correcting up to twice.
   bool RotateTo(double target);
