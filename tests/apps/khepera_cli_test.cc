@@ -149,7 +149,7 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   fs::remove_all(run);
   ExpectCompleteTrial(
       RunTrial("box", kArenas / "khepera_box_cylinder.env", "", "--out " + run.string()),
-      0.86, 1.30);
+      0.89, 1.25);
   // --out: the run for the browser viewer, which topocover view reads too.
   EXPECT_TRUE(fs::exists(run / "report.html"));
   const auto v = Topocover("view " + (run / "run.json").string() + " --out " +
@@ -162,13 +162,20 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  // Measured 0.952-0.953 and 1.10: the goals (95%, 1.2), guarded a little
-  // below for the run-to-run spread. The room beyond the door starts 70 mm from the
+  // Measured 0.967 and 1.11: the goals (95%, 1.2), guarded a little below
+  // for the run-to-run spread. The room beyond the door starts 70 mm from the
   // dividing wall: its first strip follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
   ExpectCompleteTrial(t, 0.93, 1.20);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
+}
+
+TEST(KheperaTrial, AnLShapedArena) {
+  // Measured 0.950 and 1.07: the goals (95%, 1.2), guarded a little below
+  // for the run-to-run spread.
+  ExpectCompleteTrial(RunTrial("lshape", kArenas / "khepera_l_shape.env", ""), 0.93,
+                      1.15);
 }
 
 TEST(KheperaTrial, FourPillars) {
