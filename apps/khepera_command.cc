@@ -197,6 +197,7 @@ int RunKhepera(const KheperaArgs& a) {
   co.continue_after_bump = true;
   co.approach_obstacles = a.approach;
   co.approach_gap = a.approach_gap_mm;
+  co.approach_round_obstacles = a.approach;
   co.follow_side_walls = a.follow_walls;
   co.wall_gap = a.wall_gap_mm;
   if (!co.IsValid(&why)) return fail(kExitBadInput, why);

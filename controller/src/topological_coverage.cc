@@ -91,8 +91,9 @@ bool TopologicalCoverageOptions::IsValid(std::string* error) const {
     if (error) *error = "the wall gap must be a non-negative length";
     return false;
   }
-  if (!(approach_gap >= 0.0) || !std::isfinite(approach_gap)) {
-    if (error) *error = "the approach gap must be a non-negative length";
+  if (!(approach_gap >= 0.0) || !std::isfinite(approach_gap) ||
+      !(round_approach_gap >= 0.0) || !std::isfinite(round_approach_gap)) {
+    if (error) *error = "the approach gaps must be non-negative lengths";
     return false;
   }
   FreeSpaceBeliefOptions belief;
@@ -190,6 +191,48 @@ bool TopologicalCoverage::AnchorLattice(Robot& robot) {
   origin_.x = std::remainder(origin_.x, dx_);
   origin_.y = std::remainder(origin_.y, dx_);
   return true;
+}
+
+void TopologicalCoverage::RoundApproach(Robot& robot) {
+  // How far the body can go straight on before it touches what the sensors of the
+  // front half see: each reading is a point somewhere in its sensor's field, so the
+  // worst case over the field (a point beside the swept band does not count). A
+  // forward sensor must see the obstacle.
+  const RobotDescription& d = robot.Description();
+  const double body_r = 0.5 * d.body_diameter;
+  std::optional<double> room;
+  bool ahead_seen = false;
+  for (std::size_t k = 0; k < d.sensors.size() && k < readings_.size(); ++k) {
+    const RangeSensorSpec& spec = d.sensors[k];
+    if (std::abs(spec.bearing_rad) >= 0.4 * std::numbers::pi || !readings_[k].distance)
+      continue;
+    if (std::abs(spec.bearing_rad) < 0.2) ahead_seen = true;
+    const double r = *readings_[k].distance;
+    constexpr int kRays = 9;
+    for (int q = 0; q < kRays; ++q) {
+      const double a =
+          spec.bearing_rad + spec.half_width_rad * (2.0 * q / (kRays - 1) - 1.0);
+      const double lateral = r * std::sin(a);
+      if (std::abs(lateral) >= body_r) continue;
+      const double s = r * std::cos(a) - std::sqrt(body_r * body_r - lateral * lateral);
+      room = room ? std::min(*room, s) : s;
+    }
+  }
+  if (!ahead_seen || !room) return;
+  const double go = std::min(*room - options_.round_approach_gap, 0.45 * dx_);
+  if (!(go > 0.1 * dx_)) return;
+  // In and straight back out: the next move may run along the obstacle, which a
+  // round one bulges into.
+  ++summary_.approaches;
+  const MotionOutcome in = robot.Forward(go);
+  commands_ += 6;
+  robot.TurnLeft();
+  robot.TurnLeft();
+  if (in.achieved > 0) robot.Forward(in.achieved);
+  robot.TurnLeft();
+  robot.TurnLeft();
+  pose_ = PoseFromOdometry(robot);
+  Sense(robot);
 }
 
 std::optional<double> TopologicalCoverage::NearestBeside(int side) const {
@@ -325,16 +368,18 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
         ahead = ahead ? std::min(*ahead, r) : r;
         farthest = farthest ? std::max(*farthest, r) : r;
       }
-      if (!all_see || (ahead && *farthest - *ahead > 0.15 * dx_)) ahead.reset();
-      const double go =
-          ahead ? std::min(*ahead - 0.5 * d.body_diameter - options_.approach_gap,
-                           0.45 * dx_)
-                : 0.0;
+      const bool face = all_see && ahead && *farthest - *ahead <= 0.15 * dx_;
       ++commands_;
-      if (go > 0.02 * dx_) {
-        ++summary_.approaches;
-        robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
-        off_centre_ = true;
+      if (face) {
+        const double go =
+            std::min(*ahead - 0.5 * d.body_diameter - options_.approach_gap, 0.45 * dx_);
+        if (go > 0.02 * dx_) {
+          ++summary_.approaches;
+          robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
+          off_centre_ = true;
+        }
+      } else if (options_.approach_round_obstacles) {
+        RoundApproach(robot);
       }
       return PlannerStatus::kRunning;
     }

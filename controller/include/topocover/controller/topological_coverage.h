@@ -51,6 +51,13 @@ struct TopologicalCoverageOptions {
   // map grid (a Khepera); on the grid there is nothing to gain.
   bool approach_obstacles = false;
   double approach_gap = 6.0;  // length units
+  // With approach_obstacles: an obstacle ahead that is not a face both forward
+  // sensors see alike (a post, a pillar) is approached too, to
+  // `round_approach_gap` of the nearest point any front-half sensor's field may
+  // hold, if that is more than 0.1 strip steps, and the robot comes straight back
+  // to its cell's centre (the move after may run along the obstacle).
+  bool approach_round_obstacles = false;
+  double round_approach_gap = 3.0;  // length units
   // Along a strip with an obstacle in the map cells beside it, follow it with the
   // robot's side sensors (Robot::FollowWall): the robot moves sideways to
   // `wall_gap` of it, but stays within 0.45 strip steps of its cells' centre line,
@@ -164,6 +171,7 @@ class TopologicalCoverage final : public CoveragePlanner {
   };
 
   void Start(Robot& robot);
+  void RoundApproach(Robot& robot);
   // Lays the lattice by a wall beside the start; whether it moved it.
   bool AnchorLattice(Robot& robot);
   // The nearest of the last readings of the sensors facing `side` (+1 left, -1
