@@ -334,6 +334,22 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       }
       return PlannerStatus::kRunning;
     }
+    case Act::kShiftAcross: {
+      // Sideways towards the obstacle beside, keeping the column (a band pass's
+      // start: straight onto the band's line rather than steering there over
+      // several cells).
+      hold_column_ = pose_.cell.j;
+      if (action.distance > 0.05 * dx_) {
+        commands_ += 3;
+        const bool left = action.side > 0;
+        left ? robot.TurnLeft() : robot.TurnRight();
+        robot.Forward(action.distance);  // a contact stop ends it early
+        left ? robot.TurnRight() : robot.TurnLeft();
+        off_centre_ = true;
+      }
+      pose_ = PoseFromOdometry(robot);
+      return PlannerStatus::kRunning;
+    }
     case Act::kReturnToLine: {
       // Sideways back onto the centre line: turn away from the obstacle, move by the
       // offset, turn back.
@@ -563,6 +579,8 @@ bool TopologicalCoverage::QueueBandPass() {
                   "band pass along the obstacle beside the strip"});
   const int back = (dir + 2) % 4;
   QueueFace(back, ControllerBehaviour::kWallFollow);
+  queue_.push_back({Act::kShiftAcross, ControllerBehaviour::kWallFollow, -side,
+                    std::min(band, 0.9 * dx_)});
   const int step = DirStep(back).i;
   for (int u = pose_.cell.i + step; u >= run.lo && u <= run.hi; u += step) {
     queue_.push_back({Act::kBandMove, ControllerBehaviour::kWallFollow, -side});

@@ -150,12 +150,14 @@ class TopologicalCoverage final : public CoveragePlanner {
     kApproach,
     kFollowWall,
     kBandMove,
+    kShiftAcross,
     kReturnToLine
   };
   struct Action {
     Act act;
     ControllerBehaviour behaviour;
     int side = 0;  // kFollowWall: +1 the obstacle is on the left, -1 on the right
+    double distance = 0.0;  // kShiftAcross: how far towards `side`
   };
   struct CellRecord {
     int id = 0;
