@@ -183,7 +183,7 @@ bool TopologicalCoverage::AnchorLattice(Robot& robot) {
   robot.Sense(&readings_);
   const std::optional<double> wall = NearestBeside(behind);
   if (!wall) return false;
-  const double shift = std::min(*wall - 0.5 * body_ - options_.wall_gap, 0.45 * dx_);
+  const double shift = std::min(*wall - 0.5 * body_ - options_.wall_gap, 0.49 * dx_);
   if (!(shift > 0.02 * dx_)) return false;
   const Pose2d at = robot.Odometry();
   origin_ = {at.x - behind * shift * std::sin(at.theta),
@@ -260,10 +260,11 @@ TopologicalCoverage::Offsets TopologicalCoverage::OffsetsFrom(const Robot& robot
 MapPose TopologicalCoverage::PoseFromOdometry(const Robot& robot) const {
   const Pose2d p = robot.Odometry();
   const long q = std::lround(p.theta / (std::numbers::pi / 2));
-  return MapPose{{static_cast<int>(std::lround((p.x - origin_.x) / dx_)),
-                  hold_column_ ? *hold_column_
-                               : static_cast<int>(std::lround((p.y - origin_.y) / dx_))},
-                 static_cast<int>(((q % 4) + 4) % 4)};
+  return MapPose{
+      {hold_row_ ? *hold_row_ : static_cast<int>(std::lround((p.x - origin_.x) / dx_)),
+       hold_column_ ? *hold_column_
+                    : static_cast<int>(std::lround((p.y - origin_.y) / dx_))},
+      static_cast<int>(((q % 4) + 4) % 4)};
 }
 
 void TopologicalCoverage::Sense(Robot& robot) {
@@ -293,7 +294,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // To the centre of the next map cell as odometry sees it, so that the
       // small errors of a real robot's moves do not add up.
       outcome =
-          robot.Forward(std::clamp(OffsetsFrom(robot, 1).along, 0.5 * dx_, 1.5 * dx_));
+          robot.Forward(std::clamp(OffsetsFrom(robot, 1).along, 0.5 * dx_, 1.95 * dx_));
       break;
     }
     case Act::kFollowWall: {
@@ -310,7 +311,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
                           pose_.cell.j + step.j - side.j}) == CellState::kObstacle;
       const double limit = other_blocked ? 0.45 * dx_ : 0.0;
       ++summary_.wall_follows;
-      outcome = robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.5 * dx_), action.side,
+      outcome = robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.95 * dx_), action.side,
                                  options_.wall_gap, limit - o.across);
       break;
     }
@@ -318,9 +319,10 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // Back along the strip, following the obstacle beside it past the centre line.
       const Offsets o = OffsetsFrom(robot, action.side);
       hold_column_ = pose_.cell.j;
+      hold_row_.reset();
       ++commands_;
       const MotionOutcome m =
-          robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.5 * dx_), action.side,
+          robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.95 * dx_), action.side,
                            options_.wall_gap, 0.9 * dx_ - o.across);
       pose_ = PoseFromOdometry(robot);
       belief_->AddVisit(pose_.cell);
@@ -387,10 +389,13 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       const bool face = all_see && ahead && *farthest - *ahead <= 0.15 * dx_;
       ++commands_;
       if (face) {
+        // Up to 0.9 strip steps: past the cell's half the robot still counts as
+        // standing in it (hold_row_) until it moves along the strips again.
         const double go =
-            std::min(*ahead - 0.5 * d.body_diameter - options_.approach_gap, 0.45 * dx_);
+            std::min(*ahead - 0.5 * d.body_diameter - options_.approach_gap, 0.9 * dx_);
         if (go > 0.02 * dx_) {
           ++summary_.approaches;
+          hold_row_ = pose_.cell.i;
           robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
           off_centre_ = true;
         }
@@ -407,8 +412,9 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       break;
   }
   ++commands_;
-  pose_ = PoseFromOdometry(robot);
   const bool forward = action.act == Act::kForward || action.act == Act::kFollowWall;
+  if (forward && pose_.dir % 2 == 0) hold_row_.reset();  // moved along the strips
+  pose_ = PoseFromOdometry(robot);
   if (forward) {
     if (outcome.bumped) {
       if (!options_.continue_after_bump) {

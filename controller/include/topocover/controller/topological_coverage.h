@@ -255,6 +255,10 @@ class TopologicalCoverage final : public CoveragePlanner {
   // During a band pass: the map column (v) the robot counts as standing in, whatever
   // its sideways offset.
   std::optional<int> hold_column_;
+  // After closing in on a wall at a strip end (up to 0.9 strip steps past the cell
+  // centre): the map row (u) the robot counts as standing in, until its next move
+  // along the strips.
+  std::optional<int> hold_row_;
   std::vector<RangeSensorSpec> sensors_;  // the robot's, from Start
   double body_ = 0.0;                     // its body diameter
   Strip strip_;
