@@ -221,10 +221,29 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
   if (!ahead_seen || !room) return;
   const double go = std::min(*room - options_.round_approach_gap, 0.45 * dx_);
   if (!(go > 0.1 * dx_)) return;
-  // In and straight back out: the next move may run along the obstacle, which a
-  // round one bulges into.
   ++summary_.approaches;
   const MotionOutcome in = robot.Forward(go);
+  // Staying there, as at a wall, when the next move runs sideways (the next strip)
+  // and nothing the sensors see now lies in its way: a face ahead does not, a round
+  // obstacle bulging towards that side does.
+  if (const int side = NextMoveSide(); side != 0 && in.achieved > 0) {
+    std::vector<RangeReading> now;
+    robot.Sense(&now);
+    bool clear = true;
+    for (std::size_t k = 0; k < sensors_.size() && k < now.size(); ++k) {
+      const double b = sensors_[k].bearing_rad;
+      if (side * b <= 0.0 || !now[k].distance) continue;
+      const double x = *now[k].distance * std::cos(b),
+                   y = side * *now[k].distance * std::sin(b);
+      if (x < body_r + 1.0 && y > 0.0 && y < dx_ + body_r) clear = false;
+    }
+    if (clear) {
+      hold_row_ = pose_.cell.i;
+      off_centre_ = true;
+      return;
+    }
+  }
+  // Else straight back out to the cell's centre.
   commands_ += 6;
   robot.TurnLeft();
   robot.TurnLeft();
@@ -233,6 +252,22 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
   robot.TurnLeft();
   pose_ = PoseFromOdometry(robot);
   Sense(robot);
+}
+
+int TopologicalCoverage::NextMoveSide() const {
+  int turns = 0;
+  for (const Action& a : queue_) {
+    if (a.act == Act::kLeft) {
+      ++turns;
+    } else if (a.act == Act::kRight) {
+      --turns;
+    } else {
+      if (a.act != Act::kForward && a.act != Act::kFollowWall) return 0;
+      const int q = ((turns % 4) + 4) % 4;
+      return q == 1 ? 1 : q == 3 ? -1 : 0;
+    }
+  }
+  return 0;
 }
 
 std::optional<double> TopologicalCoverage::NearestBeside(int side) const {

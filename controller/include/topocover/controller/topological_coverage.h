@@ -174,6 +174,9 @@ class TopologicalCoverage final : public CoveragePlanner {
 
   void Start(Robot& robot);
   void RoundApproach(Robot& robot);
+  // Which way the queue's next move goes after its turns: +1 to the left of the
+  // heading now, -1 to the right, 0 ahead, behind or not a move.
+  int NextMoveSide() const;
   // Lays the lattice by a wall beside the start; whether it moved it.
   bool AnchorLattice(Robot& robot);
   // The nearest of the last readings of the sensors facing `side` (+1 left, -1
