@@ -597,20 +597,35 @@ bool TopologicalCoverage::QueueBandPass() {
   const int dir = pose_.dir;
   if (length < 2 || (dir != 0 && dir != 2)) return false;
   // Either side: the obstacle the sweep ends against, or one the first strip of a
-  // cell starts beside (the lattice fell where it fell); the wider band if both.
+  // cell starts beside (the lattice fell where it fell); the wider band if both. The
+  // obstacle must run along 60% of the strip (then the pass drives the whole strip
+  // back), or along 45% of it from the end the robot stands at (then the pass drives
+  // back along that stretch only).
   int side = 0;  // +1: the obstacle on the left of the robot's heading
+  int cells_back = 0;
   double band = 0.1 * dx_;
+  const int ahead_i = DirStep(dir).i;  // along the strip, towards this end
   for (int towards : {sweep, -sweep}) {
-    int walled = 0;
-    for (int u = run.lo; u <= run.hi; ++u)
-      if (belief_->State({u, run.column + towards}) == CellState::kObstacle) ++walled;
-    if (walled < 0.6 * length) continue;
+    int walled = 0, at_end = 0;
+    bool contiguous = true;
+    for (int k = 0; k < length; ++k) {
+      const int u = pose_.cell.i - k * ahead_i;
+      if (u < run.lo || u > run.hi) break;
+      const bool obstacle =
+          belief_->State({u, run.column + towards}) == CellState::kObstacle;
+      walled += obstacle ? 1 : 0;
+      contiguous = contiguous && obstacle;
+      at_end += contiguous ? 1 : 0;
+    }
+    const bool whole = walled >= 0.6 * length;
+    if (!whole && (at_end < 2 || at_end < 0.45 * length)) continue;
     // The band, from the side sensor facing the obstacle at this end of the strip.
     const int s = DirStep(dir + 1).j == towards ? 1 : -1;
     const std::optional<double> wall = NearestBeside(s);
     if (wall && *wall - 0.5 * body_ - options_.wall_gap >= band) {
       band = *wall - 0.5 * body_ - options_.wall_gap;
       side = s;
+      cells_back = whole ? length : at_end;
     }
   }
   if (side == 0) return false;
@@ -623,7 +638,8 @@ bool TopologicalCoverage::QueueBandPass() {
   queue_.push_back({Act::kShiftAcross, ControllerBehaviour::kWallFollow, -side,
                     std::min(band, 0.9 * dx_)});
   const int step = DirStep(back).i;
-  for (int u = pose_.cell.i + step; u >= run.lo && u <= run.hi; u += step) {
+  for (int u = pose_.cell.i + step, k = 1; u >= run.lo && u <= run.hi && k < cells_back;
+       u += step, ++k) {
     queue_.push_back({Act::kBandMove, ControllerBehaviour::kWallFollow, -side});
     planned_.cell = {u, pose_.cell.j};
   }
