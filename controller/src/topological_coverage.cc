@@ -254,6 +254,21 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
   Sense(robot);
 }
 
+bool TopologicalCoverage::SidestepTowardLine(Robot& robot, double allowed_left) {
+  if (hold_column_) return false;                    // a band pass holds its own offset
+  const double left = OffsetsFrom(robot, 1).across;  // off the line, to the left
+  // Allowed: between the line and `allowed_left` (+ left of it, - right).
+  const double lo = std::min(0.0, allowed_left), hi = std::max(0.0, allowed_left);
+  const double excess = left > hi ? left - hi : left < lo ? left - lo : 0.0;
+  if (std::abs(excess) <= 0.1 * dx_) return false;
+  commands_ += 3;
+  const bool go_right = excess > 0;
+  go_right ? robot.TurnRight() : robot.TurnLeft();
+  robot.Forward(std::abs(excess));  // a contact stop ends it early
+  go_right ? robot.TurnLeft() : robot.TurnRight();
+  return true;
+}
+
 int TopologicalCoverage::NextMoveSide() const {
   int turns = 0;
   for (const Action& a : queue_) {
@@ -326,6 +341,10 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
   MotionOutcome outcome;
   switch (action.act) {
     case Act::kForward: {
+      // Along the strips, back onto the cells' centre line first if a wall
+      // followed before left the robot off it (steering back over the move would
+      // leave a wedge between this strip and the last).
+      if (pose_.dir % 2 == 0) SidestepTowardLine(robot, 0.0);
       // To the centre of the next map cell as odometry sees it, so that the
       // small errors of a real robot's moves do not add up.
       outcome =
@@ -338,7 +357,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // the line towards the obstacle, up to 0.45 strip steps, only when the cell on
       // the other side is blocked too: elsewhere the next strip over would leave
       // uncovered what it gained.
-      const Offsets o = OffsetsFrom(robot, action.side);
+      Offsets o = OffsetsFrom(robot, action.side);
       const CellIndex step = DirStep(pose_.dir);
       const CellIndex side = DirStep(pose_.dir + (action.side > 0 ? 1 : 3));
       const bool other_blocked =
@@ -346,6 +365,9 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
                           pose_.cell.j + step.j - side.j}) == CellState::kObstacle;
       const double limit = other_blocked ? 0.45 * dx_ : 0.0;
       ++summary_.wall_follows;
+      if (pose_.dir % 2 == 0 && SidestepTowardLine(robot, action.side * limit)) {
+        o = OffsetsFrom(robot, action.side);
+      }
       outcome = robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.95 * dx_), action.side,
                                  options_.wall_gap, limit - o.across);
       break;

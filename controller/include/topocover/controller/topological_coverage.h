@@ -174,6 +174,11 @@ class TopologicalCoverage final : public CoveragePlanner {
 
   void Start(Robot& robot);
   void RoundApproach(Robot& robot);
+  // Before a move along the strips: a sideways move back towards the cells'
+  // centre line when the robot stands more than 0.1 strip steps beyond what the
+  // move allows (`allowed_left`: + that far left of the line, - right); whether
+  // it moved.
+  bool SidestepTowardLine(Robot& robot, double allowed_left);
   // Which way the queue's next move goes after its turns: +1 to the left of the
   // heading now, -1 to the right, 0 ahead, behind or not a move.
   int NextMoveSide() const;
