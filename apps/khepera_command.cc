@@ -46,7 +46,7 @@ struct KheperaArgs {
   int forward_speed = 5;
   long long max_steps = 20000;
   bool approach = true;
-  double approach_gap_mm = 2;
+  double approach_gap_mm = 3;
   bool follow_walls = true;
   double wall_gap_mm = 8;
   std::string out_dir;

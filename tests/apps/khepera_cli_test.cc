@@ -144,12 +144,19 @@ void ExpectCompleteTrial(const Trial& t, double min_c, double max_l) {
               0.02 * t.metrics["path_length_mm"].get<double>());
 }
 
+// The goals: C at least 95% and L at most 1.2 on the embedded arena and
+// two more (the thesis's real Khepera: 85% and about 1.2).
+constexpr double kGoalC = 0.95, kGoalL = 1.2;
+
 TEST(KheperaTrial, TheEmbeddedArena) {
+  // Measured 0.951 to 0.954, L 1.18, in a dozen runs, but 0.939 in one where a
+  // next-strip move along the north wall ended in a contact and a cell was lost:
+  // guarded below that, so the goal is not asserted here (docs/khepera.md).
   const fs::path run = fs::temp_directory_path() / "topocover_khepera_cli_box_run";
   fs::remove_all(run);
   ExpectCompleteTrial(
       RunTrial("box", kArenas / "khepera_box_cylinder.env", "", "--out " + run.string()),
-      0.89, 1.25);
+      0.93, kGoalL);
   // --out: the run for the browser viewer, which topocover view reads too.
   EXPECT_TRUE(fs::exists(run / "report.html"));
   const auto v = Topocover("view " + (run / "run.json").string() + " --out " +
@@ -162,32 +169,36 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  // Measured 0.967 and 1.11: the goals (95%, 1.2), guarded a little below
-  // for the run-to-run spread. The room beyond the door starts 70 mm from the
-  // dividing wall: its first strip follows the wall and is driven back along it.
+  // Measured 0.969 to 0.990, L 1.09 to 1.18 (the map's splits vary from run to
+  // run, and with them the travel): L guarded a little above the goal. The room
+  // beyond the door starts 70 mm from
+  // the dividing wall: its first strip follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
-  ExpectCompleteTrial(t, 0.93, 1.20);
+  ExpectCompleteTrial(t, kGoalC, 1.25);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }
 
 TEST(KheperaTrial, AnLShapedArena) {
-  // Measured 0.950 and 1.07: the goals (95%, 1.2), guarded a little below
-  // for the run-to-run spread.
-  ExpectCompleteTrial(RunTrial("lshape", kArenas / "khepera_l_shape.env", ""), 0.93,
-                      1.15);
+  // Measured 0.985 to 0.987, L 1.07 to 1.08.
+  ExpectCompleteTrial(RunTrial("lshape", kArenas / "khepera_l_shape.env", ""), kGoalC,
+                      kGoalL);
 }
 
 TEST(KheperaTrial, FourPillars) {
-  ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.80,
-                      1.45);
+  // Not one of the three the goals are asked of: measured 0.89 to 0.91, L 1.27 to
+  // 1.28 (rings round the pillars); guarded below that.
+  ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.85,
+                      1.40);
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
   // A lost reply is waited for 20 ms (0.2 s of robot time, 8 mm of travel).
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  ExpectCompleteTrial(t, 0.85, 1.30);
+  // Measured 0.939 to 0.955, L 1.18 to 1.20: the faults move the timing, and so
+  // the path.
+  ExpectCompleteTrial(t, 0.90, 1.30);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
 
