@@ -167,14 +167,20 @@ int RunEvaluate(const EvaluateArgs& a) {
     cs.push_back(r.metrics.coverage);
     if (r.metrics.l) ls.push_back(*r.metrics.l);
   }
-  auto interval = [](std::vector<double> v) {
+  // The central 95% of the resamples' spread about their median, placed on the
+  // estimate: per-frame noise widens the union of the footprints, so resampled C
+  // sits above the estimate on a floor nearly covered (hairlines and cusps fill in);
+  // the spread is what the resampling measures, not that shift.
+  auto interval = [](std::vector<double> v, double estimate) {
     if (v.empty()) return nlohmann::json(nullptr);
     std::sort(v.begin(), v.end());
     const auto at = [&](double q) {
       return v[std::min(v.size() - 1,
                         static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
     };
-    return nlohmann::json::array({at(0.025), at(0.975)});
+    const double median = at(0.5);
+    return nlohmann::json::array(
+        {estimate + at(0.025) - median, estimate + at(0.975) - median});
   };
   // Images: each composite, and where they disagree (green both, blue path only,
   // red appearance only).
@@ -206,8 +212,9 @@ int RunEvaluate(const EvaluateArgs& a) {
   j["C"] = by_path.metrics.coverage;
   j["L0"] = opt(by_path.metrics.l0);
   j["L"] = opt(by_path.metrics.l);
-  j["C_interval"] = interval(cs);
-  j["L_interval"] = interval(ls);
+  j["C_interval"] = interval(cs, by_path.metrics.coverage);
+  j["L_interval"] =
+      by_path.metrics.l ? interval(ls, *by_path.metrics.l) : nlohmann::json(nullptr);
   j["resamples"] = a.resamples;
   j["path_length_mm"] = length;
   j["minimal_path_mm"] = by_path.metrics.minimal_path_length;

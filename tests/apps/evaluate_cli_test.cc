@@ -56,6 +56,14 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
   EXPECT_GT(j["C"].get<double>(), 0.45);
   EXPECT_LT(j["C"].get<double>(), 0.75);
   EXPECT_GT(j["composites"]["iou"].get<double>(), 0.8);
+  // The intervals hold their estimates.
+  ASSERT_TRUE(j["C_interval"].is_array());
+  EXPECT_LE(j["C_interval"][0].get<double>(), j["C"].get<double>());
+  EXPECT_GE(j["C_interval"][1].get<double>(), j["C"].get<double>());
+  if (j["L"].is_number() && j["L_interval"].is_array()) {
+    EXPECT_LE(j["L_interval"][0].get<double>(), j["L"].get<double>());
+    EXPECT_GE(j["L_interval"][1].get<double>(), j["L"].get<double>());
+  }
   EXPECT_NEAR(j["path_length_mm"].get<double>(), 4 * 300 + 3 * 55, 0.05 * 1365);
   for (const char* f : {"report.html", "metrics.json", "path_composite.png",
                         "appearance_composite.png", "disagreement.png", "path.csv"}) {
