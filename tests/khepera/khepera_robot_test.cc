@@ -134,6 +134,30 @@ TEST(KheperaRobot, FollowingAWallKeepsToTheAllowedShift) {
   }
 }
 
+// Closing in: a wall 40 mm ahead of the body; a Forward stops at the contact
+// reading about 7 mm from it, CloseIn goes on by odometry to the gap asked for.
+TEST(KheperaRobot, ClosesInOnAWallAheadNearerThanTheContactStop) {
+  for (const double gap : {3.0, 1.5}) {
+    const std::string truth = TruthFile("close_in");
+    Rig rig = Connect({300, 600 - 27.5 - 40, std::numbers::pi / 2}, truth);
+    const MotionOutcome m = rig.robot->CloseIn(40 - gap, gap);
+    EXPECT_FALSE(m.bumped);
+    EXPECT_NEAR(m.achieved, 40 - gap, 1.5);
+    rig.emulator->Stop();
+    const Pose2d real = LastTruth(truth);
+    EXPECT_NEAR(600 - 27.5 - real.y, gap, 1.2) << "gap asked " << gap;
+    EXPECT_FALSE(rig.robot->link_error().has_value());
+  }
+  {
+    // A Forward of the same length stops at the contact reading, farther off.
+    const std::string truth = TruthFile("close_in_forward");
+    Rig rig = Connect({300, 600 - 27.5 - 40, std::numbers::pi / 2}, truth);
+    EXPECT_TRUE(rig.robot->Forward(37).bumped);
+    rig.emulator->Stop();
+    EXPECT_GT(600 - 27.5 - LastTruth(truth).y, 5.0);
+  }
+}
+
 TEST(KheperaRobot, ReadingToDistanceInvertsTheCurve) {
   EXPECT_NEAR(*KheperaRobot::ReadingToDistance(450, 120), 20, 0.1);
   EXPECT_NEAR(*KheperaRobot::ReadingToDistance(275, 120), 30, 0.1);
