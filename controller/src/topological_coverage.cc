@@ -176,9 +176,10 @@ void TopologicalCoverage::Start(Robot& robot) {
 
 bool TopologicalCoverage::AnchorLattice(Robot& robot) {
   // A wall beside the start, on the side the sweep leaves behind: the strips are
-  // laid so that the first one runs `wall_gap` from it (shifted by at most 0.45
-  // strip steps, so the robot starts in the cell it stands in). The strips are
-  // then one body apart from the wall on: nothing is left between it and the first.
+  // laid so that the first one runs `wall_gap` from it (shifted by at most 0.49
+  // strip steps, so the robot starts in the cell it stands in; it steps onto the
+  // line before its first strip). The strips are then one body apart from the wall
+  // on: nothing is left between it and the first.
   const int behind = -default_sweep_;  // +1: the left of the start heading
   robot.Sense(&readings_);
   const std::optional<double> wall = NearestBeside(behind);
