@@ -246,6 +246,9 @@ TEST(KheperaTrial, ABadPortIsNamed) {
   const auto gap = Topocover("khepera --port /dev/null --wall-gap -3");
   EXPECT_EQ(gap.exit_code, 2);
   EXPECT_NE(gap.out.find("--wall-gap"), std::string::npos) << gap.out;
+  const auto approach = Topocover("khepera --port /dev/null --approach-gap 25");
+  EXPECT_EQ(approach.exit_code, 2);
+  EXPECT_NE(approach.out.find("--approach-gap"), std::string::npos) << approach.out;
 }
 
 }  // namespace
