@@ -199,12 +199,11 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
   // front half see: each reading is a point somewhere in its sensor's field, so the
   // worst case over the field (a point beside the swept band does not count). A
   // forward sensor must see the obstacle.
-  const RobotDescription& d = robot.Description();
-  const double body_r = 0.5 * d.body_diameter;
+  const double body_r = 0.5 * body_;
   std::optional<double> room;
   bool ahead_seen = false;
-  for (std::size_t k = 0; k < d.sensors.size() && k < readings_.size(); ++k) {
-    const RangeSensorSpec& spec = d.sensors[k];
+  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+    const RangeSensorSpec& spec = sensors_[k];
     if (std::abs(spec.bearing_rad) >= 0.4 * std::numbers::pi || !readings_[k].distance)
       continue;
     if (std::abs(spec.bearing_rad) < 0.2) ahead_seen = true;
@@ -255,6 +254,19 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
   Sense(robot);
 }
 
+void TopologicalCoverage::MoveSideways(Robot& robot, int toward, double distance) {
+  commands_ += 3;
+  toward > 0 ? robot.TurnLeft() : robot.TurnRight();
+  robot.Forward(distance);  // a contact stop ends it early
+  toward > 0 ? robot.TurnRight() : robot.TurnLeft();
+}
+
+double TopologicalCoverage::MoveLength(double along) const {
+  // Odometry's distance to the next cell centre, within what a move may be (up to
+  // nearly two steps after closing in on a wall).
+  return std::clamp(along, 0.5 * dx_, 1.95 * dx_);
+}
+
 bool TopologicalCoverage::SidestepTowardLine(Robot& robot, double allowed_left) {
   if (hold_column_) return false;                    // a band pass holds its own offset
   const double left = OffsetsFrom(robot, 1).across;  // off the line, to the left
@@ -262,11 +274,7 @@ bool TopologicalCoverage::SidestepTowardLine(Robot& robot, double allowed_left) 
   const double lo = std::min(0.0, allowed_left), hi = std::max(0.0, allowed_left);
   const double excess = left > hi ? left - hi : left < lo ? left - lo : 0.0;
   if (std::abs(excess) <= 0.1 * dx_) return false;
-  commands_ += 3;
-  const bool go_right = excess > 0;
-  go_right ? robot.TurnRight() : robot.TurnLeft();
-  robot.Forward(std::abs(excess));  // a contact stop ends it early
-  go_right ? robot.TurnLeft() : robot.TurnRight();
+  MoveSideways(robot, excess > 0 ? -1 : 1, std::abs(excess));
   return true;
 }
 
@@ -348,8 +356,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       if (pose_.dir % 2 == 0) SidestepTowardLine(robot, 0.0);
       // To the centre of the next map cell as odometry sees it, so that the
       // small errors of a real robot's moves do not add up.
-      outcome =
-          robot.Forward(std::clamp(OffsetsFrom(robot, 1).along, 0.5 * dx_, 1.95 * dx_));
+      outcome = robot.Forward(MoveLength(OffsetsFrom(robot, 1).along));
       break;
     }
     case Act::kFollowWall: {
@@ -369,8 +376,8 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       if (pose_.dir % 2 == 0 && SidestepTowardLine(robot, action.side * limit)) {
         o = OffsetsFrom(robot, action.side);
       }
-      outcome = robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.95 * dx_), action.side,
-                                 options_.wall_gap, limit - o.across);
+      outcome = robot.FollowWall(MoveLength(o.along), action.side, options_.wall_gap,
+                                 limit - o.across);
       break;
     }
     case Act::kBandMove: {
@@ -379,9 +386,8 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       hold_column_ = pose_.cell.j;
       hold_row_.reset();
       ++commands_;
-      const MotionOutcome m =
-          robot.FollowWall(std::clamp(o.along, 0.5 * dx_, 1.95 * dx_), action.side,
-                           options_.wall_gap, 0.9 * dx_ - o.across);
+      const MotionOutcome m = robot.FollowWall(MoveLength(o.along), action.side,
+                                               options_.wall_gap, 0.9 * dx_ - o.across);
       pose_ = PoseFromOdometry(robot);
       belief_->AddVisit(pose_.cell);
       off_centre_ = true;
@@ -400,11 +406,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // several cells).
       hold_column_ = pose_.cell.j;
       if (action.distance > 0.05 * dx_) {
-        commands_ += 3;
-        const bool left = action.side > 0;
-        left ? robot.TurnLeft() : robot.TurnRight();
-        robot.Forward(action.distance);  // a contact stop ends it early
-        left ? robot.TurnRight() : robot.TurnLeft();
+        MoveSideways(robot, action.side, action.distance);
         off_centre_ = true;
       }
       pose_ = PoseFromOdometry(robot);
@@ -414,13 +416,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // Sideways back onto the centre line: turn away from the obstacle, move by the
       // offset, turn back.
       const double off = OffsetsFrom(robot, action.side).across;
-      if (off > 0.02 * dx_) {
-        commands_ += 3;
-        const bool left = action.side > 0;
-        left ? robot.TurnRight() : robot.TurnLeft();
-        robot.Forward(off);
-        left ? robot.TurnLeft() : robot.TurnRight();
-      }
+      if (off > 0.02 * dx_) MoveSideways(robot, -action.side, off);
       hold_column_.reset();
       pose_ = PoseFromOdometry(robot);
       off_centre_ = false;
@@ -431,11 +427,10 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // The obstacle straight ahead, as the forward sensors saw it: only a face
       // that every forward sensor sees at about one distance (a wall across the
       // strip), not a corner or a post that one of them catches.
-      const RobotDescription& d = robot.Description();
       std::optional<double> ahead, farthest;
       bool all_see = true;
-      for (std::size_t k = 0; k < d.sensors.size() && k < readings_.size(); ++k) {
-        if (std::abs(d.sensors[k].bearing_rad) >= 0.2) continue;
+      for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+        if (std::abs(sensors_[k].bearing_rad) >= 0.2) continue;
         if (!readings_[k].distance) {
           all_see = false;
           continue;
@@ -450,7 +445,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
         // Up to 0.9 strip steps: past the cell's half the robot still counts as
         // standing in it (hold_row_) until it moves along the strips again.
         const double go =
-            std::min(*ahead - 0.5 * d.body_diameter - options_.approach_gap, 0.9 * dx_);
+            std::min(*ahead - 0.5 * body_ - options_.approach_gap, 0.9 * dx_);
         if (go > 0.02 * dx_) {
           ++summary_.approaches;
           hold_row_ = pose_.cell.i;

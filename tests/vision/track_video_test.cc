@@ -143,6 +143,7 @@ TEST_F(RenderedArena, ATruncatedVideoKeepsWhatWasTrackedAndSaysSo) {
   Result<TrackVideoResult> r = TrackVideo(cut, floor_, TrackVideoOptions{});
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   ASSERT_TRUE(r->damage.has_value());
+  EXPECT_NE(r->damage->find(cut), std::string::npos) << *r->damage;  // names the file
   EXPECT_GT(r->tracked, frames_ / 4);
   EXPECT_LT(r->frames, frames_);
 }

@@ -49,13 +49,12 @@ class FrameSource {
     return !frame->empty();
   }
   LumaRange range() const { return video_ ? video_->range() : LumaRange::kFull; }
-  // The frame last read in full range (a copy).
+  // The frame last read in full range: stretched, or the frame itself (valid until
+  // the next read).
   cv::Mat FullRange(const cv::Mat& frame) const {
+    if (range() == LumaRange::kFull) return frame;
     cv::Mat full;
-    if (range() == LumaRange::kLimited)
-      StretchToFullRange(frame, &full);
-    else
-      full = frame.clone();
+    StretchToFullRange(frame, &full);
     return full;
   }
   double fps() const { return fps_; }
@@ -163,11 +162,11 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   } else {
     const long long total = first->total();
     const long long step = std::max<long long>(1, total / o.background_samples);
-    std::vector<cv::Mat> samples{first->FullRange(frame)};
+    std::vector<cv::Mat> samples{first->FullRange(frame).clone()};
     long long index = 1;
     while (static_cast<int>(samples.size()) < o.background_samples &&
            first->Read(&frame)) {
-      if (index++ % step == 0) samples.push_back(first->FullRange(frame));
+      if (index++ % step == 0) samples.push_back(first->FullRange(frame).clone());
     }
     background = MedianBackground(samples);
   }
@@ -237,14 +236,13 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.frames = static_cast<long long>(r.points.size());
   r.processing_fps = seconds > 0 ? r.frames / seconds : 0.0;
-  if (!source->damage().empty()) {
-    r.damage = "the video ended at frame " + std::to_string(r.frames) +
+  // Damage: the reader says why it stopped, or the video is shorter than it says.
+  const std::string stopped = source->damage();
+  if (!stopped.empty() || (source->total() > 0 && r.frames + 1 < source->total())) {
+    r.damage = path + ": the video ended at frame " + std::to_string(r.frames) +
                (source->total() > 0 ? " of " + std::to_string(source->total()) : "") +
-               " (" + source->damage() + "); the path up to there is kept";
-  } else if (source->total() > 0 && r.frames + 1 < source->total()) {
-    r.damage = "the video ended at frame " + std::to_string(r.frames) + " of " +
-               std::to_string(source->total()) +
-               " (truncated or damaged); the path up to there is kept";
+               " (" + (stopped.empty() ? "truncated or damaged" : stopped) +
+               "); the path up to there is kept";
   }
   if (o.smoothing_frames > 1) {
     // Centred moving average within each run of consecutive tracked frames.

@@ -163,20 +163,21 @@ bool KheperaRobot::UpdateOdometry(const SpeedSpan& speeds) {
   return true;
 }
 
+std::optional<double> KheperaRobot::CentreDistance(int sensor, int reading) const {
+  const std::optional<double> d = ReadingToDistance(reading, options_.ambient_reading);
+  if (!d) return std::nullopt;
+  const Pose2d& m = KheperaModel::SensorPoses()[static_cast<std::size_t>(sensor)];
+  // The sensor's own offset along its heading, plus what it measures.
+  return m.x * std::cos(m.theta) + m.y * std::sin(m.theta) + *d;
+}
+
 void KheperaRobot::Sense(std::vector<RangeReading>* readings) {
   readings->assign(8, RangeReading{});
   if (Cancelled()) return;
   const std::optional<std::array<int, 8>> s =
       Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
   if (!s) return;
-  const auto& poses = KheperaModel::SensorPoses();
-  for (int k = 0; k < 8; ++k) {
-    const std::optional<double> d = ReadingToDistance((*s)[k], options_.ambient_reading);
-    if (!d) continue;
-    const double along =
-        poses[k].x * std::cos(poses[k].theta) + poses[k].y * std::sin(poses[k].theta);
-    (*readings)[k].distance = along + *d;
-  }
+  for (int k = 0; k < 8; ++k) (*readings)[k].distance = CentreDistance(k, (*s)[k]);
   if (sample_observer_) sample_observer_({*s, *readings, pose_});
 }
 
@@ -203,22 +204,19 @@ MotionOutcome KheperaRobot::CloseIn(double distance_mm, double gap_mm) {
   }
   // The gap ahead by the two forward sensors (2 and 3), their readings averaged.
   std::array<double, 2> sum{0, 0};
-  int reads = 0;
   for (int k = 0; k < options_.close_in_reads; ++k) {
     const auto n = Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
     if (!n) return out;
     sum[0] += (*n)[2];
     sum[1] += (*n)[3];
-    ++reads;
   }
   std::array<double, 2> gaps{};
   for (int k = 0; k < 2; ++k) {
-    const int mean = static_cast<int>(std::lround(sum[k] / reads));
+    const int mean = static_cast<int>(std::lround(sum[k] / options_.close_in_reads));
     if (mean >= options_.contact_reading) return out;  // nearer than it can tell
-    const std::optional<double> d = ReadingToDistance(mean, options_.ambient_reading);
+    const std::optional<double> d = CentreDistance(2 + k, mean);
     if (!d) return out;  // a corner or a post: only one sensor sees it
-    const Pose2d& m = KheperaModel::SensorPoses()[2 + k];
-    gaps[k] = *d + m.x - 0.5 * options_.body_diameter_mm;
+    gaps[k] = *d - 0.5 * options_.body_diameter_mm;
   }
   if (std::abs(gaps[0] - gaps[1]) > options_.close_in_agree_mm) return out;
   const double creep =
@@ -278,11 +276,10 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow,
       const double off = WrapAngle(pose_.theta - heading);  // + = anticlockwise
       const int k = follow->side > 0 ? 0 : 5;               // the side sensor
       if (sensors) {
-        if (const std::optional<double> d =
-                ReadingToDistance((*sensors)[k], options_.ambient_reading)) {
-          // The wall's offset from the start line, through the sensor's position.
-          const Pose2d& m = KheperaModel::SensorPoses()[k];
-          const double wall = lateral + (std::abs(m.y) + *d) * std::cos(off);
+        if (const std::optional<double> d = CentreDistance(k, (*sensors)[k])) {
+          // The wall's offset from the start line (the side sensor looks square
+          // to the start heading, but for the heading error).
+          const double wall = lateral + *d * std::cos(off);
           target = std::min(wall - 0.5 * options_.body_diameter_mm - follow->gap_mm,
                             follow->max_shift_mm);
         }

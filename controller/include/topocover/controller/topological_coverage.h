@@ -179,6 +179,10 @@ class TopologicalCoverage final : public CoveragePlanner {
   // move allows (`allowed_left`: + that far left of the line, - right); whether
   // it moved.
   bool SidestepTowardLine(Robot& robot, double allowed_left);
+  // Turn towards `toward` (+1 left, -1 right), forward by `distance`, turn back.
+  void MoveSideways(Robot& robot, int toward, double distance);
+  // A move to the next cell centre `along` away, clamped to what a move may be.
+  double MoveLength(double along) const;
   // Which way the queue's next move goes after its turns: +1 to the left of the
   // heading now, -1 to the right, 0 ahead, behind or not a move.
   int NextMoveSide() const;

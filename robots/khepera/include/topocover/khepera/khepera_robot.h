@@ -136,6 +136,9 @@ class KheperaRobot final : public Robot {
   // `creep`: the whole move at the approach speed with the contact stop off (the
   // last millimetres to a surface measured just before).
   MotionOutcome Drive(double distance_mm, const Following* follow, bool creep = false);
+  // What sensor `sensor` (0 to 7) sees at `reading`, as a distance from the robot's
+  // centre along the sensor's heading; nullopt at the ambient level.
+  std::optional<double> CentreDistance(int sensor, int reading) const;
   MotionOutcome Turn(int quarter_turns);
   // Turns in place to `target` (odometry heading), correcting up to twice.
   bool RotateTo(double target);
