@@ -47,6 +47,7 @@ struct KheperaArgs {
   long long max_steps = 20000;
   bool approach = true;
   double approach_gap_mm = 3;
+  bool bypass = true;
   bool follow_walls = true;
   double wall_gap_mm = 8;
   std::string out_dir;
@@ -198,6 +199,7 @@ int RunKhepera(const KheperaArgs& a) {
   co.approach_obstacles = a.approach;
   co.approach_gap = a.approach_gap_mm;
   co.approach_round_obstacles = a.approach;
+  co.bypass_obstacles = a.approach && a.bypass;
   co.follow_side_walls = a.follow_walls;
   co.wall_gap = a.wall_gap_mm;
   if (!co.IsValid(&why)) return fail(kExitBadInput, why);
@@ -324,26 +326,29 @@ int RunKhepera(const KheperaArgs& a) {
   const Status stopped = robot.Stop();
   const khepera::TransportStats& ts = (*transport)->stats();
   const double duration = elapsed();
-  nlohmann::json summary = {{"type", "end"},
-                            {"reason", reason},
-                            {"finished", finished},
-                            {"motors_stopped", stopped.ok()},
-                            {"steps", steps},
-                            {"encoder_path_mm", robot.encoder_distance_mm()},
-                            {"duration_s", duration},
-                            {"commands", ts.commands},
-                            {"retries", ts.retries},
-                            {"timeouts", ts.timeouts},
-                            {"dropped_lines", ts.dropped_lines},
-                            {"malformed_replies", robot.malformed_replies()},
-                            {"suspicious_encoder_reads", robot.suspicious_counts()},
-                            {"contacts", controller.summary().contacts},
-                            {"approaches", controller.summary().approaches},
-                            {"wall_follows", controller.summary().wall_follows},
-                            {"band_passes", controller.summary().band_passes},
-                            {"state", std::string(controller.State())},
-                            {"map_nodes", controller.map().NodeCount()},
-                            {"map_edges", controller.map().EdgeCount()}};
+  nlohmann::json summary = {
+      {"type", "end"},
+      {"reason", reason},
+      {"finished", finished},
+      {"motors_stopped", stopped.ok()},
+      {"steps", steps},
+      {"encoder_path_mm", robot.encoder_distance_mm()},
+      {"duration_s", duration},
+      {"commands", ts.commands},
+      {"retries", ts.retries},
+      {"timeouts", ts.timeouts},
+      {"dropped_lines", ts.dropped_lines},
+      {"malformed_replies", robot.malformed_replies()},
+      {"suspicious_encoder_reads", robot.suspicious_counts()},
+      {"contacts", controller.summary().contacts},
+      {"approaches", controller.summary().approaches},
+      {"wall_follows", controller.summary().wall_follows},
+      {"band_passes", controller.summary().band_passes},
+      {"bypasses", controller.summary().bypasses},
+      {"bypasses_abandoned", controller.summary().bypasses_abandoned},
+      {"state", std::string(controller.State())},
+      {"map_nodes", controller.map().NodeCount()},
+      {"map_edges", controller.map().EdgeCount()}};
   summary["reason"] = Printable(reason);
   log.Write(summary);
   summary.erase("type");
@@ -417,6 +422,11 @@ Runner AddKheperaCommand(CLI::App& app) {
                   "Gap left to a wall crept up to, mm (0 to 20; under about 7 mm by "
                   "odometry from a reading where the sensors still resolve distance)")
       ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  cmd->add_option("--bypass", a->bypass,
+                  "Pass an obstacle that blocks a strip on one side of it, the strip "
+                  "shifted half a step, rather than end the strip there (true/false; "
+                  "with --approach)")
       ->capture_default_str();
   cmd->add_option("--follow-walls", a->follow_walls,
                   "Follow obstacles beside a strip with the side sensors, up to "

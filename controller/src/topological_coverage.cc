@@ -96,6 +96,11 @@ bool TopologicalCoverageOptions::IsValid(std::string* error) const {
     if (error) *error = "the approach gaps must be non-negative lengths";
     return false;
   }
+  if (!(bypass_shift > 0.0 && bypass_shift <= 0.5) || bypass_cells < 1) {
+    if (error)
+      *error = "the bypass shift must be in (0, 0.5] strip steps, its cells at least 1";
+    return false;
+  }
   FreeSpaceBeliefOptions belief;
   belief.clearance_cells = clearance_cells;
   belief.range_tolerance = range_tolerance;
@@ -194,20 +199,18 @@ bool TopologicalCoverage::AnchorLattice(Robot& robot) {
   return true;
 }
 
-void TopologicalCoverage::RoundApproach(Robot& robot) {
-  // How far the body can go straight on before it touches what the sensors of the
-  // front half see: each reading is a point somewhere in its sensor's field, so the
-  // worst case over the field (a point beside the swept band does not count). A
-  // forward sensor must see the obstacle.
+std::optional<double> TopologicalCoverage::RoomAhead(
+    const std::vector<RangeReading>& readings, bool* ahead_seen) const {
+  // Each reading is a point somewhere in its sensor's field: the worst case over the
+  // field (a point beside the swept band does not count).
   const double body_r = 0.5 * body_;
   std::optional<double> room;
-  bool ahead_seen = false;
-  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+  for (std::size_t k = 0; k < sensors_.size() && k < readings.size(); ++k) {
     const RangeSensorSpec& spec = sensors_[k];
-    if (std::abs(spec.bearing_rad) >= 0.4 * std::numbers::pi || !readings_[k].distance)
+    if (std::abs(spec.bearing_rad) >= 0.4 * std::numbers::pi || !readings[k].distance)
       continue;
-    if (std::abs(spec.bearing_rad) < 0.2) ahead_seen = true;
-    const double r = *readings_[k].distance;
+    if (ahead_seen && std::abs(spec.bearing_rad) < 0.2) *ahead_seen = true;
+    const double r = *readings[k].distance;
     constexpr int kRays = 9;
     for (int q = 0; q < kRays; ++q) {
       const double a =
@@ -218,6 +221,15 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
       room = room ? std::min(*room, s) : s;
     }
   }
+  return room;
+}
+
+void TopologicalCoverage::RoundApproach(Robot& robot) {
+  // How far the body can go straight on before it touches what the sensors of the
+  // front half see (RoomAhead). A forward sensor must see the obstacle.
+  const double body_r = 0.5 * body_;
+  bool ahead_seen = false;
+  const std::optional<double> room = RoomAhead(readings_, &ahead_seen);
   if (!ahead_seen || !room) return;
   const double go = std::min(*room - options_.round_approach_gap, 0.45 * dx_);
   if (!(go > 0.1 * dx_)) return;
@@ -239,6 +251,7 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
     }
     if (clear) {
       hold_row_ = pose_.cell.i;
+      hold_dir_ = pose_.dir;
       off_centre_ = true;
       return;
     }
@@ -252,6 +265,169 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
   robot.TurnLeft();
   pose_ = PoseFromOdometry(robot);
   Sense(robot);
+}
+
+int TopologicalCoverage::BypassSide(CellIndex next) const {
+  if (strip_.dir == 0 || hold_column_ || hold_row_ || off_centre_) return 0;
+  if (belief_->State(next) != CellState::kObstacle) return 0;
+  // Something to go on to within reach: past the obstacle, a cell of the strip's
+  // column not known blocked, not covered.
+  const CellIndex step = DirStep(pose_.dir);
+  CellIndex beyond = next;
+  for (int k = 1;
+       k < options_.bypass_cells && belief_->State(beyond) == CellState::kObstacle; ++k) {
+    beyond = {beyond.i + step.i, beyond.j + step.j};
+  }
+  if (belief_->State(beyond) == CellState::kObstacle || belief_->Visits(beyond) > 0)
+    return 0;
+  // ... and within this cell of the decomposition: the column the sweep came from
+  // not left uncovered beside it (the strip would end there at a merge).
+  const int sweep = cell_ ? cell_->sweep : default_sweep_;
+  if (belief_->IsSafeUnvisited({beyond.i, beyond.j - sweep})) return 0;
+  // What the forward sensors ([0] the left one, [1] the right) and the 45 degree
+  // ones see on each side of the strip's line.
+  std::optional<double> fwd[2], diag[2];
+  auto keep = [](std::optional<double>& n, double d) { n = n ? std::min(*n, d) : d; };
+  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
+    const RangeSensorSpec& spec = sensors_[k];
+    if (!readings_[k].distance) continue;
+    const double b = spec.bearing_rad;
+    if (std::abs(b) < 0.05 && spec.offset_left != 0.0) {
+      keep(fwd[spec.offset_left > 0 ? 0 : 1], *readings_[k].distance);
+    } else if (std::abs(b) > 0.2 && std::abs(b) < 0.3 * std::numbers::pi) {
+      keep(diag[b > 0 ? 0 : 1], *readings_[k].distance);
+    }
+  }
+  // What blocks the strip is ahead, not against the robot already.
+  if (!fwd[0] && !fwd[1]) return 0;
+  for (const auto* n : {&fwd[0], &fwd[1], &diag[0], &diag[1]}) {
+    if (*n && **n < 0.5 * body_ + options_.wall_gap) return 0;
+  }
+  const double margin = 0.15 * dx_;
+  for (int side : {1, -1}) {
+    const int s = side > 0 ? 0 : 1, o = 1 - s;
+    // Seen on the other side; on this one, by neither sensor, or much farther (a
+    // face across the strip both forward sensors see alike).
+    if (!fwd[o] && !diag[o]) continue;
+    const double other = std::min(fwd[o].value_or(1e300), diag[o].value_or(1e300));
+    if (fwd[s] && (!fwd[o] || *fwd[s] <= *fwd[o] + margin)) continue;
+    if (diag[s] && *diag[s] <= other + margin) continue;
+    // Ahead, not also beside (a wall the strip meets at a slant runs on beside it).
+    if (NearestBeside(-side)) continue;
+    // Room beside for the step across, by the side sensors (the map cell beside
+    // may hold a wall the body, half a step over, does not reach).
+    const std::optional<double> beside = NearestBeside(side);
+    if (beside && *beside < 0.5 * body_ + options_.bypass_shift * dx_ + options_.wall_gap)
+      continue;
+    return side;
+  }
+  return 0;
+}
+
+void TopologicalCoverage::Bypass(Robot& robot, int side) {
+  const CellIndex start = pose_.cell;
+  const double shift = options_.bypass_shift * dx_;
+  std::vector<RangeReading> now;
+  // The next cell on along this line: the forward sensors see nothing.
+  auto ahead_clear = [&] {
+    robot.Sense(&now);
+    for (std::size_t k = 0; k < sensors_.size() && k < now.size(); ++k) {
+      if (std::abs(sensors_[k].bearing_rad) < 0.2 && now[k].distance) return false;
+    }
+    return true;
+  };
+  // Back onto the line, sideways towards the obstacle's side, if what the front
+  // half sees once turned that way leaves room for it (`force`: regardless; the
+  // move's own contact stop ends it early).
+  auto back_to_line = [&](bool force) {
+    const double off = OffsetsFrom(robot, side).across;
+    if (off > 0.02 * dx_) {
+      ++commands_;
+      side > 0 ? robot.TurnRight() : robot.TurnLeft();
+      robot.Sense(&now);
+      const std::optional<double> room = RoomAhead(now, nullptr);
+      const bool clear = !room || *room - options_.round_approach_gap >= off;
+      if (!clear && !force) {
+        ++commands_;
+        side > 0 ? robot.TurnLeft() : robot.TurnRight();
+        return false;
+      }
+      commands_ += 2;
+      robot.Forward(off);
+      side > 0 ? robot.TurnLeft() : robot.TurnRight();
+    }
+    hold_column_.reset();
+    pose_ = PoseFromOdometry(robot);
+    Sense(robot);
+    return true;
+  };
+
+  ++summary_.bypasses;
+  log_.push_back({commands_, state_, ControllerBehaviour::kWallFollow,
+                  side > 0 ? "bypass: past the obstacle on the left"
+                           : "bypass: past the obstacle on the right"});
+  hold_column_ = start.j;
+  MoveSideways(robot, side, shift);
+  int passed = 0;
+  bool back = false;
+  while (passed < options_.bypass_cells && ahead_clear()) {
+    // A cell on, the obstacle on the other side followed: never nearer it than
+    // this line, farther if it comes within the wall gap.
+    const Offsets o = OffsetsFrom(robot, -side);
+    ++commands_;
+    const MotionOutcome m =
+        robot.FollowWall(MoveLength(o.along), -side, options_.wall_gap, 0.0);
+    pose_ = PoseFromOdometry(robot);
+    if (pose_.cell.i != start.i + passed * DirStep(pose_.dir).i) ++passed;
+    if (m.bumped) {
+      ++summary_.contacts;
+      log_.push_back({commands_, state_, behaviour_, "contact: bypass cut short"});
+      break;
+    }
+    // Past it when the sensors on its side see nothing beside.
+    robot.Sense(&now);
+    bool beside = false;
+    for (std::size_t k = 0; k < sensors_.size() && k < now.size(); ++k) {
+      const double b = sensors_[k].bearing_rad;
+      if (-side * b > 0.2 && -side * b < 0.6 * std::numbers::pi && now[k].distance)
+        beside = true;
+    }
+    if (!beside && (back = back_to_line(false))) break;
+  }
+  // The cells passed are the strip's, once it is back on its line past them.
+  auto commit = [&] {
+    const int step = DirStep(pose_.dir).i;
+    for (int k = 1; k <= passed; ++k) {
+      const CellIndex c{start.i + k * step, start.j};
+      belief_->AddVisit(c);
+      OnVisit(c);
+      strip_.run.lo = std::min(strip_.run.lo, c.i);
+      strip_.run.hi = std::max(strip_.run.hi, c.i);
+    }
+  };
+  if (back || (passed > 0 && back_to_line(false))) {
+    commit();
+    return;
+  }
+  // No way past, or none back onto the line: back along the way it went (clear),
+  // then sideways onto the line where it left it; the strip ends there, as if
+  // nothing had been passed.
+  if (passed > 0) {
+    commands_ += 5;
+    robot.TurnLeft();
+    robot.TurnLeft();
+    const Pose2d at = robot.Odometry();
+    const Point2d from = CentreOf(start);
+    const CellIndex step = DirStep(pose_.dir);
+    robot.Forward(std::abs((at.x - from.x) * step.i + (at.y - from.y) * step.j));
+    robot.TurnLeft();
+    robot.TurnLeft();
+  }
+  back_to_line(true);
+  pose_ = PoseFromOdometry(robot);
+  ++summary_.bypasses_abandoned;
+  strip_.bypass_tried_at = pose_.cell.i;
+  log_.push_back({commands_, state_, behaviour_, "bypass: no way past, came back"});
 }
 
 void TopologicalCoverage::MoveSideways(Robot& robot, int toward, double distance) {
@@ -449,6 +625,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
         if (go > 0.02 * dx_) {
           ++summary_.approaches;
           hold_row_ = pose_.cell.i;
+          hold_dir_ = pose_.dir;
           robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
           off_centre_ = true;
         }
@@ -457,6 +634,22 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       }
       return PlannerStatus::kRunning;
     }
+    case Act::kCentre: {
+      // Along the heading to the centre of the cell the robot counts as in.
+      const double d = OffsetsFrom(robot, 1).along - dx_;
+      if (d > 0.05 * dx_) {
+        ++commands_;
+        robot.Forward(d);
+      }
+      hold_row_.reset();
+      pose_ = PoseFromOdometry(robot);
+      off_centre_ = false;
+      Sense(robot);
+      return PlannerStatus::kRunning;
+    }
+    case Act::kBypass:
+      Bypass(robot, action.side);
+      return PlannerStatus::kRunning;
     case Act::kLeft:
       outcome = robot.TurnLeft();
       break;
@@ -535,8 +728,8 @@ void TopologicalCoverage::Decide() {
 // --- Strips ---------------------------------------------------------------------
 
 void TopologicalCoverage::EnterStrip() {
-  const bool lateral = enter_lateral_;
-  enter_lateral_ = false;
+  const bool lateral = enter_lateral_, after_travel = enter_after_travel_;
+  enter_lateral_ = enter_after_travel_ = false;
   strip_ = Strip{};
   strip_.lateral = lateral;
   strip_.run = CellRun{pose_.cell.j, pose_.cell.i, pose_.cell.i};
@@ -553,11 +746,32 @@ void TopologicalCoverage::EnterStrip() {
     strip_.dir = up > 0 ? 1 : -1;
     strip_.turned = true;
   }
+  // A strip begun at its cell's centre after a travel (not by a next-strip move
+  // along the obstacle) beside an obstacle it will not drive towards: the floor
+  // between them is swept first.
+  if (options_.approach_obstacles && after_travel && !hold_row_ && !hold_column_) {
+    for (int end : {-1, 1}) {
+      if ((end == 1 ? up : down) > 0 ||
+          belief_->State({pose_.cell.i + end, pose_.cell.j}) != CellState::kObstacle)
+        continue;
+      QueueFace(AlongDir(end), ControllerBehaviour::kForward);
+      queue_.push_back({Act::kApproach, ControllerBehaviour::kForward});
+      break;
+    }
+  }
 }
 
 void TopologicalCoverage::ContinueStrip() {
   if (strip_.band_passed) {
     OnStripComplete();
+    return;
+  }
+  if (strip_.dir == 0 && hold_row_ && planned_ == pose_) {
+    // Nothing to drive along this column, and the robot stands off its cell's
+    // centre where it closed in on a wall: out to the centre first, or the next
+    // strip move would leave the cell's middle unswept.
+    QueueFace((hold_dir_ + 2) % 4, ControllerBehaviour::kForward);
+    queue_.push_back({Act::kCentre, ControllerBehaviour::kForward});
     return;
   }
   if (strip_.dir != 0) {
@@ -573,6 +787,15 @@ void TopologicalCoverage::ContinueStrip() {
         RegisterUncovered(*rest, strip_.run);
       }
       go = false;
+    }
+    if (!go && options_.bypass_obstacles && planned_ == pose_ &&
+        pose_.dir == AlongDir(strip_.dir) && strip_.bypass_tried_at != pose_.cell.i) {
+      // The readings are the robot's, facing along the strip: pass the obstacle on
+      // the side it leaves free (the strip goes on), or come back and end it here.
+      if (const int side = BypassSide(next); side != 0) {
+        queue_.push_back({Act::kBypass, ControllerBehaviour::kWallFollow, side});
+        return;
+      }
     }
     if (!go && options_.approach_obstacles && planned_.cell == pose_.cell &&
         belief_->State(next) != CellState::kFree && belief_->Visits(next) == 0) {
@@ -980,6 +1203,7 @@ void TopologicalCoverage::ContinueTravel() {
     SetState(ControllerState::kBoundary, ControllerBehaviour::kForward,
              "arrived at uncovered node " + std::to_string(map_.node(goal).tag));
     pending_enter_ = true;
+    enter_after_travel_ = true;
     return;
   }
   if (!travel_probe_ && !belief_->IsSafeUnvisited(map_.node(goal).cell)) {

@@ -149,14 +149,14 @@ void ExpectCompleteTrial(const Trial& t, double min_c, double max_l) {
 constexpr double kGoalC = 0.95, kGoalL = 1.2;
 
 TEST(KheperaTrial, TheEmbeddedArena) {
-  // Measured 0.951 to 0.954, L 1.18, in a dozen runs, but 0.939 in one where a
-  // next-strip move along the north wall ended in a contact and a cell was lost:
-  // guarded below that, so the goal is not asserted here (docs/khepera.md).
+  // Measured 0.958 to 0.963, L 1.15 to 1.20 (docs/khepera.md). The strips the
+  // cylinder and the box's corner block go past them on one side.
   const fs::path run = fs::temp_directory_path() / "topocover_khepera_cli_box_run";
   fs::remove_all(run);
-  ExpectCompleteTrial(
-      RunTrial("box", kArenas / "khepera_box_cylinder.env", "", "--out " + run.string()),
-      0.93, kGoalL);
+  const Trial t =
+      RunTrial("box", kArenas / "khepera_box_cylinder.env", "", "--out " + run.string());
+  ExpectCompleteTrial(t, kGoalC, kGoalL);
+  EXPECT_GE(t.summary["bypasses"].get<long long>(), 1);
   // --out: the run for the browser viewer, which topocover view reads too.
   EXPECT_TRUE(fs::exists(run / "report.html"));
   const auto v = Topocover("view " + (run / "run.json").string() + " --out " +
@@ -186,8 +186,8 @@ TEST(KheperaTrial, AnLShapedArena) {
 }
 
 TEST(KheperaTrial, FourPillars) {
-  // Not one of the three the goals are asked of: measured 0.89 to 0.91, L 1.27 to
-  // 1.28 (rings round the pillars); guarded below that.
+  // Not one of the three the goals are asked of: measured 0.90 to 0.92, L 1.15 to
+  // 1.31 (rings round the pillars); guarded below that.
   ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.85,
                       1.40);
 }
@@ -196,7 +196,7 @@ TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
   // A lost reply is waited for 20 ms (0.2 s of robot time, 8 mm of travel).
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  // Measured 0.939 to 0.955, L 1.18 to 1.20: the faults move the timing, and so
+  // Measured 0.951 to 0.962, L 1.16 to 1.17: the faults move the timing, and so
   // the path.
   ExpectCompleteTrial(t, 0.90, 1.30);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);

@@ -47,7 +47,7 @@ KheperaRobot::KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o)
     // along its heading plus its own range.
     const double along = m.x * std::cos(m.theta) + m.y * std::sin(m.theta);
     description_.sensors.push_back(
-        {m.theta, DegToRad(o.sensor_half_width_deg), along + o.sensor_range_mm});
+        {m.theta, DegToRad(o.sensor_half_width_deg), along + o.sensor_range_mm, m.y});
   }
 }
 

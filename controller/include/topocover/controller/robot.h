@@ -20,6 +20,10 @@ struct RangeSensorSpec {
   double half_width_rad = 0.0;
   // The farthest distance it reports, from the robot's centre, in length units.
   double max_range = 0.0;
+  // Where it sits across the heading, + to the left of the centre, in length
+  // units: tells apart sensors that look the same way (a Khepera's two forward
+  // ones).
+  double offset_left = 0.0;
 };
 
 struct RobotDescription {

@@ -58,6 +58,24 @@ struct TopologicalCoverageOptions {
   // to its cell's centre (the move after may run along the obstacle).
   bool approach_round_obstacles = false;
   double round_approach_gap = 3.0;  // length units
+  // With approach_obstacles: a strip blocked by an obstacle that lies to one side
+  // of its line (a post, a pillar, the corner of a box: the forward and 45 degree
+  // sensors on one side see it, those on the other side see nothing or see it
+  // much farther, nothing is beside the robot on its side, and the side sensors
+  // leave room for the step across) is passed on the other side rather than ended
+  // there: the robot steps `bypass_shift` strip steps sideways, goes on along the
+  // strip cell by cell while its forward sensors see nothing, keeping at least
+  // `wall_gap` from the obstacle, and steps back onto the line at the first cell
+  // where the sensors on the obstacle's side see nothing beside and nothing lies in
+  // the way across, at most `bypass_cells` cells on; the cells passed count as
+  // covered by the strip. Only within one cell of the decomposition (the column
+  // the sweep came from not uncovered beside where the pass ends). No way on or
+  // back: it comes back the way it went and the strip ends there as before. For a
+  // robot whose obstacles do not fall on the map grid (a Khepera): the floor
+  // beside the obstacle is swept by this strip.
+  bool bypass_obstacles = false;
+  double bypass_shift = 0.5;  // strip steps, in (0, 0.5]
+  int bypass_cells = 3;
   // Along a strip with an obstacle in the map cells beside it, follow it with the
   // robot's side sensors (Robot::FollowWall): the robot moves sideways to
   // `wall_gap` of it, but stays within 0.45 strip steps of its cells' centre line,
@@ -122,6 +140,8 @@ struct TopologicalCoverageSummary {
   int approaches = 0;           // strip ends crept up to
   int wall_follows = 0;         // strip moves that followed an obstacle beside them
   int band_passes = 0;          // strips driven back along the obstacle beside them
+  int bypasses = 0;             // obstacles a strip went past on one side
+  int bypasses_abandoned = 0;   // ... of which it came back from
 };
 
 class TopologicalCoverage final : public CoveragePlanner {
@@ -151,12 +171,16 @@ class TopologicalCoverage final : public CoveragePlanner {
     kFollowWall,
     kBandMove,
     kShiftAcross,
-    kReturnToLine
+    kReturnToLine,
+    kBypass,
+    kCentre
   };
   struct Action {
     Act act;
     ControllerBehaviour behaviour;
-    int side = 0;  // kFollowWall: +1 the obstacle is on the left, -1 on the right
+    // kFollowWall: +1 the obstacle is on the left, -1 on the right; kBypass: the
+    // side the robot passes on.
+    int side = 0;
     double distance = 0.0;  // kShiftAcross: how far towards `side`
   };
   struct CellRecord {
@@ -170,10 +194,23 @@ class TopologicalCoverage final : public CoveragePlanner {
     bool turned = false;       // the turn around at the first end is done
     bool lateral = false;      // entered from the previous strip by a next-strip move
     bool band_passed = false;  // driven back along the obstacle beside it
+    std::optional<int> bypass_tried_at;  // the row (u) a bypass came straight back at
   };
 
   void Start(Robot& robot);
   void RoundApproach(Robot& robot);
+  // Which side (+1 left of the heading, -1 right) an obstacle blocking the strip
+  // ahead at `next` may be passed on (see bypass_obstacles); 0: none.
+  int BypassSide(CellIndex next) const;
+  // Passes the obstacle ahead on `side`; the strip goes on from where it ends
+  // (from where it began when it came straight back).
+  void Bypass(Robot& robot, int side);
+  // How far the body can go straight on before it may touch what the front half's
+  // sensors see in `readings` (each reading a point somewhere in its field: the
+  // worst case); nullopt when nothing lies in the way. `ahead_seen`: whether a
+  // forward sensor saw something.
+  std::optional<double> RoomAhead(const std::vector<RangeReading>& readings,
+                                  bool* ahead_seen) const;
   // Before a move along the strips: a sideways move back towards the cells'
   // centre line when the robot stands more than 0.1 strip steps beyond what the
   // move allows (`allowed_left`: + that far left of the line, - right); whether
@@ -271,12 +308,14 @@ class TopologicalCoverage final : public CoveragePlanner {
   // centre): the map row (u) the robot counts as standing in, until its next move
   // along the strips.
   std::optional<int> hold_row_;
+  int hold_dir_ = 0;  // the heading the robot closed in along (hold_row_)
   std::vector<RangeSensorSpec> sensors_;  // the robot's, from Start
   double body_ = 0.0;                     // its body diameter
   Strip strip_;
   bool pending_enter_ = false;  // the next decision starts a strip where the robot is
   bool enter_lateral_ = false;  // ... which it reached by a next-strip move
-  long live_uncovered_ = 0;     // nodes of kind uncovered on the map
+  bool enter_after_travel_ = false;  // ... or at the end of a travel
+  long live_uncovered_ = 0;          // nodes of kind uncovered on the map
   NodeId last_node_ = 0;
   // Travel: the node path and the index of the node being driven to.
   std::vector<NodeId> travel_path_;
