@@ -303,15 +303,13 @@ int TopologicalCoverage::BypassSide(CellIndex next) const {
   for (const auto* n : {&fwd[0], &fwd[1], &diag[0], &diag[1]}) {
     if (*n && **n < 0.5 * body_ + options_.wall_gap) return 0;
   }
-  const double margin = 0.15 * dx_;
   for (int side : {1, -1}) {
     const int s = side > 0 ? 0 : 1, o = 1 - s;
-    // Seen on the other side; on this one, by neither sensor, or much farther (a
-    // face across the strip both forward sensors see alike).
+    // Seen on the other side; on this one, not by the 45 degree sensor, and by the
+    // forward one not at all or farther by 0.1 strip steps (a face across the
+    // strip both forward sensors see alike, and the 45 degree ones too).
     if (!fwd[o] && !diag[o]) continue;
-    const double other = std::min(fwd[o].value_or(1e300), diag[o].value_or(1e300));
-    if (fwd[s] && (!fwd[o] || *fwd[s] <= *fwd[o] + margin)) continue;
-    if (diag[s] && *diag[s] <= other + margin) continue;
+    if (diag[s] || (fwd[s] && (!fwd[o] || *fwd[s] <= *fwd[o] + 0.1 * dx_))) continue;
     // Ahead, not also beside (a wall the strip meets at a slant runs on beside it).
     if (NearestBeside(-side)) continue;
     // Room beside for the step across, by the side sensors (the map cell beside

@@ -181,6 +181,13 @@ void KheperaRobot::Sense(std::vector<RangeReading>* readings) {
   if (sample_observer_) sample_observer_({*s, *readings, pose_});
 }
 
+void KheperaRobot::ObserveAfterMove(const std::array<int, 8>& raw) {
+  if (!sample_observer_) return;
+  SensorSample sample{raw, std::vector<RangeReading>(8), pose_};
+  for (int k = 0; k < 8; ++k) sample.distances[k].distance = CentreDistance(k, raw[k]);
+  sample_observer_(sample);
+}
+
 MotionOutcome KheperaRobot::Forward(double distance_mm) {
   return Drive(distance_mm, nullptr);
 }
@@ -325,6 +332,9 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow,
           DegToRad(options_.turn_tolerance_deg)) {
     RotateTo(heading);  // face the start heading again
   }
+  // Where the move ended, with the last readings of its polls: the log's odometry
+  // path has a vertex at every move's end, not only where the controller sensed.
+  if (sensors && !link_error_) ObserveAfterMove(*sensors);
   out.achieved = follow ? progress() : Distance({start.x, start.y}, {pose_.x, pose_.y});
   out.bumped = last_bumped_;
   return out;

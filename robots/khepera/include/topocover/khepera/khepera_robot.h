@@ -105,8 +105,9 @@ class KheperaRobot final : public Robot {
   // A flag (set by a signal handler, say) that stops any motion in progress with
   // D,0,0 and fails every later call with link_error() "stopped".
   void SetCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
-  // Called with every sensor sample: the raw readings and the distances from the
-  // robot's centre (nullopt at ambient), with the odometry at that moment.
+  // Called with every sensor sample Sense takes, and at the end of every forward
+  // move with the last readings its polls took: the raw readings and the distances
+  // from the robot's centre (nullopt at ambient), with the odometry at that moment.
   struct SensorSample {
     std::array<int, 8> raw{};
     std::vector<RangeReading> distances;
@@ -129,6 +130,9 @@ class KheperaRobot final : public Robot {
     double left_before = 0, right_before = 0, left_now = 0, right_now = 0;
   };
   bool UpdateOdometry(const SpeedSpan& speeds);
+  // Hands the last reading of a forward move, with the odometry where it ended, to
+  // the sample observer.
+  void ObserveAfterMove(const std::array<int, 8>& raw);
   struct Following {
     int side = 1;
     double gap_mm = 0, max_shift_mm = 0;
