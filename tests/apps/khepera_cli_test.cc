@@ -149,7 +149,7 @@ void ExpectCompleteTrial(const Trial& t, double min_c, double max_l) {
 constexpr double kGoalC = 0.95, kGoalL = 1.2;
 
 TEST(KheperaTrial, TheEmbeddedArena) {
-  // Measured 0.958 to 0.963, L 1.15 to 1.20 (docs/khepera.md). The strips the
+  // Measured 0.956 to 0.964, L 1.15 to 1.16 (docs/khepera.md). The strips the
   // cylinder and the box's corner block go past them on one side.
   const fs::path run = fs::temp_directory_path() / "topocover_khepera_cli_box_run";
   fs::remove_all(run);
@@ -169,24 +169,24 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  // Measured 0.969 to 0.990, L 1.09 to 1.18 (the map's splits vary from run to
-  // run, and with them the travel): L guarded a little above the goal. The room
-  // beyond the door starts 70 mm from
-  // the dividing wall: its first strip follows the wall and is driven back along it.
+  // Measured 0.967 to 0.983, L 1.09 to 1.11 (and up to 1.18 with the controller
+  // of 2026-12-13: the map's splits vary from run to run, and with them the
+  // travel). The room beyond the door starts 70 mm from the dividing wall: its
+  // first strip follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
-  ExpectCompleteTrial(t, kGoalC, 1.25);
+  ExpectCompleteTrial(t, kGoalC, kGoalL);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }
 
 TEST(KheperaTrial, AnLShapedArena) {
-  // Measured 0.985 to 0.987, L 1.07 to 1.08.
+  // Measured 0.977 to 0.987, L 1.07 to 1.08.
   ExpectCompleteTrial(RunTrial("lshape", kArenas / "khepera_l_shape.env", ""), kGoalC,
                       kGoalL);
 }
 
 TEST(KheperaTrial, FourPillars) {
-  // Not one of the three the goals are asked of: measured 0.90 to 0.92, L 1.15 to
+  // Not one of the three the goals are asked of: measured 0.90 to 0.93, L 1.15 to
   // 1.31 (rings round the pillars); guarded below that.
   ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.85,
                       1.40);
@@ -196,9 +196,9 @@ TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
   // A lost reply is waited for 20 ms (0.2 s of robot time, 8 mm of travel).
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  // Measured 0.951 to 0.962, L 1.16 to 1.17: the faults move the timing, and so
-  // the path.
-  ExpectCompleteTrial(t, 0.90, 1.30);
+  // Measured 0.944 to 0.965, L 1.16 to 1.27: the faults move the timing, and so
+  // the path (and whether the box's corner is passed).
+  ExpectCompleteTrial(t, 0.90, 1.35);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
 
