@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -156,6 +157,24 @@ TEST(KheperaRobot, ClosesInOnAWallAheadNearerThanTheContactStop) {
     rig.emulator->Stop();
     EXPECT_GT(600 - 27.5 - LastTruth(truth).y, 5.0);
   }
+}
+
+TEST(KheperaRobot, OptionsOutOfRangeAreNamed) {
+  std::string why;
+  EXPECT_TRUE(KheperaRobotOptions{}.IsValid(&why)) << why;
+  KheperaRobotOptions o;
+  o.forward_speed = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("forward_speed"), std::string::npos) << why;
+  EXPECT_NE(why.find("1 to 127"), std::string::npos) << why;
+  o = {};
+  o.follow_max_delta = o.forward_speed;  // the wheels could stop or turn backwards
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("follow_max_delta"), std::string::npos) << why;
+  o = {};
+  o.close_in_agree_mm = std::nan("");
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("close_in_agree_mm"), std::string::npos) << why;
 }
 
 TEST(KheperaRobot, ReadingToDistanceInvertsTheCurve) {

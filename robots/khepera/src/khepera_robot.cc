@@ -13,15 +13,37 @@
 namespace topocover::khepera {
 
 bool KheperaRobotOptions::IsValid(std::string* error) const {
-  if (!(mm_per_pulse > 0) || !(wheel_base_mm > 0) || !(body_diameter_mm > 0) ||
-      forward_speed < 1 || forward_speed > kMaxSpeed || approach_speed < 1 ||
-      approach_speed > forward_speed || !(approach_mm >= 0) || malformed_retries < 0 ||
-      max_encoder_jump < 1 || !(motion_timeout_s > 0) || !(follow_lateral_gain >= 0) ||
-      !(follow_max_angle_deg >= 0 && follow_max_angle_deg <= 60) ||
-      !(follow_heading_gain >= 0) || follow_max_delta < 0 ||
-      follow_max_delta >= forward_speed || !(follow_settle_mm >= 0) ||
-      !(close_in_measure_mm > 0) || close_in_reads < 1 || !(close_in_agree_mm >= 0)) {
-    if (error) *error = "Khepera robot options out of range";
+  // Each option with the range it must lie in, said by name when it does not.
+  const struct {
+    const char* name;
+    bool ok;
+    const char* range;
+  } checks[] = {
+      {"mm_per_pulse", mm_per_pulse > 0, "> 0"},
+      {"wheel_base_mm", wheel_base_mm > 0, "> 0"},
+      {"body_diameter_mm", body_diameter_mm > 0, "> 0"},
+      {"forward_speed", forward_speed >= 1 && forward_speed <= kMaxSpeed, "1 to 127"},
+      {"approach_speed", approach_speed >= 1 && approach_speed <= forward_speed,
+       "1 to forward_speed"},
+      {"approach_mm", approach_mm >= 0, ">= 0"},
+      {"malformed_retries", malformed_retries >= 0, ">= 0"},
+      {"max_encoder_jump", max_encoder_jump >= 1, ">= 1"},
+      {"motion_timeout_s", motion_timeout_s > 0, "> 0"},
+      {"follow_lateral_gain", follow_lateral_gain >= 0, ">= 0"},
+      {"follow_max_angle_deg", follow_max_angle_deg >= 0 && follow_max_angle_deg <= 60,
+       "0 to 60"},
+      {"follow_heading_gain", follow_heading_gain >= 0, ">= 0"},
+      {"follow_max_delta", follow_max_delta >= 0 && follow_max_delta < forward_speed,
+       "0 to forward_speed - 1"},
+      {"follow_settle_mm", follow_settle_mm >= 0, ">= 0"},
+      {"close_in_measure_mm", close_in_measure_mm > 0, "> 0"},
+      {"close_in_reads", close_in_reads >= 1, ">= 1"},
+      {"close_in_agree_mm", close_in_agree_mm >= 0, ">= 0"},
+  };
+  for (const auto& c : checks) {
+    if (c.ok) continue;  // NaN fails every comparison above, so it lands here
+    if (error)
+      *error = std::string("Khepera robot option ") + c.name + " must be " + c.range;
     return false;
   }
   return true;
