@@ -26,6 +26,31 @@ int DirBetween(CellIndex from, CellIndex to) {
   return 3;
 }
 
+// The nearest of `readings` whose sensor `in_field` accepts; nullopt when none saw
+// anything.
+template <typename InField>
+std::optional<double> NearestSeen(const std::vector<RangeSensorSpec>& sensors,
+                                  const std::vector<RangeReading>& readings,
+                                  InField in_field) {
+  std::optional<double> nearest;
+  for (std::size_t k = 0; k < sensors.size() && k < readings.size(); ++k) {
+    if (!readings[k].distance || !in_field(sensors[k])) continue;
+    nearest = nearest ? std::min(*nearest, *readings[k].distance) : *readings[k].distance;
+  }
+  return nearest;
+}
+
+// Turns round, drives `distance` back, turns round again: straight back out the way
+// the robot came. Motion commands issued.
+int BackOut(Robot& robot, double distance) {
+  robot.TurnLeft();
+  robot.TurnLeft();
+  if (distance > 0) robot.Forward(distance);
+  robot.TurnLeft();
+  robot.TurnLeft();
+  return distance > 0 ? 5 : 4;
+}
+
 int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign) {
   int n = 0;
   for (CellIndex c{from.i + sign, from.j}; belief.IsSafeUnvisited(c); c.i += sign) ++n;
@@ -257,12 +282,7 @@ void TopologicalCoverage::RoundApproach(Robot& robot) {
     }
   }
   // Else straight back out to the cell's centre.
-  commands_ += 6;
-  robot.TurnLeft();
-  robot.TurnLeft();
-  if (in.achieved > 0) robot.Forward(in.achieved);
-  robot.TurnLeft();
-  robot.TurnLeft();
+  commands_ += BackOut(robot, in.achieved);
   pose_ = PoseFromOdometry(robot);
   Sense(robot);
 }
@@ -287,16 +307,14 @@ int TopologicalCoverage::BypassSide(CellIndex next) const {
   // What the forward sensors ([0] the left one, [1] the right) and the 45 degree
   // ones see on each side of the strip's line.
   std::optional<double> fwd[2], diag[2];
-  auto keep = [](std::optional<double>& n, double d) { n = n ? std::min(*n, d) : d; };
-  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
-    const RangeSensorSpec& spec = sensors_[k];
-    if (!readings_[k].distance) continue;
-    const double b = spec.bearing_rad;
-    if (std::abs(b) < 0.05 && spec.offset_left != 0.0) {
-      keep(fwd[spec.offset_left > 0 ? 0 : 1], *readings_[k].distance);
-    } else if (std::abs(b) > 0.2 && std::abs(b) < 0.3 * std::numbers::pi) {
-      keep(diag[b > 0 ? 0 : 1], *readings_[k].distance);
-    }
+  for (int s : {0, 1}) {
+    const double sign = s == 0 ? 1.0 : -1.0;
+    fwd[s] = NearestSeen(sensors_, readings_, [sign](const RangeSensorSpec& r) {
+      return std::abs(r.bearing_rad) < 0.05 && sign * r.offset_left > 0;
+    });
+    diag[s] = NearestSeen(sensors_, readings_, [sign](const RangeSensorSpec& r) {
+      return sign * r.bearing_rad > 0.2 && sign * r.bearing_rad < 0.3 * std::numbers::pi;
+    });
   }
   // What blocks the strip is ahead, not against the robot already.
   if (!fwd[0] && !fwd[1]) return 0;
@@ -326,13 +344,11 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
   const CellIndex start = pose_.cell;
   const double shift = options_.bypass_shift * dx_;
   std::vector<RangeReading> now;
-  // The next cell on along this line: the forward sensors see nothing.
+  // The next cell on along this line: the forward sensors see nothing in `now`.
   auto ahead_clear = [&] {
-    robot.Sense(&now);
-    for (std::size_t k = 0; k < sensors_.size() && k < now.size(); ++k) {
-      if (std::abs(sensors_[k].bearing_rad) < 0.2 && now[k].distance) return false;
-    }
-    return true;
+    return !NearestSeen(sensors_, now, [](const RangeSensorSpec& r) {
+      return std::abs(r.bearing_rad) < 0.2;
+    });
   };
   // Back onto the line, sideways towards the obstacle's side, if what the front
   // half sees once turned that way leaves room for it (`force`: regardless; the
@@ -366,6 +382,7 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
                            : "bypass: past the obstacle on the right"});
   hold_column_ = start.j;
   MoveSideways(robot, side, shift);
+  robot.Sense(&now);
   int passed = 0;
   bool back = false;
   while (passed < options_.bypass_cells && ahead_clear()) {
@@ -382,14 +399,13 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
       log_.push_back({commands_, state_, behaviour_, "contact: bypass cut short"});
       break;
     }
-    // Past it when the sensors on its side see nothing beside.
+    // Past it when the sensors on its side see nothing beside (these readings also
+    // say whether the next cell on is clear).
     robot.Sense(&now);
-    bool beside = false;
-    for (std::size_t k = 0; k < sensors_.size() && k < now.size(); ++k) {
-      const double b = sensors_[k].bearing_rad;
-      if (-side * b > 0.2 && -side * b < 0.6 * std::numbers::pi && now[k].distance)
-        beside = true;
-    }
+    const bool beside = NearestSeen(sensors_, now, [side](const RangeSensorSpec& r) {
+                          return -side * r.bearing_rad > 0.2 &&
+                                 -side * r.bearing_rad < 0.6 * std::numbers::pi;
+                        }).has_value();
     if (!beside && (back = back_to_line(false))) break;
   }
   // The cells passed are the strip's, once it is back on its line past them.
@@ -411,15 +427,11 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
   // then sideways onto the line where it left it; the strip ends there, as if
   // nothing had been passed.
   if (passed > 0) {
-    commands_ += 5;
-    robot.TurnLeft();
-    robot.TurnLeft();
     const Pose2d at = robot.Odometry();
     const Point2d from = CentreOf(start);
     const CellIndex step = DirStep(pose_.dir);
-    robot.Forward(std::abs((at.x - from.x) * step.i + (at.y - from.y) * step.j));
-    robot.TurnLeft();
-    robot.TurnLeft();
+    commands_ +=
+        BackOut(robot, std::abs((at.x - from.x) * step.i + (at.y - from.y) * step.j));
   }
   back_to_line(true);
   pose_ = PoseFromOdometry(robot);
@@ -469,14 +481,9 @@ int TopologicalCoverage::NextMoveSide() const {
 }
 
 std::optional<double> TopologicalCoverage::NearestBeside(int side) const {
-  std::optional<double> nearest;
-  for (std::size_t k = 0; k < sensors_.size() && k < readings_.size(); ++k) {
-    if (std::abs(sensors_[k].bearing_rad - side * std::numbers::pi / 2) > 0.2) continue;
-    if (readings_[k].distance)
-      nearest =
-          nearest ? std::min(*nearest, *readings_[k].distance) : *readings_[k].distance;
-  }
-  return nearest;
+  return NearestSeen(sensors_, readings_, [side](const RangeSensorSpec& s) {
+    return std::abs(s.bearing_rad - side * std::numbers::pi / 2) <= 0.2;
+  });
 }
 
 TopologicalCoverage::Offsets TopologicalCoverage::OffsetsFrom(const Robot& robot,
