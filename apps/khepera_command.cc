@@ -43,6 +43,7 @@ struct KheperaArgs {
   double strip_step_mm = 0;  // 0 = the body diameter
   int clearance_cells = 0;
   double range_tolerance_mm = 35;
+  int free_views_to_clear = 1;
   int forward_speed = 5;
   long long max_steps = 20000;
   bool approach = true;
@@ -195,6 +196,7 @@ int RunKhepera(const KheperaArgs& a) {
   co.strip_step = a.strip_step_mm;
   co.clearance_cells = a.clearance_cells;
   co.range_tolerance = a.range_tolerance_mm;
+  co.free_views_to_clear = a.free_views_to_clear;
   co.continue_after_bump = true;
   co.approach_obstacles = a.approach;
   co.approach_gap = a.approach_gap_mm;
@@ -222,7 +224,8 @@ int RunKhepera(const KheperaArgs& a) {
              {"baud", a.baud},
              {"strip_step_mm", a.strip_step_mm},
              {"clearance_cells", a.clearance_cells},
-             {"range_tolerance_mm", a.range_tolerance_mm}});
+             {"range_tolerance_mm", a.range_tolerance_mm},
+             {"free_views_to_clear", a.free_views_to_clear}});
   (*transport)->SetObserver([&](const khepera::ExchangeRecord& r) {
     nlohmann::json j = {{"type", "exchange"},     {"t", r.start_s},
                         {"dt", r.duration_s},     {"command", r.command},
@@ -346,6 +349,8 @@ int RunKhepera(const KheperaArgs& a) {
       {"band_passes", controller.summary().band_passes},
       {"bypasses", controller.summary().bypasses},
       {"bypasses_abandoned", controller.summary().bypasses_abandoned},
+      {"obstacles_cleared",
+       controller.belief() ? controller.belief()->cleared_obstacles() : 0},
       {"state", std::string(controller.State())},
       {"map_nodes", controller.map().NodeCount()},
       {"map_edges", controller.map().EdgeCount()}};
@@ -411,6 +416,11 @@ Runner AddKheperaCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--range-tolerance", a->range_tolerance_mm,
                   "How far a reading may be from a cell's distance to name it, mm")
+      ->capture_default_str();
+  cmd->add_option("--free-views-to-clear", a->free_views_to_clear,
+                  "A map cell named an obstacle is free again once this many more "
+                  "readings saw it free than named it (0: never)")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->add_option("--forward-speed", a->forward_speed,
                   "Forward speed, pulses per 10 ms (8 mm/s each)")

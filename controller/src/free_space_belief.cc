@@ -18,6 +18,10 @@ bool FreeSpaceBeliefOptions::IsValid(std::string* error) const {
     if (error) *error = "range tolerance must not be negative";
     return false;
   }
+  if (free_views_to_clear < 0) {
+    if (error) *error = "the free views that clear an obstacle must not be negative";
+    return false;
+  }
   return true;
 }
 
@@ -132,6 +136,7 @@ void FreeSpaceBelief::SetState(CellIndex c, CellState s) {
     MarkFree(c);
   } else if (s == CellState::kObstacle) {
     MarkObstacle(c);
+    if (options_.free_views_to_clear > 0) never_clear_.insert(Key(c));
   } else {
     EnsureContains(c);
     state_(c.i + origin_u_, c.j + origin_v_) = s;
@@ -157,8 +162,7 @@ void FreeSpaceBelief::MarkFree(CellIndex c) {
   EnsureContains(c);
   const std::size_t k = state_.Index(c.i + origin_u_, c.j + origin_v_);
   CellState& s = state_.data()[k];
-  // Obstacle evidence wins over free: a conflict can only come from noise, and
-  // standing next to a doubtful cell is what must be avoided.
+  // Obstacle evidence wins over free here (see free_views_to_clear).
   if (s != CellState::kUnknown) return;
   s = CellState::kFree;
   ReleaseConstraintsOf(c);
@@ -171,6 +175,26 @@ void FreeSpaceBelief::MarkObstacle(CellIndex c) {
   s = CellState::kObstacle;
   // The ties this cell was part of are explained now.
   ReleaseConstraintsOf(c);
+}
+
+bool FreeSpaceBelief::Settled(CellIndex c) const {
+  return !never_clear_.empty() && never_clear_.contains(Key(c));
+}
+
+void FreeSpaceBelief::CountNamed(CellIndex c) {
+  if (options_.free_views_to_clear > 0 && !Settled(c)) --free_views_[Key(c)];
+}
+
+void FreeSpaceBelief::CountSeenFree(const std::vector<CellIndex>& seen_free) {
+  for (const CellIndex& c : seen_free) {
+    if (State(c) != CellState::kObstacle || Settled(c)) continue;
+    const auto it = free_views_.try_emplace(Key(c), 0).first;
+    if (++it->second < options_.free_views_to_clear) continue;
+    free_views_.erase(it);
+    never_clear_.insert(Key(c));
+    ++cleared_obstacles_;
+    state_(c.i + origin_u_, c.j + origin_v_) = CellState::kFree;
+  }
 }
 
 void FreeSpaceBelief::Kill(std::size_t id) {
@@ -186,12 +210,23 @@ void FreeSpaceBelief::Resolve(std::size_t id) {
   for (const CellIndex& c : constraints_[id]) {
     const CellState s = State(c);
     if (s == CellState::kObstacle) obstacles.push_back(c);
-    if (s == CellState::kUnknown) unknown.push_back(c);
+    // A cell cleared by free views is still a candidate.
+    if (s == CellState::kUnknown || (s == CellState::kFree && Settled(c)))
+      unknown.push_back(c);
   }
   if (!obstacles.empty() || unknown.size() <= 1) {
     // Explained by a known obstacle, or pinned down to the one cell left.
     Kill(id);
-    if (obstacles.empty() && unknown.size() == 1) MarkObstacle(unknown[0]);
+    if (obstacles.empty() && unknown.size() == 1) {
+      const CellIndex c = unknown[0];
+      if (State(c) == CellState::kFree) {
+        // Cleared once and named again: an obstacle for good.
+        state_(c.i + origin_u_, c.j + origin_v_) = CellState::kObstacle;
+      } else {
+        MarkObstacle(c);
+        CountNamed(c);
+      }
+    }
   }
 }
 
@@ -201,6 +236,8 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
   const double tol = options_.range_tolerance / options_.cell_size;
   const int dir = ((pose.dir % 4) + 4) % 4;
   std::vector<std::size_t> created;
+  const bool count_views = options_.free_views_to_clear > 0;
+  std::vector<CellIndex> seen_free;
   for (std::size_t k = 0; k < n; ++k) {
     const std::optional<double>& reading = readings[k].distance;
     const double d = reading ? *reading / options_.cell_size : 0.0;
@@ -215,6 +252,10 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
         if (state_.Contains(gi, gj)) {
           const std::size_t idx = state_.Index(gi, gj);
           if (state_.data()[idx] == CellState::kFree) continue;
+          if (count_views && state_.data()[idx] == CellState::kObstacle) {
+            seen_free.push_back(c);
+            continue;
+          }
         }
         MarkFree(c);
       } else if (e.distance <= d + tol) {
@@ -233,6 +274,12 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
       }
     }
     if (!reading || tied.empty()) continue;
+    if (count_views) {
+      // Explained by obstacles already known: each is named again.
+      for (const CellIndex& c : tied) {
+        if (State(c) == CellState::kObstacle) CountNamed(c);
+      }
+    }
     created.push_back(constraints_.size());
     constraints_.push_back(std::move(tied));
     alive_.push_back(true);
@@ -247,6 +294,7 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
   }
   // Fields later in this sweep may have settled what an earlier tie waited for.
   for (std::size_t id : created) Resolve(id);
+  if (count_views) CountSeenFree(seen_free);
 }
 
 }  // namespace topocover

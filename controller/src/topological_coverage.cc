@@ -129,6 +129,7 @@ bool TopologicalCoverageOptions::IsValid(std::string* error) const {
   FreeSpaceBeliefOptions belief;
   belief.clearance_cells = clearance_cells;
   belief.range_tolerance = range_tolerance;
+  belief.free_views_to_clear = free_views_to_clear;
   return belief.IsValid(error);
 }
 
@@ -175,6 +176,7 @@ void TopologicalCoverage::Start(Robot& robot) {
     b.clearance_cells = options_.clearance_cells;
     b.range_tolerance =
         options_.range_tolerance > 0.0 ? options_.range_tolerance : 1e-6 * dx_;
+    b.free_views_to_clear = options_.free_views_to_clear;
     belief_ = std::make_unique<FreeSpaceBelief>(d, b);
   }
   default_sweep_ = options_.sweep_right ? -1 : 1;
@@ -358,8 +360,10 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
     if (off > 0.02 * dx_) {
       ++commands_;
       side > 0 ? robot.TurnRight() : robot.TurnLeft();
-      robot.Sense(&now);
-      const std::optional<double> room = RoomAhead(now, nullptr);
+      // Its own readings: `now` keeps those taken facing along the strip.
+      std::vector<RangeReading> turned;
+      robot.Sense(&turned);
+      const std::optional<double> room = RoomAhead(turned, nullptr);
       const bool clear = !room || *room - options_.round_approach_gap >= off;
       if (!clear && !force) {
         ++commands_;

@@ -104,5 +104,72 @@ TEST(FreeSpaceBelief, ClearanceIsAnOption) {
   EXPECT_FALSE(o.IsValid(&why));
 }
 
+std::vector<RangeReading> NothingSeen() {
+  return Readings({{}, {}, {}, {}, {}, {}, {}, {}});
+}
+
+// (2, 0) named the obstacle by the forward sensor from (0, 0).
+FreeSpaceBelief NamedAhead(int free_views_to_clear) {
+  FreeSpaceBeliefOptions o;
+  o.free_views_to_clear = free_views_to_clear;
+  FreeSpaceBelief b(EightSectors(3), o);
+  b.Integrate({{0, 0}, 0}, Readings({2.0, {}, {}, {}, {}, {}, {}, {}}));
+  return b;
+}
+
+TEST(FreeSpaceBelief, ByDefaultObstacleEvidenceWinsOverFree) {
+  FreeSpaceBelief b = NamedAhead(0);
+  for (int k = 0; k < 5; ++k) b.Integrate({{1, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+}
+
+TEST(FreeSpaceBelief, AnObstacleSeenFreeByMoreReadingsThanNamedItIsCleared) {
+  FreeSpaceBelief b = NamedAhead(1);
+  ASSERT_EQ(b.State({2, 0}), CellState::kObstacle);
+  // From (1, 0) only the forward sensor's field holds (2, 0): one free reading
+  // against the one that named it.
+  b.Integrate({{1, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+  // From (1, 1) the 45-degree right sensor sees it free too: one more than named it.
+  b.Integrate({{1, 1}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kFree);
+  EXPECT_EQ(b.cleared_obstacles(), 1u);
+}
+
+TEST(FreeSpaceBelief, EachReadingThatNamesAnObstacleAgainNeedsOneMoreFreeView) {
+  FreeSpaceBelief b = NamedAhead(1);
+  b.Integrate({{0, 0}, 0}, Readings({2.0, {}, {}, {}, {}, {}, {}, {}}));  // again
+  for (int k = 0; k < 2; ++k) b.Integrate({{1, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+  b.Integrate({{1, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kFree);
+}
+
+TEST(FreeSpaceBelief, AClearedCellNamedAgainIsAnObstacleForGood) {
+  FreeSpaceBelief b = NamedAhead(1);
+  b.Integrate({{1, 0}, 0}, NothingSeen());
+  b.Integrate({{1, 1}, 0}, NothingSeen());
+  ASSERT_EQ(b.State({2, 0}), CellState::kFree);
+  // Named again (from (0, 0) it is the only cell at distance 2 ahead): an obstacle,
+  // and no number of free views clears it a second time.
+  b.Integrate({{0, 0}, 0}, Readings({2.0, {}, {}, {}, {}, {}, {}, {}}));
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+  for (int k = 0; k < 5; ++k) b.Integrate({{1, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+}
+
+TEST(FreeSpaceBelief, AnObstacleSetDirectlyIsNeverCleared) {
+  FreeSpaceBeliefOptions o;
+  o.free_views_to_clear = 1;
+  FreeSpaceBelief b(EightSectors(3), o);
+  b.SetState({2, 0}, CellState::kObstacle);  // a contact
+  for (int k = 0; k < 5; ++k) b.Integrate({{1, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
+  std::string why;
+  o.free_views_to_clear = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("free views"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace topocover

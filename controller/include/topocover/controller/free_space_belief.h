@@ -9,6 +9,12 @@
 // centres tie at d, the obstacle is pinned down later, when all but one of them
 // are seen free (the constraint is kept until then). No reading: the whole field
 // is free up to the sensor's range.
+//
+// Obstacle evidence wins over free by default: a conflict can only come from noise,
+// and standing next to a doubtful cell is what must be avoided. With noisy sensors
+// (`free_views_to_clear` > 0) one reading within the range tolerance can name a free
+// cell an obstacle for good; there an obstacle cell is cleared once it has been seen
+// free by that many more readings than named it (once per cell).
 #pragma once
 
 #include "topocover/controller/robot.h"
@@ -20,6 +26,7 @@
 #include <functional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace topocover {
@@ -48,6 +55,14 @@ struct FreeSpaceBeliefOptions {
   // How close (length units) a reading must be to a cell centre's distance to
   // name that cell as the obstacle.
   double range_tolerance = 1e-6;
+  // An obstacle cell seen free by this many more readings than named it an obstacle
+  // becomes free again. A reading sees a cell free when the cell's centre lies in its
+  // field nearer than the reading by more than the tolerance (or the sensor sees
+  // nothing); it names the cell when the cell is, or is pinned down as, the obstacle
+  // among its tied cells. A cell is cleared at most once (a reading that names it
+  // after that makes it an obstacle for good), and an obstacle set by SetState (a
+  // contact) never. 0 = never (exact sensors: the grid).
+  int free_views_to_clear = 0;
 
   bool IsValid(std::string* error) const;
 };
@@ -75,13 +90,16 @@ class FreeSpaceBelief {
   void VisitSafeCellsFrom(CellIndex from,
                           const std::function<bool(CellIndex)>& visit) const;
 
-  // Test and tool hooks: set a cell's state directly.
+  // Set a cell's state directly (a contact; test hooks). An obstacle set here is
+  // certain: no reading clears it.
   void SetState(CellIndex c, CellState s);
 
   int width() const { return state_.width(); }
   int height() const { return state_.height(); }
   CellIndex origin() const { return {origin_u_, origin_v_}; }
   std::size_t pending_constraints() const { return live_constraints_; }
+  // Obstacle cells free views have cleared (free_views_to_clear).
+  std::size_t cleared_obstacles() const { return cleared_obstacles_; }
 
  private:
   struct Entry {
@@ -97,6 +115,14 @@ class FreeSpaceBelief {
   void Resolve(std::size_t constraint);
   void Kill(std::size_t constraint);
   void ReleaseConstraintsOf(CellIndex c);
+  // One reading named obstacle cell `c` (free_views_to_clear > 0 only).
+  void CountNamed(CellIndex c);
+  // No free view changes c any more: an obstacle set directly, or a cell cleared
+  // once (still a candidate for readings' ties while free).
+  bool Settled(CellIndex c) const;
+  // Readings saw these obstacle cells free (a cell once per reading): clears those
+  // seen free often enough.
+  void CountSeenFree(const std::vector<CellIndex>& seen_free);
   static std::uint64_t Key(CellIndex c) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i)) << 32) |
            static_cast<std::uint32_t>(c.j);
@@ -110,6 +136,12 @@ class FreeSpaceBelief {
   int origin_u_ = 0, origin_v_ = 0;
   Grid<CellState> state_;
   Grid<std::uint32_t> visits_;
+  // Per obstacle cell: the readings that saw it free less those that named it
+  // (only kept with free_views_to_clear > 0).
+  std::unordered_map<std::uint64_t, int> free_views_;
+  // Cells no free view clears: obstacles set directly, and cells cleared once.
+  std::unordered_set<std::uint64_t> never_clear_;
+  std::size_t cleared_obstacles_ = 0;
   // Scratch of VisitSafeCellsFrom.
   mutable std::vector<std::uint32_t> search_stamp_;
   mutable std::uint32_t search_generation_ = 0;

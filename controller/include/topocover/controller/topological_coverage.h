@@ -35,6 +35,9 @@ struct TopologicalCoverageOptions {
   // Tolerance matching a range reading to a cell distance, in length units;
   // 0 = 1e-6 strip steps (exact sensors).
   double range_tolerance = 0.0;
+  // An obstacle cell seen free by this many more readings than named it becomes free
+  // again (FreeSpaceBeliefOptions::free_views_to_clear); 0 = never (exact sensors).
+  int free_views_to_clear = 0;
   // Sweep towards the right of the start heading (true) or its left.
   bool sweep_right = true;
   // In travel, leave the map path for a direct route over known free space to the
