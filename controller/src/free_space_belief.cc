@@ -76,6 +76,7 @@ FreeSpaceBelief::FreeSpaceBelief(const RobotDescription& robot,
       }
     }
     stencils_.push_back(std::move(per_dir));
+    ranges_.push_back(field.range_cells);
     max_range_ = std::max(max_range_, field.range_cells);
   }
 }
@@ -224,7 +225,7 @@ void FreeSpaceBelief::Resolve(std::size_t id) {
         state_(c.i + origin_u_, c.j + origin_v_) = CellState::kObstacle;
       } else {
         MarkObstacle(c);
-        CountNamed(c);
+        if (within_range_[id]) CountNamed(c);
       }
     }
   }
@@ -274,7 +275,11 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
       }
     }
     if (!reading || tied.empty()) continue;
-    if (count_views) {
+    // A reading beyond the sensor's range (a robot may report one) may come from
+    // past the field's last cells: it marks what it names, but no free view has
+    // to outweigh it.
+    const bool within_range = d <= ranges_[k];
+    if (count_views && within_range) {
       // Explained by obstacles already known: each is named again.
       for (const CellIndex& c : tied) {
         if (State(c) == CellState::kObstacle) CountNamed(c);
@@ -283,6 +288,7 @@ void FreeSpaceBelief::Integrate(const MapPose& pose,
     created.push_back(constraints_.size());
     constraints_.push_back(std::move(tied));
     alive_.push_back(true);
+    within_range_.push_back(within_range);
     ++live_constraints_;
     const std::size_t id = constraints_.size() - 1;
     Resolve(id);

@@ -444,10 +444,20 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
   log_.push_back({commands_, state_, behaviour_, "bypass: no way past, came back"});
 }
 
-void TopologicalCoverage::MoveSideways(Robot& robot, int toward, double distance) {
+void TopologicalCoverage::MoveSideways(Robot& robot, int toward, double distance,
+                                       std::optional<double> keep_gap) {
   commands_ += 3;
   toward > 0 ? robot.TurnLeft() : robot.TurnRight();
-  robot.Forward(distance);  // a contact stop ends it early
+  if (keep_gap) {
+    std::vector<RangeReading> turned;
+    robot.Sense(&turned);
+    const std::optional<double> ahead = NearestSeen(
+        sensors_, turned,
+        [](const RangeSensorSpec& r) { return std::abs(r.bearing_rad) < 0.2; });
+    if (ahead)
+      distance = std::min(distance, std::max(0.0, *ahead - 0.5 * body_ - *keep_gap));
+  }
+  if (distance > 0) robot.Forward(distance);  // a contact stop ends it early
   toward > 0 ? robot.TurnRight() : robot.TurnLeft();
 }
 
@@ -591,7 +601,12 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       // several cells).
       hold_column_ = pose_.cell.j;
       if (action.distance > 0.05 * dx_) {
-        MoveSideways(robot, action.side, action.distance);
+        // The band's width came from the side sensor; turned, the forward ones say
+        // how near the obstacle is.
+        MoveSideways(robot, action.side, action.distance,
+                     options_.approach_obstacles
+                         ? std::optional<double>(options_.wall_gap)
+                         : std::nullopt);
         off_centre_ = true;
       }
       pose_ = PoseFromOdometry(robot);

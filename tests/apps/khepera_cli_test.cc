@@ -169,13 +169,14 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  // Measured 0.967 to 0.983, L 1.09 to 1.11, but 1.216 once (a clean-clone CI
-  // run): the map split at the door and the robot travelled back twice. The
-  // map's splits vary from run to run, and with them the travel: L guarded a
-  // little above the goal. The room beyond the door starts 70 mm from the dividing
-  // wall: its first strip follows the wall and is driven back along it.
+  // Measured 0.979 to 0.983, L 1.10 to 1.105 in 40 runs of this controller (docs/
+  // khepera.md). Before an obstacle cell could be cleared by free views, one run in
+  // a few split the map at the door (a reading near the dividing wall's end named
+  // a free cell blocked for good) and travelled back twice: L 1.19 to 1.22. The
+  // room beyond the door starts 70 mm from the dividing wall: its first strip
+  // follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
-  ExpectCompleteTrial(t, kGoalC, 1.25);
+  ExpectCompleteTrial(t, kGoalC, kGoalL);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }

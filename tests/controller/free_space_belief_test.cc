@@ -145,6 +145,19 @@ TEST(FreeSpaceBelief, EachReadingThatNamesAnObstacleAgainNeedsOneMoreFreeView) {
   EXPECT_EQ(b.State({2, 0}), CellState::kFree);
 }
 
+TEST(FreeSpaceBelief, AReadingBeyondTheRangeNamesACellOneFreeViewClears) {
+  FreeSpaceBeliefOptions o;
+  o.free_views_to_clear = 1;
+  o.range_tolerance = 0.5;
+  FreeSpaceBelief b(EightSectors(3), o);
+  // 3.4 is past the forward sensor's range of 3 (a robot may report it): the field's
+  // last cell ahead, (3, 0), is the one within the tolerance.
+  b.Integrate({{0, 0}, 0}, Readings({3.4, {}, {}, {}, {}, {}, {}, {}}));
+  ASSERT_EQ(b.State({3, 0}), CellState::kObstacle);
+  b.Integrate({{2, 0}, 0}, NothingSeen());
+  EXPECT_EQ(b.State({3, 0}), CellState::kFree);
+}
+
 TEST(FreeSpaceBelief, AClearedCellNamedAgainIsAnObstacleForGood) {
   FreeSpaceBelief b = NamedAhead(1);
   b.Integrate({{1, 0}, 0}, NothingSeen());

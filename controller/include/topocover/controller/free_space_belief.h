@@ -59,9 +59,10 @@ struct FreeSpaceBeliefOptions {
   // becomes free again. A reading sees a cell free when the cell's centre lies in its
   // field nearer than the reading by more than the tolerance (or the sensor sees
   // nothing); it names the cell when the cell is, or is pinned down as, the obstacle
-  // among its tied cells. A cell is cleared at most once (a reading that names it
-  // after that makes it an obstacle for good), and an obstacle set by SetState (a
-  // contact) never. 0 = never (exact sensors: the grid).
+  // among its tied cells, and counts only from within the sensor's max_range. A cell is
+  // cleared at most once (a reading that names it after that makes it an obstacle for
+  // good), and an obstacle set by SetState (a contact) never. 0 = never (exact sensors:
+  // the grid).
   int free_views_to_clear = 0;
 
   bool IsValid(std::string* error) const;
@@ -131,7 +132,8 @@ class FreeSpaceBelief {
   FreeSpaceBeliefOptions options_;
   // stencils_[sensor][dir]: the field's cells in map offsets, nearest first.
   std::vector<std::array<std::vector<Entry>, 4>> stencils_;
-  double max_range_ = 0.0;  // the farthest any sensor sees, in cells
+  std::vector<double> ranges_;  // each sensor's max_range, in cells
+  double max_range_ = 0.0;      // the farthest any sensor sees, in cells
   // Cell (u, v) is stored at (u + origin_u_, v + origin_v_).
   int origin_u_ = 0, origin_v_ = 0;
   Grid<CellState> state_;
@@ -148,6 +150,7 @@ class FreeSpaceBelief {
   // Readings whose obstacle is one of several tied cells, not yet pinned down.
   std::vector<std::vector<CellIndex>> constraints_;
   std::vector<bool> alive_;
+  std::vector<bool> within_range_;  // the constraint's reading within its range
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> constraints_of_cell_;
   std::size_t live_constraints_ = 0;
 };

@@ -220,7 +220,10 @@ class TopologicalCoverage final : public CoveragePlanner {
   // it moved.
   bool SidestepTowardLine(Robot& robot, double allowed_left);
   // Turn towards `toward` (+1 left, -1 right), forward by `distance`, turn back.
-  void MoveSideways(Robot& robot, int toward, double distance);
+  // With `keep_gap`, no nearer than that to what the forward sensors then see (a
+  // side sensor's reading at the end of its range is coarse).
+  void MoveSideways(Robot& robot, int toward, double distance,
+                    std::optional<double> keep_gap = std::nullopt);
   // A move to the next cell centre `along` away, clamped to what a move may be.
   double MoveLength(double along) const;
   // Which way the queue's next move goes after its turns: +1 to the left of the
