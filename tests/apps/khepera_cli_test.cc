@@ -169,12 +169,13 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  // Measured 0.979 to 0.983, L 1.10 to 1.105 in 40 runs of this controller (docs/
-  // khepera.md). Before an obstacle cell could be cleared by free views, one run in
-  // a few split the map at the door (a reading near the dividing wall's end named
-  // a free cell blocked for good) and travelled back twice: L 1.19 to 1.22. The
-  // room beyond the door starts 70 mm from the dividing wall: its first strip
-  // follows the wall and is driven back along it.
+  // Measured 0.979 to 0.982, L 1.100 to 1.105 in 15 runs of this controller
+  // (docs/khepera.md); a run that also drives a band pass along the dividing wall
+  // in the west room gives C 0.99, L 1.17 (3 of 34 runs of its earlier versions).
+  // Before a reading past its sensor's range named weakly, 2 runs in 22
+  // split the map (a side sensor named the free cell before the dividing wall) and
+  // travelled back twice: L 1.22. The room beyond the door starts 70 mm from the
+  // dividing wall: its first strip follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
   ExpectCompleteTrial(t, kGoalC, kGoalL);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
@@ -188,10 +189,12 @@ TEST(KheperaTrial, AnLShapedArena) {
 }
 
 TEST(KheperaTrial, FourPillars) {
-  // Not one of the three the goals are asked of: measured 0.90 to 0.93, L 1.15 to
-  // 1.31 (rings round the pillars); guarded below that.
+  // Not one of the three the goals are asked of: measured 0.93 to 0.94, L 1.25 or
+  // 1.34 (two decompositions: cells beside the pillars that free views clear let the
+  // robot in, and a contact there splits the map again; rings round the pillars);
+  // guarded below that.
   ExpectCompleteTrial(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.85,
-                      1.40);
+                      1.45);
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
