@@ -419,7 +419,8 @@ Runner AddKheperaCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--free-views-to-clear", a->free_views_to_clear,
                   "A map cell named an obstacle is free again once this many more "
-                  "readings saw it free than named it (0: never)")
+                  "readings saw it free than named it from within their range, once "
+                  "per cell; contacts stay (0: never)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->add_option("--forward-speed", a->forward_speed,

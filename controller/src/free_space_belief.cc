@@ -77,7 +77,6 @@ FreeSpaceBelief::FreeSpaceBelief(const RobotDescription& robot,
     }
     stencils_.push_back(std::move(per_dir));
     ranges_.push_back(field.range_cells);
-    max_range_ = std::max(max_range_, field.range_cells);
   }
 }
 

@@ -26,6 +26,9 @@ int DirBetween(CellIndex from, CellIndex to) {
   return 3;
 }
 
+// A sensor that looks along the heading (the Khepera's two forward ones).
+bool LooksAhead(const RangeSensorSpec& s) { return std::abs(s.bearing_rad) < 0.2; }
+
 // The nearest of `readings` whose sensor `in_field` accepts; nullopt when none saw
 // anything.
 template <typename InField>
@@ -236,7 +239,7 @@ std::optional<double> TopologicalCoverage::RoomAhead(
     const RangeSensorSpec& spec = sensors_[k];
     if (std::abs(spec.bearing_rad) >= 0.4 * std::numbers::pi || !readings[k].distance)
       continue;
-    if (ahead_seen && std::abs(spec.bearing_rad) < 0.2) *ahead_seen = true;
+    if (ahead_seen && LooksAhead(spec)) *ahead_seen = true;
     const double r = *readings[k].distance;
     constexpr int kRays = 9;
     for (int q = 0; q < kRays; ++q) {
@@ -347,11 +350,7 @@ void TopologicalCoverage::Bypass(Robot& robot, int side) {
   const double shift = options_.bypass_shift * dx_;
   std::vector<RangeReading> now;
   // The next cell on along this line: the forward sensors see nothing in `now`.
-  auto ahead_clear = [&] {
-    return !NearestSeen(sensors_, now, [](const RangeSensorSpec& r) {
-      return std::abs(r.bearing_rad) < 0.2;
-    });
-  };
+  auto ahead_clear = [&] { return !NearestSeen(sensors_, now, LooksAhead); };
   // Back onto the line, sideways towards the obstacle's side, if what the front
   // half sees once turned that way leaves room for it (`force`: regardless; the
   // move's own contact stop ends it early).
@@ -451,10 +450,7 @@ void TopologicalCoverage::MoveSideways(Robot& robot, int toward, double distance
   if (keep_gap) {
     std::vector<RangeReading> turned;
     robot.Sense(&turned);
-    const std::optional<double> ahead = NearestSeen(
-        sensors_, turned,
-        [](const RangeSensorSpec& r) { return std::abs(r.bearing_rad) < 0.2; });
-    if (ahead)
+    if (const std::optional<double> ahead = NearestSeen(sensors_, turned, LooksAhead))
       distance = std::min(distance, std::max(0.0, *ahead - 0.5 * body_ - *keep_gap));
   }
   if (distance > 0) robot.Forward(distance);  // a contact stop ends it early

@@ -12,9 +12,10 @@
 //
 // Obstacle evidence wins over free by default: a conflict can only come from noise,
 // and standing next to a doubtful cell is what must be avoided. With noisy sensors
-// (`free_views_to_clear` > 0) one reading within the range tolerance can name a free
-// cell an obstacle for good; there an obstacle cell is cleared once it has been seen
-// free by that many more readings than named it (once per cell).
+// one reading within the range tolerance can name a free cell an obstacle for good
+// (a reading past its sensor's range may name the field's last cell for one beyond
+// it); there (`free_views_to_clear` > 0) an obstacle cell is cleared, once, when more
+// readings have seen it free than have named it from within their range.
 #pragma once
 
 #include "topocover/controller/robot.h"
@@ -133,7 +134,6 @@ class FreeSpaceBelief {
   // stencils_[sensor][dir]: the field's cells in map offsets, nearest first.
   std::vector<std::array<std::vector<Entry>, 4>> stencils_;
   std::vector<double> ranges_;  // each sensor's max_range, in cells
-  double max_range_ = 0.0;      // the farthest any sensor sees, in cells
   // Cell (u, v) is stored at (u + origin_u_, v + origin_v_).
   int origin_u_ = 0, origin_v_ = 0;
   Grid<CellState> state_;
