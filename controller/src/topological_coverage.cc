@@ -219,7 +219,7 @@ bool TopologicalCoverage::AnchorLattice(Robot& robot) {
   robot.Sense(&readings_);
   const std::optional<double> wall = NearestBeside(behind);
   if (!wall) return false;
-  const double shift = std::min(*wall - 0.5 * body_ - options_.wall_gap, 0.49 * dx_);
+  const double shift = std::min(RoomBefore(*wall, options_.wall_gap), 0.49 * dx_);
   if (!(shift > 0.02 * dx_)) return false;
   const Pose2d at = robot.Odometry();
   origin_ = {at.x - behind * shift * std::sin(at.theta),
@@ -315,7 +315,7 @@ int TopologicalCoverage::BypassSide(CellIndex next) const {
   for (int s : {0, 1}) {
     const double sign = s == 0 ? 1.0 : -1.0;
     fwd[s] = NearestSeen(sensors_, readings_, [sign](const RangeSensorSpec& r) {
-      return std::abs(r.bearing_rad) < 0.05 && sign * r.offset_left > 0;
+      return LooksAhead(r) && sign * r.offset_left > 0;
     });
     diag[s] = NearestSeen(sensors_, readings_, [sign](const RangeSensorSpec& r) {
       return sign * r.bearing_rad > 0.2 && sign * r.bearing_rad < 0.3 * std::numbers::pi;
@@ -324,7 +324,7 @@ int TopologicalCoverage::BypassSide(CellIndex next) const {
   // What blocks the strip is ahead, not against the robot already.
   if (!fwd[0] && !fwd[1]) return 0;
   for (const auto* n : {&fwd[0], &fwd[1], &diag[0], &diag[1]}) {
-    if (*n && **n < 0.5 * body_ + options_.wall_gap) return 0;
+    if (*n && RoomBefore(**n, options_.wall_gap) < 0.0) return 0;
   }
   for (int side : {1, -1}) {
     const int s = side > 0 ? 0 : 1, o = 1 - s;
@@ -338,7 +338,8 @@ int TopologicalCoverage::BypassSide(CellIndex next) const {
     // Room beside for the step across, by the side sensors (the map cell beside
     // may hold a wall the body, half a step over, does not reach).
     const std::optional<double> beside = NearestBeside(side);
-    if (beside && *beside < 0.5 * body_ + options_.bypass_shift * dx_ + options_.wall_gap)
+    if (beside &&
+        RoomBefore(*beside, options_.bypass_shift * dx_ + options_.wall_gap) < 0.0)
       continue;
     return side;
   }
@@ -451,7 +452,7 @@ void TopologicalCoverage::MoveSideways(Robot& robot, int toward, double distance
     std::vector<RangeReading> turned;
     robot.Sense(&turned);
     if (const std::optional<double> ahead = NearestSeen(sensors_, turned, LooksAhead))
-      distance = std::min(distance, std::max(0.0, *ahead - 0.5 * body_ - *keep_gap));
+      distance = std::min(distance, std::max(0.0, RoomBefore(*ahead, *keep_gap)));
   }
   if (distance > 0) robot.Forward(distance);  // a contact stop ends it early
   toward > 0 ? robot.TurnRight() : robot.TurnLeft();
@@ -640,8 +641,7 @@ PlannerStatus TopologicalCoverage::Execute(Robot& robot, const Action& action) {
       if (face) {
         // Up to 0.9 strip steps: past the cell's half the robot still counts as
         // standing in it (hold_row_) until it moves along the strips again.
-        const double go =
-            std::min(*ahead - 0.5 * body_ - options_.approach_gap, 0.9 * dx_);
+        const double go = std::min(RoomBefore(*ahead, options_.approach_gap), 0.9 * dx_);
         if (go > 0.02 * dx_) {
           ++summary_.approaches;
           hold_row_ = pose_.cell.i;
@@ -883,8 +883,9 @@ bool TopologicalCoverage::QueueBandPass() {
     // The band, from the side sensor facing the obstacle at this end of the strip.
     const int s = DirStep(dir + 1).j == towards ? 1 : -1;
     const std::optional<double> wall = NearestBeside(s);
-    if (wall && *wall - 0.5 * body_ - options_.wall_gap >= band) {
-      band = *wall - 0.5 * body_ - options_.wall_gap;
+    if (const double w = wall ? RoomBefore(*wall, options_.wall_gap) : 0.0;
+        wall && w >= band) {
+      band = w;
       side = s;
       cells_back = whole ? length : at_end;
     }

@@ -226,6 +226,11 @@ class TopologicalCoverage final : public CoveragePlanner {
                     std::optional<double> keep_gap = std::nullopt);
   // A move to the next cell centre `along` away, clamped to what a move may be.
   double MoveLength(double along) const;
+  // How far the body may go towards something read `reading` from its centre and
+  // stop `gap` short of it (negative: it is nearer than that already).
+  double RoomBefore(double reading, double gap) const {
+    return reading - 0.5 * body_ - gap;
+  }
   // Which way the queue's next move goes after its turns: +1 to the left of the
   // heading now, -1 to the right, 0 ahead, behind or not a move.
   int NextMoveSide() const;
