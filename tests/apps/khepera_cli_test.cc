@@ -169,9 +169,9 @@ TEST(KheperaTrial, TheEmbeddedArena) {
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
-  // Measured 0.979 to 0.983, L 1.100 to 1.105 in 22 of 23 runs of this controller
+  // Measured 0.979 to 0.983, L 1.100 to 1.105 in 23 of 24 runs of this controller
   // (docs/khepera.md); a run that also drives a band pass along the dividing wall
-  // in the west room gives C 0.99, L 1.17 (the 23rd, and 3 of 34 runs of its
+  // in the west room gives C 0.99, L 1.17 (one, and 3 of 34 runs of its
   // earlier versions).
   // Before a reading past its sensor's range named weakly, 2 runs in 22
   // split the map (a side sensor named the free cell before the dividing wall) and
