@@ -1,4 +1,5 @@
 // topocover emulate: a Khepera behind a pseudo-terminal, in an arena.
+#include "topocover/gridworld/arena.h"
 #include "topocover/gridworld/environment_format.h"
 #include "topocover/khepera/emulator.h"
 
@@ -43,22 +44,17 @@ struct EmulateArgs {
   std::string faults;
 };
 
+// The arena in its own frame (the origin shifts only the truth written): every
+// obstacle surface as a segment (thick walls as their bodies' sides), and the discs.
 Result<khepera::KheperaWorld> WorldFrom(const Environment& env, Pose2d* start) {
-  if (env.unit != LengthUnit::kMillimetres) {
-    return Error{"a Khepera arena needs 'units mm'", env.source, 1};
-  }
-  khepera::KheperaWorld w = khepera::BoxWorld(env.width, env.height);
-  for (const Shape& s : env.shapes) {
-    if (const auto* l = std::get_if<LineShape>(&s)) {
-      w.walls.push_back({{l->x0, l->y0}, {l->x1, l->y1}});
-    } else {
-      const auto& c = std::get<CircleShape>(s);
-      w.discs.push_back({{c.cx, c.cy}, c.r});
-    }
-  }
-  *start = env.start
-               ? Pose2d{env.start->x, env.start->y, HeadingAngle(env.start->heading)}
-               : Pose2d{60, 60, HeadingAngle(Heading::kNorth)};
+  Environment local = env;
+  local.origin.reset();
+  Result<Arena> arena = ArenaFromEnvironment(local);
+  if (!arena) return Error{"a Khepera arena needs 'units mm'", env.source, 1};
+  khepera::KheperaWorld w;
+  for (const ArenaWall& s : arena->SurfaceSegments()) w.walls.push_back({s.a_mm, s.b_mm});
+  for (const ArenaDisc& d : arena->discs) w.discs.push_back({d.centre_mm, d.radius_mm});
+  *start = arena->start.value_or(Pose2d{60, 60, HeadingAngle(Heading::kNorth)});
   return w;
 }
 

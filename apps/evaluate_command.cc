@@ -2,10 +2,12 @@
 // composite images compared and a report.
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/evaluation/appearance_composite.h"
+#include "topocover/evaluation/camera_view.h"
 #include "topocover/evaluation/real_metrics.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/evaluation/swept_region.h"
 #include "topocover/vision/track_video.h"
 
+#include "arena_flags.h"
 #include "cli.h"
 #include "footprint_flags.h"
 #include "trial_log.h"
@@ -28,7 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvaluateArgs {
-  std::string video, floor, camera, arena, background, out, log;
+  std::string video, floor, camera, background, out, log;
+  ArenaFlags arena;
+  bool visible_only = false;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
   FootprintFlags footprint;
   double max_gap_s = 3.0;
@@ -58,23 +62,10 @@ int RunEvaluate(const EvaluateArgs& a) {
     if (!c) return Fail(kExitBadInput, c.error().ToString());
     floor->camera = *c;
   }
-  Result<Environment> env = LoadEnvironmentFile(a.arena);
-  if (!env) return Fail(kExitBadInput, env.error().ToString());
-  Result<ArenaRaster> arena = RasteriseArena(*env, a.mm_per_px, a.diameter_mm);
+  Result<ArenaFloor> arena = ArenaFloorFrom(a.arena, a.diameter_mm);
   if (!arena) return Fail(kExitBadInput, arena.error().ToString());
-  // The arena must be in view: its corners project inside the image.
-  for (const Point2d& c : {arena->raster.min_mm, arena->raster.max_mm,
-                           Point2d{arena->raster.min_mm.x, arena->raster.max_mm.y},
-                           Point2d{arena->raster.max_mm.x, arena->raster.min_mm.y}}) {
-    const Point2d px = FloorToImage(*floor, c);
-    if (!(px.x >= 0 && px.y >= 0 && px.x < floor->camera.width &&
-          px.y < floor->camera.height)) {
-      return Fail(kExitBadInput,
-                  fmt::format("the arena's corner ({:.0f}, {:.0f}) mm is outside the "
-                              "camera's view (at pixel {:.0f}, {:.0f}); check its origin",
-                              c.x, c.y, px.x, px.y));
-    }
-  }
+  Result<ArenaRaster> raster = DrawArena(*arena, a.mm_per_px);
+  if (!raster) return Fail(kExitBadInput, raster.error().ToString());
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) return Fail(kExitFailure, a.out + ": cannot create: " + ec.message());
@@ -133,24 +124,43 @@ int RunEvaluate(const EvaluateArgs& a) {
   double length = 0;
   const std::vector<std::optional<Point2d>> path =
       floor_path(*floor, 0.0, nullptr, &length);
-  // C counts the floor the disc can reach from where the robot was first seen (the
+  // C counts the floor the body can reach from where the robot was first seen (the
   // whole arena when that position does not fit: the coverable area is then an
   // upper bound).
   for (const std::optional<Point2d>& p : path) {
     if (p) {
-      RestrictToReachable(&*arena, *p, a.diameter_mm);
+      RestrictToReachable(&*arena, *p);
       break;
     }
   }
-  const cv::Mat path_counts = PathComposite(path, *footprint, arena->raster);
+  // The coverable floor must be in the camera's view, or be cut to it on request.
+  const FloorRegion view = CameraView(*floor);
+  const double coverable_mm2 = arena->coverable.AreaMm2();
+  const double unseen_mm2 = arena->coverable.Difference(view).AreaMm2();
+  const double unseen = coverable_mm2 > 0 ? unseen_mm2 / coverable_mm2 : 0.0;
+  if (unseen_mm2 > 1e-6 * coverable_mm2) {
+    if (!a.visible_only) {
+      return Fail(kExitBadInput,
+                  fmt::format("{:.0f} mm^2 ({:.2f}%) of the coverable floor of {} lies "
+                              "outside the camera's view; check the arena's origin, or "
+                              "measure the part in view with --visible-only",
+                              unseen_mm2, 100 * unseen, a.arena.file));
+    }
+    arena->coverable = arena->coverable.Intersection(view);
+    arena->centres = arena->centres.Intersection(view);
+    raster = DrawArena(*arena, a.mm_per_px);
+    if (!raster) return Fail(kExitBadInput, raster.error().ToString());
+  }
+  const double tol = a.arena.arc_tolerance_mm;
+  const cv::Mat path_counts = PathComposite(path, *footprint, raster->raster);
   Result<cv::Mat> appearance =
-      AppearanceComposite(a.video, track->background, *floor, arena->raster);
+      AppearanceComposite(a.video, track->background, *floor, raster->raster);
   if (!appearance) return Fail(kExitBadInput, appearance.error().ToString());
-  const RealRunMetrics by_path =
-      ComputeRealRunMetrics(*arena, path_counts, length, a.dx_mm);
+  const RealRunMetrics by_path = ComputeRealRunMetrics(
+      *arena, SweptRegion(path, *footprint, tol), length, a.dx_mm);
   const RealRunMetrics by_appearance =
-      ComputeRealRunMetrics(*arena, *appearance, length, a.dx_mm);
-  const double iou = MaskIoU(path_counts > 0, *appearance, arena->coverable);
+      ComputeRealRunMetricsFromImage(*arena, *raster, *appearance, length, a.dx_mm);
+  const double iou = MaskIoU(path_counts > 0, *appearance, raster->coverable);
   // Intervals by resampling: calibrations drawn from the fit's covariance, and the
   // tracker's per-frame error as pixel noise; the central 95% of C and L.
   std::vector<double> cs, ls;
@@ -162,8 +172,8 @@ int RunEvaluate(const EvaluateArgs& a) {
     // calibration without it, since independent jitter would only lengthen the path.
     const auto noisy = floor_path(f, a.track_sigma_px, &rng, &len);
     floor_path(f, 0.0, nullptr, &len);
-    const RealRunMetrics r = ComputeRealRunMetrics(
-        *arena, PathComposite(noisy, *footprint, arena->raster), len, a.dx_mm);
+    const RealRunMetrics r =
+        ComputeRealRunMetrics(*arena, SweptRegion(noisy, *footprint, tol), len, a.dx_mm);
     cs.push_back(r.metrics.coverage);
     if (r.metrics.l) ls.push_back(*r.metrics.l);
   }
@@ -185,15 +195,15 @@ int RunEvaluate(const EvaluateArgs& a) {
   // Images: each composite, and where they disagree (green both, blue path only,
   // red appearance only).
   cv::imwrite((fs::path(a.out) / "path_composite.png").string(),
-              ShadeComposite(path_counts, *arena));
+              ShadeComposite(path_counts, *raster));
   cv::imwrite((fs::path(a.out) / "appearance_composite.png").string(),
-              ShadeComposite(*appearance, *arena));
+              ShadeComposite(*appearance, *raster));
   cv::Mat dis(path_counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   for (int y = 0; y < dis.rows; ++y) {
     for (int x = 0; x < dis.cols; ++x) {
       const bool p = path_counts.at<std::uint16_t>(y, x) > 0,
                  q = appearance->at<uchar>(y, x) > 0;
-      if (!arena->free.at<uchar>(y, x))
+      if (!raster->free.at<uchar>(y, x))
         dis.at<cv::Vec3b>(y, x) = {0, 0, 0};
       else if (p && q)
         dis.at<cv::Vec3b>(y, x) = {120, 200, 120};
@@ -218,6 +228,11 @@ int RunEvaluate(const EvaluateArgs& a) {
   j["resamples"] = a.resamples;
   j["path_length_mm"] = length;
   j["minimal_path_mm"] = by_path.metrics.minimal_path_length;
+  j["covered_mm2"] = by_path.covered_mm2;
+  j["coverable_mm2"] = by_path.coverable_mm2;
+  j["coverable_unseen_mm2"] = unseen_mm2;
+  j["coverable_unseen_fraction"] = unseen;
+  j["visible_only"] = a.visible_only && unseen_mm2 > 0;
   j["composites"] = {
       {"path", {{"C", by_path.metrics.coverage}}},
       {"appearance",
@@ -303,8 +318,10 @@ Runner AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("video", a->video, "The trial's overhead video")->required();
   cmd->add_option("--floor", a->floor, "floor.yml (camera and floor)")->required();
   cmd->add_option("--camera", a->camera, "Intrinsics replacing the floor file's");
-  cmd->add_option("--arena", a->arena, "Arena environment (units mm, origin X Y)")
-      ->required();
+  AddArenaFlags(cmd, &a->arena);
+  cmd->add_flag("--visible-only", a->visible_only,
+                "Measure only the coverable floor in the camera's view (reports the "
+                "fraction left out) instead of refusing");
   cmd->add_option("--background", a->background,
                   "Background image (default: median of frames)");
   cmd->add_option("--robot-diameter-mm", a->diameter_mm,
@@ -315,7 +332,9 @@ Runner AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--mm-per-px", a->mm_per_px, "Floor raster resolution")
+  cmd->add_option("--mm-per-px", a->mm_per_px,
+                  "Resolution of the composites' pictures and of the appearance "
+                  "composite")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-gap", a->max_gap_s, "Bridge tracking losses up to this long, s")

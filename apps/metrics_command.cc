@@ -1,8 +1,10 @@
 // topocover metrics: C and L of a real run from its path and its arena.
 #include "topocover/evaluation/real_metrics.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/evaluation/swept_region.h"
+#include "topocover/vision/track_video.h"
 #include "topocover/vision/renderer.h"
 
+#include "arena_flags.h"
 #include "cli.h"
 #include "footprint_flags.h"
 #include "trial_log.h"
@@ -20,7 +22,8 @@ namespace topocover::cli {
 namespace {
 
 struct MetricsArgs {
-  std::string path, truth, arena, out, log, composite;
+  std::string path, truth, out, log, composite;
+  ArenaFlags arena;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
   FootprintFlags footprint;
   bool json = false;
@@ -29,36 +32,6 @@ struct MetricsArgs {
 int Fail(int code, const std::string& m) {
   std::cerr << "topocover metrics: " << m << "\n";
   return code;
-}
-
-// The tracker's path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm.
-Result<std::vector<std::optional<Point2d>>> LoadTrackedPath(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) return Error{"cannot open", file};
-  std::vector<std::optional<Point2d>> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (number == 1) continue;  // header
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (f.size() < 6)
-      return Error{"expected frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm", file,
-                   number};
-    if (f[5] == "1" || f.size() < 8 || f[6].empty() || f[7].empty()) {
-      out.push_back(std::nullopt);
-      continue;
-    }
-    try {
-      out.push_back(Point2d{std::stod(f[6]), std::stod(f[7])});
-    } catch (...) {
-      return Error{"x_mm, y_mm are not numbers", file, number};
-    }
-  }
-  if (out.empty()) return Error{"no positions", file};
-  return out;
 }
 
 int RunMetrics(const MetricsArgs& a) {
@@ -77,35 +50,30 @@ int RunMetrics(const MetricsArgs& a) {
     if (!t) return Fail(kExitBadInput, t.error().ToString());
     trial = *t;
   }
-  Result<Environment> env = LoadEnvironmentFile(a.arena);
-  if (!env) return Fail(kExitBadInput, env.error().ToString());
-  Result<ArenaRaster> arena = RasteriseArena(*env, a.mm_per_px, a.diameter_mm);
-  if (!arena) return Fail(kExitBadInput, arena.error().ToString());
+  Result<ArenaFloor> floor = ArenaFloorFrom(a.arena, a.diameter_mm);
+  if (!floor) return Fail(kExitBadInput, floor.error().ToString());
   std::vector<std::optional<Point2d>> path;
   if (a.path.empty() && a.truth.empty()) {
     // No path: the robot's start from the arena file, if it says.
-    if (env->start) {
-      const Point2d o = env->origin.value_or(Point2d{});
-      path.push_back(Point2d{o.x + env->start->x, o.y + env->start->y});
-    }
+    if (floor->arena.start) path.push_back(Point2d{floor->arena.start->x, floor->arena.start->y});
   } else if (!a.path.empty()) {
-    Result<std::vector<std::optional<Point2d>>> p = LoadTrackedPath(a.path);
+    Result<std::vector<TrackPoint>> p = ReadPathCsv(a.path);
     if (!p) return Fail(kExitBadInput, p.error().ToString());
-    path = std::move(*p);
+    path = FloorPositions(*p);
   } else {
     Result<std::vector<TruthPose>> t = LoadTruthCsv(a.truth);
     if (!t) return Fail(kExitBadInput, t.error().ToString());
     for (const TruthPose& p : *t) path.push_back(Point2d{p.x_mm, p.y_mm});
   }
-  // C counts the floor the disc can reach from where the robot was first seen.
+  // C counts the floor the body can reach from where the robot was first seen.
   for (const std::optional<Point2d>& p : path) {
     if (!p) continue;
-    if (!RestrictToReachable(&*arena, *p, a.diameter_mm)) {
+    if (!RestrictToReachable(&*floor, *p)) {
       return Fail(
           kExitBadInput,
           fmt::format("the path's first position ({:.0f}, {:.0f}) mm is not where "
-                      "the robot fits in the arena; check the arena's origin",
-                      p->x, p->y));
+                      "the robot fits in the arena {}; check the arena's origin",
+                      p->x, p->y, a.arena.file));
     }
     break;
   }
@@ -114,8 +82,8 @@ int RunMetrics(const MetricsArgs& a) {
   for (std::size_t k = 0; k < path.size(); ++k) {
     if (!path[k]) continue;
     const Point2d& p = *path[k];
-    if (p.x < arena->raster.min_mm.x || p.y < arena->raster.min_mm.y ||
-        p.x > arena->raster.max_mm.x || p.y > arena->raster.max_mm.y) {
+    if (p.x < floor->arena.min_mm.x || p.y < floor->arena.min_mm.y ||
+        p.x > floor->arena.max_mm.x || p.y > floor->arena.max_mm.y) {
       ++outside;
     }
     if (k > 0 && path[k - 1]) length += Distance(*path[k - 1], p);
@@ -124,24 +92,26 @@ int RunMetrics(const MetricsArgs& a) {
     return Fail(kExitBadInput,
                 fmt::format("{} of {} positions lie outside the arena {} (does its "
                             "origin match the floor calibration?)",
-                            outside, path.size(), a.arena));
+                            outside, path.size(), a.arena.file));
   }
-  cv::Mat composite;
+  Result<ArenaRaster> raster = DrawArena(*floor, a.mm_per_px);
+  if (!raster) return Fail(kExitBadInput, raster.error().ToString());
+  cv::Mat image;  // the composite as a picture (and C's source with --composite)
   if (!a.composite.empty()) {
     // A composite image on the arena's raster (evaluate's path_composite.png or
     // appearance_composite.png, or one made elsewhere): covered where not white.
     const cv::Mat img = cv::imread(a.composite, cv::IMREAD_GRAYSCALE);
     if (img.empty()) return Fail(kExitBadInput, a.composite + ": cannot read the image");
-    if (img.size() != arena->free.size()) {
+    if (img.size() != raster->free.size()) {
       return Fail(kExitBadInput,
                   fmt::format("{}: the composite is {} x {} px but the arena's raster at "
                               "{} mm/px is {} x {}",
                               a.composite, img.cols, img.rows, a.mm_per_px,
-                              arena->free.cols, arena->free.rows));
+                              raster->free.cols, raster->free.rows));
     }
-    composite = img < 250;
+    image = img < 250;
   } else {
-    composite = PathComposite(path, *footprint, arena->raster);
+    image = PathComposite(path, *footprint, raster->raster);
   }
   if (trial && path.size() > 1) {
     if (Status same =
@@ -152,11 +122,15 @@ int RunMetrics(const MetricsArgs& a) {
   }
   // ||Pa||: the trial's encoders when its log is given, else the path's length.
   const double pa = trial ? trial->encoder_path_mm : length;
-  const RealRunMetrics m = ComputeRealRunMetrics(*arena, composite, pa, a.dx_mm);
+  const RealRunMetrics m =
+      a.composite.empty()
+          ? ComputeRealRunMetrics(*floor, SweptRegion(path, *footprint, a.arena.arc_tolerance_mm),
+                                  pa, a.dx_mm)
+          : ComputeRealRunMetricsFromImage(*floor, *raster, image, pa, a.dx_mm);
   if (!a.out.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
-    const cv::Mat shade = ShadeComposite(composite, *arena);
+    const cv::Mat shade = ShadeComposite(image, *raster);
     const std::string png =
         (std::filesystem::path(a.out) / "path_composite.png").string();
     if (!cv::imwrite(png, shade)) return Fail(kExitFailure, png + ": cannot write");
@@ -214,8 +188,7 @@ Runner AddMetricsCommand(CLI::App& app) {
   cmd->add_option("--log", a->log,
                   "A topocover khepera trial log: ||Pa|| from its encoders (the floor "
                   "path's length is reported beside it)");
-  cmd->add_option("--arena", a->arena, "Arena environment (units mm, origin X Y)")
-      ->required();
+  AddArenaFlags(cmd, &a->arena);
   cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -223,7 +196,8 @@ Runner AddMetricsCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   AddFootprintFlags(cmd, &a->footprint);
-  cmd->add_option("--mm-per-px", a->mm_per_px, "Raster resolution")
+  cmd->add_option("--mm-per-px", a->mm_per_px,
+                  "Resolution of the composite's picture (and of C with --composite)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Folder for path_composite.png");

@@ -2,6 +2,7 @@
 // video, and synthetic videos with ground truth to test it on.
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
+#include "topocover/gridworld/arena.h"
 #include "topocover/gridworld/environment_format.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
@@ -215,24 +216,22 @@ int RunRender(const RenderArgs& a) {
   }
   std::vector<FloorDisc> discs;
   std::vector<FloorWall> walls;
+  double wall_mm = 0;
   if (!a.arena.empty()) {
-    // The arena's obstacles, in mm, moved to the floor frame by its origin.
+    // The arena's obstacles on the floor (its origin applied), drawn as thick as the
+    // arena says its walls are.
     Result<Environment> env = LoadEnvironmentFile(a.arena);
     if (!env) return Fail("render", kExitBadInput, env.error().ToString());
-    if (env->unit != LengthUnit::kMillimetres) {
-      return Fail("render", kExitBadInput, a.arena + ": an arena needs 'units mm'");
+    Result<Arena> arena = ArenaFromEnvironment(*env);
+    if (!arena) return Fail("render", kExitBadInput, arena.error().ToString());
+    for (const ArenaWall& w : arena->walls) {
+      walls.push_back({w.a_mm, w.b_mm});
+      wall_mm = w.thickness_mm;
     }
-    const Point2d o = env->origin.value_or(Point2d{0, 0});
-    for (const Shape& shape : env->shapes) {
-      if (const auto* l = std::get_if<LineShape>(&shape)) {
-        walls.push_back({{o.x + l->x0, o.y + l->y0}, {o.x + l->x1, o.y + l->y1}});
-      } else {
-        const auto& c = std::get<CircleShape>(shape);
-        discs.push_back({{o.x + c.cx, o.y + c.cy}, c.r});
-      }
-    }
+    for (const ArenaDisc& d : arena->discs) discs.push_back({d.centre_mm, d.radius_mm});
   }
-  DrawFloorShapes(&background, *floor, discs, walls, 70);
+  // A wall's surface (zero thickness) is drawn 2 mm wide, so that it shows.
+  DrawFloorShapes(&background, *floor, discs, walls, 70, std::max(wall_mm, 2.0));
   if (a.distractors > 0) {
     DrawFloorShapes(&background, *floor,
                     RandomDistractors(a.distractors, 55.0, 350.0, a.seed + 1), {}, 110);

@@ -1,8 +1,16 @@
-# Evaluation of real runs: the arena raster, composites, C and L on the floor.
+# Evaluation of real runs: exact floor regions (GEOS), composites, C and L on the floor.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GEOS REQUIRED IMPORTED_TARGET geos)
 topocover_add_library(topocover_evaluation SOURCES
+  src/floor_region.cc
+  src/camera_view.cc
+  src/arena_floor.cc
+  src/footprint.cc
+  src/swept_region.cc
   src/real_metrics.cc
   src/appearance_composite.cc
   src/path_shape.cc
 )
 target_link_libraries(topocover_evaluation
-  PUBLIC topocover_core topocover_calibration topocover_gridworld ${OpenCV_LIBS})
+  PUBLIC topocover_core topocover_calibration topocover_gridworld ${OpenCV_LIBS}
+  PRIVATE PkgConfig::GEOS fmt::fmt)

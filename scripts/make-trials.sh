@@ -6,6 +6,9 @@
 #
 #   scripts/make-trials.sh            # all five trials (about 3 minutes)
 #   scripts/make-trials.sh pillars    # one
+#   scripts/make-trials.sh --keep-runs # the same truths and logs, the numbers
+#                                      # recomputed (a change to the renderer, the
+#                                      # tracker or the metrics alone)
 #
 # Each trial: `topocover emulate` (10 times real time, seeded) with `topocover khepera`
 # on its pty; the truth (floor mm, every 10 ms of robot time) and the trial log's
@@ -19,6 +22,8 @@ bin="$root/build/apps/topocover"
 trials="$root/datasets/trials"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+keep_runs=0
+if [[ "${1:-}" == "--keep-runs" ]]; then keep_runs=1; shift; fi
 names=(box_cylinder two_rooms pillars l_shape diagonal)
 [[ $# -gt 0 ]] && names=("$@")
 manifest="$trials/manifest.json"
@@ -31,6 +36,12 @@ for name in "${names[@]}"; do
   [[ -f "$arena" ]] || { echo "make-trials: no arena $arena" >&2; exit 2; }
   dir="$trials/$name"
   mkdir -p "$dir"
+  if [[ $keep_runs -eq 1 ]]; then
+    [[ -f "$dir/truth.csv" && -f "$dir/trial.jsonl" ]] ||
+      { echo "make-trials: --keep-runs: no truth.csv and trial.jsonl in $dir" >&2; exit 2; }
+    python3 -c 'import json,sys; m={t["name"]:t for t in json.load(open(sys.argv[1]))["trials"]}; print(json.dumps({"encoder_path_mm": m[sys.argv[2]]["encoder_path_mm"]}))' \
+      "$manifest" "$name" > "$work/$name.summary.json"
+  else
   echo "make-trials: $name: trial" >&2
   "$bin" emulate --arena "$arena" --speedup 10 --baud 115200 --seed 1 \
     --link "$work/kh" --truth "$dir/truth.csv" >/dev/null 2>&1 &
@@ -41,6 +52,7 @@ for name in "${names[@]}"; do
   kill -INT "$emulator"; wait "$emulator" || true
   rm -f "$work/kh"
   grep -v -e '"type":"exchange"' -e '"type":"sample"' "$work/$name.jsonl" > "$dir/trial.jsonl"
+  fi
   echo "make-trials: $name: render and evaluate" >&2
   "$bin" metrics --truth "$dir/truth.csv" --arena "$arena" --json > "$work/$name.truth.json"
   "$bin" render --truth "$dir/truth.csv" --floor "$work/floor.yml" --fps 10 \

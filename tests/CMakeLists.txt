@@ -64,6 +64,8 @@ topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topo
 topocover_add_test(khepera/emulator khepera/emulator_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/serial_transport khepera/serial_transport_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/khepera_robot khepera/khepera_robot_test.cc LIBS topocover_khepera)
+topocover_add_test(evaluation/floor_geometry evaluation/floor_geometry_test.cc
+                   LIBS topocover_evaluation)
 topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/path_shape evaluation/path_shape_test.cc

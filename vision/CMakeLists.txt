@@ -8,4 +8,4 @@ topocover_add_library(topocover_vision SOURCES
 )
 target_link_libraries(topocover_vision
   PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS}
-  PRIVATE PkgConfig::LIBAV)
+  PRIVATE PkgConfig::LIBAV fmt::fmt)

@@ -1,5 +1,7 @@
 #include "topocover/calibration/floor.h"
 
+#include "topocover/core/csv_table.h"
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <opencv2/calib3d.hpp>
@@ -287,33 +289,15 @@ Result<std::vector<FloorCorrespondence>> LoadXml(const std::string& path) {
 }
 
 Result<std::vector<FloorCorrespondence>> LoadCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{"cannot open", path};
+  Result<CsvTable> t = ReadCsvColumns(path, {{"x_mm"}, {"y_mm"}, {"u_px"}, {"v_px"}});
+  if (!t) return t.error();
   std::vector<FloorCorrespondence> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    for (char& c : line) {
-      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
-    }
-    std::istringstream fields(line);
-    std::vector<std::string> tokens;
-    for (std::string t; fields >> t;) tokens.push_back(t);
-    if (tokens.empty()) continue;
-    std::vector<double> v;
-    for (const std::string& t : tokens) {
-      if (const auto x = ParseNumber(t)) v.push_back(*x);
-    }
-    if (v.size() != tokens.size()) {
-      if (out.empty() && v.empty()) continue;  // the header
-      return Error{"expected four numbers x_mm, y_mm, u_px, v_px", path, number};
-    }
-    if (v.size() != 4) {
-      return Error{
-          "expected four numbers x_mm, y_mm, u_px, v_px, got " + std::to_string(v.size()),
-          path, number};
+  for (std::size_t r = 0; r < t->rows.size(); ++r) {
+    double v[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+      Result<double> x = t->Number(r, k);
+      if (!x) return x.error();
+      v[k] = *x;
     }
     out.push_back({{v[0], v[1]}, {v[2], v[3]}});
   }

@@ -1,12 +1,16 @@
 #include "topocover/evaluation/real_metrics.h"
 
+#include <fmt/core.h>
 #include <opencv2/imgproc.hpp>
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace topocover {
 namespace {
+
+constexpr int kShift = 8;  // sub-pixel vertices: 1/256 px
 
 cv::Point ToPx(const RectifyOptions& r, const Point2d& p) {
   const Point2d q = FloorToRectified(r, p);
@@ -15,87 +19,78 @@ cv::Point ToPx(const RectifyOptions& r, const Point2d& p) {
 
 }  // namespace
 
-Result<ArenaRaster> RasteriseArena(const Environment& arena, double mm_per_px,
-                                   double diameter_mm, double wall_mm) {
-  if (arena.unit != LengthUnit::kMillimetres) {
-    return Error{"an arena needs 'units mm'", arena.source, 1};
+double StripMinimalPath(double coverable_mm2, double dx_mm) {
+  return dx_mm > 0 ? coverable_mm2 / dx_mm : 0.0;
+}
+
+RealRunMetrics ComputeRealRunMetrics(const ArenaFloor& f, const FloorRegion& covered,
+                                     double path_length_mm, double dx_mm) {
+  RealRunMetrics m;
+  m.coverable_mm2 = f.coverable.AreaMm2();
+  m.covered_mm2 = covered.Intersection(f.coverable).AreaMm2();
+  m.metrics = ComputePathMetrics(m.covered_mm2, m.coverable_mm2, path_length_mm,
+                                 StripMinimalPath(m.coverable_mm2, dx_mm));
+  return m;
+}
+
+cv::Mat RasteriseRegion(const FloorRegion& region, const RectifyOptions& r) {
+  const int w = static_cast<int>(std::ceil((r.max_mm.x - r.min_mm.x) / r.mm_per_px));
+  const int h = static_cast<int>(std::ceil((r.max_mm.y - r.min_mm.y) / r.mm_per_px));
+  cv::Mat out = cv::Mat::zeros(h, w, CV_8U);
+  std::vector<std::vector<cv::Point>> rings;
+  auto add = [&](const std::vector<Point2d>& ring) {
+    std::vector<cv::Point> pts;
+    pts.reserve(ring.size());
+    for (const Point2d& p : ring) {
+      const Point2d q = FloorToRectified(r, p);
+      pts.emplace_back(cvRound(q.x * (1 << kShift)), cvRound(q.y * (1 << kShift)));
+    }
+    rings.push_back(std::move(pts));
+  };
+  // Half a pixel in: the fill includes the pixels its outline touches, so that a
+  // pixel is set when its centre is inside.
+  const FloorRegion inner = region.Buffer(-0.5 * r.mm_per_px, 0.01 * r.mm_per_px);
+  for (const FloorPolygon& p : inner.Polygons()) {
+    add(p.outer);
+    for (const auto& hole : p.holes) add(hole);
   }
-  if (!(mm_per_px > 0 && mm_per_px <= 20))
-    return Error{"mm per pixel must be in (0, 20]", "--mm-per-px"};
-  const Point2d o = arena.origin.value_or(Point2d{0, 0});
+  // One call: a hole's ring inside its polygon's toggles it off (even-odd).
+  if (!rings.empty()) cv::fillPoly(out, rings, cv::Scalar(255), cv::LINE_8, kShift);
+  return out;
+}
+
+Result<ArenaRaster> DrawArena(const ArenaFloor& f, double mm_per_px) {
   ArenaRaster a;
   a.raster.mm_per_px = mm_per_px;
-  a.raster.min_mm = o;
-  a.raster.max_mm = {o.x + arena.width, o.y + arena.height};
+  a.raster.min_mm = f.arena.min_mm;
+  a.raster.max_mm = f.arena.max_mm;
   std::string why;
-  if (!a.raster.IsValid(&why)) return Error{why, arena.source};
-  const int w = static_cast<int>(std::ceil(arena.width / mm_per_px));
-  const int h = static_cast<int>(std::ceil(arena.height / mm_per_px));
-  a.free = cv::Mat(h, w, CV_8U, cv::Scalar(255));
-  const int wall_px = std::max(1, static_cast<int>(std::lround(wall_mm / mm_per_px)));
-  cv::rectangle(a.free, cv::Rect(0, 0, w, h), cv::Scalar(0), wall_px);  // the outline
-  for (const Shape& s : arena.shapes) {
-    if (const auto* l = std::get_if<LineShape>(&s)) {
-      cv::line(a.free, ToPx(a.raster, {o.x + l->x0, o.y + l->y0}),
-               ToPx(a.raster, {o.x + l->x1, o.y + l->y1}), cv::Scalar(0), wall_px);
-    } else {
-      const auto& c = std::get<CircleShape>(s);
-      cv::circle(a.free, ToPx(a.raster, {o.x + c.cx, o.y + c.cy}),
-                 static_cast<int>(std::lround(c.r / mm_per_px)), cv::Scalar(0),
-                 cv::FILLED);
-    }
+  if (!a.raster.IsValid(&why)) return Error{why, "arena raster"};
+  const double px = (f.arena.max_mm.x - f.arena.min_mm.x) / mm_per_px *
+                    ((f.arena.max_mm.y - f.arena.min_mm.y) / mm_per_px);
+  if (!(px >= 1 && px <= 40e6)) {
+    return Error{fmt::format("the arena at {} mm per pixel would be {:.0f} pixels "
+                             "(1 to 40 million)",
+                             mm_per_px, px),
+                 "arena raster"};
   }
-  const int r = static_cast<int>(std::lround(0.5 * diameter_mm / mm_per_px));
-  const cv::Mat disc =
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
-  cv::Mat centres;
-  cv::erode(a.free, centres, disc);
-  cv::dilate(centres, a.coverable, disc);
-  cv::bitwise_and(a.coverable, a.free, a.coverable);
+  a.free = RasteriseRegion(f.free, a.raster);
+  a.coverable = RasteriseRegion(f.coverable, a.raster);
   return a;
 }
 
-bool RestrictToReachable(ArenaRaster* a, const Point2d& start_mm, double diameter_mm) {
-  const int r = static_cast<int>(std::lround(0.5 * diameter_mm / a->raster.mm_per_px));
-  const cv::Mat disc =
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
-  cv::Mat centres;
-  cv::erode(a->free, centres, disc);
-  // The centre pixel nearest the start, within a radius (the start may sit a little
-  // off where the raster's walls let a centre be).
-  const cv::Point s = ToPx(a->raster, start_mm);
-  cv::Point seed(-1, -1);
-  double best = 1e18;
-  for (int y = std::max(0, s.y - r); y <= std::min(centres.rows - 1, s.y + r); ++y) {
-    for (int x = std::max(0, s.x - r); x <= std::min(centres.cols - 1, s.x + r); ++x) {
-      const double d = std::hypot(x - s.x, y - s.y);
-      if (centres.at<uchar>(y, x) && d <= r && d < best) {
-        best = d;
-        seed = {x, y};
-      }
-    }
-  }
-  if (seed.x < 0) return false;
-  cv::Mat mask = cv::Mat::zeros(centres.rows + 2, centres.cols + 2, CV_8U);
-  cv::floodFill(centres, mask, seed, cv::Scalar(255), nullptr, cv::Scalar(0),
-                cv::Scalar(0), 4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
-  // Only the filled pixels (255): OpenCV marks others in the mask as it works.
-  const cv::Mat reached = mask(cv::Rect(1, 1, centres.cols, centres.rows)) == 255;
-  // New buffers: copies of the raster share the old one.
-  cv::Mat grown, coverable;
-  cv::dilate(reached, grown, disc);
-  cv::bitwise_and(grown, a->free, coverable);
-  a->coverable = coverable;
-  return true;
-}
-
-bool Footprint::IsValid(std::string* error) const {
-  const bool ok = shape == Shape::kDisc
-                      ? diameter_mm > 0 && std::isfinite(diameter_mm)
-                      : width_mm > 0 && length_mm > 0 && std::isfinite(width_mm) &&
-                            std::isfinite(length_mm);
-  if (!ok && error) *error = "the footprint's sizes must be positive millimetres";
-  return ok;
+RealRunMetrics ComputeRealRunMetricsFromImage(const ArenaFloor& f, const ArenaRaster& a,
+                                              const cv::Mat& composite,
+                                              double path_length_mm, double dx_mm) {
+  RealRunMetrics m;
+  cv::Mat covered = composite > 0;
+  cv::bitwise_and(covered, a.coverable, covered);
+  const double pixels = cv::countNonZero(a.coverable);
+  m.coverable_mm2 = f.coverable.AreaMm2();
+  m.covered_mm2 = pixels > 0 ? m.coverable_mm2 * cv::countNonZero(covered) / pixels : 0;
+  m.metrics = ComputePathMetrics(m.covered_mm2, m.coverable_mm2, path_length_mm,
+                                 StripMinimalPath(m.coverable_mm2, dx_mm));
+  return m;
 }
 
 cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path, double diameter_mm,
@@ -116,10 +111,7 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
   const double reach_mm = disc
                               ? 0.5 * footprint.diameter_mm
                               : 0.5 * std::hypot(footprint.width_mm, footprint.length_mm);
-  const int thick = std::max(
-      1, static_cast<int>(std::lround(footprint.diameter_mm / raster.mm_per_px)));
-  const int r =
-      disc ? thick / 2 : static_cast<int>(std::ceil(reach_mm / raster.mm_per_px)) + 1;
+  const int r = static_cast<int>(std::ceil(reach_mm / raster.mm_per_px)) + 1;
   cv::Mat stamp;
   Point2d heading{1, 0};  // of a rectangle: the last direction of motion
   for (std::size_t k = 0; k < path.size(); ++k) {
@@ -136,8 +128,28 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
     if (box.area() == 0) continue;
     stamp = cv::Mat::zeros(box.size(), CV_16U);
     if (disc) {
-      cv::line(stamp, a - box.tl(), b - box.tl(), cv::Scalar(1), thick, cv::LINE_8);
-      cv::circle(stamp, a - box.tl(), r, cv::Scalar(1), cv::FILLED);
+      // The capsule a-b of the disc's radius, its outline with sub-pixel vertices: a
+      // pixel is in when its centre is.
+      const Point2d pa = FloorToRectified(raster, *path[k]);
+      const Point2d pb = has_next ? FloorToRectified(raster, *path[k + 1]) : pa;
+      // Half a pixel in: the fill includes pixels its outline touches.
+      const double rad_px = std::max(0.0, reach_mm / raster.mm_per_px - 0.5);
+      const double along = std::atan2(pb.y - pa.y, pb.x - pa.x);
+      constexpr int kHalf = 48;  // vertices per half circle
+      constexpr double kScale = 1 << kShift;
+      std::vector<cv::Point> capsule;
+      capsule.reserve(2 * kHalf + 2);
+      for (int end = 0; end < 2; ++end) {
+        const Point2d& c = end == 0 ? pb : pa;
+        for (int v = 0; v <= kHalf; ++v) {
+          const double t = along - std::numbers::pi / 2 + end * std::numbers::pi +
+                           std::numbers::pi * v / kHalf;
+          capsule.emplace_back(
+              cvRound((c.x + rad_px * std::cos(t) - box.x) * kScale),
+              cvRound((c.y + rad_px * std::sin(t) - box.y) * kScale));
+        }
+      }
+      cv::fillConvexPoly(stamp, capsule, cv::Scalar(1), cv::LINE_8, kShift);
     } else {
       // A rectangle moving along its own heading sweeps a rectangle as wide as it
       // and as long as it plus the segment.
@@ -171,21 +183,6 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
   return counts;
 }
 
-double StripMinimalPath(const ArenaRaster& a, double dx_mm) {
-  if (!(dx_mm > 0)) return 0;
-  const double mm = a.raster.mm_per_px;
-  double total = 0;
-  const int strip_px = std::max(1, static_cast<int>(std::lround(dx_mm / mm)));
-  for (int x0 = 0; x0 < a.coverable.cols; x0 += strip_px) {
-    const cv::Mat strip = a.coverable(
-        cv::Rect(x0, 0, std::min(strip_px, a.coverable.cols - x0), a.coverable.rows));
-    cv::Mat rows;
-    cv::reduce(strip, rows, 1, cv::REDUCE_MAX);
-    total += cv::countNonZero(rows) * mm;
-  }
-  return total;
-}
-
 cv::Mat ShadeComposite(const cv::Mat& composite, const ArenaRaster& a) {
   cv::Mat out(composite.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   for (int y = 0; y < out.rows; ++y) {
@@ -205,19 +202,6 @@ cv::Mat ShadeComposite(const cv::Mat& composite, const ArenaRaster& a) {
     }
   }
   return out;
-}
-
-RealRunMetrics ComputeRealRunMetrics(const ArenaRaster& a, const cv::Mat& composite,
-                                     double path_length_mm, double dx_mm) {
-  RealRunMetrics m;
-  const double px_area = a.raster.mm_per_px * a.raster.mm_per_px;
-  cv::Mat covered = composite > 0;
-  cv::bitwise_and(covered, a.coverable, covered);
-  m.covered_mm2 = cv::countNonZero(covered) * px_area;
-  m.coverable_mm2 = cv::countNonZero(a.coverable) * px_area;
-  m.metrics = ComputePathMetrics(m.covered_mm2, m.coverable_mm2, path_length_mm,
-                                 StripMinimalPath(a, dx_mm));
-  return m;
 }
 
 }  // namespace topocover

@@ -13,6 +13,7 @@ topocover_add_library(topocover_gridworld SOURCES
   src/png_file.cc
   src/default_environment.cc
   src/random_environment.cc
+  src/arena.cc
 )
 target_link_libraries(topocover_gridworld
   PUBLIC topocover_core topocover_controller

@@ -1,5 +1,7 @@
 #include "topocover/vision/renderer.h"
 
+#include "topocover/core/csv_table.h"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -23,27 +25,25 @@ bool RenderOptions::IsValid(std::string* error) const {
 }
 
 Result<std::vector<TruthPose>> LoadTruthCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{"cannot open truth file", path};
+  Result<CsvTable> t = ReadCsvColumns(
+      path, {{"t_s"}, {"x_mm"}, {"y_mm"}, {"theta_rad", /*required=*/false}});
+  if (!t) return t.error();
   std::vector<TruthPose> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    for (char& c : line) {
-      if (c == ',' || c == '\r') c = ' ';
-    }
-    std::istringstream f(line);
+  for (std::size_t r = 0; r < t->rows.size(); ++r) {
     TruthPose p;
-    if (!(f >> p.t_s >> p.x_mm >> p.y_mm >> p.theta_rad)) {
-      if (out.empty() && number == 1) continue;  // header
-      std::istringstream blank(line);
-      std::string any;
-      if (!(blank >> any)) continue;
-      return Error{"expected t_s, x_mm, y_mm, theta_rad", path, number};
+    double* fields[] = {&p.t_s, &p.x_mm, &p.y_mm};
+    for (std::size_t c = 0; c < 3; ++c) {
+      Result<double> v = t->Number(r, c);
+      if (!v) return v.error();
+      *fields[c] = *v;
+    }
+    if (t->present[3]) {
+      Result<double> v = t->Number(r, 3);
+      if (!v) return v.error();
+      p.theta_rad = *v;
     }
     if (!out.empty() && p.t_s <= out.back().t_s)
-      return Error{"times must increase", path, number};
+      return Error{"column 't_s': times must increase", path, t->lines[r]};
     out.push_back(p);
   }
   if (out.size() < 2) return Error{"a truth needs at least two poses", path};

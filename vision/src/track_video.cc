@@ -1,6 +1,9 @@
 #include "topocover/vision/track_video.h"
 
+#include "topocover/core/csv_table.h"
 #include "topocover/vision/video_reader.h"
+
+#include <fmt/core.h>
 
 #include <glob.h>
 #include <opencv2/imgcodecs.hpp>
@@ -342,32 +345,39 @@ Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& poin
 
 Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
                                          const std::string& truth_px_csv) {
-  std::ifstream in(truth_px_csv);
-  if (!in) return Error{"cannot open the truth", truth_px_csv};
+  Result<CsvTable> t =
+      ReadCsvColumns(truth_px_csv, {{"frame"}, {"u_px"}, {"v_px"}, {"visible"}});
+  if (!t) return t.error();
   TruthComparison c;
-  std::string line;
-  int number = 0;
   double sum = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (number == 1 && line.find("frame") != std::string::npos) continue;
-    for (char& ch : line) {
-      if (ch == ',') ch = ' ';
+  std::vector<bool> seen(points.size(), false);
+  for (std::size_t r = 0; r < t->rows.size(); ++r) {
+    double v[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+      Result<double> x = t->Number(r, k);
+      if (!x) return x.error();
+      v[k] = *x;
     }
-    std::istringstream f(line);
-    long long frame;
-    double t, u, v;
-    int visible;
-    if (!(f >> frame >> t >> u >> v >> visible)) {
-      return Error{"expected frame,t_s,u_px,v_px,visible", truth_px_csv, number};
+    if (v[0] != std::floor(v[0]) || v[0] < 0 || v[0] >= 1e15) {
+      return Error{"column 'frame': expected a frame number", truth_px_csv, t->lines[r]};
     }
-    if (frame < 0 || frame >= static_cast<long long>(points.size())) continue;
+    const auto frame = static_cast<long long>(v[0]);
+    if (frame >= static_cast<long long>(points.size())) {
+      return Error{fmt::format("column 'frame': frame {} is past the video's {} frames",
+                               frame, points.size()),
+                   truth_px_csv, t->lines[r]};
+    }
+    if (seen[frame]) {
+      return Error{fmt::format("column 'frame': frame {} given twice", frame),
+                   truth_px_csv, t->lines[r]};
+    }
+    seen[frame] = true;
     const TrackPoint& p = points[frame];
-    if (visible) {
+    if (v[3] != 0) {
       ++c.visible;
       if (!p.lost) {
         ++c.tracked_visible;
-        const double e = std::hypot(p.u_px - u, p.v_px - v);
+        const double e = std::hypot(p.u_px - v[1], p.v_px - v[2]);
         sum += e * e;
         c.max_px = std::max(c.max_px, e);
       }
@@ -375,8 +385,65 @@ Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
       ++c.tracked_invisible;
     }
   }
+  if (c.visible == 0) {
+    return Error{"no frame in which the robot is visible: nothing to compare",
+                 truth_px_csv};
+  }
   c.rms_px = c.tracked_visible ? std::sqrt(sum / c.tracked_visible) : 0.0;
   return c;
+}
+
+Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path) {
+  Result<CsvTable> t = ReadCsvColumns(path, {{"frame"},
+                                             {"t_s"},
+                                             {"u_px"},
+                                             {"v_px"},
+                                             {"confidence", false},
+                                             {"lost"},
+                                             {"x_mm"},
+                                             {"y_mm"},
+                                             {"heading_rad", false}});
+  if (!t) return t.error();
+  std::vector<TrackPoint> out;
+  for (std::size_t r = 0; r < t->rows.size(); ++r) {
+    std::optional<double> v[9];
+    for (std::size_t k = 0; k < 9; ++k) {
+      Result<std::optional<double>> x = t->OptionalNumber(r, k);
+      if (!x) return x.error();
+      v[k] = *x;
+    }
+    TrackPoint p;
+    if (!v[0] || !v[1] || !v[5] || (*v[5] != 0 && *v[5] != 1)) {
+      return Error{"columns 'frame', 't_s' and 'lost' (0 or 1) must be given", path,
+                   t->lines[r]};
+    }
+    p.frame = static_cast<long long>(*v[0]);
+    p.t_s = *v[1];
+    p.lost = *v[5] == 1;
+    if (!p.lost) {
+      if (!v[2] || !v[3] || !v[6] || !v[7]) {
+        return Error{"a tracked row needs u_px, v_px, x_mm and y_mm", path, t->lines[r]};
+      }
+      p.u_px = *v[2];
+      p.v_px = *v[3];
+      p.confidence = v[4].value_or(0.0);
+      p.floor_mm = Point2d{*v[6], *v[7]};
+      p.heading_rad = v[8];
+    } else {
+      p.u_px = p.v_px = std::nan("");
+    }
+    out.push_back(p);
+  }
+  if (out.empty()) return Error{"no rows after the header", path};
+  return out;
+}
+
+std::vector<std::optional<Point2d>> FloorPositions(const std::vector<TrackPoint>& points) {
+  std::vector<std::optional<Point2d>> out;
+  out.reserve(points.size());
+  for (const TrackPoint& p : points)
+    out.push_back(p.lost ? std::nullopt : p.floor_mm);
+  return out;
 }
 
 }  // namespace topocover

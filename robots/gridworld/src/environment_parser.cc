@@ -107,9 +107,10 @@ class Parser {
     if (keyword == "circle") return ParseCircle(line, tokens);
     if (keyword == "start") return ParseStart(line, tokens);
     if (keyword == "origin") return ParseOrigin(line, tokens);
+    if (keyword == "wall") return ParseWall(line, tokens);
     return Fail(line, tokens[0].column,
                 "unknown keyword '" + std::string(keyword) +
-                    "' (expected size, line, circle, start, origin or units)");
+                    "' (expected size, line, circle, start, origin, wall or units)");
   }
 
   std::optional<Error> ParseUnits(int line, const std::vector<Token>& t) {
@@ -242,7 +243,28 @@ class Parser {
     return std::nullopt;
   }
 
+  std::optional<Error> ParseWall(int line, const std::vector<Token>& t) {
+    ++statements_;
+    if (auto e = Arity(line, t, 1, "wall W")) return e;
+    if (wall_line_ != 0) {
+      return Fail(
+          line, t[0].column,
+          "'wall' given twice (first on line " + std::to_string(wall_line_) + ")");
+    }
+    double w = 0;
+    if (auto e = Number(line, t[1], "the wall thickness W", &w)) return e;
+    if (w < 0) {
+      return Fail(line, t[1].column,
+                  "the wall thickness must not be negative, got '" +
+                      std::string(t[1].text) + "'");
+    }
+    env_.wall = w;
+    wall_line_ = line;
+    return std::nullopt;
+  }
+
   Environment env_;
+  int wall_line_ = 0;
   int origin_line_ = 0;
   int units_line_ = 0;
   int statements_ = 0;

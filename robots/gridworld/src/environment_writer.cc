@@ -26,6 +26,7 @@ std::string WriteEnvironment(const Environment& env) {
   if (env.unit == LengthUnit::kMillimetres) out += "units mm\n";
   out += "size " + Num(env.width) + " " + Num(env.height) + "\n";
   if (env.origin) out += "origin " + Num(env.origin->x) + " " + Num(env.origin->y) + "\n";
+  if (env.wall) out += "wall " + Num(*env.wall) + "\n";
   for (const Shape& shape : env.shapes) {
     std::visit(Overloaded{
                    [&](const LineShape& l) {

@@ -27,8 +27,8 @@ struct FloorCorrespondence {
   Point2d pixel;
 };
 
-// CSV (a header line, then x_mm,y_mm,u_px,v_px per line; commas or whitespace) or
-// SwisTrack's XML point lists (<point><xworld/><yworld/><ximage/><yimage/></point>).
+// CSV read by column name (a header naming x_mm, y_mm, u_px, v_px in any order;
+// other columns ignored) or SwisTrack's XML point lists (<point><xworld/><yworld/><ximage/><yimage/></point>).
 // Errors name the file and the line or point.
 Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path);
 

@@ -61,6 +61,12 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
 // path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad (the last
 // empty without a mark).
 Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points);
+// Reads path.csv by column name (frame, t_s, u_px, v_px, lost, x_mm, y_mm required;
+// confidence and heading_rad optional; others ignored). A tracked row (lost 0) must
+// have its pixel and floor positions. Errors name the file, line and column.
+Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path);
+// The floor positions of a path, nullopt where the robot was lost.
+std::vector<std::optional<Point2d>> FloorPositions(const std::vector<TrackPoint>& points);
 // TUM: "t x y z qx qy qz qw" per tracked frame, metres on the floor (pixels when
 // there is no floor calibration), z = 0, the yaw from the mark where read, else from
 // the motion.
@@ -70,7 +76,9 @@ struct TruthComparison {
   long long visible = 0, tracked_visible = 0, tracked_invisible = 0;
   double rms_px = 0.0, max_px = 0.0;
 };
-// Against the renderer's truth in pixels (frame,t_s,u_px,v_px,visible).
+// Against the renderer's truth in pixels (columns frame, u_px, v_px, visible by
+// name). A frame past the video, a frame given twice, or a truth in which the robot
+// is never visible is an error.
 Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
                                          const std::string& truth_px_csv);
 

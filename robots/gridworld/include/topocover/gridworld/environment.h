@@ -47,6 +47,11 @@ struct Environment {
   // `origin X Y`: the floor coordinates (in the environment's unit) of the grid's
   // south-west corner, which put an arena file and a floor calibration in one frame.
   std::optional<Point2d> origin;
+  // `wall W`: how thick (in the environment's unit) the walls that `line` draws
+  // are, centred on their lines. Absent: 0, a line is a wall's surface and the floor
+  // up to it is free (the emulator, the renderer and the evaluation all read it so;
+  // the grid simulator marks the cells a line passes through either way).
+  std::optional<double> wall;
 
   // Where statements came from, for errors found after parsing (a start cell the
   // robot may not stand on). Not part of equality.
@@ -56,7 +61,8 @@ struct Environment {
 
   friend bool operator==(const Environment& a, const Environment& b) {
     return a.unit == b.unit && a.width == b.width && a.height == b.height &&
-           a.shapes == b.shapes && a.start == b.start && a.origin == b.origin;
+           a.shapes == b.shapes && a.start == b.start && a.origin == b.origin &&
+           a.wall == b.wall;
   }
 };
 
