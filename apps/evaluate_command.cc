@@ -33,7 +33,7 @@ struct EvaluateArgs {
   std::string video, floor, camera, background, out, log;
   ArenaFlags arena;
   bool visible_only = false;
-  double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0, height_mm = 0.0;
   FootprintFlags footprint;
   double max_gap_s = 3.0;
   int resamples = 30;
@@ -71,6 +71,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   if (ec) return Fail(kExitFailure, a.out + ": cannot create: " + ec.message());
   TrackVideoOptions o;
   o.tracker.robot_diameter_mm = a.diameter_mm;
+  o.tracker.robot_height_mm = a.height_mm;
   o.background_path = a.background;
   Result<TrackVideoResult> track = TrackVideo(a.video, &*floor, o);
   if (!track) return Fail(kExitBadInput, track.error().ToString());
@@ -96,7 +97,7 @@ int RunEvaluate(const EvaluateArgs& a) {
         px.x += n(*rng);
         px.y += n(*rng);
       }
-      path.push_back(ImageToFloor(f, px));
+      path.push_back(ImageToFloor(f, px, a.height_mm));
     }
     for (std::size_t k = 0; k < path.size();) {
       if (path[k] || k == 0 || !path[k - 1]) {
@@ -328,6 +329,11 @@ Runner AddEvaluateCommand(CLI::App& app) {
                   "The robot's diameter on the floor")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--robot-height-mm", a->height_mm,
+                  "Height of the robot's top above the floor: pixels are projected onto "
+                  "that plane")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10000.0));
   AddFootprintFlags(cmd, &a->footprint);
   cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
       ->capture_default_str()

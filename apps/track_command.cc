@@ -39,6 +39,7 @@ struct TrackArgs {
   std::string camera;
   int smooth = 1;
   double diameter_mm = 55.0;
+  double height_mm = 0.0;
   double radius_px = 0.0;
   double fps = 15.0;
   bool json = false;
@@ -86,6 +87,7 @@ int RunTrack(const TrackArgs& a) {
   o.tracker.mark_offset = a.mark_offset;
   o.overlay_video_path = a.overlay_video;
   o.tracker.robot_diameter_mm = a.diameter_mm;
+  o.tracker.robot_height_mm = a.height_mm;
   o.tracker.radius_px = a.radius_px;
   o.detector = a.detector == "opencv" ? Detector::kOpenCv : Detector::kTopocover;
   if (a.detector != "opencv" && a.detector != "topocover") {
@@ -196,6 +198,7 @@ struct RenderArgs {
   std::string truth, floor, background, out, arena, camera;
   int distractors = 0;
   double fps = 15.0, occlusion_start = 0.0, occlusion = 0.0, noise = 2.0, flicker = 0.03;
+  double height_mm = 0.0;
   std::uint64_t seed = 1;
 };
 
@@ -238,6 +241,7 @@ int RunRender(const RenderArgs& a) {
   }
   RenderOptions o;
   o.fps = a.fps;
+  o.robot_height_mm = a.height_mm;
   o.occlusion_start_s = a.occlusion_start;
   o.occlusion_s = a.occlusion;
   o.noise_sigma = a.noise;
@@ -266,6 +270,11 @@ Runner AddTrackCommand(CLI::App& app) {
   cmd->add_option("--floor", a->floor, "floor.yml (camera and floor): positions in mm");
   cmd->add_option("--robot-diameter-mm", a->diameter_mm, "Robot diameter on the floor")
       ->capture_default_str();
+  cmd->add_option("--robot-height-mm", a->height_mm,
+                  "Height of the robot's top above the floor: pixels are projected onto "
+                  "that plane")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--radius-px", a->radius_px,
                   "Robot radius in pixels (without --floor)");
   cmd->add_option("--background", a->background,
@@ -313,6 +322,10 @@ Runner AddTrackCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
   ren->add_option("--fps", r->fps, "Frame rate")->capture_default_str();
+  ren->add_option("--robot-height-mm", r->height_mm,
+                  "The robot is a cylinder this tall (its top and side in parallax)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10000.0));
   ren->add_option("--occlusion-start", r->occlusion_start, "Occlusion start, s")
       ->capture_default_str();
   ren->add_option("--occlusion", r->occlusion, "Occlusion length, s (0: none)")

@@ -326,22 +326,27 @@ Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path
   return ext == ".xml" ? LoadXml(path) : LoadCsv(path);
 }
 
-Point2d FloorToImage(const FloorCalibration& f, const Point2d& floor_mm) {
+Point2d FloorToImage(const FloorCalibration& f, const Point2d& floor_mm,
+                     double height_mm) {
   double c[3];
-  FloorToCamera(f.rotation.data(), f.translation.data(), floor_mm, c);
+  const double p[3] = {floor_mm.x, floor_mm.y, height_mm};
+  ceres::AngleAxisRotatePoint(f.rotation.data(), p, c);
+  for (int k = 0; k < 3; ++k) c[k] += f.translation[k];
   return Project(f.camera, {c[0], c[1], c[2]});
 }
 
-std::optional<Point2d> ImageToFloor(const FloorCalibration& f, const Point2d& pixel) {
+std::optional<Point2d> ImageToFloor(const FloorCalibration& f, const Point2d& pixel,
+                                    double height_mm) {
   const Point2d n = Undistort(f.camera, pixel);
-  // Ray d in the camera frame; floor point X_f = R^T (lambda d - t) with z_f = 0.
+  // Ray d in the camera frame; floor point X_f = R^T (lambda d - t) with z_f = the
+  // height.
   const double d[3] = {n.x, n.y, 1.0};
   const double minus_r[3] = {-f.rotation[0], -f.rotation[1], -f.rotation[2]};
   double rd[3], rt[3];
   ceres::AngleAxisRotatePoint(minus_r, d, rd);
   ceres::AngleAxisRotatePoint(minus_r, f.translation.data(), rt);
   if (std::abs(rd[2]) < 1e-12) return std::nullopt;
-  const double lambda = rt[2] / rd[2];
+  const double lambda = (height_mm + rt[2]) / rd[2];
   if (lambda <= 0) return std::nullopt;
   return Point2d{lambda * rd[0] - rt[0], lambda * rd[1] - rt[1]};
 }

@@ -10,6 +10,8 @@
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -223,6 +225,50 @@ TEST(TrackVideo, MissingAndCorruptFilesAreErrors) {
   EXPECT_EQ(b.error().source, garbage);
   Result<TrackVideoResult> c = TrackVideo(garbage, nullptr, TrackVideoOptions{});
   ASSERT_FALSE(c.ok());  // no radius and no calibration
+}
+
+// The floor positions' RMS error against the truth, over the tracked frames.
+double FloorRmsMm(const TrackVideoResult& r, const std::vector<TruthPose>& truth) {
+  double sum = 0;
+  int n = 0;
+  for (const TrackPoint& p : r.points) {
+    if (p.lost || !p.floor_mm) continue;
+    const TruthPose t = TruthAt(truth, truth.front().t_s + p.t_s);
+    sum += std::pow(p.floor_mm->x - t.x_mm, 2) + std::pow(p.floor_mm->y - t.y_mm, 2);
+    ++n;
+  }
+  return n ? std::sqrt(sum / n) : INFINITY;
+}
+
+TEST(TrackVideo, ATallRobotIsPlacedUnderItsTop) {
+  // A 30 mm cylinder (a Khepera's height) rendered in parallax: tracked at its top's
+  // height, its floor positions are within half a millimetre of the truth (measured
+  // 0.29 mm); taken as flat, off by the top's displacement outwards (1.8 mm on this
+  // path, which runs 170 to 350 mm from the camera's nadir).
+  Result<std::vector<FloorCorrespondence>> pts =
+      LoadFloorPoints((kArena / "calibrationPoints.xml").string());
+  ASSERT_TRUE(pts.ok());
+  Result<FloorSummary> f = CalibrateFloor(*pts, FloorOptions{}, nullptr, false);
+  ASSERT_TRUE(f.ok());
+  const std::vector<TruthPose> truth = Zigzag();
+  RenderOptions o;
+  o.robot_height_mm = 30;
+  const std::string video = (fs::temp_directory_path() / "topocover_tall.avi").string();
+  Result<RenderSummary> s = RenderVideo(truth, f->calibration,
+                                        cv::imread((kArena / "background.png").string()),
+                                        o, video);
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  TrackVideoOptions tall, flat;
+  tall.tracker.robot_height_mm = 30;
+  Result<TrackVideoResult> at_top = TrackVideo(video, &f->calibration, tall);
+  Result<TrackVideoResult> on_floor = TrackVideo(video, &f->calibration, flat);
+  ASSERT_TRUE(at_top.ok() && on_floor.ok());
+  EXPECT_GE(at_top->tracked, 0.99 * at_top->frames);
+  const double rms_top = FloorRmsMm(*at_top, truth), rms_flat = FloorRmsMm(*on_floor, truth);
+  std::printf("floor RMS: %.2f mm at the top's height, %.2f mm taken as flat\n", rms_top,
+              rms_flat);
+  EXPECT_LE(rms_top, 0.5);
+  EXPECT_GT(rms_flat, 1.0);
 }
 
 }  // namespace

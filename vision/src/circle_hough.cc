@@ -211,12 +211,17 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
       if (d2 >= lo * lo && d2 <= hi * hi) near.push_back(&e);
     }
   }
+  const double side_norm = std::hypot(o.side_direction.x, o.side_direction.y);
+  const bool half = side_norm > 1e-9;
+  const double sx = half ? o.side_direction.x / side_norm : 0.0,
+               sy = half ? o.side_direction.y / side_norm : 0.0;
   for (int it = 0; it < 10; ++it) {
     support.clear();
     for (const Edge* e : near) {
       const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
       if (d < 1e-9 || std::abs(d - r) > 2.0) continue;
       if (std::abs(dx * e->gx + dy * e->gy) / d < 0.8) continue;  // not radial
+      if (half && dx * sx + dy * sy > 0) continue;  // the side's half
       support.push_back(e);
     }
     if (support.size() < 8) return std::nullopt;
@@ -230,8 +235,16 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
       a += j * j.t();
       b += j * res;
     }
-    cv::Vec3d step;
-    if (!cv::solve(a, -b, step, cv::DECOMP_CHOLESKY)) return std::nullopt;
+    cv::Vec3d step(0, 0, 0);
+    if (half) {  // the radius held: the centre alone
+      const cv::Matx22d a2(a(0, 0), a(0, 1), a(1, 0), a(1, 1));
+      cv::Vec2d s2;
+      if (!cv::solve(a2, cv::Vec2d(-b[0], -b[1]), s2, cv::DECOMP_CHOLESKY))
+        return std::nullopt;
+      step = {s2[0], s2[1], 0.0};
+    } else if (!cv::solve(a, -b, step, cv::DECOMP_CHOLESKY)) {
+      return std::nullopt;
+    }
     cx += step[0];
     cy += step[1];
     r += step[2];
@@ -260,7 +273,8 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   det.support = static_cast<int>(support.size());
   det.fit_residual_px = residual;
   det.confidence =
-      static_cast<double>(std::count(covered.begin(), covered.end(), true)) / 64.0;
+      static_cast<double>(std::count(covered.begin(), covered.end(), true)) /
+      (half ? 32.0 : 64.0);
   if (det.confidence < o.min_confidence) return std::nullopt;
   return det;
 }

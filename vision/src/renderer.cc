@@ -14,11 +14,13 @@
 namespace topocover {
 
 bool RenderOptions::IsValid(std::string* error) const {
-  if (!(fps > 0 && fps <= 1000) || !(robot_diameter_mm > 0) || blur_samples < 1 ||
+  if (!(fps > 0 && fps <= 1000) || !(robot_diameter_mm > 0 && robot_diameter_mm <= 1e4) ||
+      !(robot_height_mm >= 0 && robot_height_mm <= 1e4) || blur_samples < 1 ||
       !(noise_sigma >= 0) || !(flicker >= 0 && flicker < 1) || !(occlusion_s >= 0)) {
     if (error)
       *error =
-          "render options out of range (fps, diameter, blur, noise, flicker, occlusion)";
+          "render options out of range (fps, diameter, height, blur, noise, flicker, "
+          "occlusion)";
     return false;
   }
   return true;
@@ -143,36 +145,48 @@ TruthPose TruthAt(const std::vector<TruthPose>& truth, double t) {
 
 namespace {
 
-// Draws the robot (a disc of its diameter on the floor, with a mark) into `canvas`
-// at `scale` times the image's resolution.
+// Draws the robot into `canvas` at `scale` times the image's resolution: a cylinder
+// of its diameter and height, its visible side (the hull of its bottom and top
+// outlines as the camera sees them) in `side_grey`, its top in `robot_grey` with the
+// mark towards its heading.
 void DrawRobotAt(cv::Mat& canvas, int scale, const FloorCalibration& floor,
                  const TruthPose& p, const RenderOptions& o, cv::Point origin) {
-  auto polygon = [&](double cx, double cy, double r) {
+  auto ring = [&](double cx, double cy, double r, double z) {
     std::vector<cv::Point> pts;
     for (int k = 0; k < 72; ++k) {
       const double a = 2 * std::numbers::pi * k / 72;
       const Point2d px =
-          FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)});
+          FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)}, z);
       pts.emplace_back(cvRound((px.x - origin.x) * scale + (scale - 1) / 2.0),
                        cvRound((px.y - origin.y) * scale + (scale - 1) / 2.0));
     }
     return pts;
   };
-  const double r = 0.5 * o.robot_diameter_mm;
-  cv::fillPoly(canvas, std::vector<std::vector<cv::Point>>{polygon(p.x_mm, p.y_mm, r)},
+  const double r = 0.5 * o.robot_diameter_mm, h = o.robot_height_mm;
+  if (h > 0) {
+    std::vector<cv::Point> both = ring(p.x_mm, p.y_mm, r, 0.0), hull;
+    const std::vector<cv::Point> top = ring(p.x_mm, p.y_mm, r, h);
+    both.insert(both.end(), top.begin(), top.end());
+    cv::convexHull(both, hull);
+    cv::fillConvexPoly(canvas, hull, cv::Scalar::all(o.side_grey), cv::LINE_8);
+  }
+  cv::fillPoly(canvas, std::vector<std::vector<cv::Point>>{ring(p.x_mm, p.y_mm, r, h)},
                cv::Scalar::all(o.robot_grey), cv::LINE_8);
   cv::fillPoly(canvas,
                std::vector<std::vector<cv::Point>>{
-                   polygon(p.x_mm + 0.45 * r * std::cos(p.theta_rad),
-                           p.y_mm + 0.45 * r * std::sin(p.theta_rad), 0.22 * r)},
+                   ring(p.x_mm + 0.45 * r * std::cos(p.theta_rad),
+                        p.y_mm + 0.45 * r * std::sin(p.theta_rad), 0.22 * r, h)},
                cv::Scalar::all(o.mark_grey), cv::LINE_8);
 }
 
+// How far from the top's centre, in pixels, the drawn robot reaches.
 double ImageRadiusHint(const FloorCalibration& floor, const TruthPose& p,
                        const RenderOptions& o) {
-  const Point2d c = FloorToImage(floor, {p.x_mm, p.y_mm});
-  const Point2d e = FloorToImage(floor, {p.x_mm + 0.5 * o.robot_diameter_mm, p.y_mm});
-  return Distance(c, e);
+  const double h = o.robot_height_mm;
+  const Point2d c = FloorToImage(floor, {p.x_mm, p.y_mm}, h);
+  const Point2d e = FloorToImage(floor, {p.x_mm + 0.5 * o.robot_diameter_mm, p.y_mm}, h);
+  const Point2d base = FloorToImage(floor, {p.x_mm, p.y_mm}, 0.0);
+  return Distance(c, e) + Distance(c, base);
 }
 
 }  // namespace
@@ -218,7 +232,7 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
                                             : t - o.exposure_s / 2 +
                                                   o.exposure_s * b / (o.blur_samples - 1);
       const TruthPose pb = TruthAt(truth, tb);
-      const Point2d c = FloorToImage(floor, {pb.x_mm, pb.y_mm});
+      const Point2d c = FloorToImage(floor, {pb.x_mm, pb.y_mm}, o.robot_height_mm);
       const int half =
           static_cast<int>(std::ceil(1.5 * ImageRadiusHint(floor, pb, o))) + 2;
       const cv::Rect patch =
@@ -236,7 +250,8 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
       acc(patch) += (small_f - bg_f(patch)) * (1.0 / o.blur_samples);
     }
     const TruthPose p = TruthAt(truth, t);
-    const Point2d px = FloorToImage(floor, {p.x_mm, p.y_mm});
+    // The truth in pixels: the top's centre, what a tracker sees.
+    const Point2d px = FloorToImage(floor, {p.x_mm, p.y_mm}, o.robot_height_mm);
     const bool occluded = o.occlusion_s > 0 && t >= o.occlusion_start_s &&
                           t < o.occlusion_start_s + o.occlusion_s;
     if (occluded) {

@@ -80,7 +80,8 @@ class FrameSource {
 
 // One frame of the overlay video: the detection drawn over the frame.
 void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
-                      const FloorCalibration* floor, cv::VideoWriter* out) {
+                      const FloorCalibration* floor, double height_mm,
+                      cv::VideoWriter* out) {
   cv::Mat canvas;
   if (frame.channels() == 1) {
     cv::cvtColor(frame, canvas, cv::COLOR_GRAY2BGR);
@@ -99,8 +100,10 @@ void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
                                         radius * std::sin(*p.heading_rad));
       if (floor && p.floor_mm) {
         const Point2d f =
-            FloorToImage(*floor, {p.floor_mm->x + 25 * std::cos(*p.heading_rad),
-                                  p.floor_mm->y + 25 * std::sin(*p.heading_rad)});
+            FloorToImage(*floor,
+                         {p.floor_mm->x + 25 * std::cos(*p.heading_rad),
+                          p.floor_mm->y + 25 * std::sin(*p.heading_rad)},
+                         height_mm);
         tip = {f.x, f.y};
       }
       cv::line(canvas, c, tip, {255, 0, 0}, 2, cv::LINE_AA);
@@ -188,8 +191,9 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   auto last_report = t0;
   double radius = o.tracker.radius_px;
   if (radius <= 0) {
-    const auto c = ImageToFloor(*floor, {floor->camera.cx, floor->camera.cy});
-    radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm) : 10.0;
+    const double h = o.tracker.robot_height_mm;
+    const auto c = ImageToFloor(*floor, {floor->camera.cx, floor->camera.cy}, h);
+    radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm, h) : 10.0;
   }
   cv::VideoWriter overlay;
   if (!o.overlay_video_path.empty()) {
@@ -223,12 +227,13 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
         p.v_px = c->y;
         p.confidence = 1.0;
         p.lost = false;
-        if (floor) p.floor_mm = ImageToFloor(*floor, *c);
+        if (floor) p.floor_mm = ImageToFloor(*floor, *c, o.tracker.robot_height_mm);
       }
     }
     r.points.push_back(p);
     if (overlay.isOpened())
-      DrawOverlayFrame(source->FullRange(frame), p, radius, floor, &overlay);
+      DrawOverlayFrame(source->FullRange(frame), p, radius, floor,
+                       o.tracker.robot_height_mm, &overlay);
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
       o.progress(k + 1, source->total(), std::chrono::duration<double>(now - t0).count());

@@ -10,8 +10,12 @@
 namespace topocover {
 
 bool TrackerOptions::IsValid(std::string* error) const {
-  if (!(robot_diameter_mm > 0)) {
-    if (error) *error = "--robot-diameter-mm must be positive";
+  if (!(robot_diameter_mm > 0 && robot_diameter_mm <= 1e5)) {
+    if (error) *error = "--robot-diameter-mm must be in (0, 100000]";
+    return false;
+  }
+  if (!(robot_height_mm >= 0 && robot_height_mm <= 1e4)) {
+    if (error) *error = "--robot-height-mm must be in [0, 10000]";
     return false;
   }
   if (!(radius_px >= 0) || !(min_window_radii >= 1.5) ||
@@ -72,14 +76,17 @@ std::optional<double> MarkDirection(const cv::Mat& grey, const Point2d& centre,
   return std::atan2(sy, sx);
 }
 
-double ImageRadius(const FloorCalibration& floor, const Point2d& c, double diameter_mm) {
-  const Point2d centre = FloorToImage(floor, c);
+double ImageRadius(const FloorCalibration& floor, const Point2d& c, double diameter_mm,
+                   double height_mm) {
+  const Point2d centre = FloorToImage(floor, c, height_mm);
   double sum = 0;
   const int n = 16;
   for (int k = 0; k < n; ++k) {
     const double a = 2 * std::numbers::pi * k / n;
-    const Point2d p = FloorToImage(floor, {c.x + 0.5 * diameter_mm * std::cos(a),
-                                           c.y + 0.5 * diameter_mm * std::sin(a)});
+    const Point2d p = FloorToImage(floor,
+                                   {c.x + 0.5 * diameter_mm * std::cos(a),
+                                    c.y + 0.5 * diameter_mm * std::sin(a)},
+                                   height_mm);
     sum += Distance(p, centre);
   }
   return sum / n;
@@ -168,9 +175,10 @@ double Tracker::RadiusAt(const std::optional<Point2d>& pixel) {
   double& cached = radius_cache_[static_cast<std::size_t>(by * cols + bx)];
   if (cached < 0) {
     const Point2d centre{(bx + 0.5) * kRadiusBlock, (by + 0.5) * kRadiusBlock};
-    const std::optional<Point2d> f = ImageToFloor(*floor_, centre);
+    const double h = options_.robot_height_mm;
+    const std::optional<Point2d> f = ImageToFloor(*floor_, centre, h);
     cached =
-        f ? ImageRadius(*floor_, *f, options_.robot_diameter_mm) : options_.radius_px;
+        f ? ImageRadius(*floor_, *f, options_.robot_diameter_mm, h) : options_.radius_px;
   }
   return cached;
 }
@@ -201,6 +209,16 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   h.radius_tolerance_px = std::max(1.0, 0.15 * h.radius_px);
   h.edge_threshold = options_.edge_threshold;
   h.min_confidence = options_.min_confidence;
+  if (options_.robot_height_mm > 0 && floor_ && predicted) {
+    // Where the base lies from the top, in the image: the side shows that way.
+    if (const std::optional<Point2d> under =
+            ImageToFloor(*floor_, *predicted, options_.robot_height_mm)) {
+      const Point2d base = FloorToImage(*floor_, *under, 0.0);
+      h.side_direction = {base.x - predicted->x, base.y - predicted->y};
+      if (std::hypot(h.side_direction.x, h.side_direction.y) < 0.05)
+        h.side_direction = {0, 0};
+    }
+  }
   // Only the part of the frame around the prediction is converted and compared
   // with the background (the whole frame at the start and after a loss).
   const cv::Rect full(0, 0, frame.cols, frame.rows);
@@ -254,7 +272,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   p.v_px = d->centre_px.y;
   p.confidence = d->confidence;
   p.lost = false;
-  if (floor_) p.floor_mm = ImageToFloor(*floor_, d->centre_px);
+  if (floor_) p.floor_mm = ImageToFloor(*floor_, d->centre_px, options_.robot_height_mm);
   if (options_.mark_polarity != 0) {
     const Point2d local{d->centre_px.x - roi.x, d->centre_px.y - roi.y};
     if (const std::optional<double> a =
@@ -264,7 +282,8 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
         // The image direction carried onto the floor through the calibration.
         const Point2d ahead{d->centre_px.x + 0.5 * d->radius_px * std::cos(*a),
                             d->centre_px.y + 0.5 * d->radius_px * std::sin(*a)};
-        if (const std::optional<Point2d> f = ImageToFloor(*floor_, ahead)) {
+        if (const std::optional<Point2d> f =
+                ImageToFloor(*floor_, ahead, options_.robot_height_mm)) {
           p.heading_rad = std::atan2(f->y - p.floor_mm->y, f->x - p.floor_mm->x);
         }
       } else {

@@ -73,9 +73,14 @@ Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& poin
                                     const CameraIntrinsics* camera = nullptr,
                                     bool leave_one_out = true);
 
-Point2d FloorToImage(const FloorCalibration& floor, const Point2d& floor_mm);
-// The floor point a pixel sees (undistorting); nullopt if its ray misses the floor.
-std::optional<Point2d> ImageToFloor(const FloorCalibration& floor, const Point2d& pixel);
+// The pixel of the point `height_mm` above the floor point (z up: a robot's top is
+// seen there, not where its centre stands).
+Point2d FloorToImage(const FloorCalibration& floor, const Point2d& floor_mm,
+                     double height_mm = 0.0);
+// The floor position under the point `height_mm` above the floor that a pixel sees
+// (undistorting): where the ray meets the plane z = height. nullopt if it misses it.
+std::optional<Point2d> ImageToFloor(const FloorCalibration& floor, const Point2d& pixel,
+                                    double height_mm = 0.0);
 // The 2 x 2 covariance (mm^2, row-major) of ImageToFloor(pixel) propagated from the
 // parameters' covariance.
 std::array<double, 4> FloorPointCovariance(const FloorCalibration& floor,

@@ -29,6 +29,12 @@ struct CircleHoughOptions {
   // Detections whose supporting edge points lie farther from the fitted circle than
   // this on average (pixels) are rejected.
   double max_fit_residual_px = 0.45;
+  // A tall robot seen from above shows its side on one half of its top's circle
+  // (towards the image point under the camera): there the top's edge and its base's
+  // lie side by side. When this image direction (from the top's centre towards the
+  // base's) is not zero, the edge points on that half are left out of the fit, the
+  // radius is held at radius_px, and the confidence counts the other half only.
+  Point2d side_direction{0.0, 0.0};
 
   bool IsValid(std::string* error) const;
 };

@@ -28,7 +28,11 @@ Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& trut
 struct RenderOptions {
   double fps = 15.0;
   double robot_diameter_mm = 55.0;
-  int robot_grey = 45;       // the body's grey level
+  // The body is a cylinder this tall (mm): its top, at this height, is drawn where
+  // the camera sees it, over its visible side (0: a disc on the floor).
+  double robot_height_mm = 0.0;
+  int robot_grey = 45;       // the top's grey level
+  int side_grey = 70;        // the side's
   int mark_grey = 235;       // a light mark on top, towards the heading
   double noise_sigma = 2.0;  // Gaussian sensor noise, grey levels
   double flicker = 0.03;     // relative amplitude of a 5 Hz illumination flicker
@@ -63,6 +67,7 @@ void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
 std::vector<FloorDisc> RandomDistractors(int count, double robot_diameter_mm,
                                          double radius_mm, std::uint64_t seed);
 
+// The pixel of the robot's top's centre (its height applied) per frame.
 struct TruthPixel {
   long long frame = 0;
   double t_s = 0, u_px = 0, v_px = 0;

@@ -19,6 +19,11 @@ namespace topocover {
 struct TrackerOptions {
   // The robot's diameter on the floor (Khepera: 55 mm).
   double robot_diameter_mm = 55.0;
+  // The height of what the camera sees as the robot's circle (its top) above the
+  // floor, mm: pixels are projected onto the plane z = height, so the positions are
+  // the floor points under the top's centre (a Khepera is about 30 mm tall; 0: a flat
+  // robot, or a mark on the floor).
+  double robot_height_mm = 0.0;
   // Its radius in pixels; 0 = from the floor calibration where the robot is (then
   // the calibration is required).
   double radius_px = 0.0;
@@ -101,8 +106,9 @@ std::optional<Point2d> HoughCirclesBaseline(const cv::Mat& frame, double radius_
 // The median of sampled frames (8-bit grey), per pixel.
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
 
-// The radius in pixels of a disc of `diameter_mm` on the floor at `floor_mm`.
+// The radius in pixels of a disc of `diameter_mm` at `height_mm` above the floor
+// point `floor_mm`.
 double ImageRadius(const FloorCalibration& floor, const Point2d& floor_mm,
-                   double diameter_mm);
+                   double diameter_mm, double height_mm = 0.0);
 
 }  // namespace topocover
