@@ -41,6 +41,8 @@ struct EmulateArgs {
   double speedup = 1.0;
   std::uint64_t seed = 1;
   double duration_s = 0;  // 0: until a signal
+  bool lockstep = false;
+  double client_timeout_s = 0.05;
   std::string faults;
 };
 
@@ -77,6 +79,8 @@ int RunEmulate(const EmulateArgs& a) {
   khepera::EmulatorOptions eo;
   eo.baud = a.baud;
   eo.speedup = a.speedup;
+  eo.lockstep = a.lockstep;
+  eo.client_timeout_s = a.client_timeout_s;
   eo.link = a.link;
   eo.truth_path = a.truth;
   if (env->origin) eo.truth_origin = *env->origin;
@@ -129,6 +133,15 @@ Runner AddEmulateCommand(CLI::App& app) {
                   "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad; on the "
                   "floor, shifted by the arena's origin)");
   cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
+  cmd->add_flag("--lockstep", a->lockstep,
+                "Virtual time: the world advances only by what the exchanges cost in "
+                "the robot's time (the same trial gives the same numbers on any host; "
+                "--speedup unused)");
+  cmd->add_option("--client-timeout", a->client_timeout_s,
+                  "With --lockstep: the robot time that passes when a reply is dropped "
+                  "or stalled past the client's deadline, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 60.0));
   cmd->add_option(
       "--faults", a->faults,
       "Faults: drop=P,garble=P,stall=P:SECONDS,disconnect=T,seed=N (rates per reply, "

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Quick start, first command: set up and build if needed, then run the main job,
 # the whole loop on the embedded arena (about a minute here):
-#   1. `topocover emulate`: a simulated Khepera behind a pseudo-terminal, 10 times
-#      faster than real time, writing its true path;
+#   1. `topocover emulate`: a simulated Khepera behind a pseudo-terminal, in virtual
+#      time (the same trial on any host, as fast as the exchanges go), writing its
+#      true path;
 #   2. `topocover khepera`: the topological coverage controller drives it over the
 #      serial link until coverage is complete (log: trial.jsonl);
 #   3. `topocover render`: the overhead video of the trial through the real
@@ -23,7 +24,7 @@ start=$(date +%s)
 
 echo "== 1-2. an emulated Khepera trial with the topological controller" >&2
 rm -f "$out/khepera.pty"
-"$bin" emulate --arena "$arena" --speedup 10 --baud 115200 --seed 1 \
+"$bin" emulate --arena "$arena" --lockstep --baud 115200 --seed 1 \
   --link "$out/khepera.pty" --truth "$out/truth.csv" >/dev/null &
 emulator=$!
 trap 'kill -INT $emulator 2>/dev/null || true' EXIT

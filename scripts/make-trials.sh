@@ -10,7 +10,7 @@
 #                                      # recomputed (a change to the renderer, the
 #                                      # tracker or the metrics alone)
 #
-# Each trial: `topocover emulate` (10 times real time, seeded) with `topocover khepera`
+# Each trial: `topocover emulate` (virtual time, seeded) with `topocover khepera`
 # on its pty; the truth (floor mm, every 10 ms of robot time) and the trial log's
 # start, state and end records are kept; C and L from the truth; then the video is
 # rendered through the overhead-arena camera and evaluated, and the video's C and L
@@ -43,7 +43,7 @@ for name in "${names[@]}"; do
       "$manifest" "$name" > "$work/$name.summary.json"
   else
   echo "make-trials: $name: trial" >&2
-  "$bin" emulate --arena "$arena" --speedup 10 --baud 115200 --seed 1 \
+  "$bin" emulate --arena "$arena" --lockstep --baud 115200 --seed 1 \
     --link "$work/kh" --truth "$dir/truth.csv" >/dev/null 2>&1 &
   emulator=$!
   for _ in $(seq 100); do [[ -e "$work/kh" ]] && break; sleep 0.05; done

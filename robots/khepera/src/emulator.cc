@@ -78,6 +78,13 @@ Result<FaultOptions> ParseFaults(const std::string& text) {
 
 bool EmulatorOptions::IsValid(std::string* error) const {
   if (!faults.IsValid(error)) return false;
+  if (!(processing_s >= 0 && processing_s <= 1) ||
+      !(client_timeout_s > 0 && client_timeout_s <= 60)) {
+    if (error)
+      *error = "the processing latency must be in [0, 1] s and the client's timeout in "
+               "(0, 60] s";
+    return false;
+  }
   for (int b : {9600, 19200, 38400, 57600, 115200}) {
     if (baud == b) {
       if (!(speedup > 0 && speedup <= 1000)) {
@@ -140,7 +147,7 @@ Emulator::~Emulator() {
 
 void Emulator::Start() {
   running_ = true;
-  thread_ = std::thread([this] { Loop(); });
+  thread_ = std::thread([this] { options_.lockstep ? LockstepLoop() : Loop(); });
 }
 
 void Emulator::Stop() {
@@ -234,6 +241,96 @@ void Emulator::Loop() {
         } else if (line.size() < 256) {
           line += c;
         }
+      }
+    }
+  }
+}
+
+void Emulator::LockstepLoop() {
+  const double byte_s = 11.0 / options_.baud;
+  const double tick_s = 0.01;
+  std::ofstream truth;
+  if (!options_.truth_path.empty()) {
+    truth.open(options_.truth_path);
+    truth << "t_s,x_mm,y_mm,theta_rad\n";
+  }
+  long long ticks = 0;
+  double now_s = 0;  // the robot's time
+  // The world up to robot time t, tick by tick.
+  auto advance = [&](double t) {
+    now_s = t;
+    while ((ticks + 1) * tick_s <= now_s + 1e-12) {
+      model_.Tick();
+      ++ticks;
+      if (truth) {
+        const Pose2d p = model_.pose();
+        truth << model_.time_s() << ',' << p.x + options_.truth_origin.x << ','
+              << p.y + options_.truth_origin.y << ',' << p.theta << '\n';
+      }
+    }
+  };
+  std::mt19937_64 fault_rng(options_.faults.seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const FaultOptions& f = options_.faults;
+  std::string line, held;  // held: a stalled reply, sent before the next one
+  while (running_) {
+    if (f.disconnect_at_s > 0 && now_s >= f.disconnect_at_s) {
+      close(master_);
+      master_ = -1;
+      if (spare_slave_ >= 0) close(spare_slave_);
+      spare_slave_ = -1;
+      disconnected_ = true;
+      return;
+    }
+    pollfd p{master_, POLLIN, 0};
+    // Host time only paces the check of running_; it never moves the world.
+    if (poll(&p, 1, 20) <= 0 || !(p.revents & POLLIN)) continue;
+    char buf[256];
+    const ssize_t n = read(master_, buf, sizeof buf);
+    for (ssize_t k = 0; k < n; ++k) {
+      const char c = buf[k];
+      if (c == '\r' || c == '\n') {
+        if (line.empty()) {
+          advance(now_s + byte_s);  // the LF of a CR LF
+          continue;
+        }
+        // The command's bytes and its terminator, then the robot acts on it.
+        advance(now_s + byte_s * static_cast<double>(line.size() + 1) +
+                options_.processing_s);
+        std::string reply = model_.Handle(line + "\r");
+        ++commands_;
+        line.clear();
+        bool lost = false;
+        if (f.drop_rate > 0 && uniform(fault_rng) < f.drop_rate) lost = true;
+        if (!lost && f.garble_rate > 0 && uniform(fault_rng) < f.garble_rate) {
+          const int garbled = 1 + static_cast<int>(fault_rng() % 3);
+          for (int g = 0; g < garbled; ++g) {
+            reply[fault_rng() % reply.size()] = static_cast<char>(fault_rng() % 256);
+          }
+        }
+        if (!lost && f.stall_rate > 0 && uniform(fault_rng) < f.stall_rate) {
+          if (f.stall_s < options_.client_timeout_s) {
+            advance(now_s + f.stall_s);  // late, but within the client's deadline
+          } else {
+            // Past the deadline the client sends again; the late reply is still in
+            // the robot's output and goes out before the next.
+            advance(now_s + f.stall_s);
+            held += reply;
+            continue;
+          }
+        }
+        if (lost) {
+          advance(now_s + byte_s * static_cast<double>(reply.size()) +
+                  options_.client_timeout_s);
+          continue;
+        }
+        const std::string out = held + reply;
+        held.clear();
+        advance(now_s + byte_s * static_cast<double>(out.size()));
+        ssize_t written = write(master_, out.data(), out.size());
+        (void)written;
+      } else if (line.size() < 256) {
+        line += c;
       }
     }
   }

@@ -1,7 +1,14 @@
 // A Khepera behind a pseudo-terminal: a client opens the slave end as it would the
-// robot's serial port. Replies come after the latency the baud rate implies (11
-// bits per byte: 8 data, 2 stop, 1 start), the world advances every 10 ms, and
-// `speedup` runs both N times faster than real time.
+// robot's serial port. Two clocks:
+//  - wall clock (default): replies come after the latency the baud rate implies (11
+//    bits per byte: 8 data, 2 stop, 1 start), the world advances every 10 ms of host
+//    time, and `speedup` runs both N times faster than real time. For hardware-in-the-
+//    loop realism: a trial's outcome depends on how busy the host is.
+//  - lockstep (virtual time): the world advances only by what the exchanges cost in
+//    the robot's time (the command's bytes, the processing latency, the reply's bytes,
+//    and a client's timeout where a reply never comes), never by the host's clock,
+//    and every reply is written at once. A trial is then the same for a given arena,
+//    seed and options on any host, as fast as the two processes can exchange lines.
 #pragma once
 
 #include "topocover/core/error.h"
@@ -43,6 +50,13 @@ struct EmulatorOptions {
   std::string truth_path;
   Point2d truth_origin;
   FaultOptions faults;
+  // Virtual time (see above); `speedup` is then unused.
+  bool lockstep = false;
+  // Lockstep: the robot's time to act on a command once its last byte is in, s.
+  double processing_s = 0.001;
+  // Lockstep: the robot time that passes before the client sends again when a reply
+  // is dropped or stalled past it (the client's reply deadline, s).
+  double client_timeout_s = 0.05;
   bool IsValid(std::string* error) const;
 };
 
@@ -63,6 +77,7 @@ class Emulator {
  private:
   Emulator(KheperaModel model, const EmulatorOptions& options);
   void Loop();
+  void LockstepLoop();
 
   KheperaModel model_;
   EmulatorOptions options_;
