@@ -293,13 +293,9 @@ Result<std::vector<FloorCorrespondence>> LoadCsv(const std::string& path) {
   if (!t) return t.error();
   std::vector<FloorCorrespondence> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
-    double v[4];
-    for (std::size_t k = 0; k < 4; ++k) {
-      Result<double> x = t->Number(r, k);
-      if (!x) return x.error();
-      v[k] = *x;
-    }
-    out.push_back({{v[0], v[1]}, {v[2], v[3]}});
+    Result<std::vector<double>> v = t->Numbers(r, 4);
+    if (!v) return v.error();
+    out.push_back({{(*v)[0], (*v)[1]}, {(*v)[2], (*v)[3]}});
   }
   return out;
 }

@@ -102,6 +102,17 @@ Result<double> CsvTable::Number(std::size_t row, std::size_t column) const {
   return **v;
 }
 
+Result<std::vector<double>> CsvTable::Numbers(std::size_t row, std::size_t count) const {
+  std::vector<double> out;
+  out.reserve(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    Result<double> v = Number(row, c);
+    if (!v) return v.error();
+    out.push_back(*v);
+  }
+  return out;
+}
+
 Result<CsvTable> ReadCsvColumns(const std::string& path,
                                 const std::vector<CsvColumn>& columns) {
   if (columns.empty()) return Error{"no columns asked for", path};

@@ -69,12 +69,32 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
                         "appearance_composite.png", "disagreement.png", "path.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "ev" / f)) << f;
   }
-  // An arena placed out of the camera's view is refused, naming the corner.
+  // An arena placed out of the camera's view is refused, saying how much.
   r = Topocover("evaluate " + (dir / "run.avi").string() + " --floor " +
                 (dir / "floor.yml").string() + " --arena " + (dir / "far.env").string() +
                 " --out " + (dir / "ev2").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("outside the camera's view"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(100.00%)"), std::string::npos) << r.out;
+  // An arena larger than the view: refused, or with --visible-only measured in view.
+  {
+    std::ofstream big(dir / "big.env");
+    big << "units mm\nsize 1400 1400\norigin -700 -700\n";
+  }
+  const std::string big = " --floor " + (dir / "floor.yml").string() + " --arena " +
+                          (dir / "big.env").string() + " --out " + (dir / "ev3").string();
+  r = Topocover("evaluate " + (dir / "run.avi").string() + big);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("mm^2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--visible-only"), std::string::npos) << r.out;
+  r = Topocover("evaluate " + (dir / "run.avi").string() + big + " --visible-only --json",
+                false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json v = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(v["visible_only"].get<bool>());
+  EXPECT_GT(v["coverable_unseen_fraction"].get<double>(), 0.1);
+  EXPECT_LT(v["coverable_unseen_fraction"].get<double>(), 0.9);
+  EXPECT_GT(v["C"].get<double>(), 0.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -123,6 +124,42 @@ TEST(MetricsCli, ABadLogNamesItsLine) {
                 (kArenas / "khepera_box_cylinder.env").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("--composite"), std::string::npos) << r.out;
+}
+
+TEST(MetricsCli, CsvColumnsAreReadByName) {
+  // The same truth with its columns reordered and two more: the same C; without
+  // y_mm, an error naming the column.
+  const fs::path dir = fs::temp_directory_path() / "topocover_metrics_cli_columns";
+  fs::create_directories(dir);
+  {
+    std::ofstream env(dir / "arena.env");
+    env << "units mm\nsize 440 440\norigin -220 -220\n";
+    std::ofstream a(dir / "a.csv"), b(dir / "b.csv"), c(dir / "c.csv"), d(dir / "d.csv");
+    a << "t_s,x_mm,y_mm,theta_rad\n";
+    b << "frame,t_s,y_mm,x_mm,quality\n";
+    c << "t_s,x_mm\n";
+    d << "t_s,x_mm,y_mm\n0,1,2\n1,12abc,3\n";
+    for (int k = 0; k <= 100; ++k) {
+      const double x = -150 + 3 * k, y = 20.0 * std::sin(0.1 * k);
+      a << k << ',' << x << ',' << y << ",0\n";
+      b << k << ',' << k << ',' << y << ',' << x << ",0.9\n";
+      c << k << ',' << x << '\n';
+    }
+  }
+  const std::string arena = " --arena " + (dir / "arena.env").string() + " --json";
+  const auto ra = Topocover("metrics --truth " + (dir / "a.csv").string() + arena, false);
+  const auto rb = Topocover("metrics --truth " + (dir / "b.csv").string() + arena, false);
+  ASSERT_EQ(ra.exit_code, 0) << ra.out;
+  ASSERT_EQ(rb.exit_code, 0) << rb.out;
+  EXPECT_EQ(nlohmann::json::parse(ra.out)["C"], nlohmann::json::parse(rb.out)["C"]);
+  const auto rc = Topocover("metrics --truth " + (dir / "c.csv").string() + arena);
+  EXPECT_EQ(rc.exit_code, 2);
+  EXPECT_NE(rc.out.find("'y_mm'"), std::string::npos) << rc.out;
+  EXPECT_NE(rc.out.find("c.csv"), std::string::npos) << rc.out;
+  const auto rd = Topocover("metrics --truth " + (dir / "d.csv").string() + arena);
+  EXPECT_EQ(rd.exit_code, 2);
+  EXPECT_NE(rd.out.find("d.csv:3"), std::string::npos) << rd.out;
+  EXPECT_NE(rd.out.find("'12abc'"), std::string::npos) << rd.out;
 }
 
 }  // namespace

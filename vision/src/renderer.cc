@@ -32,17 +32,13 @@ Result<std::vector<TruthPose>> LoadTruthCsv(const std::string& path) {
   if (!t) return t.error();
   std::vector<TruthPose> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
-    TruthPose p;
-    double* fields[] = {&p.t_s, &p.x_mm, &p.y_mm};
-    for (std::size_t c = 0; c < 3; ++c) {
-      Result<double> v = t->Number(r, c);
-      if (!v) return v.error();
-      *fields[c] = *v;
-    }
+    Result<std::vector<double>> v = t->Numbers(r, 3);
+    if (!v) return v.error();
+    TruthPose p{(*v)[0], (*v)[1], (*v)[2], 0.0};
     if (t->present[3]) {
-      Result<double> v = t->Number(r, 3);
-      if (!v) return v.error();
-      p.theta_rad = *v;
+      Result<double> theta = t->Number(r, 3);
+      if (!theta) return theta.error();
+      p.theta_rad = *theta;
     }
     if (!out.empty() && p.t_s <= out.back().t_s)
       return Error{"column 't_s': times must increase", path, t->lines[r]};

@@ -357,12 +357,9 @@ Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
   double sum = 0;
   std::vector<bool> seen(points.size(), false);
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
-    double v[4];
-    for (std::size_t k = 0; k < 4; ++k) {
-      Result<double> x = t->Number(r, k);
-      if (!x) return x.error();
-      v[k] = *x;
-    }
+    Result<std::vector<double>> row = t->Numbers(r, 4);
+    if (!row) return row.error();
+    const std::vector<double>& v = *row;
     if (v[0] != std::floor(v[0]) || v[0] < 0 || v[0] >= 1e15) {
       return Error{"column 'frame': expected a frame number", truth_px_csv, t->lines[r]};
     }

@@ -145,6 +145,38 @@ Emulator::~Emulator() {
   }
 }
 
+void Emulator::Disconnect() {
+  // The cable is pulled: both ends of the pty close, so the client reads EOF.
+  close(master_);
+  master_ = -1;
+  if (spare_slave_ >= 0) close(spare_slave_);
+  spare_slave_ = -1;
+  disconnected_ = true;
+}
+
+void Emulator::Tick(std::ofstream* truth) {
+  model_.Tick();
+  if (*truth) {
+    const Pose2d p = model_.pose();
+    *truth << model_.time_s() << ',' << p.x + options_.truth_origin.x << ','
+           << p.y + options_.truth_origin.y << ',' << p.theta << '\n';
+  }
+}
+
+Emulator::FaultDraw Emulator::DrawFaults(std::string* reply, std::mt19937_64* rng) const {
+  const FaultOptions& f = options_.faults;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (f.drop_rate > 0 && uniform(*rng) < f.drop_rate) return FaultDraw::kDrop;
+  if (f.garble_rate > 0 && uniform(*rng) < f.garble_rate) {
+    const int garbled = 1 + static_cast<int>((*rng)() % 3);
+    for (int g = 0; g < garbled; ++g) {
+      (*reply)[(*rng)() % reply->size()] = static_cast<char>((*rng)() % 256);
+    }
+  }
+  if (f.stall_rate > 0 && uniform(*rng) < f.stall_rate) return FaultDraw::kStall;
+  return FaultDraw::kNone;
+}
+
 void Emulator::Start() {
   running_ = true;
   thread_ = std::thread([this] { options_.lockstep ? LockstepLoop() : Loop(); });
@@ -174,28 +206,17 @@ void Emulator::Loop() {
   long long ticks = 0;
   double busy_until = 0;  // the serial line is busy sending until then
   std::mt19937_64 fault_rng(options_.faults.seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   while (running_) {
     if (options_.faults.disconnect_at_s > 0 &&
         model_.time_s() >= options_.faults.disconnect_at_s) {
-      // The cable is pulled: both ends of the pty close, so the client reads EOF.
-      close(master_);
-      master_ = -1;
-      if (spare_slave_ >= 0) close(spare_slave_);
-      spare_slave_ = -1;
-      disconnected_ = true;
+      Disconnect();
       return;
     }
     const double now = std::chrono::duration<double>(Clock::now() - start).count();
     // World time follows wall time.
     while ((ticks + 1) * tick_wall_s <= now) {
-      model_.Tick();
+      Tick(&truth);
       ++ticks;
-      if (truth) {
-        const Pose2d p = model_.pose();
-        truth << model_.time_s() << ',' << p.x + options_.truth_origin.x << ','
-              << p.y + options_.truth_origin.y << ',' << p.theta << '\n';
-      }
     }
     while (!out.empty() && out.front().due_s <= now) {
       const std::string& b = out.front().bytes;
@@ -219,18 +240,10 @@ void Emulator::Loop() {
           std::string reply = model_.Handle(line + "\r");
           ++commands_;
           line.clear();
-          const FaultOptions& f = options_.faults;
-          if (f.drop_rate > 0 && uniform(fault_rng) < f.drop_rate) continue;
-          if (f.garble_rate > 0 && uniform(fault_rng) < f.garble_rate) {
-            const int garbled = 1 + static_cast<int>(fault_rng() % 3);
-            for (int g = 0; g < garbled; ++g) {
-              reply[fault_rng() % reply.size()] = static_cast<char>(fault_rng() % 256);
-            }
-          }
-          double delay = 0;
-          if (f.stall_rate > 0 && uniform(fault_rng) < f.stall_rate) {
-            delay = f.stall_s / options_.speedup;
-          }
+          const FaultDraw fault = DrawFaults(&reply, &fault_rng);
+          if (fault == FaultDraw::kDrop) continue;
+          const double delay =
+              fault == FaultDraw::kStall ? options_.faults.stall_s / options_.speedup : 0.0;
           const double arrival =
               std::chrono::duration<double>(Clock::now() - start).count();
           // Receiving the command took its bytes' time already; the reply goes out
@@ -260,26 +273,16 @@ void Emulator::LockstepLoop() {
   auto advance = [&](double t) {
     now_s = t;
     while ((ticks + 1) * tick_s <= now_s + 1e-12) {
-      model_.Tick();
+      Tick(&truth);
       ++ticks;
-      if (truth) {
-        const Pose2d p = model_.pose();
-        truth << model_.time_s() << ',' << p.x + options_.truth_origin.x << ','
-              << p.y + options_.truth_origin.y << ',' << p.theta << '\n';
-      }
     }
   };
   std::mt19937_64 fault_rng(options_.faults.seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const FaultOptions& f = options_.faults;
   std::string line, held;  // held: a stalled reply, sent before the next one
   while (running_) {
     if (f.disconnect_at_s > 0 && now_s >= f.disconnect_at_s) {
-      close(master_);
-      master_ = -1;
-      if (spare_slave_ >= 0) close(spare_slave_);
-      spare_slave_ = -1;
-      disconnected_ = true;
+      Disconnect();
       return;
     }
     pollfd p{master_, POLLIN, 0};
@@ -300,15 +303,9 @@ void Emulator::LockstepLoop() {
         std::string reply = model_.Handle(line + "\r");
         ++commands_;
         line.clear();
-        bool lost = false;
-        if (f.drop_rate > 0 && uniform(fault_rng) < f.drop_rate) lost = true;
-        if (!lost && f.garble_rate > 0 && uniform(fault_rng) < f.garble_rate) {
-          const int garbled = 1 + static_cast<int>(fault_rng() % 3);
-          for (int g = 0; g < garbled; ++g) {
-            reply[fault_rng() % reply.size()] = static_cast<char>(fault_rng() % 256);
-          }
-        }
-        if (!lost && f.stall_rate > 0 && uniform(fault_rng) < f.stall_rate) {
+        const FaultDraw fault = DrawFaults(&reply, &fault_rng);
+        const bool lost = fault == FaultDraw::kDrop;
+        if (fault == FaultDraw::kStall) {
           if (f.stall_s < options_.client_timeout_s) {
             advance(now_s + f.stall_s);  // late, but within the client's deadline
           } else {

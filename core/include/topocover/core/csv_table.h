@@ -30,6 +30,8 @@ struct CsvTable {
   // The field as a finite real: all of it a number ("12abc", "nan", "" are errors
   // naming the file, line and column).
   Result<double> Number(std::size_t row, std::size_t column) const;
+  // The first `count` columns of a row as finite reals (errors as Number's).
+  Result<std::vector<double>> Numbers(std::size_t row, std::size_t count) const;
   // The same, nullopt for an empty field.
   Result<std::optional<double>> OptionalNumber(std::size_t row, std::size_t column) const;
 };

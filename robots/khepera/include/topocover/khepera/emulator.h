@@ -16,8 +16,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <fstream>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 #include <thread>
 
@@ -78,6 +80,13 @@ class Emulator {
   Emulator(KheperaModel model, const EmulatorOptions& options);
   void Loop();
   void LockstepLoop();
+  // Closes both ends of the pty: the client reads end of file.
+  void Disconnect();
+  // One 10 ms tick of the world, and its truth line.
+  void Tick(std::ofstream* truth);
+  // The faults drawn for one reply (a garbled reply is changed in place).
+  enum class FaultDraw { kNone, kDrop, kStall };
+  FaultDraw DrawFaults(std::string* reply, std::mt19937_64* rng) const;
 
   KheperaModel model_;
   EmulatorOptions options_;
