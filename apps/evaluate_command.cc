@@ -23,6 +23,7 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <thread>
 
 namespace topocover::cli {
 namespace {
@@ -73,6 +74,14 @@ int RunEvaluate(const EvaluateArgs& a) {
   o.tracker.robot_diameter_mm = a.diameter_mm;
   o.tracker.robot_height_mm = a.height_mm;
   o.background_path = a.background;
+  // The appearance composite from the tracking pass's frames (one decode).
+  AppearanceAccumulator appearance_acc;
+  std::optional<Error> appearance_error;
+  o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint&) {
+    if (appearance_error) return;
+    if (Status s = appearance_acc.Add(grey, background); !s)
+      appearance_error = Error{s.error().message, a.video};
+  };
   Result<TrackVideoResult> track = TrackVideo(a.video, &*floor, o);
   if (!track) return Fail(kExitBadInput, track.error().ToString());
   if (Status s = WritePathCsv((fs::path(a.out) / "path.csv").string(), track->points);
@@ -154,8 +163,8 @@ int RunEvaluate(const EvaluateArgs& a) {
   }
   const double tol = a.arena.arc_tolerance_mm;
   const cv::Mat path_counts = PathComposite(path, *footprint, raster->raster);
-  Result<cv::Mat> appearance =
-      AppearanceComposite(a.video, track->background, *floor, raster->raster);
+  if (appearance_error) return Fail(kExitBadInput, appearance_error->ToString());
+  Result<cv::Mat> appearance = appearance_acc.Composite(*floor, raster->raster);
   if (!appearance) return Fail(kExitBadInput, appearance.error().ToString());
   const RealRunMetrics by_path = ComputeRealRunMetrics(
       *arena, SweptRegion(path, *footprint, tol), length, a.dx_mm);
@@ -164,20 +173,40 @@ int RunEvaluate(const EvaluateArgs& a) {
   const double iou = MaskIoU(path_counts > 0, *appearance, raster->coverable);
   // Intervals by resampling: calibrations drawn from the fit's covariance, and the
   // tracker's per-frame error as pixel noise; the central 95% of C and L.
-  std::vector<double> cs, ls;
-  for (int k = 0; k < a.resamples; ++k) {
-    std::mt19937_64 rng(1000 + k);
-    double len = 0;
-    const FloorCalibration f = SampleFloorCalibration(*floor, 2000 + k);
-    // Per-frame noise moves the footprints (C); the length comes from the same
-    // calibration without it, since independent jitter would only lengthen the path.
-    const auto noisy = floor_path(f, a.track_sigma_px, &rng, &len);
-    floor_path(f, 0.0, nullptr, &len);
-    const RealRunMetrics r =
-        ComputeRealRunMetrics(*arena, SweptRegion(noisy, *footprint, tol), len, a.dx_mm);
-    cs.push_back(r.metrics.coverage);
-    if (r.metrics.l) ls.push_back(*r.metrics.l);
+  // Resamples are independent: spread over the cores, each worker with its own copy
+  // of the coverable floor.
+  std::vector<double> c_of(a.resamples, 0.0);
+  std::vector<std::optional<double>> l_of(a.resamples);
+  const int workers =
+      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+  {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) {
+      pool.emplace_back([&, w] {
+        ArenaFloor mine = *arena;
+        mine.coverable = arena->coverable.Clone();
+        for (int k = w; k < a.resamples; k += workers) {
+          std::mt19937_64 rng(1000 + k);
+          double len = 0;
+          const FloorCalibration f = SampleFloorCalibration(*floor, 2000 + k);
+          // Per-frame noise moves the footprints (C); the length comes from the same
+          // calibration without it, since independent jitter would only lengthen the
+          // path.
+          const auto noisy = floor_path(f, a.track_sigma_px, &rng, &len);
+          floor_path(f, 0.0, nullptr, &len);
+          // The spread needs no finer arcs than 0.01 mm (1e-4 of a 55 mm disc's area).
+          const RealRunMetrics r = ComputeRealRunMetrics(
+              mine, SweptRegion(noisy, *footprint, std::max(tol, 0.01)), len, a.dx_mm);
+          c_of[k] = r.metrics.coverage;
+          l_of[k] = r.metrics.l;
+        }
+      });
+    }
+    for (std::thread& t : pool) t.join();
   }
+  std::vector<double> cs(c_of), ls;
+  for (const std::optional<double>& l : l_of)
+    if (l) ls.push_back(*l);
   // The central 95% of the resamples' spread about their median, placed on the
   // estimate: per-frame noise widens the union of the footprints, so resampled C
   // sits above the estimate on a floor nearly covered (hairlines and cusps fill in);

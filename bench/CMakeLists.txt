@@ -18,3 +18,10 @@ add_executable(bench_vision vision_bench.cc)
 target_link_libraries(bench_vision PRIVATE topocover_vision benchmark::benchmark)
 target_compile_definitions(bench_vision PRIVATE TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}")
 topocover_set_warnings(bench_vision)
+
+add_executable(bench_evaluation evaluation_bench.cc)
+target_link_libraries(bench_evaluation PRIVATE topocover_evaluation topocover_vision
+                                               benchmark::benchmark)
+target_compile_definitions(bench_evaluation PRIVATE
+                           TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}")
+topocover_set_warnings(bench_evaluation)

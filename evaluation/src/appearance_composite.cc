@@ -15,6 +15,39 @@ bool AppearanceOptions::IsValid(std::string* error) const {
   return true;
 }
 
+AppearanceAccumulator::AppearanceAccumulator(const AppearanceOptions& o)
+    : options_(o),
+      kernel_(cv::getStructuringElement(
+          cv::MORPH_ELLIPSE, cv::Size(2 * o.open_px + 1, 2 * o.open_px + 1))) {}
+
+Status AppearanceAccumulator::Add(const cv::Mat& grey, const cv::Mat& background) {
+  if (grey.size() != background.size() ||
+      (!united_.empty() && grey.size() != united_.size())) {
+    return Error{"a frame is " + std::to_string(grey.cols) + " x " +
+                     std::to_string(grey.rows) + " but the background is " +
+                     std::to_string(background.cols) + " x " +
+                     std::to_string(background.rows),
+                 "appearance"};
+  }
+  if (united_.empty()) united_ = cv::Mat::zeros(grey.size(), CV_8U);
+  cv::absdiff(grey, background, diff_);
+  cv::threshold(diff_, mask_, options_.threshold, 255, cv::THRESH_BINARY);
+  if (options_.open_px > 0) cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, kernel_);
+  cv::bitwise_or(united_, mask_, united_);
+  return OkStatus();
+}
+
+Result<cv::Mat> AppearanceAccumulator::Composite(const FloorCalibration& floor,
+                                                 const RectifyOptions& raster) const {
+  Result<cv::Mat> map = RectificationMap(floor, raster);
+  if (!map) return map.error();
+  if (united_.empty()) return cv::Mat(cv::Mat::zeros(map->size(), CV_8U));
+  cv::Mat warped;
+  cv::remap(united_, warped, *map, cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+            cv::Scalar());
+  return warped;
+}
+
 Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& background,
                                     const FloorCalibration& floor,
                                     const RectifyOptions& raster,
@@ -26,29 +59,13 @@ Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& bac
     return Error{"no such video file", video};
   cv::VideoCapture cap(video, cv::CAP_FFMPEG);
   if (!cap.isOpened()) return Error{"cannot open the video", video};
-  Result<cv::Mat> map = RectificationMap(floor, raster);
-  if (!map) return map.error();
-  cv::Mat united = cv::Mat::zeros(map->size(), CV_8U);
-  const cv::Mat kernel = cv::getStructuringElement(
-      cv::MORPH_ELLIPSE, cv::Size(2 * o.open_px + 1, 2 * o.open_px + 1));
-  cv::Mat frame, grey, diff, mask, warped;
+  AppearanceAccumulator acc(o);
+  cv::Mat frame, grey;
   while (cap.read(frame)) {
-    if (frame.size() != background.size()) {
-      return Error{"a frame is " + std::to_string(frame.cols) + " x " +
-                       std::to_string(frame.rows) + " but the background is " +
-                       std::to_string(background.cols) + " x " +
-                       std::to_string(background.rows),
-                   video};
-    }
     cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-    cv::absdiff(grey, background, diff);
-    cv::threshold(diff, mask, o.threshold, 255, cv::THRESH_BINARY);
-    if (o.open_px > 0) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
-    cv::remap(mask, warped, *map, cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
-              cv::Scalar());
-    cv::bitwise_or(united, warped, united);
+    if (Status s = acc.Add(grey, background); !s) return Error{s.error().message, video};
   }
-  return united;
+  return acc.Composite(floor, raster);
 }
 
 double MaskIoU(const cv::Mat& a, const cv::Mat& b, const cv::Mat& region) {

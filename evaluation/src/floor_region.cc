@@ -212,6 +212,11 @@ FloorRegion FloorRegion::Buffer(double d, double tol) const {
   return FloorRegion(std::make_shared<const Geometry>(Check(out, "buffer")));
 }
 
+FloorRegion FloorRegion::Clone() const {
+  return FloorRegion(std::make_shared<const Geometry>(
+      Check(GEOSGeom_clone_r(Context(), g_->g), "clone")));
+}
+
 bool FloorRegion::Empty() const { return GEOSisEmpty_r(Context(), g_->g) == 1; }
 
 double FloorRegion::AreaMm2() const {

@@ -39,8 +39,18 @@ FloorRegion SweptRegion(const std::vector<std::optional<Point2d>>& path,
                         const Footprint& f, double tol) {
   std::vector<FloorRegion> parts;
   if (f.shape == Footprint::Shape::kDisc) {
-    for (const std::vector<Point2d>& run : Runs(path))
-      parts.push_back(FloorRegion::PolylineSweep(run, 0.5 * f.diameter_mm, tol));
+    // Each run in pieces of kPiece segments (sharing their ends), united by GEOS's
+    // cascaded union: one buffer of a long path that crosses itself is slower.
+    constexpr std::size_t kPiece = 128;
+    for (const std::vector<Point2d>& run : Runs(path)) {
+      for (std::size_t a = 0; a < run.size(); a += kPiece) {
+        const std::size_t b = std::min(run.size(), a + kPiece + 1);
+        parts.push_back(FloorRegion::PolylineSweep(
+            std::vector<Point2d>(run.begin() + a, run.begin() + b), 0.5 * f.diameter_mm,
+            tol));
+        if (b == run.size()) break;
+      }
+    }
     return FloorRegion::UnionOf(parts);
   }
   Point2d heading{1, 0};

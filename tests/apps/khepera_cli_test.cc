@@ -95,12 +95,17 @@ std::vector<nlohmann::json> ReadLog(const fs::path& log) {
 
 enum class Clock { kLockstep, kWall };
 
-// The emulator in virtual time (or at 10 times real time with Clock::kWall); replies
-// are awaited `timeout` seconds of wall time, 10 more times.
+// The emulator in virtual time (or at 10 times real time with Clock::kWall); a lost
+// reply costs `timeout` seconds of robot time, and the client waits as long for it,
+// 10 more times. In virtual time without faults no reply is lost, and the client's
+// wall-clock deadline is 2 s: a busy host that delays a reply a little must not make
+// the client send again (the trial would then be another).
 Trial RunTrial(const std::string& name, const fs::path& arena, const std::string& faults,
                const std::string& extra = "", const std::string& timeout = "0.05",
                Clock clock = Clock::kLockstep) {
   const fs::path dir = Fresh(name);
+  const std::string deadline =
+      clock == Clock::kLockstep && faults.empty() ? std::string("2") : timeout;
   Trial t;
   {
     Child emulator("emulate --arena " + arena.string() +
@@ -112,7 +117,7 @@ Trial RunTrial(const std::string& name, const fs::path& arena, const std::string
     WaitFor(dir / "kh");
     const auto r =
         Topocover("khepera --port " + (dir / "kh").string() +
-                      " --baud 115200 --timeout " + timeout + " --retries 10 --log " +
+                      " --baud 115200 --timeout " + deadline + " --retries 10 --log " +
                       (dir / "trial.jsonl").string() + " --json " + extra,
                   false);
     t.exit_code = r.exit_code;
@@ -195,7 +200,7 @@ TEST(KheperaTrial, TheSameTrialGivesTheSameNumbersOnABusyHost) {
     const pid_t pid = fork();
     if (pid == 0) {
       volatile unsigned long n = 0;
-      for (;;) n += 1;
+      for (;;) n = n + 1;
     }
     hogs.push_back(pid);
   }

@@ -231,6 +231,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       }
     }
     r.points.push_back(p);
+    if (o.on_frame) o.on_frame(source->FullRange(frame), background, p);
     if (overlay.isOpened())
       DrawOverlayFrame(source->FullRange(frame), p, radius, floor,
                        o.tracker.robot_height_mm, &overlay);

@@ -20,6 +20,24 @@ struct AppearanceOptions {
   bool IsValid(std::string* error) const;
 };
 
+// The union being built frame by frame: each frame's foreground (its difference to
+// the background, thresholded and opened) is united in the image, and the union is
+// warped onto the floor once (nearest neighbour: the same as uniting warped masks).
+class AppearanceAccumulator {
+ public:
+  explicit AppearanceAccumulator(const AppearanceOptions& options = {});
+  // `grey` and `background`: 8-bit grey of one size. Errors on a frame of another
+  // size than the first.
+  Status Add(const cv::Mat& grey, const cv::Mat& background);
+  // CV_8U on `raster`, 255 where the robot was seen at least once.
+  Result<cv::Mat> Composite(const FloorCalibration& floor,
+                            const RectifyOptions& raster) const;
+
+ private:
+  AppearanceOptions options_;
+  cv::Mat kernel_, united_, diff_, mask_;
+};
+
 // `background` is 8-bit grey, the video's size. Returns CV_8U, 255 where the robot
 // was seen at least once, on `raster`.
 Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& background,

@@ -58,6 +58,10 @@ class FloorRegion {
   // |distance_mm|, rounded corners.
   FloorRegion Buffer(double distance_mm, double arc_tolerance_mm) const;
 
+  // A deep copy: regions share their geometry, which GEOS does not promise to read
+  // safely from two threads at once; give each thread its own.
+  FloorRegion Clone() const;
+
   bool Empty() const;
   double AreaMm2() const;
   // Its separate parts, one polygon each.

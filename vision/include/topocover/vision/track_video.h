@@ -36,6 +36,11 @@ struct TrackVideoOptions {
   std::string overlay_video_path;
   // Called about every 0.25 s with (frames done, frames in total or 0, seconds).
   std::function<void(long long, long long, double)> progress;
+  // Called for every frame of the tracking pass with its full-range luma (valid
+  // during the call), the background model and the frame's track point: work that
+  // needs every frame (an appearance composite) without decoding the video again.
+  std::function<void(const cv::Mat& grey, const cv::Mat& background, const TrackPoint&)>
+      on_frame;
 
   bool IsValid(std::string* error) const;
 };

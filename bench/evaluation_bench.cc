@@ -1,0 +1,101 @@
+// The exact floor geometry's cost on a real trial's path: the footprint's sweep and
+// C against the coverable floor, for the regression trial box_cylinder (its truth
+// taken every 100 ms, as a 10 frames/s video gives it, with 0.2 mm of tracking noise).
+// Also the decode-only rate of a video named by TOPOCOVER_BENCH_VIDEO (the baseline of
+// bench/evaluate_throughput.sh). Run:
+//   build/bench/bench_evaluation
+#include "topocover/evaluation/arena_floor.h"
+#include "topocover/evaluation/real_metrics.h"
+#include "topocover/evaluation/swept_region.h"
+#include "topocover/gridworld/environment_format.h"
+#include "topocover/vision/renderer.h"
+#include "topocover/vision/video_reader.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <random>
+
+namespace topocover {
+namespace {
+
+const std::string kDatasets = TOPOCOVER_DATASETS_DIR;
+
+const std::vector<std::optional<Point2d>>& TrialPath() {
+  static const std::vector<std::optional<Point2d>> path = [] {
+    std::vector<std::optional<Point2d>> p;
+    Result<std::vector<TruthPose>> t =
+        LoadTruthCsv(kDatasets + "/trials/box_cylinder/truth.csv");
+    if (!t) return p;
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> noise(0.0, 0.2);
+    for (std::size_t k = 0; k < t->size(); k += 10)
+      p.push_back(Point2d{(*t)[k].x_mm + noise(rng), (*t)[k].y_mm + noise(rng)});
+    return p;
+  }();
+  return path;
+}
+
+const ArenaFloor& Floor() {
+  static const ArenaFloor floor = [] {
+    Result<Environment> env =
+        LoadEnvironmentFile(kDatasets + "/arenas/khepera_box_cylinder.env");
+    Result<Arena> arena = ArenaFromEnvironment(*env);
+    Result<ArenaFloor> f = BuildArenaFloor(*arena, 55.0);
+    RestrictToReachable(&*f, *TrialPath().front());
+    return *f;
+  }();
+  return floor;
+}
+
+void BM_SweptRegion(benchmark::State& state) {
+  const double tol = state.range(0) / 1000.0;
+  Footprint disc;
+  double c = 0;
+  for (auto _ : state) {
+    const FloorRegion swept = SweptRegion(TrialPath(), disc, tol);
+    c = ComputeRealRunMetrics(Floor(), swept, 1.0, 55.0).metrics.coverage;
+  }
+  state.counters["positions"] = static_cast<double>(TrialPath().size());
+  state.counters["C"] = c;
+}
+// The arc tolerance in micrometres.
+BENCHMARK(BM_SweptRegion)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_ArenaFloor(benchmark::State& state) {
+  Result<Environment> env =
+      LoadEnvironmentFile(kDatasets + "/arenas/khepera_box_cylinder.env");
+  Result<Arena> arena = ArenaFromEnvironment(*env);
+  for (auto _ : state) {
+    Result<ArenaFloor> f = BuildArenaFloor(*arena, 55.0);
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_ArenaFloor)->Unit(benchmark::kMillisecond);
+
+// Frames decoded per second as the tracker reads them (luma through libavcodec).
+void BM_DecodeFile(benchmark::State& state) {
+  const char* video = std::getenv("TOPOCOVER_BENCH_VIDEO");
+  if (!video) {
+    state.SkipWithError("TOPOCOVER_BENCH_VIDEO names no video");
+    return;
+  }
+  long long n = 0;
+  for (auto _ : state) {
+    Result<VideoReader> reader = VideoReader::Open(video);
+    if (!reader) {
+      state.SkipWithError("cannot open TOPOCOVER_BENCH_VIDEO");
+      return;
+    }
+    cv::Mat frame;
+    while (reader->Read(&frame)) ++n;
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DecodeFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace topocover
+
+BENCHMARK_MAIN();
