@@ -30,7 +30,7 @@ emulator=$!
 trap 'kill -INT $emulator 2>/dev/null || true' EXIT
 for _ in $(seq 100); do [[ -e "$out/khepera.pty" ]] && break; sleep 0.05; done
 trial_status=0
-"$bin" khepera --port "$out/khepera.pty" --baud 115200 --timeout 0.05 --retries 8 \
+"$bin" khepera --port "$out/khepera.pty" --baud 115200 --timeout 2 --retries 8 \
   --log "$out/trial.jsonl" || trial_status=$?
 kill -INT "$emulator"; wait "$emulator" 2>/dev/null || true
 trap - EXIT

@@ -25,7 +25,7 @@ trial() {  # name seed
   local emulator=$!
   for _ in $(seq 100); do [[ -e "$dir/kh" ]] && break; sleep 0.05; done
   local t0=$SECONDS
-  "$bin" khepera --port "$dir/kh" --baud 115200 --timeout 0.05 --retries 10 \
+  "$bin" khepera --port "$dir/kh" --baud 115200 --timeout 2 --retries 10 \
     --log "$dir/trial.jsonl" --json > "$dir/summary.json" || true
   kill -INT "$emulator"; wait "$emulator" || true
   "$bin" metrics --truth "$dir/truth.csv" --arena "$arena" --json > "$dir/metrics.json"

@@ -47,7 +47,7 @@ for name in "${names[@]}"; do
     --link "$work/kh" --truth "$dir/truth.csv" >/dev/null 2>&1 &
   emulator=$!
   for _ in $(seq 100); do [[ -e "$work/kh" ]] && break; sleep 0.05; done
-  "$bin" khepera --port "$work/kh" --baud 115200 --timeout 0.05 --retries 8 \
+  "$bin" khepera --port "$work/kh" --baud 115200 --timeout 2 --retries 8 \
     --log "$work/$name.jsonl" --json > "$work/$name.summary.json"
   kill -INT "$emulator"; wait "$emulator" || true
   rm -f "$work/kh"
