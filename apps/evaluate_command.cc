@@ -6,6 +6,7 @@
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
 #include "topocover/vision/track_video.h"
+#include "topocover/vision/tracker.h"
 
 #include "arena_flags.h"
 #include "cli.h"
@@ -77,10 +78,16 @@ int RunEvaluate(const EvaluateArgs& a) {
   // The appearance composite from the tracking pass's frames (one decode).
   AppearanceAccumulator appearance_acc;
   std::optional<Error> appearance_error;
-  o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint&) {
-    if (appearance_error) return;
-    if (Status s = appearance_acc.Add(grey, background); !s)
+  // Gated by the track: the foreground region at the tracked robot, nothing where it
+  // was lost (an occluder, a shadow or a person's arm elsewhere is not counted).
+  o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint& p) {
+    if (appearance_error || p.lost || !p.floor_mm) return;
+    const double radius =
+        ImageRadius(*floor, *p.floor_mm, a.diameter_mm, a.height_mm);
+    if (Status s = appearance_acc.AddTracked(grey, background, {p.u_px, p.v_px}, radius);
+        !s) {
       appearance_error = Error{s.error().message, a.video};
+    }
   };
   Result<TrackVideoResult> track = TrackVideo(a.video, &*floor, o);
   if (!track) return Fail(kExitBadInput, track.error().ToString());

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 namespace topocover {
@@ -20,7 +21,7 @@ AppearanceAccumulator::AppearanceAccumulator(const AppearanceOptions& o)
       kernel_(cv::getStructuringElement(
           cv::MORPH_ELLIPSE, cv::Size(2 * o.open_px + 1, 2 * o.open_px + 1))) {}
 
-Status AppearanceAccumulator::Add(const cv::Mat& grey, const cv::Mat& background) {
+Status AppearanceAccumulator::Check(const cv::Mat& grey, const cv::Mat& background) {
   if (grey.size() != background.size() ||
       (!united_.empty() && grey.size() != united_.size())) {
     return Error{"a frame is " + std::to_string(grey.cols) + " x " +
@@ -30,10 +31,50 @@ Status AppearanceAccumulator::Add(const cv::Mat& grey, const cv::Mat& background
                  "appearance"};
   }
   if (united_.empty()) united_ = cv::Mat::zeros(grey.size(), CV_8U);
+  return OkStatus();
+}
+
+Status AppearanceAccumulator::Add(const cv::Mat& grey, const cv::Mat& background) {
+  if (Status s = Check(grey, background); !s) return s;
   cv::absdiff(grey, background, diff_);
   cv::threshold(diff_, mask_, options_.threshold, 255, cv::THRESH_BINARY);
   if (options_.open_px > 0) cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, kernel_);
   cv::bitwise_or(united_, mask_, united_);
+  return OkStatus();
+}
+
+Status AppearanceAccumulator::AddTracked(const cv::Mat& grey, const cv::Mat& background,
+                                         const Point2d& c, double radius_px) {
+  if (Status s = Check(grey, background); !s) return s;
+  const int half = static_cast<int>(std::ceil(2.5 * radius_px)) + options_.open_px + 1;
+  const cv::Rect window =
+      cv::Rect(cvRound(c.x) - half, cvRound(c.y) - half, 2 * half + 1, 2 * half + 1) &
+      cv::Rect(0, 0, grey.cols, grey.rows);
+  if (window.area() == 0) return OkStatus();
+  cv::absdiff(grey(window), background(window), diff_);
+  cv::threshold(diff_, mask_, options_.threshold, 255, cv::THRESH_BINARY);
+  if (options_.open_px > 0) cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, kernel_);
+  // The foreground pixel nearest the centre, within half a radius.
+  const cv::Point at(cvRound(c.x) - window.x, cvRound(c.y) - window.y);
+  const int reach = std::max(1, static_cast<int>(0.5 * radius_px));
+  cv::Point seed(-1, -1);
+  int best = reach * reach + 1;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const cv::Point q = at + cv::Point(dx, dy);
+      if (q.x < 0 || q.y < 0 || q.x >= mask_.cols || q.y >= mask_.rows) continue;
+      if (mask_.at<uchar>(q) && dx * dx + dy * dy < best) {
+        best = dx * dx + dy * dy;
+        seed = q;
+      }
+    }
+  }
+  if (seed.x < 0) return OkStatus();
+  fill_ = cv::Mat::zeros(mask_.rows + 2, mask_.cols + 2, CV_8U);
+  cv::floodFill(mask_, fill_, seed, cv::Scalar(255), nullptr, cv::Scalar(0), cv::Scalar(0),
+                8 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+  cv::Mat region = united_(window);
+  cv::bitwise_or(region, fill_(cv::Rect(1, 1, mask_.cols, mask_.rows)), region);
   return OkStatus();
 }
 

@@ -44,6 +44,13 @@ class FrameSource {
     s.video_.emplace(std::move(*video));
     return s;
   }
+  // Past the next frame, decoding it only where it must (video_reader.h).
+  bool Skip() {
+    if (video_) return video_->Skip();
+    if (next_ >= files_.size()) return false;
+    ++next_;
+    return true;
+  }
   // The next frame (valid until the next call), grey in range().
   bool Read(cv::Mat* frame) {
     if (video_) return video_->Read(frame);
@@ -169,10 +176,15 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     const long long total = first->total();
     const long long step = std::max<long long>(1, total / o.background_samples);
     std::vector<cv::Mat> samples{first->FullRange(frame).clone()};
-    long long index = 1;
-    while (static_cast<int>(samples.size()) < o.background_samples &&
-           first->Read(&frame)) {
-      if (index++ % step == 0) samples.push_back(first->FullRange(frame).clone());
+    // Frames between the samples are skipped, undecoded where the codec allows.
+    for (long long index = 1; static_cast<int>(samples.size()) < o.background_samples;
+         ++index) {
+      if (index % step != 0) {
+        if (!first->Skip()) break;
+        continue;
+      }
+      if (!first->Read(&frame)) break;
+      samples.push_back(first->FullRange(frame).clone());
     }
     background = MedianBackground(samples);
   }

@@ -75,6 +75,7 @@ struct VideoReader::State {
   long long index = -1;  // of the frame last read
   double time_s = 0;
   bool draining = false;  // the demuxer is done; the decoder gives what it holds
+  bool intra_only = false;  // every frame decodes on its own
   int bad_packets = 0;    // consecutive packets the decoder refused
   std::string damage;
   LumaRange range = LumaRange::kFull;  // of the frame last read
@@ -122,6 +123,8 @@ Result<VideoReader> VideoReader::Open(const std::string& path) {
   if (int r = avcodec_parameters_to_context(s->codec, st->codecpar); r < 0)
     return Error{"cannot set up the decoder: " + AvError(r), path};
   s->codec->thread_count = 0;  // as many as there are cores
+  if (const AVCodecDescriptor* d = avcodec_descriptor_get(s->codec->codec_id))
+    s->intra_only = (d->props & AV_CODEC_PROP_INTRA_ONLY) != 0;
   if (int r = avcodec_open2(s->codec, decoder, nullptr); r < 0)
     return Error{"cannot open the decoder: " + AvError(r), path};
   if (s->codec->width <= 0 || s->codec->height <= 0)
@@ -140,6 +143,28 @@ Result<VideoReader> VideoReader::Open(const std::string& path) {
     s->frame_count = static_cast<long long>(std::floor(seconds * s->fps + 0.5));
   }
   return VideoReader(std::move(s));
+}
+
+bool VideoReader::Skip() {
+  State& s = *s_;
+  if (!s.intra_only || s.draining) {
+    cv::Mat unused;
+    return Read(&unused);
+  }
+  for (;;) {
+    const int read = av_read_frame(s.format, s.packet);
+    if (read < 0) {
+      if (read != AVERROR_EOF)
+        s.damage = "the file cannot be read further: " + AvError(read);
+      return false;
+    }
+    const bool ours = s.packet->stream_index == s.stream;
+    av_packet_unref(s.packet);
+    if (ours) {
+      ++s.index;
+      return true;
+    }
+  }
 }
 
 bool VideoReader::Read(cv::Mat* luma) {

@@ -29,13 +29,20 @@ class AppearanceAccumulator {
   // `grey` and `background`: 8-bit grey of one size. Errors on a frame of another
   // size than the first.
   Status Add(const cv::Mat& grey, const cv::Mat& background);
+  // Gated by the track: only the foreground region that holds the tracked centre
+  // (`centre_px`, the robot's image radius `radius_px`), looked for within 2.5 radii
+  // of it; an occluder or a shadow elsewhere in the frame is not counted. Frames where
+  // the robot was lost are not to be added.
+  Status AddTracked(const cv::Mat& grey, const cv::Mat& background,
+                    const Point2d& centre_px, double radius_px);
   // CV_8U on `raster`, 255 where the robot was seen at least once.
   Result<cv::Mat> Composite(const FloorCalibration& floor,
                             const RectifyOptions& raster) const;
 
  private:
+  Status Check(const cv::Mat& grey, const cv::Mat& background);
   AppearanceOptions options_;
-  cv::Mat kernel_, united_, diff_, mask_;
+  cv::Mat kernel_, united_, diff_, mask_, fill_;
 };
 
 // `background` is 8-bit grey, the video's size. Returns CV_8U, 255 where the robot

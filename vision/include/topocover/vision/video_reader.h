@@ -39,6 +39,10 @@ class VideoReader {
   // at the end of the stream or when the file cannot be read further (then
   // `damage()` says why).
   bool Read(cv::Mat* luma);
+  // Moves past the next frame without decoding it where every frame stands alone
+  // (an intra-only codec, as MJPEG: its packet is read and dropped), else decodes
+  // it. False at the end of the stream. For sampling frames spread over a video.
+  bool Skip();
   // The range of the frame last read.
   LumaRange range() const;
   // Seconds from the stream's start of the frame last read (its presentation time),
