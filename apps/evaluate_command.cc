@@ -95,6 +95,15 @@ int RunEvaluate(const EvaluateArgs& a) {
       !s) {
     return Fail(kExitFailure, s.error().ToString());
   }
+  // Nothing tracked is not a coverage of 0: the video, its calibration or the robot's
+  // size is wrong (path.csv, written above, shows every frame lost).
+  if (track->tracked == 0) {
+    return Fail(kExitBadInput,
+                fmt::format("{}: the robot was not found in any of its {} frames (is it "
+                            "the trial's video, with its floor calibration and the "
+                            "robot's diameter and height?)",
+                            a.video, track->frames));
+  }
   // Short losses (an occlusion, a few missed frames) are bridged by a straight line:
   // the robot went on moving; longer ones stay gaps.
   const auto max_gap = static_cast<std::size_t>(

@@ -76,6 +76,21 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("outside the camera's view"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(100.00%)"), std::string::npos) << r.out;
+  // A video in which the robot is never seen (it drives 5 m away) is an error, not C 0.
+  {
+    std::ofstream away(dir / "away.csv");
+    away << "t_s,x_mm,y_mm,theta_rad\n0,5000,5000,0\n3,5100,5000,0\n";
+  }
+  r = Topocover("render --truth " + (dir / "away.csv").string() + " --floor " +
+                (dir / "floor.yml").string() + " --background " + kArena +
+                "/background.png --out " + (dir / "away.avi").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = Topocover("evaluate " + (dir / "away.avi").string() + " --floor " +
+                (dir / "floor.yml").string() + " --arena " + (dir / "arena.env").string() +
+                " --out " + (dir / "ev4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("not found in any of its"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "ev4" / "path.csv"));
   // An arena larger than the view: refused, or with --visible-only measured in view.
   {
     std::ofstream big(dir / "big.env");

@@ -217,6 +217,11 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
   background.convertTo(bg_f, CV_32FC3);
   RenderSummary s;
   const double duration = truth.back().t_s - truth.front().t_s;
+  if (!(duration * o.fps < 1e7)) {
+    return Error{"the truth spans " + std::to_string(duration) +
+                     " s: more than 10 million frames at this frame rate",
+                 "--truth"};
+  }
   const long long frames = static_cast<long long>(std::floor(duration * o.fps)) + 1;
   cv::Mat acc, canvas, small, frame, noise_img(background.size(), CV_32FC3);
   const cv::Rect full(0, 0, background.cols, background.rows);
