@@ -127,8 +127,9 @@ Runner AddEmulateCommand(CLI::App& app) {
                   "Arena environment (units mm); default: embedded 600 x 600 mm");
   cmd->add_option("--link", a->link, "A stable symlink to the pty");
   cmd->add_option("--baud", a->baud, "Baud rate (latency)")->capture_default_str();
-  cmd->add_option("--speedup", a->speedup, "Run the world N times faster")
-      ->capture_default_str();
+  CLI::Option* speedup =
+      cmd->add_option("--speedup", a->speedup, "Run the world N times faster")
+          ->capture_default_str();
   cmd->add_option("--truth", a->truth,
                   "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad; on the "
                   "floor, shifted by the arena's origin)");
@@ -136,7 +137,8 @@ Runner AddEmulateCommand(CLI::App& app) {
   cmd->add_flag("--lockstep", a->lockstep,
                 "Virtual time: the world advances only by what the exchanges cost in "
                 "the robot's time (the same trial gives the same numbers on any host; "
-                "--speedup unused)");
+                "not with --speedup)")
+      ->excludes(speedup);
   cmd->add_option("--client-timeout", a->client_timeout_s,
                   "With --lockstep: the robot time that passes when a reply is dropped "
                   "or stalled past the client's deadline, s")

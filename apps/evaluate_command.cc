@@ -66,8 +66,9 @@ int RunEvaluate(const EvaluateArgs& a) {
   }
   Result<ArenaFloor> arena = ArenaFloorFrom(a.arena, a.diameter_mm);
   if (!arena) return Fail(kExitBadInput, arena.error().ToString());
-  Result<ArenaRaster> raster = DrawArena(*arena, a.mm_per_px);
-  if (!raster) return Fail(kExitBadInput, raster.error().ToString());
+  // The raster is checked now and drawn once the coverable floor is settled.
+  if (Result<RectifyOptions> r = ArenaRasterOptions(*arena, a.mm_per_px); !r)
+    return Fail(kExitBadInput, r.error().ToString());
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) return Fail(kExitFailure, a.out + ": cannot create: " + ec.message());
@@ -82,8 +83,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   // was lost (an occluder, a shadow or a person's arm elsewhere is not counted).
   o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint& p) {
     if (appearance_error || p.lost || !p.floor_mm) return;
-    const double radius =
-        ImageRadius(*floor, *p.floor_mm, a.diameter_mm, a.height_mm);
+    const double radius = ImageRadius(*floor, *p.floor_mm, a.diameter_mm, a.height_mm);
     if (Status s = appearance_acc.AddTracked(grey, background, {p.u_px, p.v_px}, radius);
         !s) {
       appearance_error = Error{s.error().message, a.video};
@@ -173,17 +173,16 @@ int RunEvaluate(const EvaluateArgs& a) {
                               unseen_mm2, 100 * unseen, a.arena.file));
     }
     arena->coverable = arena->coverable.Intersection(view);
-    arena->centres = arena->centres.Intersection(view);
-    raster = DrawArena(*arena, a.mm_per_px);
-    if (!raster) return Fail(kExitBadInput, raster.error().ToString());
   }
+  Result<ArenaRaster> raster = DrawArena(*arena, a.mm_per_px);
+  if (!raster) return Fail(kExitBadInput, raster.error().ToString());
   const double tol = a.arena.arc_tolerance_mm;
   const cv::Mat path_counts = PathComposite(path, *footprint, raster->raster);
   if (appearance_error) return Fail(kExitBadInput, appearance_error->ToString());
   Result<cv::Mat> appearance = appearance_acc.Composite(*floor, raster->raster);
   if (!appearance) return Fail(kExitBadInput, appearance.error().ToString());
-  const RealRunMetrics by_path = ComputeRealRunMetrics(
-      *arena, SweptRegion(path, *footprint, tol), length, a.dx_mm);
+  const RealRunMetrics by_path =
+      ComputeRealRunMetrics(*arena, SweptRegion(path, *footprint, tol), length, a.dx_mm);
   const RealRunMetrics by_appearance =
       ComputeRealRunMetricsFromImage(*arena, *raster, *appearance, length, a.dx_mm);
   const double iou = MaskIoU(path_counts > 0, *appearance, raster->coverable);

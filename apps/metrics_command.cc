@@ -1,8 +1,8 @@
 // topocover metrics: C and L of a real run from its path and its arena.
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
-#include "topocover/vision/track_video.h"
 #include "topocover/vision/renderer.h"
+#include "topocover/vision/track_video.h"
 
 #include "arena_flags.h"
 #include "cli.h"
@@ -55,7 +55,8 @@ int RunMetrics(const MetricsArgs& a) {
   std::vector<std::optional<Point2d>> path;
   if (a.path.empty() && a.truth.empty()) {
     // No path: the robot's start from the arena file, if it says.
-    if (floor->arena.start) path.push_back(Point2d{floor->arena.start->x, floor->arena.start->y});
+    if (floor->arena.start)
+      path.push_back(Point2d{floor->arena.start->x, floor->arena.start->y});
   } else if (!a.path.empty()) {
     Result<std::vector<TrackPoint>> p = ReadPathCsv(a.path);
     if (!p) return Fail(kExitBadInput, p.error().ToString());
@@ -124,7 +125,8 @@ int RunMetrics(const MetricsArgs& a) {
   const double pa = trial ? trial->encoder_path_mm : length;
   const RealRunMetrics m =
       a.composite.empty()
-          ? ComputeRealRunMetrics(*floor, SweptRegion(path, *footprint, a.arena.arc_tolerance_mm),
+          ? ComputeRealRunMetrics(*floor,
+                                  SweptRegion(path, *footprint, a.arena.arc_tolerance_mm),
                                   pa, a.dx_mm)
           : ComputeRealRunMetricsFromImage(*floor, *raster, image, pa, a.dx_mm);
   if (!a.out.empty()) {

@@ -11,13 +11,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <tuple>
 #include <utility>
 
 namespace topocover {
 namespace {
-
 
 template <std::size_t N, std::size_t... I>
 Result<CsvTable> ReadN(const std::string& path, const std::vector<CsvColumn>& columns,
@@ -28,7 +26,8 @@ Result<CsvTable> ReadN(const std::string& path, const std::vector<CsvColumn>& co
   try {
     io::CSVReader<N, io::trim_chars<' ', '\t'>, io::double_quote_escape<',', '"'>> in(
         path);
-    in.read_header(static_cast<io::ignore_column>(io::ignore_extra_column | io::ignore_missing_column),
+    in.read_header(static_cast<io::ignore_column>(io::ignore_extra_column |
+                                                  io::ignore_missing_column),
                    columns[I].name...);
     for (const CsvColumn& c : columns) {
       const bool has = in.has_column(c.name);
@@ -69,12 +68,6 @@ Result<CsvTable> Dispatch(const std::string& path, const std::vector<CsvColumn>&
 
 }  // namespace
 
-std::size_t CsvTable::Index(const std::string& name) const {
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    if (columns[k].name == name) return k;
-  std::abort();
-}
-
 Result<std::optional<double>> CsvTable::OptionalNumber(std::size_t row,
                                                        std::size_t column) const {
   const std::string& s = rows[row][column];
@@ -85,8 +78,8 @@ Result<std::optional<double>> CsvTable::OptionalNumber(std::size_t row,
   double v = 0;
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || !std::isfinite(v)) {
-    return Error{"column '" + columns[column].name + "': expected a finite number, got '" +
-                     s + "'",
+    return Error{"column '" + columns[column].name +
+                     "': expected a finite number, got '" + s + "'",
                  source, lines[row]};
   }
   return std::optional<double>(v);

@@ -71,8 +71,8 @@ Status AppearanceAccumulator::AddTracked(const cv::Mat& grey, const cv::Mat& bac
   }
   if (seed.x < 0) return OkStatus();
   fill_ = cv::Mat::zeros(mask_.rows + 2, mask_.cols + 2, CV_8U);
-  cv::floodFill(mask_, fill_, seed, cv::Scalar(255), nullptr, cv::Scalar(0), cv::Scalar(0),
-                8 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+  cv::floodFill(mask_, fill_, seed, cv::Scalar(255), nullptr, cv::Scalar(0),
+                cv::Scalar(0), 8 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
   cv::Mat region = united_(window);
   cv::bitwise_or(region, fill_(cv::Rect(1, 1, mask_.cols, mask_.rows)), region);
   return OkStatus();

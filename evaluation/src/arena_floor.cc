@@ -29,7 +29,8 @@ Result<ArenaFloor> BuildArenaFloor(const Arena& arena, double diameter_mm,
   std::vector<FloorRegion> bodies, kept_off;
   for (const ArenaWall& w : arena.walls) {
     if (w.thickness_mm > 0) {
-      const FloorRegion body = FloorRegion::SegmentBody(w.a_mm, w.b_mm, 0.5 * w.thickness_mm);
+      const FloorRegion body =
+          FloorRegion::SegmentBody(w.a_mm, w.b_mm, 0.5 * w.thickness_mm);
       bodies.push_back(body);
       kept_off.push_back(body.Buffer(r, tol));
     } else {
@@ -37,7 +38,8 @@ Result<ArenaFloor> BuildArenaFloor(const Arena& arena, double diameter_mm,
     }
   }
   for (const ArenaDisc& d : arena.discs) {
-    if (d.radius_mm > 0) bodies.push_back(FloorRegion::Disc(d.centre_mm, d.radius_mm, tol));
+    if (d.radius_mm > 0)
+      bodies.push_back(FloorRegion::Disc(d.centre_mm, d.radius_mm, tol));
     kept_off.push_back(FloorRegion::Disc(d.centre_mm, d.radius_mm + r, tol));
   }
   const FloorRegion inside = FloorRegion::Rectangle(arena.min_mm, arena.max_mm);

@@ -17,7 +17,8 @@ bool InFrame(const FloorCalibration& floor, const Point2d& px) {
 }  // namespace
 
 FloorRegion CameraView(const FloorCalibration& floor, const CameraViewOptions& o) {
-  const Point2d centre_px{0.5 * (floor.camera.width - 1), 0.5 * (floor.camera.height - 1)};
+  const Point2d centre_px{0.5 * (floor.camera.width - 1),
+                          0.5 * (floor.camera.height - 1)};
   const std::optional<Point2d> centre = ImageToFloor(floor, centre_px);
   if (!centre || !(o.directions >= 8) || !(o.step_mm > 0) || !(o.max_range_mm > 0))
     return FloorRegion();
@@ -43,14 +44,17 @@ FloorRegion CameraView(const FloorCalibration& floor, const CameraViewOptions& o
     if (outside > 0) {
       // Bisection to 0.01 mm between the last step in and the first out.
       double lo = inside, hi = outside;
+      double lo_r = Distance(FloorToImage(floor, at(lo)), centre_px);
       while (hi - lo > 0.01) {
         const double mid = 0.5 * (lo + hi);
         const Point2d px = FloorToImage(floor, at(mid));
-        const Point2d px_lo = FloorToImage(floor, at(lo));
-        if (InFrame(floor, px) && Distance(px, centre_px) > Distance(px_lo, centre_px))
+        const double r = Distance(px, centre_px);
+        if (InFrame(floor, px) && r > lo_r) {
           lo = mid;
-        else
+          lo_r = r;
+        } else {
           hi = mid;
+        }
       }
       inside = lo;
     }

@@ -66,6 +66,14 @@ GEOSGeometry* Line(const std::vector<Point2d>& pts) {
   return Check(GEOSGeom_createLineString_r(h, seq), "line");
 }
 
+// How many chord segments per quarter circle keep a circle of `radius_mm` within
+// `tol` of its chords (at least 4).
+int QuadrantSegments(double radius_mm, double tol) {
+  if (!(radius_mm > 0) || !(tol > 0) || tol >= radius_mm) return 4;
+  const double n = std::numbers::pi / std::acos(1.0 - tol / radius_mm);
+  return std::clamp(static_cast<int>(std::ceil(n / 4.0)), 4, 4096);
+}
+
 std::vector<Point2d> RingPoints(const GEOSGeometry* ring) {
   GEOSContextHandle_t h = Context();
   const GEOSCoordSequence* seq = GEOSGeom_getCoordSeq_r(h, ring);
@@ -95,12 +103,6 @@ FloorRegion::FloorRegion()
           Check(GEOSGeom_createEmptyPolygon_r(Context()), "empty"))) {}
 
 FloorRegion::FloorRegion(std::shared_ptr<const Geometry> g) : g_(std::move(g)) {}
-
-int QuadrantSegments(double radius_mm, double tol) {
-  if (!(radius_mm > 0) || !(tol > 0) || tol >= radius_mm) return 4;
-  const double n = std::numbers::pi / std::acos(1.0 - tol / radius_mm);
-  return std::clamp(static_cast<int>(std::ceil(n / 4.0)), 4, 4096);
-}
 
 FloorRegion FloorRegion::Rectangle(const Point2d& lo, const Point2d& hi) {
   if (!(lo.x < hi.x && lo.y < hi.y)) return FloorRegion();
@@ -165,9 +167,9 @@ FloorRegion FloorRegion::UnionOf(const std::vector<FloorRegion>& regions) {
   std::vector<GEOSGeometry*> parts;
   parts.reserve(regions.size());
   for (const FloorRegion& r : regions) parts.push_back(GEOSGeom_clone_r(h, r.g_->g));
-  GEOSGeometry* coll = Check(GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION,
-                                                         parts.data(), parts.size()),
-                             "collection");
+  GEOSGeometry* coll = Check(
+      GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
+      "collection");
   GEOSGeometry* out = GEOSUnaryUnion_r(h, coll);
   GEOSGeom_destroy_r(h, coll);
   return FloorRegion(std::make_shared<const Geometry>(Check(out, "union")));
@@ -234,7 +236,8 @@ std::vector<FloorRegion> FloorRegion::Components() const {
     if (GEOSisEmpty_r(h, part)) continue;
     const int type = GEOSGeomTypeId_r(h, part);
     if (type == GEOS_POLYGON) {
-      out.push_back(FloorRegion(std::make_shared<const Geometry>(GEOSGeom_clone_r(h, part))));
+      out.push_back(
+          FloorRegion(std::make_shared<const Geometry>(GEOSGeom_clone_r(h, part))));
     } else if (type == GEOS_MULTIPOLYGON || type == GEOS_GEOMETRYCOLLECTION) {
       const FloorRegion sub(std::make_shared<const Geometry>(GEOSGeom_clone_r(h, part)));
       for (FloorRegion& c : sub.Components()) out.push_back(std::move(c));

@@ -59,13 +59,13 @@ cv::Mat RasteriseRegion(const FloorRegion& region, const RectifyOptions& r) {
   return out;
 }
 
-Result<ArenaRaster> DrawArena(const ArenaFloor& f, double mm_per_px) {
-  ArenaRaster a;
-  a.raster.mm_per_px = mm_per_px;
-  a.raster.min_mm = f.arena.min_mm;
-  a.raster.max_mm = f.arena.max_mm;
+Result<RectifyOptions> ArenaRasterOptions(const ArenaFloor& f, double mm_per_px) {
+  RectifyOptions r;
+  r.mm_per_px = mm_per_px;
+  r.min_mm = f.arena.min_mm;
+  r.max_mm = f.arena.max_mm;
   std::string why;
-  if (!a.raster.IsValid(&why)) return Error{why, "arena raster"};
+  if (!r.IsValid(&why)) return Error{why, "arena raster"};
   const double px = (f.arena.max_mm.x - f.arena.min_mm.x) / mm_per_px *
                     ((f.arena.max_mm.y - f.arena.min_mm.y) / mm_per_px);
   if (!(px >= 1 && px <= 40e6)) {
@@ -74,6 +74,14 @@ Result<ArenaRaster> DrawArena(const ArenaFloor& f, double mm_per_px) {
                              mm_per_px, px),
                  "arena raster"};
   }
+  return r;
+}
+
+Result<ArenaRaster> DrawArena(const ArenaFloor& f, double mm_per_px) {
+  Result<RectifyOptions> r = ArenaRasterOptions(f, mm_per_px);
+  if (!r) return r.error();
+  ArenaRaster a;
+  a.raster = *r;
   a.free = RasteriseRegion(f.free, a.raster);
   a.coverable = RasteriseRegion(f.coverable, a.raster);
   return a;
@@ -144,9 +152,8 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
         for (int v = 0; v <= kHalf; ++v) {
           const double t = along - std::numbers::pi / 2 + end * std::numbers::pi +
                            std::numbers::pi * v / kHalf;
-          capsule.emplace_back(
-              cvRound((c.x + rad_px * std::cos(t) - box.x) * kScale),
-              cvRound((c.y + rad_px * std::sin(t) - box.y) * kScale));
+          capsule.emplace_back(cvRound((c.x + rad_px * std::cos(t) - box.x) * kScale),
+                               cvRound((c.y + rad_px * std::sin(t) - box.y) * kScale));
         }
       }
       cv::fillConvexPoly(stamp, capsule, cv::Scalar(1), cv::LINE_8, kShift);

@@ -86,8 +86,8 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
                 "/background.png --out " + (dir / "away.avi").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   r = Topocover("evaluate " + (dir / "away.avi").string() + " --floor " +
-                (dir / "floor.yml").string() + " --arena " + (dir / "arena.env").string() +
-                " --out " + (dir / "ev4").string());
+                (dir / "floor.yml").string() + " --arena " +
+                (dir / "arena.env").string() + " --out " + (dir / "ev4").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("not found in any of its"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "ev4" / "path.csv"));

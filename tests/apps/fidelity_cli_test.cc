@@ -77,8 +77,9 @@ class Fidelity : public ::testing::Test {
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const auto r = Topocover("calibrate floor --points " + kOverhead +
-                             "/calibrationPoints.xml --out " + (dir_ / "floor.yml").string());
+    const auto r =
+        Topocover("calibrate floor --points " + kOverhead +
+                  "/calibrationPoints.xml --out " + (dir_ / "floor.yml").string());
     ASSERT_EQ(r.exit_code, 0) << r.out;
   }
 
@@ -152,8 +153,8 @@ TEST_F(Fidelity, ARoundArenaWhoseGridIsLargerThanTheView) {
   // The polygon shrunk by r and grown back: its area, perimeter times r, pi r^2.
   const double apothem = radius * std::cos(kPi / sides) - kR;
   const double side = 2 * apothem * std::tan(kPi / sides);
-  const double coverable =
-      sides * apothem * apothem * std::tan(kPi / sides) + sides * side * kR + kPi * kR * kR;
+  const double coverable = sides * apothem * apothem * std::tan(kPi / sides) +
+                           sides * side * kR + kPi * kR * kR;
   ExpectTruth(RenderAndEvaluate(dir_ / "arena.env"),
               TruthOf(ZigzagSweptArea(-250, 250, 8), coverable, length));
 }

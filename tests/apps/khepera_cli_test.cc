@@ -144,14 +144,13 @@ void ExpectCompleteTrial(const Trial& t) {
   EXPECT_EQ(t.summary["reason"], "coverage complete");
   EXPECT_EQ(t.summary["motors_stopped"], true);
   ASSERT_TRUE(t.metrics.contains("C")) << t.metrics.dump();
-  std::printf("C %.4f L %.4f encoder %.0f mm truth %.0f mm, %.1f s, %lld retries, "
-              "%lld contacts\n",
-              t.metrics["C"].get<double>(), t.metrics["L"].get<double>(),
-              t.summary["encoder_path_mm"].get<double>(),
-              t.metrics["path_length_mm"].get<double>(),
-              t.summary["duration_s"].get<double>(),
-              t.summary["retries"].get<long long>(),
-              t.summary["contacts"].get<long long>());
+  std::printf(
+      "C %.4f L %.4f encoder %.0f mm truth %.0f mm, %.1f s, %lld retries, "
+      "%lld contacts\n",
+      t.metrics["C"].get<double>(), t.metrics["L"].get<double>(),
+      t.summary["encoder_path_mm"].get<double>(),
+      t.metrics["path_length_mm"].get<double>(), t.summary["duration_s"].get<double>(),
+      t.summary["retries"].get<long long>(), t.summary["contacts"].get<long long>());
   // The encoders' path and the true one agree (no wheel slip: no collision).
   EXPECT_NEAR(t.summary["encoder_path_mm"].get<double>(),
               t.metrics["path_length_mm"].get<double>(),

@@ -17,8 +17,8 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 TEST(CsvTable, ColumnsAreFoundByNameInAnyOrder) {
-  const std::string f =
-      Write("topocover_csv_order.csv", "frame,y_mm,extra,x_mm\n1,20.5,zz,10\n2,21,yy,11\n");
+  const std::string f = Write("topocover_csv_order.csv",
+                              "frame,y_mm,extra,x_mm\n1,20.5,zz,10\n2,21,yy,11\n");
   Result<CsvTable> t = ReadCsvColumns(f, {{"x_mm"}, {"y_mm"}});
   ASSERT_TRUE(t.ok()) << t.error().ToString();
   ASSERT_EQ(t->rows.size(), 2u);
@@ -44,7 +44,8 @@ TEST(CsvTable, AnOptionalColumnMayBeAbsent) {
 }
 
 TEST(CsvTable, NumbersAreWholeAndFinite) {
-  const std::string f = Write("topocover_csv_numbers.csv", "a\n12abc\nnan\n1e300\n\"7\"\n");
+  const std::string f =
+      Write("topocover_csv_numbers.csv", "a\n12abc\nnan\n1e300\n\"7\"\n");
   Result<CsvTable> t = ReadCsvColumns(f, {{"a"}});
   ASSERT_TRUE(t.ok());
   Result<double> bad = t->Number(0, 0);

@@ -173,8 +173,8 @@ TEST(FloorGeometry, AZigzagOfTouchingStripsSweepsItsClosedForm) {
   const auto path = Zigzag(100, 100, 500, 2 * kR, n, 3.0, &length);
   Footprint disc;
   disc.diameter_mm = 2 * kR;
-  const double want = n * 2 * kR * 400 + (n - 1) * (2 * kR * kR + kPi * kR * kR / 2) +
-                      kPi * kR * kR;
+  const double want =
+      n * 2 * kR * 400 + (n - 1) * (2 * kR * kR + kPi * kR * kR / 2) + kPi * kR * kR;
   ExpectArea(SweptRegion(path, disc, 0.001).AreaMm2(), want);
 }
 

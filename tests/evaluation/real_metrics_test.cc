@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-
 namespace topocover {
 namespace {
 

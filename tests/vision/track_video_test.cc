@@ -254,9 +254,8 @@ TEST(TrackVideo, ATallRobotIsPlacedUnderItsTop) {
   RenderOptions o;
   o.robot_height_mm = 30;
   const std::string video = (fs::temp_directory_path() / "topocover_tall.avi").string();
-  Result<RenderSummary> s = RenderVideo(truth, f->calibration,
-                                        cv::imread((kArena / "background.png").string()),
-                                        o, video);
+  Result<RenderSummary> s = RenderVideo(
+      truth, f->calibration, cv::imread((kArena / "background.png").string()), o, video);
   ASSERT_TRUE(s.ok()) << s.error().ToString();
   TrackVideoOptions tall, flat;
   tall.tracker.robot_height_mm = 30;
@@ -264,7 +263,8 @@ TEST(TrackVideo, ATallRobotIsPlacedUnderItsTop) {
   Result<TrackVideoResult> on_floor = TrackVideo(video, &f->calibration, flat);
   ASSERT_TRUE(at_top.ok() && on_floor.ok());
   EXPECT_GE(at_top->tracked, 0.99 * at_top->frames);
-  const double rms_top = FloorRmsMm(*at_top, truth), rms_flat = FloorRmsMm(*on_floor, truth);
+  const double rms_top = FloorRmsMm(*at_top, truth),
+               rms_flat = FloorRmsMm(*on_floor, truth);
   std::printf("floor RMS: %.2f mm at the top's height, %.2f mm taken as flat\n", rms_top,
               rms_flat);
   EXPECT_LE(rms_top, 0.5);

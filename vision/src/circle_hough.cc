@@ -221,7 +221,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
       const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
       if (d < 1e-9 || std::abs(d - r) > 2.0) continue;
       if (std::abs(dx * e->gx + dy * e->gy) / d < 0.8) continue;  // not radial
-      if (half && dx * sx + dy * sy > 0) continue;  // the side's half
+      if (half && dx * sx + dy * sy > 0) continue;                // the side's half
       support.push_back(e);
     }
     if (support.size() < 8) return std::nullopt;
@@ -272,9 +272,8 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   det.radius_px = r;
   det.support = static_cast<int>(support.size());
   det.fit_residual_px = residual;
-  det.confidence =
-      static_cast<double>(std::count(covered.begin(), covered.end(), true)) /
-      (half ? 32.0 : 64.0);
+  det.confidence = static_cast<double>(std::count(covered.begin(), covered.end(), true)) /
+                   (half ? 32.0 : 64.0);
   if (det.confidence < o.min_confidence) return std::nullopt;
   return det;
 }

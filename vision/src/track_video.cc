@@ -4,7 +4,6 @@
 #include "topocover/vision/video_reader.h"
 
 #include <fmt/core.h>
-
 #include <glob.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -106,11 +105,10 @@ void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
       cv::Point2d tip = c + cv::Point2d(radius * std::cos(*p.heading_rad),
                                         radius * std::sin(*p.heading_rad));
       if (floor && p.floor_mm) {
-        const Point2d f =
-            FloorToImage(*floor,
-                         {p.floor_mm->x + 25 * std::cos(*p.heading_rad),
-                          p.floor_mm->y + 25 * std::sin(*p.heading_rad)},
-                         height_mm);
+        const Point2d f = FloorToImage(*floor,
+                                       {p.floor_mm->x + 25 * std::cos(*p.heading_rad),
+                                        p.floor_mm->y + 25 * std::sin(*p.heading_rad)},
+                                       height_mm);
         tip = {f.x, f.y};
       }
       cv::line(canvas, c, tip, {255, 0, 0}, 2, cv::LINE_AA);
@@ -453,11 +451,11 @@ Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path) {
   return out;
 }
 
-std::vector<std::optional<Point2d>> FloorPositions(const std::vector<TrackPoint>& points) {
+std::vector<std::optional<Point2d>> FloorPositions(
+    const std::vector<TrackPoint>& points) {
   std::vector<std::optional<Point2d>> out;
   out.reserve(points.size());
-  for (const TrackPoint& p : points)
-    out.push_back(p.lost ? std::nullopt : p.floor_mm);
+  for (const TrackPoint& p : points) out.push_back(p.lost ? std::nullopt : p.floor_mm);
   return out;
 }
 

@@ -83,10 +83,10 @@ double ImageRadius(const FloorCalibration& floor, const Point2d& c, double diame
   const int n = 16;
   for (int k = 0; k < n; ++k) {
     const double a = 2 * std::numbers::pi * k / n;
-    const Point2d p = FloorToImage(floor,
-                                   {c.x + 0.5 * diameter_mm * std::cos(a),
-                                    c.y + 0.5 * diameter_mm * std::sin(a)},
-                                   height_mm);
+    const Point2d p = FloorToImage(
+        floor,
+        {c.x + 0.5 * diameter_mm * std::cos(a), c.y + 0.5 * diameter_mm * std::sin(a)},
+        height_mm);
     sum += Distance(p, centre);
   }
   return sum / n;

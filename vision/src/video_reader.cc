@@ -74,9 +74,9 @@ struct VideoReader::State {
   long long frame_count = 0;
   long long index = -1;  // of the frame last read
   double time_s = 0;
-  bool draining = false;  // the demuxer is done; the decoder gives what it holds
+  bool draining = false;    // the demuxer is done; the decoder gives what it holds
   bool intra_only = false;  // every frame decodes on its own
-  int bad_packets = 0;    // consecutive packets the decoder refused
+  int bad_packets = 0;      // consecutive packets the decoder refused
   std::string damage;
   LumaRange range = LumaRange::kFull;  // of the frame last read
   cv::Mat converted;                   // swscale's grey

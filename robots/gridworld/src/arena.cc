@@ -6,8 +6,7 @@ namespace topocover {
 
 std::array<ArenaWall, 4> Arena::Outline() const {
   const Point2d a = min_mm, b{max_mm.x, min_mm.y}, c = max_mm, d{min_mm.x, max_mm.y};
-  return {ArenaWall{a, b, 0}, ArenaWall{b, c, 0}, ArenaWall{c, d, 0},
-          ArenaWall{d, a, 0}};
+  return {ArenaWall{a, b, 0}, ArenaWall{b, c, 0}, ArenaWall{c, d, 0}, ArenaWall{d, a, 0}};
 }
 
 std::vector<ArenaWall> Arena::SurfaceSegments() const {
@@ -56,8 +55,8 @@ Result<Arena> ArenaFromEnvironment(const Environment& env,
     }
   }
   if (env.start) {
-    a.start = Pose2d{o.x + env.start->x, o.y + env.start->y,
-                     HeadingAngle(env.start->heading)};
+    a.start =
+        Pose2d{o.x + env.start->x, o.y + env.start->y, HeadingAngle(env.start->heading)};
   }
   return a;
 }

@@ -81,8 +81,9 @@ bool EmulatorOptions::IsValid(std::string* error) const {
   if (!(processing_s >= 0 && processing_s <= 1) ||
       !(client_timeout_s > 0 && client_timeout_s <= 60)) {
     if (error)
-      *error = "the processing latency must be in [0, 1] s and the client's timeout in "
-               "(0, 60] s";
+      *error =
+          "the processing latency must be in [0, 1] s and the client's timeout in "
+          "(0, 60] s";
     return false;
   }
   for (int b : {9600, 19200, 38400, 57600, 115200}) {
@@ -242,8 +243,9 @@ void Emulator::Loop() {
           line.clear();
           const FaultDraw fault = DrawFaults(&reply, &fault_rng);
           if (fault == FaultDraw::kDrop) continue;
-          const double delay =
-              fault == FaultDraw::kStall ? options_.faults.stall_s / options_.speedup : 0.0;
+          const double delay = fault == FaultDraw::kStall
+                                   ? options_.faults.stall_s / options_.speedup
+                                   : 0.0;
           const double arrival =
               std::chrono::duration<double>(Clock::now() - start).count();
           // Receiving the command took its bytes' time already; the reply goes out

@@ -28,8 +28,9 @@ struct FloorCorrespondence {
 };
 
 // CSV read by column name (a header naming x_mm, y_mm, u_px, v_px in any order;
-// other columns ignored) or SwisTrack's XML point lists (<point><xworld/><yworld/><ximage/><yimage/></point>).
-// Errors name the file and the line or point.
+// other columns ignored) or SwisTrack's XML point lists
+// (<point><xworld/><yworld/><ximage/><yimage/></point>). Errors name the file and the
+// line or point.
 Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path);
 
 enum class FloorModel { kPose, kPlanar };

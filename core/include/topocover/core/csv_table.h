@@ -25,8 +25,6 @@ struct CsvTable {
   std::vector<std::vector<std::string>> rows;
   std::vector<int> lines;  // per row: its 1-based line in the file
 
-  // The index of a column asked for by name (a programmer's error if not asked).
-  std::size_t Index(const std::string& name) const;
   // The field as a finite real: all of it a number ("12abc", "nan", "" are errors
   // naming the file, line and column).
   Result<double> Number(std::size_t row, std::size_t column) const;

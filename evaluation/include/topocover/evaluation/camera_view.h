@@ -18,6 +18,7 @@ struct CameraViewOptions {
 // (where it turns back, a fitted lens model is past what it describes: a floor
 // calibration's radial terms fold over beyond its points). Star-shaped around that
 // point; empty when the centre's ray misses the floor.
-FloorRegion CameraView(const FloorCalibration& floor, const CameraViewOptions& options = {});
+FloorRegion CameraView(const FloorCalibration& floor,
+                       const CameraViewOptions& options = {});
 
 }  // namespace topocover

@@ -78,8 +78,4 @@ class FloorRegion {
   std::shared_ptr<const Geometry> g_;
 };
 
-// How many chord segments per quarter circle keep a circle of `radius_mm` within
-// `arc_tolerance_mm` of its chords (at least 4).
-int QuadrantSegments(double radius_mm, double arc_tolerance_mm);
-
 }  // namespace topocover

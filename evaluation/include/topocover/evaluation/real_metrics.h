@@ -41,7 +41,11 @@ struct ArenaRaster {
   cv::Mat free;           // CV_8U, 255 on free floor
   cv::Mat coverable;      // CV_8U, 255 on coverable floor
 };
-// Errors when the raster would be empty or larger than 40 megapixels.
+// The raster over the arena's rectangle at `mm_per_px`; errors when it would be empty
+// or larger than 40 megapixels.
+Result<RectifyOptions> ArenaRasterOptions(const ArenaFloor& floor, double mm_per_px);
+// Draws the floor as it is now (after RestrictToReachable, or cut to a view); errors
+// as ArenaRasterOptions.
 Result<ArenaRaster> DrawArena(const ArenaFloor& floor, double mm_per_px);
 
 // A region drawn on `raster`: CV_8U, 255 where a pixel's centre lies in it.
