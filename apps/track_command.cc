@@ -173,7 +173,11 @@ int RunTrack(const TrackArgs& a) {
     j["max_px"] = c->max_px;
     j["visible"] = c->visible;
     j["tracked_visible"] = c->tracked_visible;
+    j["hidden"] = c->hidden;
     j["tracked_while_hidden"] = c->tracked_invisible;
+    j["partly_visible"] = c->partly_visible;
+    j["tracked_partly_visible"] = c->tracked_partly_visible;
+    j["max_partly_visible_px"] = c->max_partly_visible_px;
   }
   if (a.json) {
     std::cout << j.dump(2) << "\n";
@@ -199,6 +203,9 @@ struct RenderArgs {
   int distractors = 0;
   double fps = 15.0, occlusion_start = 0.0, occlusion = 0.0, noise = 2.0, flicker = 0.03;
   double height_mm = 0.0;
+  double drift = 0.0, shadow_darkness = 0.0, shadow_blur_mm = 6.0;
+  std::vector<double> shadow_offset_mm{0.0, 0.0};
+  double arm_start = 0.0, arm = 0.0;
   std::uint64_t seed = 1;
 };
 
@@ -246,6 +253,12 @@ int RunRender(const RenderArgs& a) {
   o.occlusion_s = a.occlusion;
   o.noise_sigma = a.noise;
   o.flicker = a.flicker;
+  o.brightness_drift = a.drift;
+  o.shadow_darkness = a.shadow_darkness;
+  o.shadow_blur_mm = a.shadow_blur_mm;
+  o.shadow_offset_mm = {a.shadow_offset_mm[0], a.shadow_offset_mm[1]};
+  o.arm_start_s = a.arm_start;
+  o.arm_s = a.arm;
   o.seed = a.seed;
   Result<RenderSummary> s = RenderVideo(*truth, *floor, background, o, a.out);
   if (!s) return Fail("render", kExitBadInput, s.error().ToString());
@@ -334,6 +347,29 @@ Runner AddTrackCommand(CLI::App& app) {
       ->capture_default_str();
   ren->add_option("--flicker", r->flicker, "Flicker amplitude (relative)")
       ->capture_default_str();
+  ren->add_option("--drift", r->drift,
+                  "The light falls by this fraction from the first frame to the last")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
+  ren->add_option("--shadow-darkness", r->shadow_darkness,
+                  "A shadow moving with the robot darkens the floor by this fraction "
+                  "(0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
+  ren->add_option("--shadow-offset-mm", r->shadow_offset_mm,
+                  "The shadow's displacement from the robot's base on the floor, X Y")
+      ->expected(2)
+      ->delimiter(',')
+      ->capture_default_str();
+  ren->add_option("--shadow-blur-mm", r->shadow_blur_mm, "The shadow rim's blur (sigma)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1000.0));
+  ren->add_option("--arm-start", r->arm_start,
+                  "A person's arm reaches in from the left at this time, s")
+      ->capture_default_str();
+  ren->add_option("--arm", r->arm, "How long the arm is in view, s (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   ren->add_option("--seed", r->seed, "Noise seed")->capture_default_str();
   ren->add_option("--out", r->out, "Video to write (.avi, MJPG) or frames/%05d.png")
       ->required();

@@ -59,6 +59,7 @@ topocover_add_test(calibration/rectify calibration/rectify_test.cc
 topocover_add_test(apps/calibrate_cli apps/calibrate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(vision/circle_hough vision/circle_hough_test.cc LIBS topocover_vision)
 topocover_add_test(vision/track_video vision/track_video_test.cc LIBS topocover_vision)
+topocover_add_test(vision/cluttered_floor vision/cluttered_floor_test.cc LIBS topocover_vision)
 topocover_add_test(vision/video_reader vision/video_reader_test.cc LIBS topocover_vision)
 topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -19,8 +20,8 @@ struct Edge {
 // windows of about the same size every frame, and fresh allocations of these sizes
 // cost page faults each time.
 struct Scratch {
-  cv::Mat gx, gy, fx, fy, mag;  // grown as needed, used through views
-  std::vector<float> acc;       // the accumulator, continuous
+  cv::Mat gx, gy, rx, ry, change, fx, fy, mag;  // grown as needed, used as views
+  std::vector<float> acc;               // the accumulator, continuous
   std::vector<Edge> edges;
   std::vector<int> voted;
   std::vector<std::uint8_t> seen;
@@ -41,9 +42,15 @@ cv::Mat View(cv::Mat& buffer, int rows, int cols, int type) {
 
 // Edge points of the gradients (Sobel 3 x 3, 16-bit) within `roi`: local maxima of
 // the gradient magnitude along the gradient direction, located to sub-pixel by a
-// parabola through three samples. `threshold` is on the Sobel magnitude.
-void Edges(const cv::Mat& gx, const cv::Mat& gy, cv::Rect roi, double threshold,
-           Scratch* scratch) {
+// parabola through three samples. `threshold` is on the Sobel magnitude. With a
+// gate's gradients (gate_x, gate_y; empty: none), a point where the gate's
+// magnitude is below the threshold is left out. With the image whose gradients
+// these are (`levels`, 16-bit; empty: none), a point whose edge is wider than
+// `max_width` pixels (the step across 3 px either side over the gradient's peak) is
+// left out: a soft rim, not an outline.
+void Edges(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& gate_x,
+           const cv::Mat& gate_y, const cv::Mat& levels, double max_width, cv::Rect roi,
+           double threshold, Scratch* scratch) {
   // The magnitude through OpenCV's vectorised kernels (dispatched to the CPU's
   // widest instructions at run time).
   cv::Mat fx = View(scratch->fx, gx.rows, gx.cols, CV_32F),
@@ -65,21 +72,44 @@ void Edges(const cv::Mat& gx, const cv::Mat& gy, cv::Rect roi, double threshold,
     return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
            ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
   };
+  auto level = [&](double x, double y) {
+    x = std::clamp(x, 0.0, levels.cols - 1.001);
+    y = std::clamp(y, 0.0, levels.rows - 1.001);
+    const int xi = static_cast<int>(x), yi = static_cast<int>(y);
+    const double ax = x - xi, ay = y - yi;
+    const short* r0 = levels.ptr<short>(yi);
+    const short* r1 = levels.ptr<short>(yi + 1);
+    return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
+           ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
+  };
   const float t = static_cast<float>(std::max(0.0, threshold));
   for (int y = std::max(roi.y, 1); y < std::min(roi.y + roi.height, mag.rows - 1); ++y) {
     const float* m = mag.ptr<float>(y);
     const short* dx = gx.ptr<short>(y);
     const short* dy = gy.ptr<short>(y);
+    const short* ex = gate_x.empty() ? nullptr : gate_x.ptr<short>(y);
+    const short* ey = gate_y.empty() ? nullptr : gate_y.ptr<short>(y);
     const int x1 = std::min(roi.x + roi.width, mag.cols - 1);
     for (int x = std::max(roi.x, 1); x < x1; ++x) {
       if (m[x] < t || m[x] == 0) continue;
+      if (ex) {
+        const float cx = ex[x], cy = ey[x];
+        if (cx * cx + cy * cy < t * t) continue;  // no edge in the gate
+      }
       const double g = m[x], inv = 1.0 / g;
       const double ux = dx[x] * inv, uy = dy[x] * inv;
       const double before = sample(x - ux, y - uy), after = sample(x + ux, y + uy);
       if (g < before || g <= after) continue;  // not the ridge
       const double denom = before - 2.0 * g + after;
       const double offset = denom < 0 ? 0.5 * (before - after) / denom : 0.0;
-      edges.push_back({x + offset * ux, y + offset * uy, ux, uy});
+      const double ex_ = x + offset * ux, ey_ = y + offset * uy;
+      if (!levels.empty()) {
+        // Sobel 3 x 3 has gain 8: g / 8 is the peak's grey levels per pixel.
+        const double step =
+            level(ex_ + 3 * ux, ey_ + 3 * uy) - level(ex_ - 3 * ux, ey_ - 3 * uy);
+        if (std::abs(step) > max_width * g / 8.0) continue;  // a soft rim
+      }
+      edges.push_back({ex_, ey_, ux, uy});
     }
   }
 }
@@ -145,9 +175,11 @@ bool CircleHoughOptions::IsValid(std::string* error) const {
 }
 
 std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
-                                            const CircleHoughOptions& o,
-                                            cv::Rect window) {
+                                            const CircleHoughOptions& o, cv::Rect window,
+                                            const cv::Mat* reference) {
   CV_Assert(image.type() == CV_8UC1);
+  CV_Assert(!reference ||
+            (reference->type() == CV_8UC1 && reference->size() == image.size()));
   const cv::Rect full(0, 0, image.cols, image.rows);
   window = window.area() > 0 ? (window & full) : full;
   if (window.area() == 0) return std::nullopt;
@@ -161,10 +193,32 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   cv::Mat gx = View(scratch.gx, area.height, area.width, CV_16S),
           gy = View(scratch.gy, area.height, area.width, CV_16S);
   cv::spatialGradient(image(area), gx, gy, 3);
+  cv::Mat rx, ry, change;
+  if (reference) {
+    // The edges of the change from the reference (where the image differs from it),
+    // located there, so that a static edge beside the circle's does not pull it;
+    // gated by the image's own, so that an edge of the reference that the circle
+    // hides is not one.
+    rx = View(scratch.rx, area.height, area.width, CV_16S);
+    ry = View(scratch.ry, area.height, area.width, CV_16S);
+    cv::spatialGradient((*reference)(area), rx, ry, 3);
+    cv::subtract(gx, rx, rx);
+    cv::subtract(gy, ry, ry);
+    if (o.max_edge_width_px > 0) {
+      change = View(scratch.change, area.height, area.width, CV_16S);
+      cv::subtract(image(area), (*reference)(area), change, cv::noArray(), CV_16S);
+    }
+  }
   // Sobel 3 x 3 has gain 8 over a unit step: the threshold in grey levels is scaled
   // up rather than the gradients down (edge positions and directions do not change).
-  Edges(gx, gy, cv::Rect(0, 0, area.width, area.height), 8.0 * o.edge_threshold,
-        &scratch);
+  const cv::Rect all(0, 0, area.width, area.height);
+  if (reference) {
+    Edges(rx, ry, gx, gy, change, o.max_edge_width_px, all, 8.0 * o.edge_threshold,
+          &scratch);
+  } else {
+    Edges(gx, gy, cv::Mat(), cv::Mat(), cv::Mat(), 0.0, all, 8.0 * o.edge_threshold,
+          &scratch);
+  }
   const std::vector<Edge>& edges = scratch.edges;
   if (edges.empty()) return std::nullopt;
 
@@ -215,11 +269,14 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   const bool half = side_norm > 1e-9;
   const double sx = half ? o.side_direction.x / side_norm : 0.0,
                sy = half ? o.side_direction.y / side_norm : 0.0;
-  for (int it = 0; it < 10; ++it) {
+  // The support band: 2 px while the fit settles, then 1 px, so that edges beside
+  // the circle (a shadow's rim, the mark) stop pulling it once it is close.
+  for (int it = 0; it < 12; ++it) {
+    const double band = it < 6 ? 2.0 : 1.0;
     support.clear();
     for (const Edge* e : near) {
       const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
-      if (d < 1e-9 || std::abs(d - r) > 2.0) continue;
+      if (d < 1e-9 || std::abs(d - r) > band) continue;
       if (std::abs(dx * e->gx + dy * e->gy) / d < 0.8) continue;  // not radial
       if (half && dx * sx + dy * sy > 0) continue;                // the side's half
       support.push_back(e);
@@ -236,7 +293,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
       b += j * res;
     }
     cv::Vec3d step(0, 0, 0);
-    if (half) {  // the radius held: the centre alone
+    if (half || o.hold_radius) {  // the radius held: the centre alone
       const cv::Matx22d a2(a(0, 0), a(0, 1), a(1, 0), a(1, 1));
       cv::Vec2d s2;
       if (!cv::solve(a2, cv::Vec2d(-b[0], -b[1]), s2, cv::DECOMP_CHOLESKY))
@@ -248,7 +305,8 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
     cx += step[0];
     cy += step[1];
     r += step[2];
-    if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) < 1e-4) break;
+    if (it >= 6 && std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) < 1e-4)
+      break;
     const double ox = cx - peak.x - wx, oy = cy - peak.y - wy;
     if (ox * ox + oy * oy > 9.0)
       return std::nullopt;  // wandered off: not this peak's circle

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -21,6 +22,21 @@ bool RenderOptions::IsValid(std::string* error) const {
       *error =
           "render options out of range (fps, diameter, height, blur, noise, flicker, "
           "occlusion)";
+    return false;
+  }
+  if (!(brightness_drift >= 0 && brightness_drift < 1)) {
+    if (error) *error = "--drift must be in [0, 1)";
+    return false;
+  }
+  if (!(shadow_darkness >= 0 && shadow_darkness < 1) || !(shadow_blur_mm > 0) ||
+      !(std::hypot(shadow_offset_mm.x, shadow_offset_mm.y) <= 1e4)) {
+    if (error)
+      *error = "the shadow: darkness in [0, 1), blur > 0 mm, offset at most 10000 mm";
+    return false;
+  }
+  if (!(arm_s >= 0) || !(arm_width_px > 0 && arm_width_px <= 1e4) || arm_grey < 0 ||
+      arm_grey > 255) {
+    if (error) *error = "the arm: length >= 0 s, width in (0, 10000] px, grey 0 to 255";
     return false;
   }
   return true;
@@ -116,11 +132,11 @@ Status WriteTruthPixelsCsv(const std::string& path,
                            const std::vector<TruthPixel>& truth) {
   std::ofstream out(path);
   if (!out) return Error{"cannot write", path};
-  out << "frame,t_s,u_px,v_px,visible\n";
+  out << "frame,t_s,u_px,v_px,visible,visible_fraction\n";
   out.precision(10);
   for (const TruthPixel& p : truth) {
     out << p.frame << ',' << p.t_s << ',' << p.u_px << ',' << p.v_px << ','
-        << (p.visible ? 1 : 0) << '\n';
+        << (p.visible ? 1 : 0) << ',' << p.visible_fraction << '\n';
   }
   return out ? OkStatus() : Status(Error{"write failed", path});
 }
@@ -185,6 +201,110 @@ double ImageRadiusHint(const FloorCalibration& floor, const TruthPose& p,
   return Distance(c, e) + Distance(c, base);
 }
 
+// The image outline of a disc of radius r around (cx, cy) at height z, 72 points.
+std::vector<cv::Point2f> RingAt(const FloorCalibration& floor, double cx, double cy,
+                                double r, double z) {
+  std::vector<cv::Point2f> pts;
+  for (int k = 0; k < 72; ++k) {
+    const double a = 2 * std::numbers::pi * k / 72;
+    const Point2d px =
+        FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)}, z);
+    pts.emplace_back(static_cast<float>(px.x), static_cast<float>(px.y));
+  }
+  return pts;
+}
+
+// Points in 1/16 pixel, for OpenCV's fills with shift 4.
+std::vector<cv::Point> Fixed(const std::vector<cv::Point2f>& pts, cv::Point2f offset) {
+  std::vector<cv::Point> out;
+  for (const cv::Point2f& p : pts)
+    out.emplace_back(cvRound((p.x - offset.x) * 16), cvRound((p.y - offset.y) * 16));
+  return out;
+}
+
+// Darkens `base` (the frame's floor, 32-bit float BGR) under the robot's shadow at
+// pose p: the hull of its base's disc and that disc moved by the offset, blurred.
+void DrawShadow(cv::Mat* base, const FloorCalibration& floor, const TruthPose& p,
+                const RenderOptions& o) {
+  const double r = 0.5 * o.robot_diameter_mm;
+  std::vector<cv::Point2f> both = RingAt(floor, p.x_mm, p.y_mm, r, 0.0), hull;
+  const std::vector<cv::Point2f> moved =
+      RingAt(floor, p.x_mm + o.shadow_offset_mm.x, p.y_mm + o.shadow_offset_mm.y, r, 0.0);
+  both.insert(both.end(), moved.begin(), moved.end());
+  cv::convexHull(both, hull);
+  const double px_per_mm = Distance(FloorToImage(floor, {p.x_mm, p.y_mm}),
+                                    FloorToImage(floor, {p.x_mm + 1, p.y_mm}));
+  const double sigma = std::max(0.3, o.shadow_blur_mm * px_per_mm);
+  const int grow = static_cast<int>(std::ceil(4 * sigma)) + 2;
+  const cv::Rect roi =
+      (cv::boundingRect(hull) + cv::Size(2 * grow, 2 * grow) - cv::Point(grow, grow)) &
+      cv::Rect(0, 0, base->cols, base->rows);
+  if (roi.area() == 0) return;
+  cv::Mat mask(roi.size(), CV_8U, cv::Scalar(0)), soft;
+  cv::fillConvexPoly(mask, Fixed(hull, cv::Point2f(roi.x, roi.y)), cv::Scalar(255),
+                     cv::LINE_AA, 4);
+  mask.convertTo(soft, CV_32F, o.shadow_darkness / 255.0);
+  cv::GaussianBlur(soft, soft, cv::Size(0, 0), sigma);
+  cv::Mat factor;
+  cv::subtract(cv::Scalar(1.0), soft, factor);
+  cv::Mat factor3;
+  cv::merge(std::vector<cv::Mat>{factor, factor, factor}, factor3);
+  cv::Mat part = (*base)(roi);
+  cv::multiply(part, factor3, part);
+}
+
+// The arm's outline in the image at time t (empty when it is not in view): a band
+// arm_width_px wide from beyond the left edge to its tip, rounded there.
+std::vector<cv::Point2f> ArmAt(double t, const std::vector<TruthPose>& truth,
+                               const FloorCalibration& floor, const RenderOptions& o) {
+  if (o.arm_s <= 0 || t < o.arm_start_s || t >= o.arm_start_s + o.arm_s) return {};
+  const double u = (t - o.arm_start_s) / o.arm_s;
+  const double reach = std::min({1.0, u / 0.35, (1 - u) / 0.35});
+  const TruthPose mid = TruthAt(truth, o.arm_start_s + 0.5 * o.arm_s);
+  const Point2d target = FloorToImage(floor, {mid.x_mm, mid.y_mm}, o.robot_height_mm);
+  const double r_px = Distance(
+      target, FloorToImage(floor, {mid.x_mm + 0.5 * o.robot_diameter_mm, mid.y_mm},
+                           o.robot_height_mm));
+  const Point2d root{-o.arm_width_px, target.y};
+  const double dx = target.x - root.x, dy = target.y - root.y, len = std::hypot(dx, dy);
+  if (len < 1e-9) return {};
+  const double ux = dx / len, uy = dy / len, w = 0.5 * o.arm_width_px;
+  const double to = reach * (len + 1.5 * r_px);
+  const Point2d tip{root.x + to * ux, root.y + to * uy};
+  std::vector<cv::Point2f> out{
+      {static_cast<float>(root.x - w * uy), static_cast<float>(root.y + w * ux)}};
+  const double a0 = std::atan2(ux, -uy);  // from the left side round the tip
+  for (int k = 0; k <= 24; ++k) {
+    const double a = a0 - std::numbers::pi * k / 24;
+    out.emplace_back(static_cast<float>(tip.x + w * std::cos(a)),
+                     static_cast<float>(tip.y + w * std::sin(a)));
+  }
+  out.emplace_back(static_cast<float>(root.x + w * uy),
+                   static_cast<float>(root.y - w * ux));
+  return out;
+}
+
+// The fraction of the top's outline's area not under any of `covers`.
+double VisibleFraction(const std::vector<cv::Point2f>& top,
+                       const std::vector<std::vector<cv::Point2f>>& covers) {
+  const cv::Rect box = cv::boundingRect(top) + cv::Size(2, 2) - cv::Point(1, 1);
+  cv::Mat mask(box.size(), CV_8U, cv::Scalar(0)),
+      hidden(box.size(), CV_8U, cv::Scalar(0));
+  const cv::Point2f at(box.x, box.y);
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{Fixed(top, at)}, cv::Scalar(255),
+               cv::LINE_8, 4);
+  const int all = cv::countNonZero(mask);
+  if (all == 0) return 1.0;
+  for (const std::vector<cv::Point2f>& c : covers) {
+    if (!c.empty())
+      cv::fillPoly(hidden, std::vector<std::vector<cv::Point>>{Fixed(c, at)},
+                   cv::Scalar(255), cv::LINE_8, 4);
+  }
+  cv::Mat seen;
+  cv::bitwise_and(mask, ~hidden, seen);
+  return static_cast<double>(cv::countNonZero(seen)) / all;
+}
+
 }  // namespace
 
 Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
@@ -223,11 +343,19 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
                  "--truth"};
   }
   const long long frames = static_cast<long long>(std::floor(duration * o.fps)) + 1;
-  cv::Mat acc, canvas, small, frame, noise_img(background.size(), CV_32FC3);
+  cv::Mat acc, base_f, base, canvas, small, frame, noise_img(background.size(), CV_32FC3);
   const cv::Rect full(0, 0, background.cols, background.rows);
   for (long long k = 0; k < frames; ++k) {
     const double t = truth.front().t_s + k / o.fps;
-    bg_f.copyTo(acc);
+    const TruthPose p = TruthAt(truth, t);
+    // The floor this frame: the background, darkened under the robot's shadow.
+    bg_f.copyTo(base_f);
+    base = background;
+    if (o.shadow_darkness > 0) {
+      DrawShadow(&base_f, floor, p, o);
+      base_f.convertTo(base, CV_8UC3);
+    }
+    base_f.copyTo(acc);
     for (int b = 0; b < o.blur_samples; ++b) {
       const double tb = o.blur_samples == 1 ? t
                                             : t - o.exposure_s / 2 +
@@ -240,28 +368,38 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
           cv::Rect(cvRound(c.x) - half, cvRound(c.y) - half, 2 * half + 1, 2 * half + 1) &
           full;
       if (patch.area() == 0) continue;
-      cv::resize(background(patch), canvas, patch.size() * scale, 0, 0,
-                 cv::INTER_NEAREST);
-      TruthPose local = pb;
-      DrawRobotAt(canvas, scale, floor, local, o, patch.tl());
+      cv::resize(base(patch), canvas, patch.size() * scale, 0, 0, cv::INTER_NEAREST);
+      DrawRobotAt(canvas, scale, floor, pb, o, patch.tl());
       cv::resize(canvas, small, patch.size(), 0, 0, cv::INTER_AREA);
       cv::Mat small_f;
       small.convertTo(small_f, CV_32FC3);
-      // Blend: this sub-frame's patch replaces the background's share of it.
-      acc(patch) += (small_f - bg_f(patch)) * (1.0 / o.blur_samples);
+      // Blend: this sub-frame's patch replaces the floor's share of it.
+      acc(patch) += (small_f - base_f(patch)) * (1.0 / o.blur_samples);
     }
-    const TruthPose p = TruthAt(truth, t);
     // The truth in pixels: the top's centre, what a tracker sees.
     const Point2d px = FloorToImage(floor, {p.x_mm, p.y_mm}, o.robot_height_mm);
-    const bool occluded = o.occlusion_s > 0 && t >= o.occlusion_start_s &&
-                          t < o.occlusion_start_s + o.occlusion_s;
-    if (occluded) {
+    std::vector<std::vector<cv::Point2f>> covers;
+    if (o.occlusion_s > 0 && t >= o.occlusion_start_s &&
+        t < o.occlusion_start_s + o.occlusion_s) {
       const int half = static_cast<int>(3 * ImageRadiusHint(floor, p, o));
-      cv::rectangle(
-          acc, cv::Rect(cvRound(px.x) - half, cvRound(px.y) - half, 2 * half, 2 * half),
-          cv::Scalar::all(120), cv::FILLED);
+      const cv::Rect square(cvRound(px.x) - half, cvRound(px.y) - half, 2 * half,
+                            2 * half);
+      cv::rectangle(acc, square, cv::Scalar::all(120), cv::FILLED);
+      covers.push_back({cv::Point2f(square.x, square.y),
+                        cv::Point2f(square.x + square.width, square.y),
+                        cv::Point2f(square.x + square.width, square.y + square.height),
+                        cv::Point2f(square.x, square.y + square.height)});
     }
-    acc *= 1.0 + o.flicker * std::sin(2 * std::numbers::pi * 5.0 * t);
+    if (std::vector<cv::Point2f> arm = ArmAt(t, truth, floor, o); !arm.empty()) {
+      cv::fillPoly(acc, std::vector<std::vector<cv::Point>>{Fixed(arm, {0, 0})},
+                   cv::Scalar::all(o.arm_grey), cv::LINE_AA, 4);
+      covers.push_back(std::move(arm));
+    }
+    const double light =
+        (1.0 + o.flicker * std::sin(2 * std::numbers::pi * 5.0 * t)) *
+        (1.0 -
+         o.brightness_drift * (duration > 0 ? (t - truth.front().t_s) / duration : 0.0));
+    acc *= light;
     if (o.noise_sigma > 0) {
       rng.fill(noise_img, cv::RNG::NORMAL, 0.0, o.noise_sigma);
       acc += noise_img;
@@ -274,7 +412,13 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
     } else {
       writer.write(frame);
     }
-    s.truth_px.push_back({k, t, px.x, px.y, !occluded});
+    const double seen =
+        covers.empty()
+            ? 1.0
+            : VisibleFraction(RingAt(floor, p.x_mm, p.y_mm, 0.5 * o.robot_diameter_mm,
+                                     o.robot_height_mm),
+                              covers);
+    s.truth_px.push_back({k, t, px.x, px.y, seen, seen >= 0.999});
   }
   s.frames = frames;
   return s;

@@ -362,7 +362,11 @@ Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& poin
 Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
                                          const std::string& truth_px_csv) {
   Result<CsvTable> t =
-      ReadCsvColumns(truth_px_csv, {{"frame"}, {"u_px"}, {"v_px"}, {"visible"}});
+      ReadCsvColumns(truth_px_csv, {{"frame"},
+                                    {"u_px"},
+                                    {"v_px"},
+                                    {"visible"},
+                                    {"visible_fraction", /*required=*/false}});
   if (!t) return t.error();
   TruthComparison c;
   double sum = 0;
@@ -386,16 +390,33 @@ Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
     }
     seen[frame] = true;
     const TrackPoint& p = points[frame];
-    if (v[3] != 0) {
+    double fraction = v[3] != 0 ? 1.0 : 0.0;
+    if (v[3] == 0 && t->present[4]) {
+      Result<double> f = t->Number(r, 4);
+      if (!f) return f.error();
+      if (!(*f >= 0 && *f <= 1)) {
+        return Error{"column 'visible_fraction': expected 0 to 1", truth_px_csv,
+                     t->lines[r]};
+      }
+      fraction = *f;
+    }
+    const double e = p.lost ? 0.0 : std::hypot(p.u_px - v[1], p.v_px - v[2]);
+    if (fraction == 1.0) {
       ++c.visible;
       if (!p.lost) {
         ++c.tracked_visible;
-        const double e = std::hypot(p.u_px - v[1], p.v_px - v[2]);
         sum += e * e;
         c.max_px = std::max(c.max_px, e);
       }
-    } else if (!p.lost) {
-      ++c.tracked_invisible;
+    } else if (fraction > 0) {
+      ++c.partly_visible;
+      if (!p.lost) {
+        ++c.tracked_partly_visible;
+        c.max_partly_visible_px = std::max(c.max_partly_visible_px, e);
+      }
+    } else {
+      ++c.hidden;
+      if (!p.lost) ++c.tracked_invisible;
     }
   }
   if (c.visible == 0) {

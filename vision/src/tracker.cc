@@ -26,8 +26,22 @@ bool TrackerOptions::IsValid(std::string* error) const {
           "its smallest), the jump limit > 0";
     return false;
   }
-  if (!(min_confidence > 0 && min_confidence <= 1)) {
-    if (error) *error = "minimum confidence must be in (0, 1]";
+  if (!(min_confidence > 0 && min_confidence <= 1) ||
+      !(min_tracking_confidence > 0 && min_tracking_confidence <= min_confidence) ||
+      !(near_radii >= 0 && near_radii <= max_jump_radii)) {
+    if (error)
+      *error =
+          "minimum confidence must be in (0, 1], the tracking one in (0, the minimum], "
+          "the near distance in [0, the jump limit]";
+    return false;
+  }
+  if (!(coast_s >= 0 && coast_s <= 3600) ||
+      !(min_coasting_confidence >= min_tracking_confidence &&
+        min_coasting_confidence <= min_confidence)) {
+    if (error)
+      *error =
+          "the coasting time must be 0 to 3600 s, its confidence between the tracking "
+          "one and the minimum";
     return false;
   }
   if (mark_polarity < -1 || mark_polarity > 1 || !(mark_offset > 0 && mark_offset < 1) ||
@@ -127,9 +141,11 @@ cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
 bool IsForegroundDisc(const cv::Mat& diff, const CircleDetection& d) {
   // The robot differs from the background inside its circle and not just outside
   // it; an edge configuration that merely looks round (an occluder's corner, a
-  // shadow's rim) fails this.
-  double inside = 0, outside = 0;
-  int n_in = 0, n_out = 0;
+  // shadow's rim) fails this. The ring may be partly foreground too (the robot's
+  // shadow, an arm beside it): half of it must be background.
+  double inside = 0;
+  int n_in = 0;
+  std::vector<uchar> ring;
   const double r = d.radius_px;
   const int reach = static_cast<int>(std::ceil(1.7 * r));
   const double in2 = 0.64 * r * r, out_lo2 = 1.69 * r * r, out_hi2 = 2.89 * r * r;
@@ -144,15 +160,31 @@ bool IsForegroundDisc(const cv::Mat& diff, const CircleDetection& d) {
         inside += row[x];
         ++n_in;
       } else if (q2 > out_lo2 && q2 < out_hi2) {
-        outside += row[x];
-        ++n_out;
+        ring.push_back(row[x]);
       }
     }
   }
-  if (n_in == 0 || n_out == 0) return false;
+  if (n_in == 0 || ring.empty()) return false;
   inside /= n_in;
-  outside /= n_out;
-  return inside >= 8.0 && outside <= 0.5 * inside;
+  const std::size_t half = ring.size() / 2;
+  std::nth_element(ring.begin(), ring.begin() + half, ring.end());
+  return inside >= 8.0 && ring[half] <= 0.5 * inside;
+}
+
+double RelativeGain(const cv::Mat& frame, const cv::Mat& background, int step,
+                    std::vector<float>* ratios) {
+  ratios->clear();
+  for (int y = step / 2; y < frame.rows; y += step) {
+    const uchar* f = frame.ptr<uchar>(y);
+    const uchar* b = background.ptr<uchar>(y);
+    for (int x = step / 2; x < frame.cols; x += step) {
+      if (b[x] >= 16) ratios->push_back(static_cast<float>(f[x]) / b[x]);
+    }
+  }
+  if (ratios->empty()) return 1.0;
+  const auto mid = ratios->begin() + static_cast<std::ptrdiff_t>(ratios->size() / 2);
+  std::nth_element(ratios->begin(), mid, ratios->end());
+  return *mid;
 }
 
 Tracker::Tracker(const TrackerOptions& options, cv::Mat background,
@@ -183,6 +215,50 @@ double Tracker::RadiusAt(const std::optional<Point2d>& pixel) {
   return cached;
 }
 
+std::optional<CircleDetection> Tracker::Search(const cv::Mat& frame, LumaRange range,
+                                               const CircleHoughOptions& h,
+                                               const std::optional<Point2d>& centre,
+                                               double half_px) {
+  // Only the part of the frame around `centre` is converted and compared with the
+  // background (the whole frame without one).
+  const cv::Rect full(0, 0, frame.cols, frame.rows);
+  cv::Rect roi = full, window;
+  if (centre) {
+    const int half = static_cast<int>(std::ceil(half_px));
+    window = cv::Rect(static_cast<int>(centre->x) - half,
+                      static_cast<int>(centre->y) - half, 2 * half + 1, 2 * half + 1);
+    // Room around the window for the detector's gradients (radius + tolerance) and
+    // the foreground check (1.7 radii).
+    const int pad = static_cast<int>(std::ceil(std::max(
+                        1.7 * h.radius_px, h.radius_px + h.radius_tolerance_px + 2.0))) +
+                    2;
+    roi = cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad,
+                   window.height + 2 * pad) &
+          full;
+    window -= roi.tl();
+  }
+  if (roi.area() == 0) return std::nullopt;
+  roi_ = roi;
+  if (frame.channels() == 3) {
+    cv::cvtColor(frame(roi), grey_, cv::COLOR_BGR2GRAY);
+  } else if (range == LumaRange::kLimited) {
+    StretchToFullRange(frame(roi), &grey_);
+  } else {
+    grey_ = frame(roi);
+  }
+  // The background at this frame's light (a drift, a flicker).
+  const double gain = RelativeGain(grey_, background_(roi), 3, &ratios_);
+  background_(roi).convertTo(reference_, CV_8U, gain);
+  cv::absdiff(grey_, reference_, diff_);
+  std::optional<CircleDetection> d = DetectCircle(grey_, h, window, &reference_);
+  if (d && !IsForegroundDisc(diff_, *d)) d.reset();
+  if (d) {
+    d->centre_px.x += roi.x;
+    d->centre_px.y += roi.y;
+  }
+  return d;
+}
+
 TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
                             LumaRange range) {
   TrackPoint p;
@@ -204,69 +280,100 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
       }
     }
   }
+  // Lost not long ago: searched for around where it was last seen.
+  const bool coasting = !predicted && last_seen_ &&
+                        t_s - last_seen_->t_s <= options_.coast_s &&
+                        t_s >= last_seen_->t_s;
+  const std::optional<Point2d> around =
+      predicted  ? predicted
+      : coasting ? std::optional<Point2d>(Point2d{last_seen_->u_px, last_seen_->v_px})
+                 : std::nullopt;
   CircleHoughOptions h;
-  h.radius_px = RadiusAt(predicted);
+  h.radius_px = RadiusAt(around);
   h.radius_tolerance_px = std::max(1.0, 0.15 * h.radius_px);
   h.edge_threshold = options_.edge_threshold;
-  h.min_confidence = options_.min_confidence;
-  if (options_.robot_height_mm > 0 && floor_ && predicted) {
+  if (options_.robot_height_mm > 0 && floor_ && around) {
     // Where the base lies from the top, in the image: the side shows that way.
     if (const std::optional<Point2d> under =
-            ImageToFloor(*floor_, *predicted, options_.robot_height_mm)) {
+            ImageToFloor(*floor_, *around, options_.robot_height_mm)) {
       const Point2d base = FloorToImage(*floor_, *under, 0.0);
-      h.side_direction = {base.x - predicted->x, base.y - predicted->y};
+      h.side_direction = {base.x - around->x, base.y - around->y};
       if (std::hypot(h.side_direction.x, h.side_direction.y) < 0.05)
         h.side_direction = {0, 0};
     }
   }
-  // Only the part of the frame around the prediction is converted and compared
-  // with the background (the whole frame at the start and after a loss).
-  const cv::Rect full(0, 0, frame.cols, frame.rows);
-  cv::Rect roi = full, window;
-  if (predicted) {
+  std::optional<CircleDetection> d;
+  bool side = std::hypot(h.side_direction.x, h.side_direction.y) > 0;
+  if (around) {
+    // Near where it must be, a partial outline will do: how near is checked below.
+    h.min_confidence =
+        predicted ? options_.min_tracking_confidence : options_.min_coasting_confidence;
     const double most = options_.window_radii * h.radius_px;
     const double gated = recent_.size() == 2 ? options_.min_window_radii * h.radius_px +
                                                    4.0 * last_error_px_
                                              : most;
-    const int half = static_cast<int>(std::ceil(std::min(most, gated)));
-    window = cv::Rect(static_cast<int>(predicted->x) - half,
-                      static_cast<int>(predicted->y) - half, 2 * half + 1, 2 * half + 1);
-    // Room around the window for the detector's gradients (radius + tolerance) and
-    // the foreground check (1.7 radii).
-    const int pad = static_cast<int>(std::ceil(std::max(
-                        1.7 * h.radius_px, h.radius_px + h.radius_tolerance_px + 2.0))) +
-                    2;
-    roi = cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad,
-                   window.height + 2 * pad) &
-          full;
-    window -= roi.tl();
+    d = Search(frame, range, h, around, std::min(most, gated));
+    if (d) {
+      const double off = Distance(d->centre_px, *around);
+      const bool near = predicted ? off <= options_.near_radii * h.radius_px : true;
+      if ((predicted && off > options_.max_jump_radii * h.radius_px) ||
+          (d->confidence < options_.min_confidence && !near)) {
+        d.reset();
+      }
+    }
   }
-  if (roi.area() == 0) {
-    recent_.clear();
-    return p;
-  }
-  if (frame.channels() == 3) {
-    cv::cvtColor(frame(roi), grey_, cv::COLOR_BGR2GRAY);
-  } else if (range == LumaRange::kLimited) {
-    StretchToFullRange(frame(roi), &grey_);
-  } else {
-    grey_ = frame(roi);
-  }
-  cv::absdiff(grey_, background_(roi), diff_);
-  std::optional<CircleDetection> d = DetectCircle(diff_, h, window);
-  if (d && !IsForegroundDisc(diff_, *d)) d.reset();
-  if (d) {
-    d->centre_px.x += roi.x;
-    d->centre_px.y += roi.y;
-  }
-  if (d && predicted &&
-      Distance(d->centre_px, *predicted) > options_.max_jump_radii * h.radius_px) {
-    d.reset();
+  if (!d && !predicted) {
+    // Not tracked: the whole frame, for a whole outline. A tall robot's outline is
+    // looked for without its side first, then measured where it was found, its side
+    // left out.
+    const bool tall = options_.robot_height_mm > 0 && floor_;
+    h.min_confidence = tall ? options_.min_tracking_confidence : options_.min_confidence;
+    h.side_direction = {0, 0};
+    side = false;
+    if (tall) h.radius_px = RadiusAt(std::nullopt);
+    d = Search(frame, range, h, std::nullopt, 0.0);
+    if (d && tall) {
+      const Point2d at = d->centre_px;
+      d.reset();
+      if (const std::optional<Point2d> under =
+              ImageToFloor(*floor_, at, options_.robot_height_mm)) {
+        const Point2d base = FloorToImage(*floor_, *under, 0.0);
+        h.side_direction = {base.x - at.x, base.y - at.y};
+        side = std::hypot(h.side_direction.x, h.side_direction.y) >= 0.05;
+        if (!side) h.side_direction = {0, 0};
+        h.radius_px = RadiusAt(at);
+        h.min_confidence = options_.min_confidence;
+        d = Search(frame, range, h, at, 2.0);
+      }
+    }
   }
   if (!d) {
-    recent_.clear();  // lost: search the whole frame next time
+    recent_.clear();  // lost: searched for around the last position, then everywhere
     return p;
   }
+  if (d->confidence >= options_.min_confidence && !side) {
+    // A whole outline measures the radius: how it compares with the calibration's
+    // is learnt (the edges' blur moves them a little), for the partial ones.
+    const double ratio = d->radius_px / h.radius_px;
+    radius_ratio_ = radius_ratio_ > 0 ? 0.9 * radius_ratio_ + 0.1 * ratio : ratio;
+  } else if (radius_ratio_ > 0 && !side) {
+    // A partial outline: its centre fitted again with the radius held at what the
+    // whole ones measure, which a part of a circle cannot pin down.
+    CircleHoughOptions held = h;
+    held.radius_px = radius_ratio_ * h.radius_px;
+    held.hold_radius = true;
+    held.min_confidence = options_.min_tracking_confidence;
+    const Point2d local{d->centre_px.x - roi_.x, d->centre_px.y - roi_.y};
+    const cv::Rect around(static_cast<int>(local.x) - 2, static_cast<int>(local.y) - 2, 5,
+                          5);
+    if (std::optional<CircleDetection> again =
+            DetectCircle(grey_, held, around, &reference_)) {
+      again->centre_px.x += roi_.x;
+      again->centre_px.y += roi_.y;
+      if (Distance(again->centre_px, d->centre_px) <= 0.5 * h.radius_px) d = again;
+    }
+  }
+  const cv::Rect roi = roi_;
   last_error_px_ = predicted ? Distance(d->centre_px, *predicted) : 0.0;
   p.u_px = d->centre_px.x;
   p.v_px = d->centre_px.y;
@@ -293,6 +400,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   }
   recent_.push_back(p);
   if (recent_.size() > 2) recent_.erase(recent_.begin());
+  last_seen_ = p;
   return p;
 }
 

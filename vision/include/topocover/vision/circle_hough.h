@@ -35,6 +35,14 @@ struct CircleHoughOptions {
   // base's) is not zero, the edge points on that half are left out of the fit, the
   // radius is held at radius_px, and the confidence counts the other half only.
   Point2d side_direction{0.0, 0.0};
+  // The fit moves the centre only, the radius held at radius_px (for a circle whose
+  // radius is known better than a partial outline can measure it).
+  bool hold_radius = false;
+  // With a reference (below), an edge of the change wider than this (pixels: the
+  // step across 3 px either side over the gradient's peak; about 2 for a sharp
+  // outline, 5 for one blurred with a 3 px sigma) does not vote: a shadow's soft rim
+  // is not an outline. 0: no check.
+  double max_edge_width_px = 3.5;
 
   bool IsValid(std::string* error) const;
 };
@@ -50,8 +58,16 @@ struct CircleDetection {
 
 // Finds the best circle in `image` (8-bit, one channel) within `window` (the whole
 // image when empty). nullopt when nothing reaches min_confidence.
+//
+// With a `reference` (8-bit, the image's size: what the scene looks like without
+// the circle, e.g. a background model at the frame's light), the edges are those
+// of the change, image minus reference, where the image has an edge too: static
+// edges (a floor's markings, a disc lying on it) do not vote, nor pull the fit of
+// an edge beside them, and an edge of the reference that the circle hides does not
+// vote either (the circle's inside is flat there, so the image has no edge).
 std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
                                             const CircleHoughOptions& options,
-                                            cv::Rect window = {});
+                                            cv::Rect window = {},
+                                            const cv::Mat* reference = nullptr);
 
 }  // namespace topocover

@@ -1,7 +1,8 @@
 // Synthetic overhead videos with ground truth: a robot following a true trajectory
 // (the emulator's truth format: t_s, x_mm, y_mm, theta_rad) rendered through a real
 // camera model (distortion included) over a background, with sensor noise, motion
-// blur, flicker, and an optional occlusion; the truth in image pixels beside it.
+// blur, flicker, a slow drift of the light, a shadow moving with the robot, an
+// occluder and a person's arm reaching in; the truth in image pixels beside it.
 #pragma once
 
 #include "topocover/calibration/floor.h"
@@ -42,6 +43,24 @@ struct RenderOptions {
   // occlusion_s seconds; none when occlusion_s is 0.
   double occlusion_start_s = 0.0;
   double occlusion_s = 0.0;
+  // The light falls linearly by this fraction of its level from the first frame to
+  // the last (0.15: a 15% drift; 0: none).
+  double brightness_drift = 0.0;
+  // A shadow moving with the robot, cast by a light off to one side: the base's disc
+  // moved by shadow_offset_mm on the floor and joined to the base (a cylinder's
+  // shadow), its rim blurred over shadow_blur_mm (a Gaussian's sigma), the floor
+  // under it darkened by shadow_darkness (0: no shadow; 0.4: to 60%).
+  Point2d shadow_offset_mm{0.0, 0.0};
+  double shadow_darkness = 0.0;
+  double shadow_blur_mm = 6.0;
+  // A person's arm reaching in from the image's left edge, from arm_start_s for
+  // arm_s seconds (0: none): its tip moves in for the first 35% of the time towards
+  // 1.5 robot radii beyond where the robot is halfway through, rests, and goes out
+  // in the last 35%; it is arm_width_px wide and arm_grey bright.
+  double arm_start_s = 0.0;
+  double arm_s = 0.0;
+  double arm_width_px = 50.0;
+  int arm_grey = 170;
   std::uint64_t seed = 1;
 
   bool IsValid(std::string* error) const;
@@ -71,7 +90,10 @@ std::vector<FloorDisc> RandomDistractors(int count, double robot_diameter_mm,
 struct TruthPixel {
   long long frame = 0;
   double t_s = 0, u_px = 0, v_px = 0;
-  bool visible = true;  // false while occluded
+  // The fraction of the robot's top in view (not under the occluder or the arm), and
+  // whether all of it is.
+  double visible_fraction = 1.0;
+  bool visible = true;
 };
 
 struct RenderSummary {
@@ -79,7 +101,7 @@ struct RenderSummary {
   std::vector<TruthPixel> truth_px;
 };
 
-// frame,t_s,u_px,v_px,visible per frame.
+// frame,t_s,u_px,v_px,visible,visible_fraction per frame.
 Status WriteTruthPixelsCsv(const std::string& path, const std::vector<TruthPixel>& truth);
 
 // Interpolates the truth at t (clamped to its ends).

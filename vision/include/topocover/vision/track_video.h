@@ -78,12 +78,21 @@ std::vector<std::optional<Point2d>> FloorPositions(const std::vector<TrackPoint>
 Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& points);
 
 struct TruthComparison {
-  long long visible = 0, tracked_visible = 0, tracked_invisible = 0;
-  double rms_px = 0.0, max_px = 0.0;
+  // Frames in which the robot's top is wholly in view, and those of them tracked.
+  long long visible = 0, tracked_visible = 0;
+  // Frames in which none of it is in view (under an occluder or an arm), and those
+  // of them tracked all the same (they should be marked lost).
+  long long hidden = 0, tracked_invisible = 0;
+  // Frames in which part of it is in view, and those tracked.
+  long long partly_visible = 0, tracked_partly_visible = 0;
+  // The centre's error over the tracked wholly visible frames (RMS and largest), and
+  // the largest over the tracked partly visible ones.
+  double rms_px = 0.0, max_px = 0.0, max_partly_visible_px = 0.0;
 };
 // Against the renderer's truth in pixels (columns frame, u_px, v_px, visible by
-// name). A frame past the video, a frame given twice, or a truth in which the robot
-// is never visible is an error.
+// name; visible_fraction, where given, sorts the frames that are not wholly
+// visible into partly visible and hidden). A frame past the video, a frame given
+// twice, or a truth in which the robot is never visible is an error.
 Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,
                                          const std::string& truth_px_csv);
 

@@ -1,8 +1,11 @@
-// Tracking the robot through an overhead video: a background model, the
-// foreground (the absolute difference to it, so static round objects on the floor
-// vanish), the circle Hough detector in a window around the position a
-// constant-velocity model predicts (the whole frame at the start and after a loss),
-// and, with a floor calibration, the position on the floor in millimetres.
+// Tracking the robot through an overhead video: a background model brought to each
+// frame's light (a gain, the median ratio of frame to model where the tracker
+// looks), the circle Hough detector on the frame's edges that the model does not
+// explain (so printed markings, discs lying on the floor and the floor's edges the
+// robot hides do not vote), in a window around the position a constant-velocity
+// model predicts (the whole frame at the start and after a loss), a check that the
+// circle differs from the model inside and not around it, and, with a floor
+// calibration, the position on the floor in millimetres.
 #pragma once
 
 #include "topocover/calibration/floor.h"
@@ -33,9 +36,21 @@ struct TrackerOptions {
   // searched for where it can be, not everywhere).
   double window_radii = 3.0;
   double min_window_radii = 1.5;
-  // Edge threshold (grey levels per pixel) and minimum confidence of the detector.
+  // Edge threshold (grey levels per pixel) and minimum confidence of the detector
+  // (the fraction of the outline seen) to find the robot.
   double edge_threshold = 8.0;
   double min_confidence = 0.85;
+  // Once tracked, a detection within `near_radii` radii of the prediction needs only
+  // this confidence: a robot partly hidden, or over a floor of its own grey, shows
+  // part of its outline.
+  double min_tracking_confidence = 0.25;
+  double near_radii = 0.5;
+  // For this long after a loss, the robot is first searched for within
+  // `window_radii` of where it was last seen (it was hidden, or showed too little of
+  // itself), with `min_coasting_confidence` (without a prediction, more of the
+  // outline is needed than while tracked), then in the whole frame for a whole one.
+  double coast_s = 2.0;
+  double min_coasting_confidence = 0.5;
   // A detection farther than this many radii from the prediction is a jump: lost.
   double max_jump_radii = 2.5;
   // A mark on the robot's top, off its centre towards its heading, from which the
@@ -81,6 +96,13 @@ class Tracker {
 
  private:
   double RadiusAt(const std::optional<Point2d>& pixel);
+  // The detection in a window of half side `half_px` around `centre` (the whole
+  // frame without one) that passes the foreground check, in frame pixels; the
+  // region searched is left in roi_ and its grey, reference and difference images.
+  std::optional<CircleDetection> Search(const cv::Mat& frame, LumaRange range,
+                                        const CircleHoughOptions& h,
+                                        const std::optional<Point2d>& centre,
+                                        double half_px);
 
   static constexpr int kRadiusBlock = 16;
 
@@ -88,14 +110,26 @@ class Tracker {
   cv::Mat background_;
   std::optional<FloorCalibration> floor_;
   std::vector<TrackPoint> recent_;  // the last two tracked points
-  double last_error_px_ = 0.0;      // |detection - prediction| at the last one
-  cv::Mat grey_, diff_;
+  std::optional<TrackPoint> last_seen_;
+  cv::Rect roi_;
+  double last_error_px_ = 0.0;  // |detection - prediction| at the last one
+  double radius_ratio_ = 0.0;   // whole outlines' radius / the calibration's; 0: none yet
+  cv::Mat grey_, reference_, diff_;
+  std::vector<float> ratios_;
   std::vector<double> radius_cache_;  // per block; < 0 = not computed yet
 };
 
 // Whether a detection in the foreground image is a disc that differs from the
-// background inside and not outside (used to reject round-looking edge patterns).
+// background inside and not around it (used to reject round-looking edge patterns):
+// its inside differs by 8 grey levels or more on average, and at least half of the
+// ring around it (1.3 to 1.7 radii) by less than half of that.
 bool IsForegroundDisc(const cv::Mat& foreground, const CircleDetection& detection);
+
+// The light of `frame` relative to `background` (both 8-bit grey, the same size):
+// the median ratio over every `step`-th pixel in each direction where the background
+// is 16 or brighter (1 when there is none). `scratch` is a buffer kept by the caller.
+double RelativeGain(const cv::Mat& frame, const cv::Mat& background, int step,
+                    std::vector<float>* scratch);
 
 // The OpenCV baseline on one frame (BGR, or grey in `range`): cv::HoughCircles
 // (gradient method) on the whole frame after a 7 x 7 Gaussian blur, for radii
