@@ -162,7 +162,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Scene{"flat_robot", 0.0, {14, -10}, 0.35, 1},
         Scene{"flat_robot_faint_shadow", 0.0, {10, 10}, 0.2, 3},
-        Scene{"tall_robot", 30.0, {0, 0}, 0.0, 2},
+        Scene{"tall_robot", 30.0, {0, 0}, 0.0, 2, 0.995, 0.25},
         Scene{"tall_robot_in_a_shadow", 30.0, {-12, 14}, 0.35, 2, 0.95, 0.35}),
     [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
