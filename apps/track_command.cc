@@ -163,6 +163,7 @@ int RunTrack(const TrackArgs& a) {
   j["headings"] =
       std::count_if(r->points.begin(), r->points.end(),
                     [](const TrackPoint& p) { return p.heading_rad.has_value(); });
+  j["partial_outline_frames"] = r->partial;
   j["fps"] = r->processing_fps;
   j["video_fps"] = r->video_fps;
   if (r->damage) j["damage"] = *r->damage;
@@ -182,8 +183,10 @@ int RunTrack(const TrackArgs& a) {
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    fmt::print("topocover track: {} frames, {} tracked, {} lost, {:.0f} frames/s\n",
-               r->frames, r->tracked, r->lost, r->processing_fps);
+    fmt::print(
+        "topocover track: {} frames, {} tracked ({} from part of the outline), {} lost, "
+        "{:.0f} frames/s\n",
+        r->frames, r->tracked, r->partial, r->lost, r->processing_fps);
     fmt::print("  path length {:.1f} px{}\n", r->path_length_px,
                r->path_length_mm ? fmt::format(", {:.1f} mm", *r->path_length_mm) : "");
     if (j.contains("rms_px")) {

@@ -87,7 +87,7 @@ class FrameSource {
 // One frame of the overlay video: the detection drawn over the frame.
 void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
                       const FloorCalibration* floor, double height_mm,
-                      cv::VideoWriter* out) {
+                      double min_confidence, cv::VideoWriter* out) {
   cv::Mat canvas;
   if (frame.channels() == 1) {
     cv::cvtColor(frame, canvas, cv::COLOR_GRAY2BGR);
@@ -97,9 +97,15 @@ void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
   if (p.lost) {
     cv::putText(canvas, "lost", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.7, {0, 0, 255}, 2);
   } else {
+    // Green where the whole outline was seen, orange where part of it was; the
+    // confidence (the fraction seen) beside it.
     const cv::Point2d c(p.u_px, p.v_px);
-    cv::circle(canvas, c, static_cast<int>(std::lround(radius)), {0, 220, 0}, 1,
-               cv::LINE_AA);
+    const cv::Scalar colour =
+        p.confidence >= min_confidence ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 150, 255);
+    cv::circle(canvas, c, static_cast<int>(std::lround(radius)), colour, 1, cv::LINE_AA);
+    cv::putText(canvas, fmt::format("{:.2f}", p.confidence),
+                cv::Point(static_cast<int>(c.x + radius + 3), static_cast<int>(c.y)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv::LINE_AA);
     cv::drawMarker(canvas, c, {0, 0, 255}, cv::MARKER_CROSS, 7, 1);
     if (p.heading_rad) {
       cv::Point2d tip = c + cv::Point2d(radius * std::cos(*p.heading_rad),
@@ -244,7 +250,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     if (o.on_frame) o.on_frame(source->FullRange(frame), background, p);
     if (overlay.isOpened())
       DrawOverlayFrame(source->FullRange(frame), p, radius, floor,
-                       o.tracker.robot_height_mm, &overlay);
+                       o.tracker.robot_height_mm, o.tracker.min_confidence, &overlay);
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
       o.progress(k + 1, source->total(), std::chrono::duration<double>(now - t0).count());
@@ -300,6 +306,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       continue;
     }
     ++r.tracked;
+    if (p.confidence < o.tracker.min_confidence) ++r.partial;
     if (prev) {
       r.path_length_px += std::hypot(p.u_px - prev->u_px, p.v_px - prev->v_px);
       if (p.floor_mm && prev->floor_mm) mm += Distance(*p.floor_mm, *prev->floor_mm);

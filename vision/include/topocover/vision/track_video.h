@@ -48,6 +48,9 @@ struct TrackVideoOptions {
 struct TrackVideoResult {
   std::vector<TrackPoint> points;
   long long frames = 0, tracked = 0, lost = 0;
+  // Tracked frames in which only part of the outline was seen (confidence below the
+  // tracker's min_confidence): where a user should look (path.csv has each frame's).
+  long long partial = 0;
   double video_fps = 0.0;       // the container's (or the sequence's) frame rate
   double processing_fps = 0.0;  // frames tracked per second of wall time
   double path_length_px = 0.0;
