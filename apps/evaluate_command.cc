@@ -3,6 +3,8 @@
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/camera_view.h"
+#include "topocover/evaluation/image_path.h"
+#include "topocover/evaluation/intervals.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
 #include "topocover/vision/track_video.h"
@@ -23,8 +25,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <random>
-#include <thread>
 
 namespace topocover::cli {
 namespace {
@@ -39,7 +39,7 @@ struct EvaluateArgs {
   FootprintFlags footprint;
   double max_gap_s = 3.0;
   int resamples = 30;
-  double track_sigma_px = 0.3;
+  double min_track_sigma_px = 0.05, height_sigma_mm = 0.0;
   bool json = false;
 };
 
@@ -108,48 +108,15 @@ int RunEvaluate(const EvaluateArgs& a) {
   // the robot went on moving; longer ones stay gaps.
   const auto max_gap = static_cast<std::size_t>(
       std::lround(a.max_gap_s * std::max(1.0, track->video_fps)));
-  auto floor_path = [&](const FloorCalibration& f, double noise_px, std::mt19937_64* rng,
-                        double* length) {
-    std::normal_distribution<double> n(0.0, noise_px);
-    std::vector<std::optional<Point2d>> path;
-    for (const TrackPoint& p : track->points) {
-      if (p.lost) {
-        path.push_back(std::nullopt);
-        continue;
-      }
-      Point2d px{p.u_px, p.v_px};
-      if (rng) {
-        px.x += n(*rng);
-        px.y += n(*rng);
-      }
-      path.push_back(ImageToFloor(f, px, a.height_mm));
-    }
-    for (std::size_t k = 0; k < path.size();) {
-      if (path[k] || k == 0 || !path[k - 1]) {
-        ++k;
-        continue;
-      }
-      std::size_t e = k;
-      while (e < path.size() && !path[e]) ++e;
-      if (e < path.size() && e - k <= max_gap) {
-        const Point2d from = *path[k - 1], to = *path[e];
-        for (std::size_t m = k; m < e; ++m) {
-          const double t =
-              static_cast<double>(m - k + 1) / static_cast<double>(e - k + 1);
-          path[m] = Point2d{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
-        }
-      }
-      k = e;
-    }
-    *length = 0;
-    for (std::size_t k = 1; k < path.size(); ++k) {
-      if (path[k] && path[k - 1]) *length += Distance(*path[k - 1], *path[k]);
-    }
-    return path;
-  };
-  double length = 0;
+  std::vector<ImagePathPoint> image_path;
+  image_path.reserve(track->points.size());
+  for (const TrackPoint& p : track->points) {
+    image_path.push_back(
+        {p.lost ? std::nullopt : std::optional<Point2d>({p.u_px, p.v_px}), p.sigma_px});
+  }
   const std::vector<std::optional<Point2d>> path =
-      floor_path(*floor, 0.0, nullptr, &length);
+      FloorPath(image_path, *floor, a.height_mm, max_gap);
+  const double length = PathLength(path);
   // C counts the floor the body can reach from where the robot was first seen (the
   // whole arena when that position does not fit: the coverable area is then an
   // upper bound).
@@ -186,57 +153,21 @@ int RunEvaluate(const EvaluateArgs& a) {
   const RealRunMetrics by_appearance =
       ComputeRealRunMetricsFromImage(*arena, *raster, *appearance, length, a.dx_mm);
   const double iou = MaskIoU(path_counts > 0, *appearance, raster->coverable);
-  // Intervals by resampling: calibrations drawn from the fit's covariance, and the
-  // tracker's per-frame error as pixel noise; the central 95% of C and L.
-  // Resamples are independent: spread over the cores, each worker with its own copy
-  // of the coverable floor.
-  std::vector<double> c_of(a.resamples, 0.0);
-  std::vector<std::optional<double>> l_of(a.resamples);
-  const int workers =
-      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
-  {
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) {
-      pool.emplace_back([&, w] {
-        ArenaFloor mine = *arena;
-        mine.coverable = arena->coverable.Clone();
-        for (int k = w; k < a.resamples; k += workers) {
-          std::mt19937_64 rng(1000 + k);
-          double len = 0;
-          const FloorCalibration f = SampleFloorCalibration(*floor, 2000 + k);
-          // Per-frame noise moves the footprints (C); the length comes from the same
-          // calibration without it, since independent jitter would only lengthen the
-          // path.
-          const auto noisy = floor_path(f, a.track_sigma_px, &rng, &len);
-          floor_path(f, 0.0, nullptr, &len);
-          // The spread needs no finer arcs than 0.01 mm (1e-4 of a 55 mm disc's area).
-          const RealRunMetrics r = ComputeRealRunMetrics(
-              mine, SweptRegion(noisy, *footprint, std::max(tol, 0.01)), len, a.dx_mm);
-          c_of[k] = r.metrics.coverage;
-          l_of[k] = r.metrics.l;
-        }
-      });
-    }
-    for (std::thread& t : pool) t.join();
-  }
-  std::vector<double> cs(c_of), ls;
-  for (const std::optional<double>& l : l_of)
-    if (l) ls.push_back(*l);
-  // The central 95% of the resamples' spread about their median, placed on the
-  // estimate: per-frame noise widens the union of the footprints, so resampled C
-  // sits above the estimate on a floor nearly covered (hairlines and cusps fill in);
-  // the spread is what the resampling measures, not that shift.
-  auto interval = [](std::vector<double> v, double estimate) {
-    if (v.empty()) return nlohmann::json(nullptr);
-    std::sort(v.begin(), v.end());
-    const auto at = [&](double q) {
-      return v[std::min(v.size() - 1,
-                        static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
-    };
-    const double median = at(0.5);
-    return nlohmann::json::array(
-        {estimate + at(0.025) - median, estimate + at(0.975) - median});
-  };
+  // Intervals by resampling every error source (evaluation/intervals.h).
+  RunForIntervals run{image_path,
+                      *floor,
+                      a.height_mm,
+                      *footprint,
+                      a.dx_mm,
+                      max_gap,
+                      by_path.metrics.coverage,
+                      by_path.metrics.l};
+  IntervalOptions io;
+  io.resamples = a.resamples;
+  io.min_track_sigma_px = a.min_track_sigma_px;
+  io.height_sigma_mm = a.height_sigma_mm;
+  io.arc_tolerance_mm = std::max(tol, 0.01);
+  const MetricIntervals intervals = ResampleIntervals(*arena, run, io);
   // Images: each composite, and where they disagree (green both, blue path only,
   // red appearance only).
   cv::imwrite((fs::path(a.out) / "path_composite.png").string(),
@@ -267,9 +198,10 @@ int RunEvaluate(const EvaluateArgs& a) {
   j["C"] = by_path.metrics.coverage;
   j["L0"] = opt(by_path.metrics.l0);
   j["L"] = opt(by_path.metrics.l);
-  j["C_interval"] = interval(cs, by_path.metrics.coverage);
-  j["L_interval"] =
-      by_path.metrics.l ? interval(ls, *by_path.metrics.l) : nlohmann::json(nullptr);
+  j["C_interval"] = {intervals.c.lo, intervals.c.hi};
+  j["L_interval"] = intervals.l
+                        ? nlohmann::json::array({intervals.l->lo, intervals.l->hi})
+                        : nlohmann::json(nullptr);
   j["resamples"] = a.resamples;
   j["path_length_mm"] = length;
   j["minimal_path_mm"] = by_path.metrics.minimal_path_length;
@@ -392,11 +324,16 @@ Runner AddEvaluateCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--resamples", a->resamples, "Resamples for the C and L intervals")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
-  cmd->add_option("--track-sigma-px", a->track_sigma_px,
-                  "Tracker's per-frame error for the intervals")
+      ->check(CLI::Range(10, 1000));
+  cmd->add_option("--min-track-sigma-px", a->min_track_sigma_px,
+                  "The intervals move each frame by its fit's standard error, at least "
+                  "this (px)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--robot-height-sigma-mm", a->height_sigma_mm,
+                  "The robot height's uncertainty for the intervals (1 sigma, mm)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option(
       "--log", a->log,
       "The trial's topocover khepera log: its encoder path is reported beside "

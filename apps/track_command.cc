@@ -208,7 +208,7 @@ struct RenderArgs {
   double height_mm = 0.0;
   double drift = 0.0, shadow_darkness = 0.0, shadow_blur_mm = 6.0;
   std::vector<double> shadow_offset_mm{0.0, 0.0};
-  double arm_start = 0.0, arm = 0.0;
+  double arm_start = 0.0, arm = 0.0, exposure = 0.03;
   std::uint64_t seed = 1;
 };
 
@@ -256,6 +256,7 @@ int RunRender(const RenderArgs& a) {
   o.occlusion_s = a.occlusion;
   o.noise_sigma = a.noise;
   o.flicker = a.flicker;
+  o.exposure_s = a.exposure;
   o.brightness_drift = a.drift;
   o.shadow_darkness = a.shadow_darkness;
   o.shadow_blur_mm = a.shadow_blur_mm;
@@ -350,6 +351,10 @@ Runner AddTrackCommand(CLI::App& app) {
       ->capture_default_str();
   ren->add_option("--flicker", r->flicker, "Flicker amplitude (relative)")
       ->capture_default_str();
+  ren->add_option("--exposure", r->exposure,
+                  "Exposure, s: the robot is blurred over its motion in this time")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   ren->add_option("--drift", r->drift,
                   "The light falls by this fraction from the first frame to the last")
       ->capture_default_str()

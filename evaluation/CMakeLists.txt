@@ -10,6 +10,8 @@ topocover_add_library(topocover_evaluation SOURCES
   src/real_metrics.cc
   src/appearance_composite.cc
   src/path_shape.cc
+  src/image_path.cc
+  src/intervals.cc
 )
 target_link_libraries(topocover_evaluation
   PUBLIC topocover_core topocover_calibration topocover_gridworld ${OpenCV_LIBS}

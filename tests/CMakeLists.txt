@@ -76,6 +76,8 @@ topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json:
 topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/fidelity apps/fidelity_cli_test.cc LIBS nlohmann_json::nlohmann_json
                    LABELS fidelity)
+topocover_add_test(apps/intervals apps/intervals_cli_test.cc
+                   LIBS nlohmann_json::nlohmann_json topocover_calibration LABELS fidelity)
 topocover_add_test(apps/view_cli apps/view_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/track_cli apps/track_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/khepera_cli apps/khepera_cli_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -21,7 +21,7 @@ struct Edge {
 // cost page faults each time.
 struct Scratch {
   cv::Mat gx, gy, rx, ry, change, fx, fy, mag;  // grown as needed, used as views
-  std::vector<float> acc;               // the accumulator, continuous
+  std::vector<float> acc;                       // the accumulator, continuous
   std::vector<Edge> edges;
   std::vector<int> voted;
   std::vector<std::uint8_t> seen;
@@ -333,6 +333,33 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   det.confidence = static_cast<double>(std::count(covered.begin(), covered.end(), true)) /
                    (half ? 32.0 : 64.0);
   if (det.confidence < o.min_confidence) return std::nullopt;
+  // The centre's standard error: the fit's covariance, s^2 (J^T J)^-1 at the
+  // solution with s^2 the residuals' variance, its larger axis.
+  {
+    cv::Matx33d a = cv::Matx33d::zeros();
+    double ss = 0;
+    for (const Edge* e : support) {
+      const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
+      const cv::Vec3d j(-dx / d, -dy / d, -1.0);
+      a += j * j.t();
+      ss += (d - r) * (d - r);
+    }
+    const bool held = half || o.hold_radius;
+    const int params = held ? 2 : 3;
+    const double s2 = ss / std::max(1, static_cast<int>(support.size()) - params);
+    cv::Matx22d cov;
+    if (held) {
+      cov = cv::Matx22d(a(0, 0), a(0, 1), a(1, 0), a(1, 1)).inv(cv::DECOMP_CHOLESKY);
+    } else {
+      const cv::Matx33d inv = a.inv(cv::DECOMP_CHOLESKY);
+      cov = cv::Matx22d(inv(0, 0), inv(0, 1), inv(1, 0), inv(1, 1));
+    }
+    // The larger eigenvalue of the 2 x 2 covariance.
+    const double tr = cov(0, 0) + cov(1, 1),
+                 det2 = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
+    const double big = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det2));
+    det.centre_sigma_px = std::sqrt(std::max(0.0, s2 * big));
+  }
   return det;
 }
 

@@ -320,12 +320,12 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
 Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points) {
   std::ofstream out(path);
   if (!out) return Error{"cannot write", path};
-  out << "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad\n";
+  out << "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad,sigma_px\n";
   out.precision(10);
   for (const TrackPoint& p : points) {
     out << p.frame << ',' << p.t_s << ',';
     if (p.lost) {
-      out << ",,0,1,,,\n";
+      out << ",,0,1,,,,\n";
       continue;
     }
     out << p.u_px << ',' << p.v_px << ',' << p.confidence << ",0,";
@@ -335,7 +335,7 @@ Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& poin
       out << ',';
     out << ',';
     if (p.heading_rad) out << *p.heading_rad;
-    out << '\n';
+    out << ',' << p.sigma_px << '\n';
   }
   return out ? OkStatus() : Status(Error{"write failed", path});
 }
@@ -443,12 +443,13 @@ Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path) {
                                              {"lost"},
                                              {"x_mm"},
                                              {"y_mm"},
-                                             {"heading_rad", false}});
+                                             {"heading_rad", false},
+                                             {"sigma_px", false}});
   if (!t) return t.error();
   std::vector<TrackPoint> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
-    std::optional<double> v[9];
-    for (std::size_t k = 0; k < 9; ++k) {
+    std::optional<double> v[10];
+    for (std::size_t k = 0; k < 10; ++k) {
       Result<std::optional<double>> x = t->OptionalNumber(r, k);
       if (!x) return x.error();
       v[k] = *x;
@@ -470,6 +471,11 @@ Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path) {
       p.confidence = v[4].value_or(0.0);
       p.floor_mm = Point2d{*v[6], *v[7]};
       p.heading_rad = v[8];
+      p.sigma_px = v[9].value_or(0.0);
+      if (!(p.sigma_px >= 0)) {
+        return Error{"column 'sigma_px': expected a standard error >= 0", path,
+                     t->lines[r]};
+      }
     } else {
       p.u_px = p.v_px = std::nan("");
     }

@@ -364,10 +364,9 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
     held.hold_radius = true;
     held.min_confidence = options_.min_tracking_confidence;
     const Point2d local{d->centre_px.x - roi_.x, d->centre_px.y - roi_.y};
-    const cv::Rect around(static_cast<int>(local.x) - 2, static_cast<int>(local.y) - 2, 5,
-                          5);
+    const cv::Rect at(static_cast<int>(local.x) - 2, static_cast<int>(local.y) - 2, 5, 5);
     if (std::optional<CircleDetection> again =
-            DetectCircle(grey_, held, around, &reference_)) {
+            DetectCircle(grey_, held, at, &reference_)) {
       again->centre_px.x += roi_.x;
       again->centre_px.y += roi_.y;
       if (Distance(again->centre_px, d->centre_px) <= 0.5 * h.radius_px) d = again;
@@ -378,6 +377,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   p.u_px = d->centre_px.x;
   p.v_px = d->centre_px.y;
   p.confidence = d->confidence;
+  p.sigma_px = d->centre_sigma_px;
   p.lost = false;
   if (floor_) p.floor_mm = ImageToFloor(*floor_, d->centre_px, options_.robot_height_mm);
   if (options_.mark_polarity != 0) {

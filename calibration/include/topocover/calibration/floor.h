@@ -87,9 +87,25 @@ std::optional<Point2d> ImageToFloor(const FloorCalibration& floor, const Point2d
 std::array<double, 4> FloorPointCovariance(const FloorCalibration& floor,
                                            const Point2d& pixel);
 
+// The derivatives of ImageToFloor(pixel, height) with respect to the fitted
+// parameters (in the order of `parameter_names`): 2 m values, d x / d p then
+// d y / d p, by central differences. Empty without a covariance, or where the pixel
+// misses the floor.
+std::vector<double> FloorJacobian(const FloorCalibration& floor, const Point2d& pixel,
+                                  double height_mm = 0.0);
+// Offsets of the fitted parameters drawn from their covariance (m values; empty
+// without one). With FloorJacobian, a linearised draw of where a pixel lands: the
+// floor positions vary as the data allow even where the parameters trade off along
+// a curved valley (a camera's focal length against its height), where a calibration
+// drawn whole can leave the valley and stop being the camera.
+std::vector<double> SampleParameterOffsets(const FloorCalibration& floor,
+                                           std::uint64_t seed);
+
 // A calibration drawn from the fitted parameters' covariance (a multivariate normal
-// around them): for propagating calibration uncertainty by resampling. Returns the
-// calibration itself when it has no covariance.
+// around them, drawn again where a draw is not a camera: its lens folding over within
+// the image, or the camera not above the floor): for propagating calibration
+// uncertainty by resampling. Returns the calibration itself when it has no
+// covariance (or after 100 draws that are not cameras).
 FloorCalibration SampleFloorCalibration(const FloorCalibration& floor,
                                         std::uint64_t seed);
 

@@ -54,6 +54,8 @@ struct CircleDetection {
   double confidence = 0.0;
   int support = 0;               // supporting edge points
   double fit_residual_px = 0.0;  // mean distance of the support from the circle
+  // The centre's standard error from the fit (its covariance's larger axis), pixels.
+  double centre_sigma_px = 0.0;
 };
 
 // Finds the best circle in `image` (8-bit, one channel) within `window` (the whole

@@ -66,12 +66,12 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
                                     const FloorCalibration* floor,
                                     const TrackVideoOptions& options);
 
-// path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad (the last
-// empty without a mark).
+// path.csv: frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad,sigma_px
+// (heading_rad empty without a mark; sigma_px the centre's standard error).
 Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points);
 // Reads path.csv by column name (frame, t_s, u_px, v_px, lost, x_mm, y_mm required;
-// confidence and heading_rad optional; others ignored). A tracked row (lost 0) must
-// have its pixel and floor positions. Errors name the file, line and column.
+// confidence, heading_rad and sigma_px optional; others ignored). A tracked row (lost 0)
+// must have its pixel and floor positions. Errors name the file, line and column.
 Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path);
 // The floor positions of a path, nullopt where the robot was lost.
 std::vector<std::optional<Point2d>> FloorPositions(const std::vector<TrackPoint>& points);

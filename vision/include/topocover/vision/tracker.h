@@ -70,6 +70,9 @@ struct TrackPoint {
   double t_s = 0.0;
   double u_px = 0.0, v_px = 0.0;  // NaN when lost
   double confidence = 0.0;
+  // The centre's standard error from the circle's fit, pixels (0 when lost, or for
+  // the OpenCV baseline).
+  double sigma_px = 0.0;
   bool lost = true;
   std::optional<Point2d> floor_mm;
   // From the mark: on the floor (radians, counter-clockwise from +x) with a floor

@@ -1,0 +1,81 @@
+// 95% intervals of a real run's C and L by resampling every error source the
+// pipeline knows, each resample a whole evaluation of the run:
+// - the floor calibration: its parameters' offsets drawn from the fit's covariance,
+//   each position moved by them through its derivatives (linearised: the floor
+//   positions vary as the calibration's data allow);
+// - the robot's height, drawn from its uncertainty;
+// - each frame's position, moved by Gaussian noise of its fit's standard error (with
+//   a floor: a fit's own error understates what an edge's bias can do);
+// - the path between frames: the estimate joins frames by chords, which cut a
+//   turning robot's corners, and ends each run at a frame, though the robot moved
+//   on before and after; a resample puts a point between each two frames, the same
+//   fraction (uniform in [0, 1]) of the way from the chord's midpoint to the
+//   farthest the robot can have been from it going as far as on its neighbouring
+//   steps (towards the side the curve through the neighbours bends to), and carries
+//   each run's ends on by another such fraction of a step;
+// - bridged gaps: the straight bridge is one guess; a resample bends it by a half
+//   sine wave whose amplitude is drawn as far as a random walk of the track's median
+//   steps gets in half the gap.
+// The interval is the resamples' central 95%, widened where needed to hold the
+// estimate itself.
+#pragma once
+
+#include "topocover/calibration/floor.h"
+#include "topocover/evaluation/arena_floor.h"
+#include "topocover/evaluation/footprint.h"
+#include "topocover/evaluation/image_path.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+struct IntervalOptions {
+  // Resamples (at least 10); each is a whole evaluation of the run.
+  int resamples = 30;
+  // The per-frame noise is each frame's standard error, at least this (pixels).
+  double min_track_sigma_px = 0.05;
+  // The robot's height's uncertainty, mm (1 sigma; 0: known).
+  double height_sigma_mm = 0.0;
+  // The path between frames and across bridged gaps resampled (as above).
+  bool between_frames = true;
+  bool gaps = true;
+  // The sweeps' arc tolerance, mm (the spread needs no finer arcs).
+  double arc_tolerance_mm = 0.01;
+  std::uint64_t seed = 1;
+  // Worker threads (0: the machine's cores, at most 4).
+  int threads = 0;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct MetricInterval {
+  double lo = 0.0, hi = 0.0;
+};
+
+struct MetricIntervals {
+  MetricInterval c;
+  std::optional<MetricInterval> l;  // none where L is not defined
+  int resamples = 0;
+};
+
+// What one run's evaluation needs: its tracked path in pixels, the calibration and
+// the robot's height, the arena (the coverable floor settled), the footprint, the
+// strip width and the longest gap bridged (frames); and the estimate's C and L.
+struct RunForIntervals {
+  std::vector<ImagePathPoint> path;
+  FloorCalibration floor;
+  double height_mm = 0.0;
+  Footprint footprint;
+  double dx_mm = 55.0;
+  std::size_t max_gap_frames = 45;
+  double c = 0.0;
+  std::optional<double> l;
+};
+
+MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals& run,
+                                  const IntervalOptions& options);
+
+}  // namespace topocover

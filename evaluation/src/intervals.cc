@@ -1,0 +1,227 @@
+#include "topocover/evaluation/intervals.h"
+
+#include "topocover/evaluation/real_metrics.h"
+#include "topocover/evaluation/swept_region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <thread>
+
+namespace topocover {
+namespace {
+
+// The frames that a bridge filled: runs [begin, end) of lost frames with a position
+// on both sides, at most `max_gap` long.
+std::vector<std::pair<std::size_t, std::size_t>> BridgedRuns(
+    const std::vector<ImagePathPoint>& path, std::size_t max_gap) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  for (std::size_t k = 1; k < path.size();) {
+    if (path[k].px || !path[k - 1].px) {
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    while (e < path.size() && !path[e].px) ++e;
+    if (e < path.size() && e - k <= max_gap) runs.emplace_back(k, e);
+    k = e;
+  }
+  return runs;
+}
+
+// The median length of the steps between consecutive positions (0 without any).
+double MedianStep(const std::vector<std::optional<Point2d>>& path) {
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < path.size(); ++k)
+    if (path[k] && path[k - 1]) steps.push_back(Distance(*path[k - 1], *path[k]));
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+// The path between frames resampled: a point between each two consecutive
+// positions, `u` of the way from the chord's midpoint to the farthest the robot can
+// have been from it, were it going as far as on its neighbouring steps: a path that
+// long bent at its middle (h = sqrt(l^2 - c^2) / 2 for a step of l over a chord of
+// c), to the side that the curve through the neighbours bends to. And each run's
+// ends carried on `u_end` of a step, the robot having moved on before the first
+// frame that saw it and after the last.
+std::vector<std::optional<Point2d>> BetweenFrames(
+    const std::vector<std::optional<Point2d>>& p, double u, double u_end) {
+  std::vector<std::optional<Point2d>> out;
+  out.reserve(2 * p.size() + 8);
+  auto present = [&](std::size_t k) { return k < p.size() && p[k].has_value(); };
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (!p[k]) {
+      out.push_back(std::nullopt);
+      continue;
+    }
+    const bool starts = k == 0 || !p[k - 1], ends = !present(k + 1);
+    if (starts && present(k + 1)) {
+      const Point2d a = *p[k], b = *p[k + 1];
+      out.push_back(Point2d{a.x - u_end * (b.x - a.x), a.y - u_end * (b.y - a.y)});
+    }
+    out.push_back(p[k]);
+    if (ends) {
+      if (k >= 1 && p[k - 1]) {
+        const Point2d a = *p[k - 1], b = *p[k];
+        out.push_back(Point2d{b.x + u_end * (b.x - a.x), b.y + u_end * (b.y - a.y)});
+      }
+      continue;
+    }
+    const Point2d a = *p[k], b = *p[k + 1];
+    Point2d mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+    if (k >= 1 && p[k - 1] && present(k + 2)) {
+      const Point2d z = *p[k - 1], c = *p[k + 2];
+      const Point2d curve{(-z.x + 9 * a.x + 9 * b.x - c.x) / 16,
+                          (-z.y + 9 * a.y + 9 * b.y - c.y) / 16};
+      const double bend = Distance(curve, mid);
+      const double step = 0.5 * (Distance(z, a) + Distance(b, c)), chord = Distance(a, b);
+      const double h = 0.5 * std::sqrt(std::max(0.0, step * step - chord * chord));
+      if (bend > 1e-9) {
+        mid = {mid.x + u * h * (curve.x - mid.x) / bend,
+               mid.y + u * h * (curve.y - mid.y) / bend};
+      }
+    }
+    out.push_back(mid);
+  }
+  return out;
+}
+
+// The central 95% of `v`, widened to hold `estimate`.
+MetricInterval Central95(std::vector<double> v, double estimate) {
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+  };
+  return {std::min(estimate, at(0.025)), std::max(estimate, at(0.975))};
+}
+
+}  // namespace
+
+bool IntervalOptions::IsValid(std::string* error) const {
+  if (resamples < 10 || resamples > 100000) {
+    if (error) *error = "--resamples must be 10 to 100000";
+    return false;
+  }
+  if (!(min_track_sigma_px >= 0 && min_track_sigma_px <= 100)) {
+    if (error) *error = "the tracker's least per-frame error must be 0 to 100 px";
+    return false;
+  }
+  if (!(height_sigma_mm >= 0 && height_sigma_mm <= 1000)) {
+    if (error) *error = "--robot-height-sigma-mm must be 0 to 1000";
+    return false;
+  }
+  if (!(arc_tolerance_mm > 0) || threads < 0 || threads > 64) {
+    if (error) *error = "the arc tolerance must be > 0 and the threads 0 to 64";
+    return false;
+  }
+  return true;
+}
+
+MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals& run,
+                                  const IntervalOptions& o) {
+  const std::vector<std::pair<std::size_t, std::size_t>> bridged =
+      BridgedRuns(run.path, run.max_gap_frames);
+  const double gap_step_mm =
+      MedianStep(FloorPath(run.path, run.floor, run.height_mm, run.max_gap_frames));
+  std::vector<double> c_of(o.resamples, 0.0);
+  std::vector<std::optional<double>> l_of(o.resamples);
+  // Each frame's derivatives of its floor position by the calibration's parameters,
+  // for the linearised draws of the calibration.
+  std::vector<std::vector<double>> jacobians(run.path.size());
+  for (std::size_t i = 0; i < run.path.size(); ++i) {
+    if (run.path[i].px)
+      jacobians[i] = FloorJacobian(run.floor, *run.path[i].px, run.height_mm);
+  }
+  auto resample = [&](int k, const ArenaFloor& mine) {
+    std::mt19937_64 rng(o.seed * 1000003ULL + static_cast<std::uint64_t>(k));
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const std::vector<double> dp = SampleParameterOffsets(
+        run.floor, o.seed * 7919ULL + static_cast<std::uint64_t>(k));
+    const double h = std::max(0.0, run.height_mm + o.height_sigma_mm * unit(rng));
+    // Each frame on the floor: its pixel with and without its noise, at this height,
+    // moved as this draw of the calibration moves it.
+    std::vector<std::optional<Point2d>> moved(run.path.size()), still(run.path.size());
+    for (std::size_t i = 0; i < run.path.size(); ++i) {
+      const ImagePathPoint& p = run.path[i];
+      if (!p.px) continue;
+      const double s = std::max(p.sigma_px, o.min_track_sigma_px);
+      const Point2d noisy{p.px->x + s * unit(rng), p.px->y + s * unit(rng)};
+      std::optional<Point2d> a = ImageToFloor(run.floor, noisy, h),
+                             b = ImageToFloor(run.floor, *p.px, h);
+      if (!a || !b) continue;
+      const std::vector<double>& j = jacobians[i];
+      if (!dp.empty() && j.size() == 2 * dp.size()) {
+        double dx = 0, dy = 0;
+        for (std::size_t q = 0; q < dp.size(); ++q) {
+          dx += j[q] * dp[q];
+          dy += j[dp.size() + q] * dp[q];
+        }
+        a = Point2d{a->x + dx, a->y + dy};
+        b = Point2d{b->x + dx, b->y + dy};
+      }
+      moved[i] = a;
+      still[i] = b;
+    }
+    BridgeGaps(&moved, run.max_gap_frames);
+    BridgeGaps(&still, run.max_gap_frames);
+    if (o.gaps) {
+      // A smooth detour, the same for both (it is where the robot went, not noise):
+      // a half sine wave across the gap whose amplitude is drawn as far as a random
+      // walk of the track's steps gets in half the gap.
+      for (const auto& [begin, end] : bridged) {
+        const std::size_t n = end - begin + 1;
+        const double spread = gap_step_mm * std::sqrt(0.5 * static_cast<double>(n));
+        const Point2d amplitude{spread * unit(rng), spread * unit(rng)};
+        for (std::size_t j = 1; j < n; ++j) {
+          const double bump = std::sin(std::numbers::pi * static_cast<double>(j) /
+                                       static_cast<double>(n));
+          for (auto* path : {&moved, &still}) {
+            std::optional<Point2d>& q = (*path)[begin + j - 1];
+            if (q) q = Point2d{q->x + bump * amplitude.x, q->y + bump * amplitude.y};
+          }
+        }
+      }
+    }
+    if (o.between_frames) {
+      std::uniform_real_distribution<double> fraction(0.0, 1.0);
+      const double u = fraction(rng), u_end = fraction(rng);
+      moved = BetweenFrames(moved, u, u_end);
+      still = BetweenFrames(still, u, u_end);
+    }
+    // The length from the path without the per-frame noise: independent jitter
+    // would only lengthen it.
+    const RealRunMetrics r =
+        ComputeRealRunMetrics(mine, SweptRegion(moved, run.footprint, o.arc_tolerance_mm),
+                              PathLength(still), run.dx_mm);
+    c_of[k] = r.metrics.coverage;
+    l_of[k] = r.metrics.l;
+  };
+  const int workers =
+      o.threads > 0
+          ? o.threads
+          : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      // Each worker with its own copy of the coverable floor (GEOS objects are not
+      // shared across threads).
+      ArenaFloor mine = arena;
+      mine.coverable = arena.coverable.Clone();
+      for (int k = w; k < o.resamples; k += workers) resample(k, mine);
+    });
+  }
+  for (std::thread& t : pool) t.join();
+  MetricIntervals out;
+  out.resamples = o.resamples;
+  out.c = Central95(c_of, run.c);
+  std::vector<double> ls;
+  for (const std::optional<double>& l : l_of)
+    if (l) ls.push_back(*l);
+  if (run.l && !ls.empty()) out.l = Central95(ls, *run.l);
+  return out;
+}
+
+}  // namespace topocover
