@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <thread>
 
@@ -89,6 +88,79 @@ std::vector<std::optional<Point2d>> BetweenFrames(
   return out;
 }
 
+// A bridged gap [begin, end) bent: the robot, going on at the track's median step
+// `step`, went l = (end - begin + 1) step from the position a before the gap to the
+// one b after, more than the chord c between them when it turned. Its path is taken
+// as a run t along its heading out of a, a straight run, and a run t along its
+// heading into b, t such that the whole is l long (a corner where the headings meet
+// halfway, a U where they are opposed), shortened to `w` t; without both headings,
+// two straight runs through a point `w` of the way from the chord's midpoint to the
+// farthest a path of l bent at its middle gets from the chord. The gap's frames are
+// spaced evenly along it.
+void BendBridge(std::vector<std::optional<Point2d>>* path, std::size_t begin,
+                std::size_t end, double step, double w) {
+  std::vector<std::optional<Point2d>>& p = *path;
+  if (begin == 0 || end >= p.size() || !p[begin - 1] || !p[end]) return;
+  const Point2d a = *p[begin - 1], b = *p[end];
+  const double c = Distance(a, b), l = static_cast<double>(end - begin + 1) * step;
+  if (!(l > c) || c < 1e-9) return;
+  auto heading = [&](std::size_t from, std::size_t to) -> std::optional<Point2d> {
+    if (from >= p.size() || to >= p.size() || !p[from] || !p[to]) return std::nullopt;
+    const double dx = p[to]->x - p[from]->x, dy = p[to]->y - p[from]->y,
+                 n = std::hypot(dx, dy);
+    if (n < 1e-9) return std::nullopt;
+    return Point2d{dx / n, dy / n};
+  };
+  // The headings over up to three steps either side (one step's is noisy).
+  std::optional<Point2d> in, out;
+  for (std::size_t k = 3; k >= 1 && !in; --k) {
+    if (begin >= k + 1) in = heading(begin - 1 - k, begin - 1);
+  }
+  for (std::size_t k = 3; k >= 1 && !out; --k) out = heading(end, end + k);
+  std::vector<Point2d> knots{a};
+  if (in && out) {
+    auto along = [&](double t) {
+      const Point2d from{a.x + t * in->x, a.y + t * in->y},
+          to{b.x - t * out->x, b.y - t * out->y};
+      return std::pair{from, to};
+    };
+    auto length = [&](double t) {
+      const auto [from, to] = along(t);
+      return 2 * t + Distance(from, to);
+    };
+    double lo = 0, hi = 0.5 * l;  // length(0) = c < l <= length(l / 2)
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (length(mid) < l ? lo : hi) = mid;
+    }
+    const auto [from, to] = along(w * lo);
+    knots.push_back(from);
+    knots.push_back(to);
+  } else {
+    const Point2d mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+    const double h = 0.5 * std::sqrt(l * l - c * c);
+    // To the left of the chord, or the side the robot was turning to.
+    Point2d normal{-(b.y - a.y) / c, (b.x - a.x) / c};
+    if (in && in->x * (b.y - a.y) - in->y * (b.x - a.x) > 0)
+      normal = {-normal.x, -normal.y};
+    knots.push_back({mid.x + w * h * normal.x, mid.y + w * h * normal.y});
+  }
+  knots.push_back(b);
+  std::vector<double> at{0.0};  // the arc length at each knot
+  for (std::size_t k = 1; k < knots.size(); ++k)
+    at.push_back(at.back() + Distance(knots[k - 1], knots[k]));
+  const std::size_t n = end - begin + 1;
+  std::size_t seg = 1;
+  for (std::size_t j = 1; j < n; ++j) {
+    const double s = at.back() * static_cast<double>(j) / static_cast<double>(n);
+    while (seg + 1 < knots.size() && at[seg] < s) ++seg;
+    const double len = at[seg] - at[seg - 1];
+    const double f = len > 1e-12 ? (s - at[seg - 1]) / len : 0.0;
+    p[begin + j - 1] = Point2d{knots[seg - 1].x + f * (knots[seg].x - knots[seg - 1].x),
+                               knots[seg - 1].y + f * (knots[seg].y - knots[seg - 1].y)};
+  }
+}
+
 // The central 95% of `v`, widened to hold `estimate`.
 MetricInterval Central95(std::vector<double> v, double estimate) {
   std::sort(v.begin(), v.end());
@@ -167,29 +239,22 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
     }
     BridgeGaps(&moved, run.max_gap_frames);
     BridgeGaps(&still, run.max_gap_frames);
+    // Where the robot went between frames and across gaps is bounded, not drawn:
+    // every other resample takes the chords, straight bridges and runs ending at
+    // their frames, the others the farthest paths, so that the interval spans both
+    // (a robot turning on the spot follows the chords, one turning as it goes
+    // bends away from them).
+    const double reach = k % 2 == 1 ? 1.0 : 0.0;
     if (o.gaps) {
-      // A smooth detour, the same for both (it is where the robot went, not noise):
-      // a half sine wave across the gap whose amplitude is drawn as far as a random
-      // walk of the track's steps gets in half the gap.
+      // The same bend for both: it is where the robot went, not noise.
       for (const auto& [begin, end] : bridged) {
-        const std::size_t n = end - begin + 1;
-        const double spread = gap_step_mm * std::sqrt(0.5 * static_cast<double>(n));
-        const Point2d amplitude{spread * unit(rng), spread * unit(rng)};
-        for (std::size_t j = 1; j < n; ++j) {
-          const double bump = std::sin(std::numbers::pi * static_cast<double>(j) /
-                                       static_cast<double>(n));
-          for (auto* path : {&moved, &still}) {
-            std::optional<Point2d>& q = (*path)[begin + j - 1];
-            if (q) q = Point2d{q->x + bump * amplitude.x, q->y + bump * amplitude.y};
-          }
-        }
+        for (auto* path : {&moved, &still})
+          BendBridge(path, begin, end, gap_step_mm, reach);
       }
     }
     if (o.between_frames) {
-      std::uniform_real_distribution<double> fraction(0.0, 1.0);
-      const double u = fraction(rng), u_end = fraction(rng);
-      moved = BetweenFrames(moved, u, u_end);
-      still = BetweenFrames(still, u, u_end);
+      moved = BetweenFrames(moved, reach, reach);
+      still = BetweenFrames(still, reach, reach);
     }
     // The length from the path without the per-frame noise: independent jitter
     // would only lengthen it.

@@ -8,14 +8,18 @@
 //   a floor: a fit's own error understates what an edge's bias can do);
 // - the path between frames: the estimate joins frames by chords, which cut a
 //   turning robot's corners, and ends each run at a frame, though the robot moved
-//   on before and after; a resample puts a point between each two frames, the same
-//   fraction (uniform in [0, 1]) of the way from the chord's midpoint to the
-//   farthest the robot can have been from it going as far as on its neighbouring
-//   steps (towards the side the curve through the neighbours bends to), and carries
-//   each run's ends on by another such fraction of a step;
-// - bridged gaps: the straight bridge is one guess; a resample bends it by a half
-//   sine wave whose amplitude is drawn as far as a random walk of the track's median
-//   steps gets in half the gap.
+//   on before and after. The farthest it can have been, going as far as on its
+//   neighbouring steps: a point between each two frames as far from the chord's
+//   midpoint as such a step bent at its middle gets (towards the side the curve
+//   through the neighbours bends to), and each run's ends carried on by a step;
+// - bridged gaps: the straight bridge is one guess; the robot, going on at the
+//   track's median step, may have gone farther and turned: the farthest path is a
+//   run along the heading before the gap, a straight run and a run along the
+//   heading after it (a corner, or a U), as long as the robot went.
+// The last two are bounds, not draws: every other resample takes the chords and
+// straight bridges, the others the farthest paths, so that the interval spans both
+// (a robot turning on the spot follows the chords, one turning as it goes bends
+// away from them).
 // The interval is the resamples' central 95%, widened where needed to hold the
 // estimate itself.
 #pragma once
