@@ -72,6 +72,8 @@ topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/path_shape evaluation/path_shape_test.cc
                    LIBS topocover_evaluation)
+topocover_add_test(evaluation/intervals evaluation/intervals_test.cc
+                   LIBS topocover_evaluation)
 topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/fidelity apps/fidelity_cli_test.cc LIBS nlohmann_json::nlohmann_json

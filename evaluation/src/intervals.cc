@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <thread>
+#include <tuple>
 
 namespace topocover {
 namespace {
@@ -91,12 +92,13 @@ std::vector<std::optional<Point2d>> BetweenFrames(
 // A bridged gap [begin, end) bent: the robot, going on at the track's median step
 // `step`, went l = (end - begin + 1) step from the position a before the gap to the
 // one b after, more than the chord c between them when it turned. Its path is taken
-// as a run t along its heading out of a, a straight run, and a run t along its
-// heading into b, t such that the whole is l long (a corner where the headings meet
-// halfway, a U where they are opposed), shortened to `w` t; without both headings,
-// two straight runs through a point `w` of the way from the chord's midpoint to the
-// farthest a path of l bent at its middle gets from the chord. The gap's frames are
-// spaced evenly along it.
+// as a run along its heading out of a, a straight run, and a run along its heading
+// into b, the first longer than the last by the chord's reach along the first
+// heading (a corner's first run ends at it, a U's arms end level), the whole l long;
+// the arms shortened to `w` of that. Where the headings are not both known, or
+// cannot make a path that short, two straight runs through a point `w` of the way
+// from the chord's midpoint to the farthest a path of l bent at its middle gets from
+// the chord. The gap's frames are spaced evenly along it.
 void BendBridge(std::vector<std::optional<Point2d>>* path, std::size_t begin,
                 std::size_t end, double step, double w) {
   std::vector<std::optional<Point2d>>& p = *path;
@@ -118,24 +120,25 @@ void BendBridge(std::vector<std::optional<Point2d>>* path, std::size_t begin,
   }
   for (std::size_t k = 3; k >= 1 && !out; --k) out = heading(end, end + k);
   std::vector<Point2d> knots{a};
-  if (in && out) {
-    auto along = [&](double t) {
-      const Point2d from{a.x + t * in->x, a.y + t * in->y},
-          to{b.x - t * out->x, b.y - t * out->y};
-      return std::pair{from, to};
-    };
-    auto length = [&](double t) {
-      const auto [from, to] = along(t);
-      return 2 * t + Distance(from, to);
-    };
-    double lo = 0, hi = 0.5 * l;  // length(0) = c < l <= length(l / 2)
+  // The run along the heading out of a is longer than the one into b by the chord's
+  // reach along that heading (a U's arms end level; a corner's first run reaches it).
+  const double ahead = in ? (b.x - a.x) * in->x + (b.y - a.y) * in->y : 0.0;
+  auto arms = [&](double t_out) {
+    const double t_in = t_out + ahead;
+    const Point2d from{a.x + t_in * in->x, a.y + t_in * in->y},
+        to{b.x - t_out * out->x, b.y - t_out * out->y};
+    return std::tuple{from, to, t_in + t_out + Distance(from, to)};
+  };
+  const double least = std::max(0.0, -ahead);
+  if (in && out && std::get<2>(arms(least)) <= l) {
+    double lo = least, hi = least + l;  // as long as l somewhere between
     for (int it = 0; it < 60; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (length(mid) < l ? lo : hi) = mid;
+      (std::get<2>(arms(mid)) < l ? lo : hi) = mid;
     }
-    const auto [from, to] = along(w * lo);
-    knots.push_back(from);
-    knots.push_back(to);
+    const auto [from, to, length] = arms(lo);
+    knots.push_back({a.x + w * (from.x - a.x), a.y + w * (from.y - a.y)});
+    knots.push_back({b.x + w * (to.x - b.x), b.y + w * (to.y - b.y)});
   } else {
     const Point2d mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
     const double h = 0.5 * std::sqrt(l * l - c * c);
