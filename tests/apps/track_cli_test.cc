@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace {
 
@@ -54,10 +56,24 @@ TEST_F(TrackCli, TheMarkGivesAHeadingInPathCsvAndTheOverlayVideoIsWritten) {
   std::ifstream csv(dir_ / "out" / "path.csv");
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header, "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad");
+  EXPECT_EQ(header, "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad,sigma_px");
   std::getline(csv, row);
-  const double heading = std::stod(row.substr(row.rfind(',') + 1));
-  EXPECT_NEAR(heading, 0.0, 0.15);  // the truth faces +x
+  // The columns by name.
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  const std::vector<std::string> names = split(header), cells = split(row);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    return cells.at(static_cast<std::size_t>(at - names.begin()));
+  };
+  EXPECT_NEAR(std::stod(column("heading_rad")), 0.0, 0.15);  // the truth faces +x
+  const double sigma = std::stod(column("sigma_px"));
+  EXPECT_GT(sigma, 0.0);  // the fit's standard error: small, not zero
+  EXPECT_LT(sigma, 0.2);
 }
 
 TEST_F(TrackCli, BadFlagsAreNamed) {
