@@ -167,6 +167,7 @@ int RunEvaluate(const EvaluateArgs& a) {
   io.min_track_sigma_px = a.min_track_sigma_px;
   io.height_sigma_mm = a.height_sigma_mm;
   io.arc_tolerance_mm = std::max(tol, 0.01);
+  if (std::string why; !io.IsValid(&why)) return Fail(kExitBadInput, why);
   const MetricIntervals intervals = ResampleIntervals(*arena, run, io);
   // Images: each composite, and where they disagree (green both, blue path only,
   // red appearance only).

@@ -2,23 +2,33 @@
 
 namespace topocover {
 
-void BridgeGaps(std::vector<std::optional<Point2d>>* path, std::size_t max_gap) {
-  std::vector<std::optional<Point2d>>& p = *path;
-  for (std::size_t k = 0; k < p.size();) {
-    if (p[k] || k == 0 || !p[k - 1]) {
+std::vector<std::pair<std::size_t, std::size_t>> ShortGaps(const std::vector<bool>& seen,
+                                                           std::size_t max_gap) {
+  std::vector<std::pair<std::size_t, std::size_t>> gaps;
+  for (std::size_t k = 1; k < seen.size();) {
+    if (seen[k] || !seen[k - 1]) {
       ++k;
       continue;
     }
     std::size_t e = k;
-    while (e < p.size() && !p[e]) ++e;
-    if (e < p.size() && e - k <= max_gap) {
-      const Point2d from = *p[k - 1], to = *p[e];
-      for (std::size_t m = k; m < e; ++m) {
-        const double t = static_cast<double>(m - k + 1) / static_cast<double>(e - k + 1);
-        p[m] = Point2d{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
-      }
-    }
+    while (e < seen.size() && !seen[e]) ++e;
+    if (e < seen.size() && e - k <= max_gap) gaps.emplace_back(k, e);
     k = e;
+  }
+  return gaps;
+}
+
+void BridgeGaps(std::vector<std::optional<Point2d>>* path, std::size_t max_gap) {
+  std::vector<std::optional<Point2d>>& p = *path;
+  std::vector<bool> seen(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) seen[k] = p[k].has_value();
+  for (const auto& [begin, end] : ShortGaps(seen, max_gap)) {
+    const Point2d from = *p[begin - 1], to = *p[end];
+    for (std::size_t m = begin; m < end; ++m) {
+      const double t =
+          static_cast<double>(m - begin + 1) / static_cast<double>(end - begin + 1);
+      p[m] = Point2d{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
+    }
   }
 }
 

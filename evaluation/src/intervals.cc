@@ -12,24 +12,6 @@
 namespace topocover {
 namespace {
 
-// The frames that a bridge filled: runs [begin, end) of lost frames with a position
-// on both sides, at most `max_gap` long.
-std::vector<std::pair<std::size_t, std::size_t>> BridgedRuns(
-    const std::vector<ImagePathPoint>& path, std::size_t max_gap) {
-  std::vector<std::pair<std::size_t, std::size_t>> runs;
-  for (std::size_t k = 1; k < path.size();) {
-    if (path[k].px || !path[k - 1].px) {
-      ++k;
-      continue;
-    }
-    std::size_t e = k;
-    while (e < path.size() && !path[e].px) ++e;
-    if (e < path.size() && e - k <= max_gap) runs.emplace_back(k, e);
-    k = e;
-  }
-  return runs;
-}
-
 // The median length of the steps between consecutive positions (0 without any).
 double MedianStep(const std::vector<std::optional<Point2d>>& path) {
   std::vector<double> steps;
@@ -40,15 +22,14 @@ double MedianStep(const std::vector<std::optional<Point2d>>& path) {
   return steps[steps.size() / 2];
 }
 
-// The path between frames resampled: a point between each two consecutive
-// positions, `u` of the way from the chord's midpoint to the farthest the robot can
-// have been from it, were it going as far as on its neighbouring steps: a path that
-// long bent at its middle (h = sqrt(l^2 - c^2) / 2 for a step of l over a chord of
-// c), to the side that the curve through the neighbours bends to. And each run's
-// ends carried on `u_end` of a step, the robot having moved on before the first
-// frame that saw it and after the last.
-std::vector<std::optional<Point2d>> BetweenFrames(
-    const std::vector<std::optional<Point2d>>& p, double u, double u_end) {
+// The farthest path between frames: a point between each two consecutive positions,
+// as far from the chord's midpoint as the robot can have been going as far as on its
+// neighbouring steps: a path that long bent at its middle (h = sqrt(l^2 - c^2) / 2
+// for a step of l over a chord of c), to the side that the curve through the
+// neighbours bends to. And each run's ends carried on by a step, the robot having
+// moved on before the first frame that saw it and after the last.
+std::vector<std::optional<Point2d>> FarthestBetweenFrames(
+    const std::vector<std::optional<Point2d>>& p) {
   std::vector<std::optional<Point2d>> out;
   out.reserve(2 * p.size() + 8);
   auto present = [&](std::size_t k) { return k < p.size() && p[k].has_value(); };
@@ -60,13 +41,13 @@ std::vector<std::optional<Point2d>> BetweenFrames(
     const bool starts = k == 0 || !p[k - 1], ends = !present(k + 1);
     if (starts && present(k + 1)) {
       const Point2d a = *p[k], b = *p[k + 1];
-      out.push_back(Point2d{a.x - u_end * (b.x - a.x), a.y - u_end * (b.y - a.y)});
+      out.push_back(Point2d{2 * a.x - b.x, 2 * a.y - b.y});
     }
     out.push_back(p[k]);
     if (ends) {
       if (k >= 1 && p[k - 1]) {
         const Point2d a = *p[k - 1], b = *p[k];
-        out.push_back(Point2d{b.x + u_end * (b.x - a.x), b.y + u_end * (b.y - a.y)});
+        out.push_back(Point2d{2 * b.x - a.x, 2 * b.y - a.y});
       }
       continue;
     }
@@ -80,8 +61,8 @@ std::vector<std::optional<Point2d>> BetweenFrames(
       const double step = 0.5 * (Distance(z, a) + Distance(b, c)), chord = Distance(a, b);
       const double h = 0.5 * std::sqrt(std::max(0.0, step * step - chord * chord));
       if (bend > 1e-9) {
-        mid = {mid.x + u * h * (curve.x - mid.x) / bend,
-               mid.y + u * h * (curve.y - mid.y) / bend};
+        mid = {mid.x + h * (curve.x - mid.x) / bend,
+               mid.y + h * (curve.y - mid.y) / bend};
       }
     }
     out.push_back(mid);
@@ -94,13 +75,12 @@ std::vector<std::optional<Point2d>> BetweenFrames(
 // one b after, more than the chord c between them when it turned. Its path is taken
 // as a run along its heading out of a, a straight run, and a run along its heading
 // into b, the first longer than the last by the chord's reach along the first
-// heading (a corner's first run ends at it, a U's arms end level), the whole l long;
-// the arms shortened to `w` of that. Where the headings are not both known, or
-// cannot make a path that short, two straight runs through a point `w` of the way
-// from the chord's midpoint to the farthest a path of l bent at its middle gets from
+// heading (a corner's first run ends at it, a U's arms end level), the whole l long.
+// Where the headings are not both known, or cannot make a path that short, two
+// straight runs through the farthest point a path of l bent at its middle gets from
 // the chord. The gap's frames are spaced evenly along it.
 void BendBridge(std::vector<std::optional<Point2d>>* path, std::size_t begin,
-                std::size_t end, double step, double w) {
+                std::size_t end, double step) {
   std::vector<std::optional<Point2d>>& p = *path;
   if (begin == 0 || end >= p.size() || !p[begin - 1] || !p[end]) return;
   const Point2d a = *p[begin - 1], b = *p[end];
@@ -137,8 +117,8 @@ void BendBridge(std::vector<std::optional<Point2d>>* path, std::size_t begin,
       (std::get<2>(arms(mid)) < l ? lo : hi) = mid;
     }
     const auto [from, to, length] = arms(lo);
-    knots.push_back({a.x + w * (from.x - a.x), a.y + w * (from.y - a.y)});
-    knots.push_back({b.x + w * (to.x - b.x), b.y + w * (to.y - b.y)});
+    knots.push_back(from);
+    knots.push_back(to);
   } else {
     const Point2d mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
     const double h = 0.5 * std::sqrt(l * l - c * c);
@@ -146,7 +126,7 @@ void BendBridge(std::vector<std::optional<Point2d>>* path, std::size_t begin,
     Point2d normal{-(b.y - a.y) / c, (b.x - a.x) / c};
     if (in && in->x * (b.y - a.y) - in->y * (b.x - a.x) > 0)
       normal = {-normal.x, -normal.y};
-    knots.push_back({mid.x + w * h * normal.x, mid.y + w * h * normal.y});
+    knots.push_back({mid.x + h * normal.x, mid.y + h * normal.y});
   }
   knots.push_back(b);
   std::vector<double> at{0.0};  // the arc length at each knot
@@ -197,8 +177,10 @@ bool IntervalOptions::IsValid(std::string* error) const {
 
 MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals& run,
                                   const IntervalOptions& o) {
+  std::vector<bool> seen(run.path.size());
+  for (std::size_t i = 0; i < run.path.size(); ++i) seen[i] = run.path[i].px.has_value();
   const std::vector<std::pair<std::size_t, std::size_t>> bridged =
-      BridgedRuns(run.path, run.max_gap_frames);
+      ShortGaps(seen, run.max_gap_frames);
   const double gap_step_mm =
       MedianStep(FloorPath(run.path, run.floor, run.height_mm, run.max_gap_frames));
   std::vector<double> c_of(o.resamples, 0.0);
@@ -247,17 +229,17 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
     // their frames, the others the farthest paths, so that the interval spans both
     // (a robot turning on the spot follows the chords, one turning as it goes
     // bends away from them).
-    const double reach = k % 2 == 1 ? 1.0 : 0.0;
-    if (o.gaps) {
-      // The same bend for both: it is where the robot went, not noise.
-      for (const auto& [begin, end] : bridged) {
-        for (auto* path : {&moved, &still})
-          BendBridge(path, begin, end, gap_step_mm, reach);
+    if (k % 2 == 1) {
+      if (o.gaps) {
+        // The same bend for both: it is where the robot went, not noise.
+        for (const auto& [begin, end] : bridged) {
+          for (auto* path : {&moved, &still}) BendBridge(path, begin, end, gap_step_mm);
+        }
       }
-    }
-    if (o.between_frames) {
-      moved = BetweenFrames(moved, reach, reach);
-      still = BetweenFrames(still, reach, reach);
+      if (o.between_frames) {
+        moved = FarthestBetweenFrames(moved);
+        still = FarthestBetweenFrames(still);
+      }
     }
     // The length from the path without the per-frame noise: independent jitter
     // would only lengthen it.

@@ -40,6 +40,39 @@ cv::Mat View(cv::Mat& buffer, int rows, int cols, int type) {
   return buffer(cv::Rect(0, 0, cols, rows));
 }
 
+// The bilinear interpolation of a one-channel image of T at (x, y), both at least 0
+// and at most a pixel short of the last row and column.
+template <typename T>
+double Bilinear(const cv::Mat& image, double x, double y) {
+  const int xi = static_cast<int>(x), yi = static_cast<int>(y);
+  const double ax = x - xi, ay = y - yi;
+  const T* r0 = image.ptr<T>(yi);
+  const T* r1 = image.ptr<T>(yi + 1);
+  return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
+         ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
+}
+
+// The circle fit's normal equations at (cx, cy, r) over the support: J^T J and J^T
+// res of the distances' residuals d_i - r, and their sum of squares.
+struct Normal {
+  cv::Matx33d a = cv::Matx33d::zeros();
+  cv::Vec3d b{0, 0, 0};
+  double squares = 0;
+};
+template <typename EdgePtrs>
+Normal NormalEquations(const EdgePtrs& support, double cx, double cy, double r) {
+  Normal n;
+  for (const auto* e : support) {
+    const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
+    const cv::Vec3d j(-dx / d, -dy / d, -1.0);
+    const double res = d - r;
+    n.a += j * j.t();
+    n.b += j * res;
+    n.squares += res * res;
+  }
+  return n;
+}
+
 // Edge points of the gradients (Sobel 3 x 3, 16-bit) within `roi`: local maxima of
 // the gradient magnitude along the gradient direction, located to sub-pixel by a
 // parabola through three samples. `threshold` is on the Sobel magnitude. With a
@@ -61,26 +94,15 @@ void Edges(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& gate_x,
   cv::magnitude(fx, fy, mag);
   std::vector<Edge>& edges = scratch->edges;
   edges.clear();
-  // Bilinear, at x, y >= 0 (candidates are at least a pixel inside and step a
-  // pixel at most), where truncation is floor.
+  // The magnitude between pixels, 0 outside (candidates are at least a pixel inside
+  // and step a pixel at most); the levels clamped to the image.
   auto sample = [&](double x, double y) {
-    const int xi = static_cast<int>(x), yi = static_cast<int>(y);
-    if (x < 0 || y < 0 || xi + 1 >= mag.cols || yi + 1 >= mag.rows) return 0.0;
-    const double ax = x - xi, ay = y - yi;
-    const float* r0 = mag.ptr<float>(yi);
-    const float* r1 = mag.ptr<float>(yi + 1);
-    return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
-           ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
+    if (x < 0 || y < 0 || x + 1 >= mag.cols || y + 1 >= mag.rows) return 0.0;
+    return Bilinear<float>(mag, x, y);
   };
   auto level = [&](double x, double y) {
-    x = std::clamp(x, 0.0, levels.cols - 1.001);
-    y = std::clamp(y, 0.0, levels.rows - 1.001);
-    const int xi = static_cast<int>(x), yi = static_cast<int>(y);
-    const double ax = x - xi, ay = y - yi;
-    const short* r0 = levels.ptr<short>(yi);
-    const short* r1 = levels.ptr<short>(yi + 1);
-    return (1 - ay) * ((1 - ax) * r0[xi] + ax * r0[xi + 1]) +
-           ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
+    return Bilinear<short>(levels, std::clamp(x, 0.0, levels.cols - 1.001),
+                           std::clamp(y, 0.0, levels.rows - 1.001));
   };
   const float t = static_cast<float>(std::max(0.0, threshold));
   for (int y = std::max(roi.y, 1); y < std::min(roi.y + roi.height, mag.rows - 1); ++y) {
@@ -283,15 +305,9 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
     }
     if (support.size() < 8) return std::nullopt;
     // Normal equations of the linearised distances d_i - r.
-    cv::Matx33d a = cv::Matx33d::zeros();
-    cv::Vec3d b(0, 0, 0);
-    for (const Edge* e : support) {
-      const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
-      const cv::Vec3d j(-dx / d, -dy / d, -1.0);
-      const double res = d - r;
-      a += j * j.t();
-      b += j * res;
-    }
+    const Normal n = NormalEquations(support, cx, cy, r);
+    const cv::Matx33d& a = n.a;
+    const cv::Vec3d& b = n.b;
     cv::Vec3d step(0, 0, 0);
     if (half || o.hold_radius) {  // the radius held: the centre alone
       const cv::Matx22d a2(a(0, 0), a(0, 1), a(1, 0), a(1, 1));
@@ -335,31 +351,23 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   if (det.confidence < o.min_confidence) return std::nullopt;
   // The centre's standard error: the fit's covariance, s^2 (J^T J)^-1 at the
   // solution with s^2 the residuals' variance, its larger axis.
-  {
-    cv::Matx33d a = cv::Matx33d::zeros();
-    double ss = 0;
-    for (const Edge* e : support) {
-      const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
-      const cv::Vec3d j(-dx / d, -dy / d, -1.0);
-      a += j * j.t();
-      ss += (d - r) * (d - r);
-    }
-    const bool held = half || o.hold_radius;
-    const int params = held ? 2 : 3;
-    const double s2 = ss / std::max(1, static_cast<int>(support.size()) - params);
-    cv::Matx22d cov;
-    if (held) {
-      cov = cv::Matx22d(a(0, 0), a(0, 1), a(1, 0), a(1, 1)).inv(cv::DECOMP_CHOLESKY);
-    } else {
-      const cv::Matx33d inv = a.inv(cv::DECOMP_CHOLESKY);
-      cov = cv::Matx22d(inv(0, 0), inv(0, 1), inv(1, 0), inv(1, 1));
-    }
-    // The larger eigenvalue of the 2 x 2 covariance.
-    const double tr = cov(0, 0) + cov(1, 1),
-                 det2 = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
-    const double big = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det2));
-    det.centre_sigma_px = std::sqrt(std::max(0.0, s2 * big));
+  const Normal n = NormalEquations(support, cx, cy, r);
+  const bool held = half || o.hold_radius;
+  const double s2 =
+      n.squares / std::max(1, static_cast<int>(support.size()) - (held ? 2 : 3));
+  cv::Matx22d cov;
+  if (held) {
+    cov =
+        cv::Matx22d(n.a(0, 0), n.a(0, 1), n.a(1, 0), n.a(1, 1)).inv(cv::DECOMP_CHOLESKY);
+  } else {
+    const cv::Matx33d inv = n.a.inv(cv::DECOMP_CHOLESKY);
+    cov = cv::Matx22d(inv(0, 0), inv(0, 1), inv(1, 0), inv(1, 1));
   }
+  // The larger eigenvalue of the 2 x 2 covariance.
+  const double tr = cov(0, 0) + cov(1, 1),
+               det2 = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
+  const double big = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det2));
+  det.centre_sigma_px = std::sqrt(std::max(0.0, s2 * big));
   return det;
 }
 

@@ -157,6 +157,17 @@ TruthPose TruthAt(const std::vector<TruthPose>& truth, double t) {
 
 namespace {
 
+// The pixels of 72 points round a disc of radius r around (cx, cy) at height z.
+std::vector<Point2d> RingPoints(const FloorCalibration& floor, double cx, double cy,
+                                double r, double z) {
+  std::vector<Point2d> pts;
+  for (int k = 0; k < 72; ++k) {
+    const double a = 2 * std::numbers::pi * k / 72;
+    pts.push_back(FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)}, z));
+  }
+  return pts;
+}
+
 // Draws the robot into `canvas` at `scale` times the image's resolution: a cylinder
 // of its diameter and height, its visible side (the hull of its bottom and top
 // outlines as the camera sees them) in `side_grey`, its top in `robot_grey` with the
@@ -165,10 +176,7 @@ void DrawRobotAt(cv::Mat& canvas, int scale, const FloorCalibration& floor,
                  const TruthPose& p, const RenderOptions& o, cv::Point origin) {
   auto ring = [&](double cx, double cy, double r, double z) {
     std::vector<cv::Point> pts;
-    for (int k = 0; k < 72; ++k) {
-      const double a = 2 * std::numbers::pi * k / 72;
-      const Point2d px =
-          FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)}, z);
+    for (const Point2d& px : RingPoints(floor, cx, cy, r, z)) {
       pts.emplace_back(cvRound((px.x - origin.x) * scale + (scale - 1) / 2.0),
                        cvRound((px.y - origin.y) * scale + (scale - 1) / 2.0));
     }
@@ -205,12 +213,8 @@ double ImageRadiusHint(const FloorCalibration& floor, const TruthPose& p,
 std::vector<cv::Point2f> RingAt(const FloorCalibration& floor, double cx, double cy,
                                 double r, double z) {
   std::vector<cv::Point2f> pts;
-  for (int k = 0; k < 72; ++k) {
-    const double a = 2 * std::numbers::pi * k / 72;
-    const Point2d px =
-        FloorToImage(floor, {cx + r * std::cos(a), cy + r * std::sin(a)}, z);
+  for (const Point2d& px : RingPoints(floor, cx, cy, r, z))
     pts.emplace_back(static_cast<float>(px.x), static_cast<float>(px.y));
-  }
   return pts;
 }
 
@@ -349,13 +353,15 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
     const double t = truth.front().t_s + k / o.fps;
     const TruthPose p = TruthAt(truth, t);
     // The floor this frame: the background, darkened under the robot's shadow.
-    bg_f.copyTo(base_f);
+    const cv::Mat* floor_f = &bg_f;
     base = background;
     if (o.shadow_darkness > 0) {
+      bg_f.copyTo(base_f);
       DrawShadow(&base_f, floor, p, o);
       base_f.convertTo(base, CV_8UC3);
+      floor_f = &base_f;
     }
-    base_f.copyTo(acc);
+    floor_f->copyTo(acc);
     for (int b = 0; b < o.blur_samples; ++b) {
       const double tb = o.blur_samples == 1 ? t
                                             : t - o.exposure_s / 2 +
@@ -374,7 +380,7 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
       cv::Mat small_f;
       small.convertTo(small_f, CV_32FC3);
       // Blend: this sub-frame's patch replaces the floor's share of it.
-      acc(patch) += (small_f - base_f(patch)) * (1.0 / o.blur_samples);
+      acc(patch) += (small_f - (*floor_f)(patch)) * (1.0 / o.blur_samples);
     }
     // The truth in pixels: the top's centre, what a tracker sees.
     const Point2d px = FloorToImage(floor, {p.x_mm, p.y_mm}, o.robot_height_mm);

@@ -215,6 +215,16 @@ double Tracker::RadiusAt(const std::optional<Point2d>& pixel) {
   return cached;
 }
 
+Point2d Tracker::SideDirection(const Point2d& top) const {
+  if (options_.robot_height_mm <= 0 || !floor_) return {0, 0};
+  const std::optional<Point2d> under =
+      ImageToFloor(*floor_, top, options_.robot_height_mm);
+  if (!under) return {0, 0};
+  const Point2d base = FloorToImage(*floor_, *under, 0.0);
+  const Point2d side{base.x - top.x, base.y - top.y};
+  return std::hypot(side.x, side.y) < 0.05 ? Point2d{0, 0} : side;
+}
+
 std::optional<CircleDetection> Tracker::Search(const cv::Mat& frame, LumaRange range,
                                                const CircleHoughOptions& h,
                                                const std::optional<Point2d>& centre,
@@ -292,16 +302,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   h.radius_px = RadiusAt(around);
   h.radius_tolerance_px = std::max(1.0, 0.15 * h.radius_px);
   h.edge_threshold = options_.edge_threshold;
-  if (options_.robot_height_mm > 0 && floor_ && around) {
-    // Where the base lies from the top, in the image: the side shows that way.
-    if (const std::optional<Point2d> under =
-            ImageToFloor(*floor_, *around, options_.robot_height_mm)) {
-      const Point2d base = FloorToImage(*floor_, *under, 0.0);
-      h.side_direction = {base.x - around->x, base.y - around->y};
-      if (std::hypot(h.side_direction.x, h.side_direction.y) < 0.05)
-        h.side_direction = {0, 0};
-    }
-  }
+  if (around) h.side_direction = SideDirection(*around);
   std::optional<CircleDetection> d;
   bool side = std::hypot(h.side_direction.x, h.side_direction.y) > 0;
   if (around) {
@@ -334,17 +335,11 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
     d = Search(frame, range, h, std::nullopt, 0.0);
     if (d && tall) {
       const Point2d at = d->centre_px;
-      d.reset();
-      if (const std::optional<Point2d> under =
-              ImageToFloor(*floor_, at, options_.robot_height_mm)) {
-        const Point2d base = FloorToImage(*floor_, *under, 0.0);
-        h.side_direction = {base.x - at.x, base.y - at.y};
-        side = std::hypot(h.side_direction.x, h.side_direction.y) >= 0.05;
-        if (!side) h.side_direction = {0, 0};
-        h.radius_px = RadiusAt(at);
-        h.min_confidence = options_.min_confidence;
-        d = Search(frame, range, h, at, 2.0);
-      }
+      h.side_direction = SideDirection(at);
+      side = std::hypot(h.side_direction.x, h.side_direction.y) > 0;
+      h.radius_px = RadiusAt(at);
+      h.min_confidence = options_.min_confidence;
+      d = Search(frame, range, h, at, 2.0);
     }
   }
   if (!d) {

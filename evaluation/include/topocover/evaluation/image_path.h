@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace topocover {
@@ -18,9 +19,13 @@ struct ImagePathPoint {
   double sigma_px = 0.0;
 };
 
-// Fills each run of at most `max_gap` lost frames between two positions by a
-// straight line at constant speed (the robot went on moving); longer runs, and
-// losses at either end, stay gaps.
+// The runs [begin, end) of at most `max_gap` frames without a position that have a
+// position on both sides: the gaps a bridge fills.
+std::vector<std::pair<std::size_t, std::size_t>> ShortGaps(const std::vector<bool>& seen,
+                                                           std::size_t max_gap);
+
+// Fills each of the short gaps by a straight line at constant speed (the robot went
+// on moving); longer runs, and losses at either end, stay gaps.
 void BridgeGaps(std::vector<std::optional<Point2d>>* path, std::size_t max_gap);
 
 // The frames' floor positions under the calibration at `height_mm`, gaps of at most

@@ -99,6 +99,10 @@ class Tracker {
 
  private:
   double RadiusAt(const std::optional<Point2d>& pixel);
+  // Where a tall robot's base lies from its top seen at pixel `top`, in the image
+  // (its side shows that way); zero for a flat robot, without a calibration, or
+  // where the parallax is under 0.05 px.
+  Point2d SideDirection(const Point2d& top) const;
   // The detection in a window of half side `half_px` around `centre` (the whole
   // frame without one) that passes the foreground check, in frame pixels; the
   // region searched is left in roi_ and its grey, reference and difference images.
