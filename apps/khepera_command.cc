@@ -1,5 +1,6 @@
 // topocover khepera: a coverage trial with the topological controller on a Khepera
 // behind a serial port (a real one, or `topocover emulate`'s pty).
+#include "topocover/controller/floor_motion.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/khepera/khepera_robot.h"
 #include "topocover/khepera/serial_transport.h"
@@ -198,13 +199,15 @@ int RunKhepera(const KheperaArgs& a) {
   co.range_tolerance = a.range_tolerance_mm;
   co.free_views_to_clear = a.free_views_to_clear;
   co.continue_after_bump = true;
-  co.approach_obstacles = a.approach;
-  co.approach_gap = a.approach_gap_mm;
-  co.approach_round_obstacles = a.approach;
-  co.bypass_obstacles = a.approach && a.bypass;
-  co.follow_side_walls = a.follow_walls;
-  co.wall_gap = a.wall_gap_mm;
   if (!co.IsValid(&why)) return fail(kExitBadInput, why);
+  FloorMotionOptions fo;
+  fo.approach_obstacles = a.approach;
+  fo.approach_gap = a.approach_gap_mm;
+  fo.approach_round_obstacles = a.approach;
+  fo.bypass_obstacles = a.approach && a.bypass;
+  fo.follow_side_walls = a.follow_walls;
+  fo.wall_gap = a.wall_gap_mm;
+  if (!fo.IsValid(&why)) return fail(kExitBadInput, why);
   khepera::KheperaRobotOptions ro;
   ro.forward_speed = a.forward_speed;
   if (!ro.IsValid(&why)) return fail(kExitBadInput, "--forward-speed: " + why);
@@ -260,7 +263,9 @@ int RunKhepera(const KheperaArgs& a) {
                  {"theta_rad", s.odometry.theta}}}});
   });
 
-  TopologicalCoverage controller(co);
+  auto floor_motion = std::make_unique<FloorMotion>(fo);
+  const FloorMotion& motion = *floor_motion;
+  TopologicalCoverage controller(co, std::move(floor_motion));
   std::vector<TraceEntry> trace;
   const double dx = a.strip_step_mm > 0 ? a.strip_step_mm : ro.body_diameter_mm;
   auto record = [&](long long step) {
@@ -343,12 +348,12 @@ int RunKhepera(const KheperaArgs& a) {
       {"dropped_lines", ts.dropped_lines},
       {"malformed_replies", robot.malformed_replies()},
       {"suspicious_encoder_reads", robot.suspicious_counts()},
-      {"contacts", controller.summary().contacts},
-      {"approaches", controller.summary().approaches},
-      {"wall_follows", controller.summary().wall_follows},
-      {"band_passes", controller.summary().band_passes},
-      {"bypasses", controller.summary().bypasses},
-      {"bypasses_abandoned", controller.summary().bypasses_abandoned},
+      {"contacts", controller.summary().contacts + motion.summary().contacts},
+      {"approaches", motion.summary().approaches},
+      {"wall_follows", motion.summary().wall_follows},
+      {"band_passes", motion.summary().band_passes},
+      {"bypasses", motion.summary().bypasses},
+      {"bypasses_abandoned", motion.summary().bypasses_abandoned},
       {"obstacles_cleared",
        controller.belief() ? controller.belief()->cleared_obstacles() : 0},
       {"state", std::string(controller.State())},

@@ -6,7 +6,19 @@ topocover_add_library(topocover_controller SOURCES
   src/landmark_detection.cc
   src/safe_path.cc
   src/free_space_belief.cc
+  src/coverage_log.cc
+  src/cell_lattice.cc
+  src/coverage_map.cc
+  src/travel.cc
   src/topological_coverage.cc
+  src/grid_motion.cc
+  src/floor_motion.cc
+  src/floor_sensing.cc
+  src/floor_lattice.cc
+  src/floor_approach.cc
+  src/floor_bypass.cc
+  src/floor_wall_follow.cc
+  src/floor_band_pass.cc
   src/boustrophedon_oracle.cc
 )
 target_link_libraries(topocover_controller PUBLIC topocover_core)

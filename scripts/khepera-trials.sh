@@ -6,6 +6,7 @@
 #
 #   scripts/khepera-trials.sh                      # the arenas of datasets/arenas, seeds 1-5
 #   SEEDS="1 2" scripts/khepera-trials.sh khepera_l_shape
+#   KEEP=dir scripts/khepera-trials.sh             # keep each trial's files in dir
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$root/build/apps/topocover"
@@ -13,8 +14,13 @@ bin="$root/build/apps/topocover"
 seeds=(${SEEDS:-1 2 3 4 5})
 names=(khepera_box_cylinder khepera_two_rooms khepera_l_shape khepera_pillars khepera_diagonal khepera_post)
 [[ $# -gt 0 ]] && names=("$@")
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+if [[ -n "${KEEP:-}" ]]; then
+  work="$KEEP"
+  mkdir -p "$work"
+else
+  work="$(mktemp -d)"
+  trap 'rm -rf "$work"' EXIT
+fi
 
 trial() {  # name seed
   local arena="$root/datasets/arenas/$1.env" dir="$work/$1.$2"

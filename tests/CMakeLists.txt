@@ -32,6 +32,11 @@ topocover_add_test(controller/topological_coverage controller/topological_covera
                    LIBS topocover_gridworld topocover_controller)
 topocover_add_test(controller/random_environments controller/random_environments_test.cc
                    LIBS topocover_gridworld topocover_controller)
+# The controller's sim traces, byte for byte against the recorded set
+# (scripts/sim-traces.sh; `--record` when a change of behaviour is meant).
+add_test(NAME controller/sim_traces
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/sim-traces.sh $<TARGET_FILE:topocover>)
+set_tests_properties(controller/sim_traces PROPERTIES LABELS regression TIMEOUT 600)
 topocover_add_test(gridworld/environment_parser gridworld/environment_parser_test.cc
                    LIBS topocover_gridworld)
 topocover_add_test(gridworld/environment_writer gridworld/environment_writer_test.cc

@@ -1,0 +1,146 @@
+// How a robot on a continuous floor (a Khepera) carries out the topological
+// controller's moves, where its obstacles do not fall on the map grid: the floor
+// between a strip and what bounds it is swept too. By concern, each in its file:
+//   sensor geometry (floor_sensing.h): what the readings say lies ahead and beside;
+//   lattice (floor_lattice.cc): the cells laid so that a wall beside the start runs
+//     along the first strip;
+//   approach (floor_approach.cc): a strip end closed in on, a face or a post;
+//   bypass (floor_bypass.cc): an obstacle to one side of a strip passed;
+//   wall following (floor_wall_follow.cc): the obstacle beside a strip followed;
+//   band pass (floor_band_pass.cc): the band a strip leaves by a wall driven back.
+// docs/topological-controller.md ("On a continuous floor") says why each is there.
+#pragma once
+
+#include "topocover/controller/strip_motion.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+struct FloorMotionOptions {
+  // At a strip end blocked by something the forward sensors see, creep up to it
+  // (to `approach_gap` of it, at most 0.9 strip steps; the robot counts as in its
+  // map cell meanwhile) before turning, then on along the next strip: the floor
+  // between the cell and the obstacle is swept.
+  bool approach_obstacles = true;
+  double approach_gap = 6.0;  // length units
+  // With approach_obstacles: an obstacle ahead that is not a face both forward
+  // sensors see alike (a post, a pillar) is approached too, to
+  // `round_approach_gap` of the nearest point any front-half sensor's field may
+  // hold, if that is more than 0.1 strip steps, and the robot comes straight back
+  // to its cell's centre (unless the next move runs along the obstacle).
+  bool approach_round_obstacles = true;
+  double round_approach_gap = 3.0;  // length units
+  // With approach_obstacles: a strip blocked by an obstacle that lies to one side
+  // of its line (a post, a pillar, the corner of a box: the forward and 45 degree
+  // sensors on one side see it, those on the other side see nothing or see it
+  // much farther, nothing is beside the robot on its side, and the side sensors
+  // leave room for the step across) is passed on the other side rather than ended
+  // there: the robot steps `bypass_shift` strip steps sideways, goes on along the
+  // strip cell by cell while its forward sensors see nothing, keeping at least
+  // `wall_gap` from the obstacle, and steps back onto the line at the first cell
+  // where the sensors on the obstacle's side see nothing beside and nothing lies in
+  // the way across, at most `bypass_cells` cells on; the cells passed count as
+  // covered by the strip. Only within one cell of the decomposition (the column
+  // the sweep came from not uncovered beside where the pass ends). No way on or
+  // back: it comes back the way it went and the strip ends there as before.
+  bool bypass_obstacles = false;
+  double bypass_shift = 0.5;  // strip steps, in (0, 0.5]
+  int bypass_cells = 3;
+  // Along a strip with an obstacle in the map cells beside it, follow it with the
+  // side sensors (Robot::FollowWall): the robot moves sideways to `wall_gap` of
+  // it, but stays within 0.45 strip steps of its cells' centre line, so it stays in
+  // its map cells; readings taken off a cell's centre are referred to it. The
+  // lattice is laid so that a wall beside the start runs `wall_gap` from the first
+  // strip.
+  bool follow_side_walls = true;
+  double wall_gap = 8.0;  // length units
+  // With follow_side_walls: a strip with an obstacle beside it along at least 60%
+  // of it (the one that ends the sweep against it, or the first of a cell that
+  // starts beside one), or along 45% of it from the end the robot stands at, leaves
+  // a band of up to a strip step between its disc and the obstacle. When the side
+  // sensor says the band is wider than 0.1 strip steps, the robot drives that
+  // stretch back along the obstacle, up to 0.9 strip steps off its centre line (its
+  // map cell held meanwhile, readings not folded in), then returns to the line.
+  bool band_passes = true;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct FloorMotionSummary {
+  int approaches = 0;          // strip ends crept up to
+  int wall_follows = 0;        // strip moves that followed an obstacle beside them
+  int band_passes = 0;         // strips driven back along the obstacle beside them
+  int bypasses = 0;            // obstacles a strip went past on one side
+  int bypasses_abandoned = 0;  // ... of which it came back from
+  int contacts = 0;            // band passes and bypasses cut short by a bump
+};
+
+class FloorMotion final : public StripMotion {
+ public:
+  explicit FloorMotion(const FloorMotionOptions& options = {});
+
+  std::string_view Name() const override { return "floor"; }
+  bool IsValid(std::string* error) const override { return options_.IsValid(error); }
+  const FloorMotionOptions& options() const { return options_; }
+  const FloorMotionSummary& summary() const { return summary_; }
+
+  void LayLattice(Robot& robot, MotionContext& c) override;
+  void QueueStart(MotionContext& c) override;
+  void QueueStripStart(MotionContext& c, int up, int down, bool after_travel) override;
+  void QueueStripMove(MotionContext& c, CellIndex next, int heading) override;
+  bool QueueStripEnd(MotionContext& c, CellIndex next) override;
+  bool QueueStripDone(MotionContext& c) override;
+  bool QueueLeaveStrip(MotionContext& c) override;
+  Executed Execute(Robot& robot, const Move& move, MotionContext& c) override;
+
+ private:
+  // Lattice: lays it by a wall beside the start; whether it moved it.
+  bool AnchorLattice(Robot& robot, MotionContext& c);
+
+  // Approach.
+  void CloseIn(Robot& robot, MotionContext& c);
+  void RoundApproach(Robot& robot, MotionContext& c);
+  void BackToCellCentre(Robot& robot, MotionContext& c);
+  // Which way the queue's next move goes after its turns: +1 to the left of the
+  // heading now, -1 to the right, 0 ahead, behind or not a move.
+  static int NextMoveSide(const MotionContext& c);
+
+  // Bypass: the side (+1 left of the heading, -1 right) an obstacle blocking the
+  // strip ahead at `next` may be passed on; 0: none.
+  int BypassSide(const MotionContext& c, CellIndex next) const;
+  // Passes the obstacle ahead on `side`; the strip goes on from where it ends
+  // (from where it began when it came straight back).
+  void Bypass(Robot& robot, MotionContext& c, int side);
+
+  // Wall following: +1 / -1 when the map cell left / right of `next` (a strip move
+  // along `heading`) is an obstacle (the sweep's side first), else 0.
+  int WallSide(const MotionContext& c, CellIndex next, int heading) const;
+  MotionOutcome FollowWall(Robot& robot, MotionContext& c, int side);
+
+  // Band pass: queues the band pass of the strip just finished when it is due.
+  bool QueueBandPass(MotionContext& c);
+  void BandMove(Robot& robot, MotionContext& c, int side);
+  void ShiftAcross(Robot& robot, MotionContext& c, int side, double distance);
+  void BackToLine(Robot& robot, MotionContext& c, int side);
+
+  // Shared moves. Before a move along the strips: a sideways move back towards the
+  // cells' centre line when the robot stands more than 0.1 strip steps beyond
+  // what the move allows (`allowed_left`: + that far left of the line, - right);
+  // whether it moved.
+  bool SidestepTowardLine(Robot& robot, MotionContext& c, double allowed_left);
+  // Turn towards `toward` (+1 left, -1 right), forward by `distance`, turn back.
+  // With `keep_gap`, no nearer than that to what the forward sensors then see.
+  void MoveSideways(Robot& robot, MotionContext& c, int toward, double distance,
+                    std::optional<double> keep_gap = std::nullopt);
+  // Turns round, drives `distance` back, turns round again.
+  static void BackOut(Robot& robot, MotionContext& c, double distance);
+
+  FloorMotionOptions options_;
+  FloorMotionSummary summary_;
+  bool anchored_ = false;  // the lattice was laid by a wall beside the start
+};
+
+}  // namespace topocover

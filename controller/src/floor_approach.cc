@@ -1,0 +1,170 @@
+// FloorMotion, approach: a strip end closed in on. A face across the strip (both
+// forward sensors see it alike) is crept up to and the robot turns there; a post or
+// a corner is approached as near as the front half's sensors allow, and the robot
+// comes back to its cell's centre unless its next move runs along it.
+#include "topocover/controller/floor_motion.h"
+
+#include "floor_sensing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace topocover {
+namespace {
+
+int AlongDir(int sign) { return sign > 0 ? 0 : 2; }
+
+}  // namespace
+
+void FloorMotion::QueueStripStart(MotionContext& c, int up, int down, bool after_travel) {
+  // A strip begun at its cell's centre after a travel (not by a next-strip move
+  // along the obstacle) beside an obstacle it will not drive towards: the floor
+  // between them is swept first.
+  if (!options_.approach_obstacles || !after_travel || c.lattice.fixed_row ||
+      c.lattice.fixed_column)
+    return;
+  for (int end : {-1, 1}) {
+    if ((end == 1 ? up : down) > 0 ||
+        c.belief->State({c.pose.cell.i + end, c.pose.cell.j}) != CellState::kObstacle)
+      continue;
+    c.QueueFace(AlongDir(end), ControllerBehaviour::kForward);
+    c.queue.push_back({MoveKind::kCloseIn, ControllerBehaviour::kForward});
+    break;
+  }
+}
+
+bool FloorMotion::QueueStripEnd(MotionContext& c, CellIndex next) {
+  if (options_.bypass_obstacles && c.planned == c.pose &&
+      c.pose.dir == AlongDir(c.strip.dir) && c.strip.bypass_tried_at != c.pose.cell.i) {
+    // The readings are the robot's, facing along the strip: pass the obstacle on
+    // the side it leaves free (the strip goes on), or come back and end it here.
+    if (const int side = BypassSide(c, next); side != 0) {
+      c.queue.push_back({MoveKind::kBypass, ControllerBehaviour::kWallFollow, side});
+      return true;
+    }
+  }
+  if (options_.approach_obstacles && c.planned.cell == c.pose.cell &&
+      c.belief->State(next) != CellState::kFree && c.belief->Visits(next) == 0) {
+    c.QueueFace(AlongDir(c.strip.dir), ControllerBehaviour::kForward);
+    c.queue.push_back({MoveKind::kCloseIn, ControllerBehaviour::kForward});
+  }
+  return false;
+}
+
+bool FloorMotion::QueueLeaveStrip(MotionContext& c) {
+  // Nothing to drive along this column, and the robot stands off its cell's centre
+  // where it closed in on a wall: out to the centre first, or the next strip move
+  // would leave the cell's middle unswept.
+  if (!c.lattice.fixed_row) return false;
+  c.QueueFace((c.lattice.fixed_row_heading + 2) % 4, ControllerBehaviour::kForward);
+  c.queue.push_back({MoveKind::kBackToCellCentre, ControllerBehaviour::kForward});
+  return true;
+}
+
+void FloorMotion::CloseIn(Robot& robot, MotionContext& c) {
+  // The obstacle straight ahead, as the forward sensors saw it: only a face that
+  // every forward sensor sees at about one distance (a wall across the strip), not
+  // a corner or a post that one of them catches.
+  const double dx = c.lattice.step();
+  std::optional<double> ahead, farthest;
+  bool all_see = true;
+  for (std::size_t k = 0; k < c.sensors.size() && k < c.readings.size(); ++k) {
+    if (std::abs(c.sensors[k].bearing_rad) >= 0.2) continue;
+    if (!c.readings[k].distance) {
+      all_see = false;
+      continue;
+    }
+    const double r = *c.readings[k].distance;
+    ahead = ahead ? std::min(*ahead, r) : r;
+    farthest = farthest ? std::max(*farthest, r) : r;
+  }
+  const bool face = all_see && ahead && *farthest - *ahead <= 0.15 * dx;
+  ++c.commands;
+  if (face) {
+    // Up to 0.9 strip steps: past the cell's half the robot still counts as
+    // standing in it (the fixed row) until it moves along the strips again.
+    const double go =
+        std::min(floor::RoomBefore(c.body, *ahead, options_.approach_gap), 0.9 * dx);
+    if (go > 0.02 * dx) {
+      ++summary_.approaches;
+      c.lattice.fixed_row = c.pose.cell.i;
+      c.lattice.fixed_row_heading = c.pose.dir;
+      robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
+      c.off_centre = true;
+    }
+  } else if (options_.approach_round_obstacles) {
+    RoundApproach(robot, c);
+  }
+}
+
+void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
+  // How far the body can go straight on before it touches what the sensors of the
+  // front half see (RoomAhead). A forward sensor must see the obstacle.
+  const double dx = c.lattice.step();
+  const double body_r = 0.5 * c.body;
+  bool ahead_seen = false;
+  const std::optional<double> room =
+      floor::RoomAhead(c.sensors, c.readings, c.body, &ahead_seen);
+  if (!ahead_seen || !room) return;
+  const double go = std::min(*room - options_.round_approach_gap, 0.45 * dx);
+  if (!(go > 0.1 * dx)) return;
+  ++summary_.approaches;
+  const MotionOutcome in = robot.Forward(go);
+  // Staying there, as at a wall, when the next move runs sideways (the next strip)
+  // and nothing the sensors see now lies in its way: a face ahead does not, a round
+  // obstacle bulging towards that side does.
+  if (const int side = NextMoveSide(c); side != 0 && in.achieved > 0) {
+    std::vector<RangeReading> now;
+    robot.Sense(&now);
+    bool clear = true;
+    for (std::size_t k = 0; k < c.sensors.size() && k < now.size(); ++k) {
+      const double b = c.sensors[k].bearing_rad;
+      if (side * b <= 0.0 || !now[k].distance) continue;
+      const double x = *now[k].distance * std::cos(b),
+                   y = side * *now[k].distance * std::sin(b);
+      if (x < body_r + 1.0 && y > 0.0 && y < dx + body_r) clear = false;
+    }
+    if (clear) {
+      c.lattice.fixed_row = c.pose.cell.i;
+      c.lattice.fixed_row_heading = c.pose.dir;
+      c.off_centre = true;
+      return;
+    }
+  }
+  // Else straight back out to the cell's centre.
+  BackOut(robot, c, in.achieved);
+  c.pose = c.lattice.PoseOf(robot.Odometry());
+  c.host->Sense(robot);
+}
+
+void FloorMotion::BackToCellCentre(Robot& robot, MotionContext& c) {
+  // Along the heading to the centre of the cell the robot counts as in.
+  const double dx = c.lattice.step();
+  const double d = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, 1).along - dx;
+  if (d > 0.05 * dx) {
+    ++c.commands;
+    robot.Forward(d);
+  }
+  c.lattice.fixed_row.reset();
+  c.pose = c.lattice.PoseOf(robot.Odometry());
+  c.off_centre = false;
+  c.host->Sense(robot);
+}
+
+int FloorMotion::NextMoveSide(const MotionContext& c) {
+  int turns = 0;
+  for (const Move& m : c.queue) {
+    if (m.kind == MoveKind::kTurnLeft) {
+      ++turns;
+    } else if (m.kind == MoveKind::kTurnRight) {
+      --turns;
+    } else {
+      if (m.kind != MoveKind::kForward && m.kind != MoveKind::kFollowWall) return 0;
+      const int q = ((turns % 4) + 4) % 4;
+      return q == 1 ? 1 : q == 3 ? -1 : 0;
+    }
+  }
+  return 0;
+}
+
+}  // namespace topocover

@@ -1,0 +1,49 @@
+// Sensor geometry on a continuous floor: what a robot's range readings say lies
+// ahead of it and beside it. Each reading is a point somewhere in its sensor's
+// field; where it matters, the worst case over the field is taken.
+#pragma once
+
+#include "topocover/controller/robot.h"
+
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+namespace topocover::floor {
+
+// A sensor that looks along the heading (the Khepera's two forward ones).
+bool LooksAhead(const RangeSensorSpec& s);
+
+// The nearest of `readings` whose sensor `in_field` accepts; nullopt when none saw
+// anything.
+template <typename InField>
+std::optional<double> NearestSeen(const std::vector<RangeSensorSpec>& sensors,
+                                  const std::vector<RangeReading>& readings,
+                                  InField in_field) {
+  std::optional<double> nearest;
+  for (std::size_t k = 0; k < sensors.size() && k < readings.size(); ++k) {
+    if (!readings[k].distance || !in_field(sensors[k])) continue;
+    nearest = nearest ? std::min(*nearest, *readings[k].distance) : *readings[k].distance;
+  }
+  return nearest;
+}
+
+// The nearest reading of the sensors facing `side` (+1 left, -1 right of the
+// heading, within 0.2 rad of square to it).
+std::optional<double> NearestBeside(const std::vector<RangeSensorSpec>& sensors,
+                                    const std::vector<RangeReading>& readings, int side);
+
+// How far a body of diameter `body` can go straight on before it may touch what the
+// front half's sensors see (a point beside the swept band does not count); nullopt
+// when nothing lies in the way. `ahead_seen`: set when a forward sensor saw something.
+std::optional<double> RoomAhead(const std::vector<RangeSensorSpec>& sensors,
+                                const std::vector<RangeReading>& readings, double body,
+                                bool* ahead_seen);
+
+// How far the body may go towards something read `reading` from its centre and stop
+// `gap` short of it (negative: it is nearer than that already).
+inline double RoomBefore(double body, double reading, double gap) {
+  return reading - 0.5 * body - gap;
+}
+
+}  // namespace topocover::floor
