@@ -30,6 +30,8 @@ topocover_add_test(controller/landmark_detection controller/landmark_detection_t
 topocover_add_test(controller/safe_path controller/safe_path_test.cc LIBS topocover_controller)
 topocover_add_test(controller/topological_coverage controller/topological_coverage_test.cc
                    LIBS topocover_gridworld topocover_controller)
+topocover_add_test(controller/floor_motion controller/floor_motion_test.cc
+                   LIBS topocover_controller)
 topocover_add_test(controller/random_environments controller/random_environments_test.cc
                    LIBS topocover_gridworld topocover_controller)
 # The controller's sim traces, byte for byte against the recorded set

@@ -13,7 +13,8 @@ namespace topocover {
 bool FloorMotion::QueueStripDone(MotionContext& c) { return QueueBandPass(c); }
 
 bool FloorMotion::QueueBandPass(MotionContext& c) {
-  if (!options_.follow_side_walls || !options_.band_passes || c.strip.dir == 0)
+  if (!options_.follow_side_walls || !options_.band_passes || c.strip.dir == 0 ||
+      c.strip.band_passed)
     return false;
   const double dx = c.lattice.step();
   const int sweep = c.host->SweepSide();
