@@ -4,7 +4,7 @@
 
 #include "topocover/core/error.h"
 #include "topocover/evaluation/arena_floor.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 
 #include <CLI/CLI.hpp>
 

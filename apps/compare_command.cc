@@ -4,9 +4,9 @@
 #include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/controller/random_bounce.h"
 #include "topocover/controller/topological_coverage.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/occupancy_image.h"
-#include "topocover/gridworld/random_environment.h"
+#include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/simulation.h"
 
 #include "cli.h"

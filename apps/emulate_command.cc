@@ -1,6 +1,6 @@
 // topocover emulate: a Khepera behind a pseudo-terminal, in an arena.
-#include "topocover/gridworld/arena.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/arena.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/khepera/emulator.h"
 
 #include "cli.h"

@@ -2,8 +2,8 @@
 // video, and synthetic videos with ground truth to test it on.
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
-#include "topocover/gridworld/arena.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/arena.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
 

@@ -1,8 +1,8 @@
 // topocover view: the run viewer in a browser; topocover edit: the environment
 // editor; topocover env: check an environment file as the simulator reads it.
 #include "topocover/controller/topological_coverage.h"
-#include "topocover/gridworld/environment_format.h"
-#include "topocover/gridworld/random_environment.h"
+#include "topocover/environment/environment_format.h"
+#include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/simulation.h"
 
 #include "cli.h"

@@ -7,10 +7,10 @@
 // 1000 cells across (0.0432 m per cell).
 #include "topocover/controller/random_bounce.h"
 #include "topocover/controller/topological_coverage.h"
-#include "topocover/gridworld/default_environment.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/default_environment.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/occupancy_image.h"
-#include "topocover/gridworld/random_environment.h"
+#include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/simulation.h"
 
 #include <benchmark/benchmark.h>

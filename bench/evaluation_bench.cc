@@ -7,7 +7,7 @@
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/video_reader.h"
 

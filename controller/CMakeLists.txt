@@ -1,5 +1,12 @@
-# The controller sees the world only through topocover/controller/robot.h. It links
-# core and nothing of the robots: a backend header cannot be included from here.
+# The robot and planner interfaces (interface/): what a robot backend implements
+# and a runner drives. Backends link this target, not the controller.
+add_library(topocover_robot_interface INTERFACE)
+target_include_directories(topocover_robot_interface
+                           INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/interface)
+target_link_libraries(topocover_robot_interface INTERFACE topocover_core)
+
+# The controller sees the world only through those interfaces. It links core and
+# nothing of the robots: a backend header cannot be included from here.
 topocover_add_library(topocover_controller SOURCES
   src/random_bounce.cc
   src/topological_map.cc
@@ -21,5 +28,5 @@ topocover_add_library(topocover_controller SOURCES
   src/floor_band_pass.cc
   src/boustrophedon_oracle.cc
 )
-target_link_libraries(topocover_controller PUBLIC topocover_core)
+target_link_libraries(topocover_controller PUBLIC topocover_core topocover_robot_interface)
 target_link_libraries(topocover_controller PRIVATE Boost::headers)

@@ -14,5 +14,5 @@ topocover_add_library(topocover_evaluation SOURCES
   src/intervals.cc
 )
 target_link_libraries(topocover_evaluation
-  PUBLIC topocover_core topocover_calibration topocover_gridworld ${OpenCV_LIBS}
+  PUBLIC topocover_core topocover_calibration topocover_environment ${OpenCV_LIBS}
   PRIVATE PkgConfig::GEOS fmt::fmt)

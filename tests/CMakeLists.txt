@@ -39,10 +39,10 @@ topocover_add_test(controller/random_environments controller/random_environments
 add_test(NAME controller/sim_traces
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/sim-traces.sh $<TARGET_FILE:topocover>)
 set_tests_properties(controller/sim_traces PROPERTIES LABELS regression TIMEOUT 600)
-topocover_add_test(gridworld/environment_parser gridworld/environment_parser_test.cc
-                   LIBS topocover_gridworld)
-topocover_add_test(gridworld/environment_writer gridworld/environment_writer_test.cc
-                   LIBS topocover_gridworld)
+topocover_add_test(environment/parser environment/environment_parser_test.cc
+                   LIBS topocover_environment)
+topocover_add_test(environment/writer environment/environment_writer_test.cc
+                   LIBS topocover_environment)
 topocover_add_test(gridworld/rasterize gridworld/rasterize_test.cc LIBS topocover_gridworld)
 topocover_add_test(gridworld/occupancy_image gridworld/occupancy_image_test.cc
                    LIBS topocover_gridworld ${OpenCV_LIBS})

@@ -1,6 +1,4 @@
 topocover_add_library(topocover_gridworld SOURCES
-  src/environment_parser.cc
-  src/environment_writer.cc
   src/occupancy_image.cc
   src/rasterize.cc
   src/grid_world.cc
@@ -11,11 +9,8 @@ topocover_add_library(topocover_gridworld SOURCES
   src/world_image.cc
   src/map_image.cc
   src/png_file.cc
-  src/default_environment.cc
-  src/random_environment.cc
-  src/arena.cc
 )
 target_link_libraries(topocover_gridworld
-  PUBLIC topocover_core topocover_controller
+  PUBLIC topocover_core topocover_environment topocover_robot_interface
   PRIVATE ${OpenCV_LIBS} yaml-cpp)
 target_include_directories(topocover_gridworld SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -6,7 +6,7 @@ topocover_add_library(topocover_khepera SOURCES
   src/serial_transport.cc
   src/khepera_robot.cc
 )
-target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_controller)
+target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_robot_interface)
 find_package(Threads REQUIRED)
 target_link_libraries(topocover_khepera PUBLIC Threads::Threads)
 target_link_libraries(topocover_khepera PRIVATE Boost::headers)

@@ -1,7 +1,7 @@
 #include "topocover/controller/random_bounce.h"
 
-#include "topocover/gridworld/default_environment.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/default_environment.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/simulation.h"
 
 #include <gtest/gtest.h>

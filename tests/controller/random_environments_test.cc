@@ -1,7 +1,7 @@
 // The topological controller over 200 seeded random worlds of lines and circles.
 // Regression guards at the levels measured in docs/results.md.
 #include "topocover/controller/topological_coverage.h"
-#include "topocover/gridworld/random_environment.h"
+#include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/simulation.h"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 #include "topocover/controller/topological_coverage.h"
 
 #include "topocover/controller/boustrophedon_oracle.h"
-#include "topocover/gridworld/default_environment.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/default_environment.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/simulation.h"
 

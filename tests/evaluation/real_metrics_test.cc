@@ -2,7 +2,7 @@
 #include "topocover/evaluation/real_metrics.h"
 
 #include "topocover/evaluation/swept_region.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Every environment shipped in datasets/environments parses, rasterises, has a
 // start, and survives a write/parse round trip.
-#include "topocover/gridworld/default_environment.h"
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/default_environment.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/grid_world.h"
 
 #include <gtest/gtest.h>

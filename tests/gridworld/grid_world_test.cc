@@ -1,6 +1,6 @@
 #include "topocover/gridworld/grid_world.h"
 
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "topocover/gridworld/sim_robot.h"
 
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 
 #include <gtest/gtest.h>
 

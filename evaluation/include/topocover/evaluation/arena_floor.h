@@ -5,7 +5,7 @@
 
 #include "topocover/core/error.h"
 #include "topocover/evaluation/floor_region.h"
-#include "topocover/gridworld/arena.h"
+#include "topocover/environment/arena.h"
 
 #include <string>
 

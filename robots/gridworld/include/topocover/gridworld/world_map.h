@@ -4,7 +4,7 @@
 #include "topocover/core/error.h"
 #include "topocover/core/grid.h"
 #include "topocover/core/heading.h"
-#include "topocover/gridworld/environment.h"
+#include "topocover/environment/environment.h"
 
 #include <cstdint>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "topocover/gridworld/environment_format.h"
+#include "topocover/environment/environment_format.h"
 
 #include <array>
 #include <charconv>

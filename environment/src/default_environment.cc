@@ -1,4 +1,4 @@
-#include "topocover/gridworld/default_environment.h"
+#include "topocover/environment/default_environment.h"
 
 namespace topocover {
 

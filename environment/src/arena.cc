@@ -1,4 +1,4 @@
-#include "topocover/gridworld/arena.h"
+#include "topocover/environment/arena.h"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 // every machine (the generator's own arithmetic, not std distributions).
 #pragma once
 
-#include "topocover/gridworld/environment.h"
+#include "topocover/environment/environment.h"
 
 #include <cstdint>
 

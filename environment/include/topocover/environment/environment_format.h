@@ -3,7 +3,7 @@
 #pragma once
 
 #include "topocover/core/error.h"
-#include "topocover/gridworld/environment.h"
+#include "topocover/environment/environment.h"
 
 #include <string>
 #include <string_view>

@@ -11,7 +11,7 @@
 
 #include "topocover/core/error.h"
 #include "topocover/core/geometry.h"
-#include "topocover/gridworld/environment.h"
+#include "topocover/environment/environment.h"
 
 #include <array>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "topocover/gridworld/random_environment.h"
+#include "topocover/environment/random_environment.h"
 
 #include <cmath>
 #include <numbers>
