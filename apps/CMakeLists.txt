@@ -9,11 +9,17 @@ add_custom_command(
   DEPENDS ${TOPOCOVER_WEB_PAGES} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the browser pages")
 
+# The browser views' local HTTP server (Boost.Beast), a library of its own so that
+# tests can drive it.
+add_library(topocover_local_server local_server.cc)
+target_include_directories(topocover_local_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(topocover_local_server PUBLIC topocover_core PRIVATE Boost::headers fmt::fmt)
+topocover_set_warnings(topocover_local_server)
+
 add_executable(topocover
   main.cc
   view_command.cc
   report_html.cc
-  http_serve.cc
   ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
   sim_command.cc
   run_json.cc
@@ -27,6 +33,6 @@ add_executable(topocover
   metrics_command.cc
   evaluate_command.cc
 )
-target_link_libraries(topocover PRIVATE topocover_evaluation topocover_khepera topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
+target_link_libraries(topocover PRIVATE topocover_local_server topocover_evaluation topocover_khepera topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
                                         CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 topocover_set_warnings(topocover)

@@ -6,7 +6,7 @@
 #include "topocover/gridworld/simulation.h"
 
 #include "cli.h"
-#include "http_serve.h"
+#include "local_server.h"
 #include "report_html.h"
 #include "run_json.h"
 #include <fmt/core.h>
@@ -78,7 +78,7 @@ int RunView(const PageArgs& a) {
                             return {200, "text/html; charset=utf-8", html};
                           return NotFound();
                         });
-  return s ? kExitOk : Fail("view", kExitBadInput, s.error().ToString());
+  return s ? kExitOk : Fail("view", kExitBadInput, "--serve: " + s.error().ToString());
 }
 
 // Runs the topological controller on an environment text: the run.json document,
@@ -132,7 +132,7 @@ int RunEdit(const PageArgs& a) {
         }
         return NotFound();
       });
-  return s ? kExitOk : Fail("edit", kExitBadInput, s.error().ToString());
+  return s ? kExitOk : Fail("edit", kExitBadInput, "--serve: " + s.error().ToString());
 }
 
 struct EnvArgs {

@@ -53,6 +53,8 @@ topocover_add_test(gridworld/sim_robot gridworld/sim_robot_test.cc LIBS topocove
 topocover_add_test(gridworld/coverage_stats gridworld/coverage_stats_test.cc
                    LIBS topocover_gridworld)
 topocover_add_test(gridworld/datasets gridworld/datasets_test.cc LIBS topocover_gridworld)
+topocover_add_test(apps/local_server apps/local_server_test.cc
+                   LIBS topocover_local_server Boost::headers)
 topocover_add_test(apps/sim_cli apps/sim_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 
 topocover_add_test(calibration/intrinsics calibration/intrinsics_test.cc
