@@ -2,11 +2,11 @@
 // folder, on seeded random environments and on floor plans; writes the tables and
 // the path-length-versus-complexity plot of docs/results.md.
 #include "topocover/controller/boustrophedon_oracle.h"
-#include "topocover/controller/random_bounce.h"
+#include "topocover/controller/planner_factory.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/environment/environment_format.h"
-#include "topocover/gridworld/occupancy_image.h"
 #include "topocover/environment/random_environment.h"
+#include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/simulation.h"
 
 #include "cli.h"
@@ -59,18 +59,13 @@ Row RunOne(const Case& c, const GridWorld& world, const std::string& planner_nam
   SimRobotOptions ro;
   ro.sensor_range_cells = sensor_range;
   SimRobot robot(world, ro);
-  std::unique_ptr<CoveragePlanner> planner;
-  const TopologicalCoverage* topo = nullptr;
-  if (planner_name == "topological") {
-    auto p = std::make_unique<TopologicalCoverage>();
-    topo = p.get();
-    planner = std::move(p);
-  } else if (planner_name == "boustrophedon-oracle") {
-    planner = std::make_unique<BoustrophedonOracle>(world.obstacles(), world.start().cell,
-                                                    world.start().heading);
-  } else {
-    planner = std::make_unique<RandomBounce>(RandomBounceOptions{1});
-  }
+  PlannerChoice choice;
+  choice.name = planner_name;
+  choice.known_obstacles = &world.obstacles();
+  choice.start = world.start().cell;
+  choice.start_heading = world.start().heading;
+  std::unique_ptr<CoveragePlanner> planner = MakePlanner(choice).value();
+  const auto* topo = dynamic_cast<const TopologicalCoverage*>(planner.get());
   SimulationOptions so;
   so.max_steps = max_steps;
   so.record_trace = false;

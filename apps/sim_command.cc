@@ -1,6 +1,5 @@
 // topocover sim: run a coverage planner on the grid simulator.
-#include "topocover/controller/boustrophedon_oracle.h"
-#include "topocover/controller/random_bounce.h"
+#include "topocover/controller/planner_factory.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/environment/default_environment.h"
 #include "topocover/environment/environment_format.h"
@@ -60,25 +59,6 @@ Result<WorldMap> LoadWorld(const SimArgs& a, std::string* source) {
   RasterOptions r;
   r.cell_size_mm = a.cell_size_m * 1000.0;
   return Rasterize(*env, r);
-}
-
-Result<std::unique_ptr<CoveragePlanner>> MakePlanner(const SimArgs& a,
-                                                     const GridWorld& world) {
-  if (a.planner == "topological") {
-    return std::unique_ptr<CoveragePlanner>(std::make_unique<TopologicalCoverage>());
-  }
-  if (a.planner == "boustrophedon-oracle") {
-    return std::unique_ptr<CoveragePlanner>(std::make_unique<BoustrophedonOracle>(
-        world.obstacles(), world.start().cell, world.start().heading));
-  }
-  if (a.planner == "random-bounce") {
-    RandomBounceOptions o;
-    o.seed = a.seed;
-    return std::unique_ptr<CoveragePlanner>(std::make_unique<RandomBounce>(o));
-  }
-  return Error{"unknown planner '" + a.planner +
-                   "' (expected topological, boustrophedon-oracle or random-bounce)",
-               "--planner"};
 }
 
 std::string Ratio(const std::optional<double>& v) {
@@ -172,8 +152,14 @@ int RunSim(const SimArgs& a) {
   sim_options.max_steps = a.max_steps;
   sim_options.record_trace = !a.out_dir.empty();
   if (!sim_options.IsValid(&why)) return Fail(kExitBadInput, why);
-  Result<std::unique_ptr<CoveragePlanner>> planner = MakePlanner(a, *world);
-  if (!planner) return Fail(kExitBadInput, planner.error().ToString());
+  PlannerChoice choice;
+  choice.name = a.planner;
+  choice.seed = a.seed;
+  choice.known_obstacles = &world->obstacles();
+  choice.start = world->start().cell;
+  choice.start_heading = world->start().heading;
+  Result<std::unique_ptr<CoveragePlanner>> planner = MakePlanner(choice);
+  if (!planner) return Fail(kExitBadInput, "--planner: " + planner.error().message);
 
   SimRobot robot(*world, robot_options);
   const auto t0 = std::chrono::steady_clock::now();

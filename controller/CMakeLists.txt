@@ -27,6 +27,7 @@ topocover_add_library(topocover_controller SOURCES
   src/floor_wall_follow.cc
   src/floor_band_pass.cc
   src/boustrophedon_oracle.cc
+  src/planner_factory.cc
 )
 target_link_libraries(topocover_controller PUBLIC topocover_core topocover_robot_interface)
 target_link_libraries(topocover_controller PRIVATE Boost::headers)
