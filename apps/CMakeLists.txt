@@ -29,7 +29,6 @@ add_executable(topocover
   track_command.cc
   emulate_command.cc
   khepera_command.cc
-  trial_log.cc
   metrics_command.cc
   evaluate_command.cc
 )

@@ -6,14 +6,15 @@
 #include "topocover/evaluation/image_path.h"
 #include "topocover/evaluation/intervals.h"
 #include "topocover/evaluation/real_metrics.h"
+#include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
+#include "topocover/khepera/trial_log.h"
 #include "topocover/vision/track_video.h"
 #include "topocover/vision/tracker.h"
 
 #include "arena_flags.h"
 #include "cli.h"
 #include "footprint_flags.h"
-#include "trial_log.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -53,9 +54,9 @@ int RunEvaluate(const EvaluateArgs& a) {
   if (!footprint) return Fail(kExitBadInput, footprint.error().ToString());
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
   if (!floor) return Fail(kExitBadInput, floor.error().ToString());
-  std::optional<TrialLogSummary> trial;
+  std::optional<khepera::TrialLogSummary> trial;
   if (!a.log.empty()) {
-    Result<TrialLogSummary> t = ReadTrialLog(a.log);
+    Result<khepera::TrialLogSummary> t = khepera::ReadTrialLog(a.log);
     if (!t) return Fail(kExitBadInput, t.error().ToString());
     trial = *t;
   }
@@ -218,7 +219,9 @@ int RunEvaluate(const EvaluateArgs& a) {
       {"iou", iou}};
   if (trial) {
     // Checked once the path is written (path.csv): nothing computed is lost.
-    if (Status same = CheckSameRun(*trial, a.log, path, length, a.video); !same) {
+    if (Status same = CheckSameRun(trial->encoder_path_mm, trial->odometry_mm, a.log,
+                                   path, length, a.video);
+        !same) {
       return Fail(kExitBadInput, same.error().ToString());
     }
   }

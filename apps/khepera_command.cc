@@ -1,9 +1,11 @@
 // topocover khepera: a coverage trial with the topological controller on a Khepera
 // behind a serial port (a real one, or `topocover emulate`'s pty).
 #include "topocover/controller/floor_motion.h"
+#include "topocover/controller/run_loop.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/khepera/khepera_robot.h"
 #include "topocover/khepera/serial_transport.h"
+#include "topocover/khepera/trial_log.h"
 
 #include "cli.h"
 #include "report_html.h"
@@ -138,49 +140,72 @@ nlohmann::json RunForViewer(const TopologicalCoverage& controller,
           {"map_events", MapEventsJson(controller)}};
 }
 
-// The trial's JSON-lines log, one object a line, flushed as written so a run killed
-// at any moment leaves a valid log of everything up to then.
-class TrialLog {
+// What the trial records at each step: the controller's log lines into the trial
+// log, the trace for the viewer, the progress line; and what stops it (a signal,
+// the link lost).
+class TrialObserver final : public RunObserver {
  public:
-  bool Open(const std::string& path) {
-    if (path.empty()) return true;
-    file_ = std::fopen(path.c_str(), "w");
-    return file_ != nullptr;
-  }
-  ~TrialLog() {
-    if (file_) std::fclose(file_);
-  }
-  void Write(const nlohmann::json& j) {
-    if (!file_) return;
-    const std::string line = j.dump() + "\n";
-    std::fwrite(line.data(), 1, line.size(), file_);
-    std::fflush(file_);
+  TrialObserver(const TopologicalCoverage& controller, const khepera::KheperaRobot& robot,
+                khepera::TrialLogWriter& log, std::function<double()> elapsed, double dx,
+                bool keep_trace)
+      : controller_(controller),
+        robot_(robot),
+        log_(log),
+        elapsed_(std::move(elapsed)),
+        dx_(dx),
+        keep_trace_(keep_trace),
+        tty_(isatty(STDERR_FILENO)) {
+    Record(0);
   }
 
- private:
-  std::FILE* file_ = nullptr;
-};
-
-// A line as the log shows it: printable ASCII as is, any other byte (garbage on
-// the link) as \xNN, so every log line stays valid JSON and shows what came.
-std::string Printable(const std::string& line) {
-  std::string out;
-  for (unsigned char c : line) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      out += fmt::format("\\x{:02x}", c);
+  void AfterStep(PlannerStatus) override {
+    ++steps_;
+    Record(steps_);
+    for (; logged_ < controller_.log().size(); ++logged_) {
+      const ControllerLogEntry& e = controller_.log()[logged_];
+      log_.Write(khepera::TrialLogWriter::State(elapsed_(), e.step, ToString(e.state),
+                                                ToString(e.behaviour), e.note));
+    }
+    if (tty_ && elapsed_() - last_progress_ >= 1.0) {
+      last_progress_ = elapsed_();
+      std::cerr << fmt::format("\r{:7.1f} s  {:8.0f} mm  step {:5d}  {} / {}      ",
+                               last_progress_, robot_.encoder_distance_mm(), steps_,
+                               controller_.State(), controller_.Behaviour());
     }
   }
-  return out;
-}
+  std::string StopReason() const override {
+    if (!g_cancel && !robot_.link_error()) return {};
+    if (g_cancel) return g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT";
+    return "link error: " + robot_.link_error()->ToString();
+  }
 
-nlohmann::json Distances(const std::vector<RangeReading>& r) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const RangeReading& x : r)
-    a.push_back(x.distance ? nlohmann::json(*x.distance) : nlohmann::json(nullptr));
-  return a;
-}
+  const std::vector<TraceEntry>& trace() const { return trace_; }
+  bool tty() const { return tty_; }
+
+ private:
+  void Record(long long step) {
+    if (!keep_trace_) return;
+    const Pose2d p = robot_.Odometry();
+    const long q = std::lround(p.theta / (std::numbers::pi / 2));
+    trace_.push_back({step,
+                      {static_cast<int>(std::lround(p.x / dx_)),
+                       static_cast<int>(std::lround(p.y / dx_))},
+                      static_cast<int>(((q % 4) + 4) % 4),
+                      std::string(controller_.State()),
+                      std::string(controller_.Behaviour())});
+  }
+
+  const TopologicalCoverage& controller_;
+  const khepera::KheperaRobot& robot_;
+  khepera::TrialLogWriter& log_;
+  std::function<double()> elapsed_;
+  double dx_;
+  bool keep_trace_, tty_;
+  std::vector<TraceEntry> trace_;
+  std::size_t logged_ = 0;
+  long long steps_ = 0;
+  double last_progress_ = 0;
+};
 
 int RunKhepera(const KheperaArgs& a) {
   auto fail = [](int code, const std::string& m) {
@@ -213,8 +238,8 @@ int RunKhepera(const KheperaArgs& a) {
   if (!ro.IsValid(&why)) return fail(kExitBadInput, "--forward-speed: " + why);
   if (a.max_steps < 1) return fail(kExitBadInput, "--max-steps must be at least 1");
 
-  TrialLog log;
-  if (!log.Open(a.log)) return fail(kExitBadInput, a.log + ": cannot write the log");
+  khepera::TrialLogWriter log;
+  if (Status s = log.Open(a.log); !s) return fail(kExitBadInput, s.error().ToString());
   Result<std::unique_ptr<khepera::SerialTransport>> transport =
       khepera::SerialTransport::Open(a.port, so);
   if (!transport) return fail(kExitBadInput, transport.error().ToString());
@@ -230,15 +255,7 @@ int RunKhepera(const KheperaArgs& a) {
              {"range_tolerance_mm", a.range_tolerance_mm},
              {"free_views_to_clear", a.free_views_to_clear}});
   (*transport)->SetObserver([&](const khepera::ExchangeRecord& r) {
-    nlohmann::json j = {{"type", "exchange"},     {"t", r.start_s},
-                        {"dt", r.duration_s},     {"command", r.command},
-                        {"attempts", r.attempts}, {"dropped_lines", r.dropped_lines}};
-    if (r.reply) {
-      j["reply"] = Printable(*r.reply);
-    } else {
-      j["error"] = Printable(r.error);
-    }
-    log.Write(j);
+    log.Write(khepera::TrialLogWriter::Exchange(r));
   });
 
   std::signal(SIGINT, OnSignal);
@@ -246,89 +263,45 @@ int RunKhepera(const KheperaArgs& a) {
   Result<std::unique_ptr<khepera::KheperaRobot>> connected =
       khepera::KheperaRobot::Connect(transport->get(), ro);
   if (!connected) {
-    log.Write({{"type", "end"}, {"reason", Printable(connected.error().ToString())}});
+    log.Write(
+        {{"type", "end"}, {"reason", khepera::Printable(connected.error().ToString())}});
     return fail(kExitFailure,
                 "cannot talk to the robot: " + connected.error().ToString());
   }
   khepera::KheperaRobot& robot = **connected;
   robot.SetCancelFlag(&g_cancel);
   robot.SetSampleObserver([&](const khepera::KheperaRobot::SensorSample& s) {
-    log.Write({{"type", "sample"},
-               {"t", elapsed()},
-               {"raw", s.raw},
-               {"distance_mm", Distances(s.distances)},
-               {"odometry",
-                {{"x_mm", s.odometry.x},
-                 {"y_mm", s.odometry.y},
-                 {"theta_rad", s.odometry.theta}}}});
+    log.Write(khepera::TrialLogWriter::Sample(elapsed(), s));
   });
 
   auto floor_motion = std::make_unique<FloorMotion>(fo);
   const FloorMotion& motion = *floor_motion;
   TopologicalCoverage controller(co, std::move(floor_motion));
-  std::vector<TraceEntry> trace;
   const double dx = a.strip_step_mm > 0 ? a.strip_step_mm : ro.body_diameter_mm;
-  auto record = [&](long long step) {
-    if (a.out_dir.empty()) return;
-    const Pose2d p = robot.Odometry();
-    const long q = std::lround(p.theta / (std::numbers::pi / 2));
-    trace.push_back({step,
-                     {static_cast<int>(std::lround(p.x / dx)),
-                      static_cast<int>(std::lround(p.y / dx))},
-                     static_cast<int>(((q % 4) + 4) % 4),
-                     std::string(controller.State()),
-                     std::string(controller.Behaviour())});
-  };
-  record(0);
-  const bool tty = isatty(STDERR_FILENO);
-  double last_progress = 0;
-  std::size_t logged = 0;
-  long long steps = 0;
+  TrialObserver observer(controller, robot, log, elapsed, dx, !a.out_dir.empty());
+  RunLoopOptions loop;
+  loop.max_steps = a.max_steps;
+  const RunLoopResult end = RunPlanner(controller, robot, loop, observer);
+  const bool finished = end.end == RunEnd::kFinished;
+  const long long steps = end.calls;
   std::string reason;
-  bool finished = false;
-  while (true) {
-    if (g_cancel) {
-      reason = g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT";
-      break;
-    }
-    const PlannerStatus status = controller.Step(robot);
-    ++steps;
-    record(steps);
-    for (; logged < controller.log().size(); ++logged) {
-      const ControllerLogEntry& e = controller.log()[logged];
-      log.Write({{"type", "state"},
-                 {"t", elapsed()},
-                 {"step", e.step},
-                 {"state", std::string(ToString(e.state))},
-                 {"behaviour", std::string(ToString(e.behaviour))},
-                 {"note", e.note}});
-    }
-    if (robot.link_error()) {
-      reason = g_cancel
-                   ? (g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT")
-                   : "link error: " + robot.link_error()->ToString();
-      break;
-    }
-    if (status == PlannerStatus::kFinished) {
-      finished = true;
+  switch (end.end) {
+    case RunEnd::kFinished:
       reason = "coverage complete";
       break;
-    }
-    if (status == PlannerStatus::kFailed) {
-      reason = "controller failed: " + controller.FailureReason();
+    case RunEnd::kFailed:
+      reason = "controller failed: " + end.reason;
       break;
-    }
-    if (steps >= a.max_steps) {
+    case RunEnd::kBudget:
+    case RunEnd::kCallLimit:
       reason = "the step budget of " + std::to_string(a.max_steps) + " ended the run";
       break;
-    }
-    if (tty && elapsed() - last_progress >= 1.0) {
-      last_progress = elapsed();
-      std::cerr << fmt::format("\r{:7.1f} s  {:8.0f} mm  step {:5d}  {} / {}      ",
-                               last_progress, robot.encoder_distance_mm(), steps,
-                               controller.State(), controller.Behaviour());
-    }
+    case RunEnd::kStopped:
+      reason = end.reason;
+      break;
   }
+  const std::vector<TraceEntry>& trace = observer.trace();
+  const bool tty = observer.tty();
   if (tty) std::cerr << "\n";
   // Whatever ended the run, the motors stop (the link may be gone: then it fails).
   const Status stopped = robot.Stop();
@@ -359,7 +332,7 @@ int RunKhepera(const KheperaArgs& a) {
       {"state", std::string(controller.State())},
       {"map_nodes", controller.map().NodeCount()},
       {"map_edges", controller.map().EdgeCount()}};
-  summary["reason"] = Printable(reason);
+  summary["reason"] = khepera::Printable(reason);
   log.Write(summary);
   summary.erase("type");
   if (!a.out_dir.empty() && controller.belief()) {

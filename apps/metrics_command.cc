@@ -1,13 +1,14 @@
 // topocover metrics: C and L of a real run from its path and its arena.
 #include "topocover/evaluation/real_metrics.h"
+#include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
+#include "topocover/khepera/trial_log.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
 
 #include "arena_flags.h"
 #include "cli.h"
 #include "footprint_flags.h"
-#include "trial_log.h"
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -44,9 +45,9 @@ int RunMetrics(const MetricsArgs& a) {
                 "give --path or --truth (C and ||Pa|| from the path), or --composite "
                 "IMG with --log FILE (C from the image, ||Pa|| from the encoders)");
   }
-  std::optional<TrialLogSummary> trial;
+  std::optional<khepera::TrialLogSummary> trial;
   if (!a.log.empty()) {
-    Result<TrialLogSummary> t = ReadTrialLog(a.log);
+    Result<khepera::TrialLogSummary> t = khepera::ReadTrialLog(a.log);
     if (!t) return Fail(kExitBadInput, t.error().ToString());
     trial = *t;
   }
@@ -115,8 +116,8 @@ int RunMetrics(const MetricsArgs& a) {
     image = PathComposite(path, *footprint, raster->raster);
   }
   if (trial && path.size() > 1) {
-    if (Status same =
-            CheckSameRun(*trial, a.log, path, length, a.truth.empty() ? a.path : a.truth);
+    if (Status same = CheckSameRun(trial->encoder_path_mm, trial->odometry_mm, a.log,
+                                   path, length, a.truth.empty() ? a.path : a.truth);
         !same) {
       return Fail(kExitBadInput, same.error().ToString());
     }

@@ -1,9 +1,11 @@
-# The robot and planner interfaces (interface/): what a robot backend implements
-# and a runner drives. Backends link this target, not the controller.
-add_library(topocover_robot_interface INTERFACE)
+# The robot and planner interfaces and the run loop over them (interface/): what a
+# robot backend implements and a runner drives. Backends link this target, not the
+# controller.
+add_library(topocover_robot_interface interface/run_loop.cc)
 target_include_directories(topocover_robot_interface
-                           INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/interface)
-target_link_libraries(topocover_robot_interface INTERFACE topocover_core)
+                           PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/interface)
+target_link_libraries(topocover_robot_interface PUBLIC topocover_core)
+topocover_set_warnings(topocover_robot_interface)
 
 # The controller sees the world only through those interfaces. It links core and
 # nothing of the robots: a backend header cannot be included from here.

@@ -12,6 +12,7 @@ topocover_add_library(topocover_evaluation SOURCES
   src/path_shape.cc
   src/image_path.cc
   src/intervals.cc
+  src/same_run.cc
 )
 target_link_libraries(topocover_evaluation
   PUBLIC topocover_core topocover_calibration topocover_environment ${OpenCV_LIBS}

@@ -32,6 +32,8 @@ topocover_add_test(controller/topological_coverage controller/topological_covera
                    LIBS topocover_gridworld topocover_controller)
 topocover_add_test(controller/floor_motion controller/floor_motion_test.cc
                    LIBS topocover_controller)
+topocover_add_test(controller/run_loop controller/run_loop_test.cc
+                   LIBS topocover_robot_interface)
 topocover_add_test(controller/random_environments controller/random_environments_test.cc
                    LIBS topocover_gridworld topocover_controller)
 # The controller's sim traces, byte for byte against the recorded set
@@ -74,6 +76,7 @@ topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khep
 topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/emulator khepera/emulator_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/serial_transport khepera/serial_transport_test.cc LIBS topocover_khepera)
+topocover_add_test(khepera/trial_log khepera/trial_log_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/khepera_robot khepera/khepera_robot_test.cc LIBS topocover_khepera)
 topocover_add_test(evaluation/floor_geometry evaluation/floor_geometry_test.cc
                    LIBS topocover_evaluation)

@@ -30,6 +30,55 @@ bool SimulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
+namespace {
+
+// What the simulation records at each step: the cells passed, the trace.
+class SimObserver final : public RunObserver {
+ public:
+  SimObserver(const CoveragePlanner& planner, const SimRobot& robot, bool record_trace,
+              SimulationResult* result)
+      : planner_(planner),
+        robot_(robot),
+        record_trace_(record_trace),
+        result_(result),
+        names_(&result->names),
+        last_(robot.cell()) {
+    result_->path.push_back(last_);
+    Record();
+  }
+  // The budget counts motion commands.
+  long long StepsTaken(long long) const override { return robot_.counters().commands; }
+  void AfterStep(PlannerStatus) override {
+    const CellIndex now = robot_.cell();
+    if (now != last_) {
+      // Forward commands are straight: fill in the cells passed over.
+      const int n = std::abs(now.i - last_.i) + std::abs(now.j - last_.j);
+      const int si = (now.i > last_.i) - (now.i < last_.i);
+      const int sj = (now.j > last_.j) - (now.j < last_.j);
+      for (int k = 1; k <= n; ++k)
+        result_->path.push_back({last_.i + k * si, last_.j + k * sj});
+      last_ = now;
+    }
+    Record();
+  }
+
+ private:
+  void Record() {
+    if (!record_trace_) return;
+    result_->trace.push_back({robot_.counters().commands, robot_.cell(), robot_.heading(),
+                              names_.Intern(planner_.State()),
+                              names_.Intern(planner_.Behaviour())});
+  }
+  const CoveragePlanner& planner_;
+  const SimRobot& robot_;
+  bool record_trace_;
+  SimulationResult* result_;
+  NameTable names_;
+  CellIndex last_;
+};
+
+}  // namespace
+
 SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
                                SimRobot& robot, const SimulationOptions& options) {
   SimulationResult result;
@@ -38,54 +87,33 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
       std::count(reachable.data().begin(), reachable.data().end(), std::uint8_t{1});
   result.max_steps =
       options.max_steps > 0 ? options.max_steps : 20 * reachable_cells + 1000;
+  RunLoopOptions loop;
+  loop.max_steps = result.max_steps;
   // A planner may think without moving, but not forever.
-  const long long max_calls = 4 * result.max_steps + 1000;
-  NameTable names(&result.names);
-  result.path.push_back(robot.cell());
-  auto record = [&]() {
-    if (!options.record_trace) return;
-    result.trace.push_back({robot.counters().commands, robot.cell(), robot.heading(),
-                            names.Intern(planner.State()),
-                            names.Intern(planner.Behaviour())});
-  };
-  record();
-  long long calls = 0;
-  while (true) {
-    if (robot.counters().commands >= result.max_steps) {
+  loop.max_calls = 4 * result.max_steps + 1000;
+  SimObserver observer(planner, robot, options.record_trace, &result);
+  const RunLoopResult end = RunPlanner(planner, robot, loop, observer);
+  switch (end.end) {
+    case RunEnd::kFinished:
+      result.finished = true;
+      break;
+    case RunEnd::kBudget:
       if (planner.EndsByItself()) {
         result.failed = true;
         result.failure = "step budget of " + std::to_string(result.max_steps) +
                          " reached before the planner finished";
       }
       break;
-    }
-    if (++calls > max_calls) {
+    case RunEnd::kCallLimit:
       result.failed = true;
       result.failure =
-          "planner made no motion in " + std::to_string(max_calls) + " calls";
+          "planner made no motion in " + std::to_string(loop.max_calls) + " calls";
       break;
-    }
-    const CellIndex before = robot.cell();
-    const PlannerStatus status = planner.Step(robot);
-    const CellIndex after = robot.cell();
-    if (after != before) {
-      // Forward commands are straight: fill in the cells passed over.
-      const int n = std::abs(after.i - before.i) + std::abs(after.j - before.j);
-      const int si = (after.i > before.i) - (after.i < before.i);
-      const int sj = (after.j > before.j) - (after.j < before.j);
-      for (int k = 1; k <= n; ++k)
-        result.path.push_back({before.i + k * si, before.j + k * sj});
-    }
-    record();
-    if (status == PlannerStatus::kFinished) {
-      result.finished = true;
-      break;
-    }
-    if (status == PlannerStatus::kFailed) {
+    case RunEnd::kFailed:
+    case RunEnd::kStopped:
       result.failed = true;
-      result.failure = planner.FailureReason();
+      result.failure = end.reason;
       break;
-    }
   }
   result.stats = ComputeCoverageStats(world, robot.visits(), robot.counters());
   return result;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "topocover/controller/planner.h"
+#include "topocover/controller/run_loop.h"
 #include "topocover/gridworld/coverage_stats.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/sim_robot.h"
