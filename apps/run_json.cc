@@ -86,7 +86,7 @@ nlohmann::json MapEventsJson(const TopologicalCoverage& controller) {
 }
 
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
-                std::vector<MapNodeView>* nodes, std::vector<MapEdgeView2>* edges) {
+                std::vector<MapImageNode>* nodes, std::vector<MapImageEdge>* edges) {
   const TopologicalMap& map = controller.map();
   const CellIndex s = world.start().cell;
   const CellIndex f = HeadingStep(world.start().heading);
@@ -124,8 +124,8 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
                 {"height", world.height()},
                 {"cells", RunLengthCells(WorldCellClasses(world))}};
   if (controller) {
-    std::vector<MapNodeView> nodes;
-    std::vector<MapEdgeView2> edges;
+    std::vector<MapImageNode> nodes;
+    std::vector<MapImageEdge> edges;
     MapInWorld(*controller, world, &nodes, &edges);
     const TopologicalMap& map = controller->map();
     nlohmann::json jn = nlohmann::json::array();

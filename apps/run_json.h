@@ -39,6 +39,6 @@ nlohmann::json MapEventsJson(const TopologicalCoverage& controller);
 
 // The controller's map in world cells (its map frame is the robot's start frame).
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
-                std::vector<MapNodeView>* nodes, std::vector<MapEdgeView2>* edges);
+                std::vector<MapImageNode>* nodes, std::vector<MapImageEdge>* edges);
 
 }  // namespace topocover::cli

@@ -131,8 +131,8 @@ Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld
     return s;
   }
   if (!controller) return OkStatus();
-  std::vector<MapNodeView> nodes;
-  std::vector<MapEdgeView2> edges;
+  std::vector<MapImageNode> nodes;
+  std::vector<MapImageEdge> edges;
   MapInWorld(*controller, world, &nodes, &edges);
   return WriteMapImage((std::filesystem::path(dir) / "map.png").string(), world, nodes,
                        edges);

@@ -26,8 +26,8 @@ cv::Scalar NodeColour(const std::string& kind) {
 }  // namespace
 
 Status WriteMapImage(const std::string& path, const GridWorld& world,
-                     const std::vector<MapNodeView>& nodes,
-                     const std::vector<MapEdgeView2>& edges,
+                     const std::vector<MapImageNode>& nodes,
+                     const std::vector<MapImageEdge>& edges,
                      const MapImageOptions& options) {
   const int w = world.width(), h = world.height();
   int s = options.pixels_per_cell;
@@ -45,16 +45,16 @@ Status WriteMapImage(const std::string& path, const GridWorld& world,
                      static_cast<int>((h - 1 - p.y) * s + s / 2.0));
   };
   std::map<int, Point2d> at;
-  for (const MapNodeView& n : nodes) at[n.tag] = n.position;
+  for (const MapImageNode& n : nodes) at[n.tag] = n.position;
   const int thick = std::max(1, s / 6);
-  for (const MapEdgeView2& e : edges) {
+  for (const MapImageEdge& e : edges) {
     if (!at.count(e.source_tag) || !at.count(e.target_tag)) continue;
     cv::line(image, px(at[e.source_tag]), px(at[e.target_tag]), EdgeColour(e.kind), thick,
              cv::LINE_AA);
   }
   // Lowest tag per cell, drawn once.
-  std::map<std::pair<int, int>, const MapNodeView*> first;
-  for (const MapNodeView& n : nodes) {
+  std::map<std::pair<int, int>, const MapImageNode*> first;
+  for (const MapImageNode& n : nodes) {
     const auto key =
         std::make_pair(static_cast<int>(n.position.x), static_cast<int>(n.position.y));
     if (!first.count(key) || n.tag < first[key]->tag) first[key] = &n;

@@ -13,13 +13,13 @@
 
 namespace topocover {
 
-// Plain views of the map, positions in world cells.
-struct MapNodeView {
+// The map as drawn: nodes and edges by tag, positions in world cells.
+struct MapImageNode {
   int tag = 0;
   std::string kind;  // obstacle, joint, uncovered, free
   Point2d position;
 };
-struct MapEdgeView2 {
+struct MapImageEdge {
   int source_tag = 0, target_tag = 0;
   std::string kind;  // open, vertical, north, south
 };
@@ -32,8 +32,8 @@ struct MapImageOptions {
 };
 
 Status WriteMapImage(const std::string& path, const GridWorld& world,
-                     const std::vector<MapNodeView>& nodes,
-                     const std::vector<MapEdgeView2>& edges,
+                     const std::vector<MapImageNode>& nodes,
+                     const std::vector<MapImageEdge>& edges,
                      const MapImageOptions& options = {});
 
 }  // namespace topocover
