@@ -13,7 +13,9 @@ topocover_add_library(topocover_evaluation SOURCES
   src/image_path.cc
   src/intervals.cc
   src/same_run.cc
+  src/evaluate_trial.cc
 )
 target_link_libraries(topocover_evaluation
-  PUBLIC topocover_core topocover_calibration topocover_environment ${OpenCV_LIBS}
+  PUBLIC topocover_core topocover_calibration topocover_environment topocover_vision
+         nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   PRIVATE PkgConfig::GEOS fmt::fmt)

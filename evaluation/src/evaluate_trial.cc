@@ -1,0 +1,299 @@
+#include "topocover/evaluation/evaluate_trial.h"
+
+#include "topocover/evaluation/appearance_composite.h"
+#include "topocover/evaluation/camera_view.h"
+#include "topocover/evaluation/image_path.h"
+#include "topocover/evaluation/same_run.h"
+#include "topocover/evaluation/swept_region.h"
+#include "topocover/vision/track_video.h"
+
+#include <fmt/core.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace topocover {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json Optional(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+std::string Fixed3(const std::optional<double>& v) {
+  return v ? fmt::format("{:.3f}", *v) : std::string("n/a");
+}
+
+// Where the composites disagree: green both, blue path only, red appearance only,
+// black off the free floor.
+cv::Mat Disagreement(const cv::Mat& path_counts, const cv::Mat& appearance,
+                     const ArenaRaster& raster) {
+  cv::Mat dis(path_counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int y = 0; y < dis.rows; ++y) {
+    for (int x = 0; x < dis.cols; ++x) {
+      const bool p = path_counts.at<std::uint16_t>(y, x) > 0,
+                 q = appearance.at<uchar>(y, x) > 0;
+      if (!raster.free.at<uchar>(y, x))
+        dis.at<cv::Vec3b>(y, x) = {0, 0, 0};
+      else if (p && q)
+        dis.at<cv::Vec3b>(y, x) = {120, 200, 120};
+      else if (p)
+        dis.at<cv::Vec3b>(y, x) = {220, 120, 40};
+      else if (q)
+        dis.at<cv::Vec3b>(y, x) = {40, 40, 220};
+    }
+  }
+  return dis;
+}
+
+std::string ReportHtml(const TrialEvaluation& e, double dx_mm) {
+  const RealRunMetrics& p = e.by_path;
+  std::string html =
+      "<!doctype html><meta charset=utf-8><title>topocover evaluation</title>"
+      "<style>body{font-family:sans-serif;margin:2em}td,th{padding:4px "
+      "10px;text-align:left}img{max-width:45%;margin:4px;border:1px solid #ccc}</style>"
+      "<h1>Evaluation of " +
+      e.video + "</h1><table>";
+  html += fmt::format("<tr><th>C (path composite)</th><td>{:.2f}%</td></tr>",
+                      100 * p.metrics.coverage);
+  html += fmt::format("<tr><th>C (appearance composite)</th><td>{:.2f}%</td></tr>",
+                      100 * e.by_appearance.metrics.coverage);
+  html += fmt::format("<tr><th>IoU of the composites</th><td>{:.3f}</td></tr>", e.iou);
+  html += fmt::format("<tr><th>L0</th><td>{}</td></tr>", Fixed3(p.metrics.l0));
+  html += fmt::format("<tr><th>L</th><td>{}</td></tr>", Fixed3(p.metrics.l));
+  html +=
+      fmt::format("<tr><th>path length</th><td>{:.1f} mm</td></tr>", e.path_length_mm);
+  html += fmt::format(
+      "<tr><th>minimal path (strips of {:.0f} mm)</th><td>{:.1f} mm</td></tr>", dx_mm,
+      p.metrics.minimal_path_length);
+  if (e.log) {
+    html += fmt::format(
+        "<tr><th>encoder path (trial log)</th><td>{:.1f} mm ({:+.1f} mm against the "
+        "video's)</td></tr>",
+        e.log->encoder_path_mm, e.log->encoder_path_mm - e.path_length_mm);
+  }
+  html += fmt::format("<tr><th>frames tracked</th><td>{} of {}</td></tr>", e.tracked,
+                      e.frames);
+  html +=
+      "</table><p><img src=path_composite.png alt='path composite'>"
+      "<img src=appearance_composite.png alt='appearance composite'>"
+      "<img src=disagreement.png alt='disagreement: green both, blue path only, red "
+      "appearance only'></p>\n";
+  return html;
+}
+
+Status WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) return Error{"cannot write", path.string()};
+  return OkStatus();
+}
+
+Status WriteImage(const fs::path& path, const cv::Mat& image) {
+  if (!cv::imwrite(path.string(), image)) return Error{"cannot write", path.string()};
+  return OkStatus();
+}
+
+}  // namespace
+
+bool TrialEvaluationOptions::IsValid(std::string* error) const {
+  if (!(robot_diameter_mm > 0) || !(robot_height_mm >= 0) || !(dx_mm > 0) ||
+      !(mm_per_px > 0) || !(max_gap_s >= 0)) {
+    if (error)
+      *error =
+          "the robot's diameter, the strip width and the resolution must be positive, "
+          "the robot's height and the longest gap not negative";
+    return false;
+  }
+  return intervals.IsValid(error);
+}
+
+nlohmann::json TrialEvaluation::ToJson() const {
+  const PathMetrics& m = by_path.metrics;
+  nlohmann::json j;
+  j["video"] = video;
+  j["C"] = m.coverage;
+  j["L0"] = Optional(m.l0);
+  j["L"] = Optional(m.l);
+  j["C_interval"] = {intervals.c.lo, intervals.c.hi};
+  j["L_interval"] = intervals.l
+                        ? nlohmann::json::array({intervals.l->lo, intervals.l->hi})
+                        : nlohmann::json(nullptr);
+  j["resamples"] = intervals.resamples;
+  j["path_length_mm"] = path_length_mm;
+  j["minimal_path_mm"] = m.minimal_path_length;
+  j["covered_mm2"] = by_path.covered_mm2;
+  j["coverable_mm2"] = by_path.coverable_mm2;
+  j["coverable_unseen_mm2"] = coverable_unseen_mm2;
+  j["coverable_unseen_fraction"] = coverable_unseen_fraction;
+  j["visible_only"] = visible_only;
+  j["composites"] = {
+      {"path", {{"C", m.coverage}}},
+      {"appearance",
+       {{"C", by_appearance.metrics.coverage}, {"L", Optional(by_appearance.metrics.l)}}},
+      {"iou", iou}};
+  if (log) {
+    // ||Pa|| both ways: the video's (used for L, as for every run) and the encoders'.
+    j["encoder_path_mm"] = log->encoder_path_mm;
+    j["path_difference_mm"] = log->encoder_path_mm - path_length_mm;
+    j["L_encoder"] =
+        Optional(ComputePathMetrics(by_path.covered_mm2, by_path.coverable_mm2,
+                                    log->encoder_path_mm, m.minimal_path_length)
+                     .l);
+    j["log_partial"] = log->partial;
+  }
+  j["frames"] = frames;
+  j["tracked"] = tracked;
+  j["lost"] = lost;
+  if (damage) j["damage"] = *damage;
+  return j;
+}
+
+std::string TrialEvaluation::BriefReport() const {
+  return fmt::format("C {:.2f}% (appearance {:.2f}%, IoU {:.3f}), L {}, path {:.0f} mm",
+                     100 * by_path.metrics.coverage, 100 * by_appearance.metrics.coverage,
+                     iou, Fixed3(by_path.metrics.l), path_length_mm);
+}
+
+Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
+                                      const TrialEvaluationOptions& options,
+                                      const std::string& out_dir) {
+  const std::string& video = inputs.video;
+  const FloorCalibration& floor = inputs.floor;
+  ArenaFloor& arena = inputs.arena;
+  const Footprint& footprint = inputs.footprint;
+  const std::optional<TrialLogFacts>& log = inputs.log;
+  if (std::string why; !options.IsValid(&why)) return Error{why, "evaluation options"};
+  // The raster is checked now and drawn once the coverable floor is settled.
+  if (Result<RectifyOptions> r = ArenaRasterOptions(arena, options.mm_per_px); !r)
+    return r.error();
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) return Error{"cannot create: " + ec.message(), out_dir};
+  const fs::path out(out_dir);
+  const double diameter = options.robot_diameter_mm, height = options.robot_height_mm;
+  TrackVideoOptions o;
+  o.tracker.robot_diameter_mm = diameter;
+  o.tracker.robot_height_mm = height;
+  o.background_path = options.background;
+  // The appearance composite from the tracking pass's frames (one decode), gated by
+  // the track: the foreground region at the tracked robot, nothing where it was lost
+  // (an occluder, a shadow or a person's arm elsewhere is not counted).
+  AppearanceAccumulator appearance_acc;
+  std::optional<Error> appearance_error;
+  o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint& p) {
+    if (appearance_error || p.lost || !p.floor_mm) return;
+    const double radius = ImageRadius(floor, *p.floor_mm, diameter, height);
+    if (Status s = appearance_acc.AddTracked(grey, background, {p.u_px, p.v_px}, radius);
+        !s) {
+      appearance_error = Error{s.error().message, video};
+    }
+  };
+  Result<TrackVideoResult> track = TrackVideo(video, &floor, o);
+  if (!track) return track.error();
+  if (Status s = WritePathCsv((out / "path.csv").string(), track->points); !s)
+    return s.error();
+  // Nothing tracked is not a coverage of 0: the video, its calibration or the robot's
+  // size is wrong (path.csv, written above, shows every frame lost).
+  if (track->tracked == 0) {
+    return Error{fmt::format("the robot was not found in any of its {} frames (is it the "
+                             "trial's video, with its floor calibration and the robot's "
+                             "diameter and height?)",
+                             track->frames),
+                 video};
+  }
+  TrialEvaluation e;
+  e.video = video;
+  e.frames = track->frames;
+  e.tracked = track->tracked;
+  e.lost = track->lost;
+  e.damage = track->damage;
+  e.log = log;
+  // Short losses (an occlusion, a few missed frames) are bridged by a straight line:
+  // the robot went on moving; longer ones stay gaps.
+  const auto max_gap = static_cast<std::size_t>(
+      std::lround(options.max_gap_s * std::max(1.0, track->video_fps)));
+  std::vector<ImagePathPoint> image_path;
+  image_path.reserve(track->points.size());
+  for (const TrackPoint& p : track->points) {
+    image_path.push_back(
+        {p.lost ? std::nullopt : std::optional<Point2d>({p.u_px, p.v_px}), p.sigma_px});
+  }
+  const std::vector<std::optional<Point2d>> path =
+      FloorPath(image_path, floor, height, max_gap);
+  e.path_length_mm = PathLength(path);
+  // C counts the floor the body can reach from where the robot was first seen (the
+  // whole arena when that position does not fit: the coverable area is then an
+  // upper bound).
+  for (const std::optional<Point2d>& p : path) {
+    if (p) {
+      RestrictToReachable(&arena, *p);
+      break;
+    }
+  }
+  // The coverable floor must be in the camera's view, or be cut to it on request.
+  const FloorRegion view = CameraView(floor);
+  const double coverable_mm2 = arena.coverable.AreaMm2();
+  e.coverable_unseen_mm2 = arena.coverable.Difference(view).AreaMm2();
+  e.coverable_unseen_fraction =
+      coverable_mm2 > 0 ? e.coverable_unseen_mm2 / coverable_mm2 : 0;
+  if (e.coverable_unseen_mm2 > 1e-6 * coverable_mm2) {
+    if (!options.visible_only) {
+      return Error{
+          fmt::format("{:.0f} mm^2 ({:.2f}%) of the coverable floor lies outside "
+                      "the camera's view; check the arena's origin, or measure "
+                      "only the part in view (visible_only)",
+                      e.coverable_unseen_mm2, 100 * e.coverable_unseen_fraction),
+          inputs.arena_file};
+    }
+    arena.coverable = arena.coverable.Intersection(view);
+    e.visible_only = true;
+  }
+  Result<ArenaRaster> raster = DrawArena(arena, options.mm_per_px);
+  if (!raster) return raster.error();
+  const double tol = options.intervals.arc_tolerance_mm;
+  const cv::Mat path_counts = PathComposite(path, footprint, raster->raster);
+  if (appearance_error) return *appearance_error;
+  Result<cv::Mat> appearance = appearance_acc.Composite(floor, raster->raster);
+  if (!appearance) return appearance.error();
+  e.by_path = ComputeRealRunMetrics(arena, SweptRegion(path, footprint, tol),
+                                    e.path_length_mm, options.dx_mm);
+  e.by_appearance = ComputeRealRunMetricsFromImage(arena, *raster, *appearance,
+                                                   e.path_length_mm, options.dx_mm);
+  e.iou = MaskIoU(path_counts > 0, *appearance, raster->coverable);
+  // Intervals by resampling every error source (intervals.h).
+  const RunForIntervals run{image_path,
+                            floor,
+                            height,
+                            footprint,
+                            options.dx_mm,
+                            max_gap,
+                            e.by_path.metrics.coverage,
+                            e.by_path.metrics.l};
+  e.intervals = ResampleIntervals(arena, run, options.intervals);
+  for (const auto& [name, image] :
+       {std::pair{"path_composite.png", ShadeComposite(path_counts, *raster)},
+        {"appearance_composite.png", ShadeComposite(*appearance, *raster)},
+        {"disagreement.png", Disagreement(path_counts, *appearance, *raster)}}) {
+    if (Status s = WriteImage(out / name, image); !s) return s.error();
+  }
+  if (Status s = WriteFile(out / "metrics.json", e.ToJson().dump(2) + "\n"); !s)
+    return s.error();
+  if (Status s = WriteFile(out / "report.html", ReportHtml(e, options.dx_mm)); !s)
+    return s.error();
+  // A log from another run is an error, once everything above is written.
+  if (log) {
+    if (Status same = CheckSameRun(log->encoder_path_mm, log->odometry_mm, log->path,
+                                   path, e.path_length_mm, video);
+        !same) {
+      return same.error();
+    }
+  }
+  return e;
+}
+
+}  // namespace topocover
