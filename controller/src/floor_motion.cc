@@ -51,26 +51,22 @@ StripMotion::Executed FloorMotion::Execute(Robot& robot, const Move& move,
                                            MotionContext& c) {
   switch (move.kind) {
     case MoveKind::kTurnLeft:
-      return Executed::Turn(robot.TurnLeft());
     case MoveKind::kTurnRight:
-      return Executed::Turn(robot.TurnRight());
+      return grid_.Execute(robot, move, c);
     case MoveKind::kForward:
     case MoveKind::kFollowWall: {
-      MotionOutcome outcome;
+      Executed done;
       if (move.kind == MoveKind::kFollowWall) {
-        outcome = FollowWall(robot, c, move.side);
+        done = Executed::CellMove(FollowWall(robot, c, move.side));
       } else {
         // Along the strips, back onto the cells' centre line first if a wall
         // followed before left the robot off it (steering back over the move would
-        // leave a wedge between this strip and the last). Then to the centre of
-        // the next map cell as odometry sees it, so that the small errors of a
-        // real robot's moves do not add up.
+        // leave a wedge between this strip and the last); then as on the grid.
         if (c.pose.dir % 2 == 0) SidestepTowardLine(robot, c, 0.0);
-        outcome = robot.Forward(c.lattice.MoveLength(
-            c.lattice.OffsetsFrom(robot.Odometry(), c.pose, 1).along));
+        done = grid_.Execute(robot, move, c);
       }
       if (c.pose.dir % 2 == 0) c.lattice.fixed_row.reset();  // moved along the strips
-      return Executed::CellMove(outcome);
+      return done;
     }
     case MoveKind::kCloseIn:
       CloseIn(robot, c);

@@ -23,7 +23,8 @@ StripMotion::Executed GridMotion::Execute(Robot& robot, const Move& move,
     case MoveKind::kTurnRight:
       return Executed::Turn(robot.TurnRight());
     case MoveKind::kForward: {
-      // To the centre of the next map cell as odometry sees it.
+      // To the centre of the next map cell as odometry sees it, so that the small
+      // errors of a real robot's moves do not add up.
       const double along = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, 1).along;
       return Executed::CellMove(robot.Forward(c.lattice.MoveLength(along)));
     }

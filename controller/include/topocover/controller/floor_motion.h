@@ -138,6 +138,7 @@ class FloorMotion final : public StripMotion {
   // Turns round, drives `distance` back, turns round again.
   static void BackOut(Robot& robot, MotionContext& c, double distance);
 
+  GridMotion grid_;  // turns and plain moves, as on the grid
   FloorMotionOptions options_;
   FloorMotionSummary summary_;
   bool anchored_ = false;  // the lattice was laid by a wall beside the start
