@@ -33,7 +33,8 @@ Point2d RectifiedToFloor(const RectifyOptions& o, const Point2d& px) {
           o.max_mm.y - (px.y + 0.5) * o.mm_per_px};
 }
 
-Result<cv::Mat> RectificationMap(const FloorCalibration& floor, const RectifyOptions& o) {
+Result<cv::Mat> RectificationMap(const FloorCalibration& floor, const RectifyOptions& o,
+                                 double height_mm) {
   std::string why;
   if (!o.IsValid(&why)) return Error{why, "rectification"};
   const int w = static_cast<int>(std::ceil((o.max_mm.x - o.min_mm.x) / o.mm_per_px));
@@ -42,7 +43,8 @@ Result<cv::Mat> RectificationMap(const FloorCalibration& floor, const RectifyOpt
   for (int r = 0; r < h; ++r) {
     auto* row = map.ptr<cv::Vec2f>(r);
     for (int c = 0; c < w; ++c) {
-      const Point2d px = FloorToImage(floor, RectifiedToFloor(o, {double(c), double(r)}));
+      const Point2d px =
+          FloorToImage(floor, RectifiedToFloor(o, {double(c), double(r)}), height_mm);
       row[c] = cv::Vec2f(static_cast<float>(px.x), static_cast<float>(px.y));
     }
   }

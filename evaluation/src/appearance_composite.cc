@@ -9,8 +9,10 @@
 namespace topocover {
 
 bool AppearanceOptions::IsValid(std::string* error) const {
-  if (threshold < 1 || threshold > 254 || open_px < 0 || open_px > 20) {
-    if (error) *error = "appearance threshold 1..254 and opening 0..20 px";
+  if (threshold < 1 || threshold > 254 || open_px < 0 || open_px > 20 ||
+      !(shape_margin_px >= 0 && shape_margin_px <= 20)) {
+    if (error)
+      *error = "appearance threshold 1..254, opening 0..20 px, shape margin 0..20 px";
     return false;
   }
   return true;
@@ -73,14 +75,38 @@ Status AppearanceAccumulator::AddTracked(const cv::Mat& grey, const cv::Mat& bac
   fill_ = cv::Mat::zeros(mask_.rows + 2, mask_.cols + 2, CV_8U);
   cv::floodFill(mask_, fill_, seed, cv::Scalar(255), nullptr, cv::Scalar(0),
                 cv::Scalar(0), 8 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+  // Within the robot's top: a disc at the tracked centre.
+  cv::Mat robot = fill_(cv::Rect(1, 1, mask_.cols, mask_.rows));
+  disc_ = cv::Mat::zeros(mask_.size(), CV_8U);
+  const double r = radius_px + options_.shape_margin_px;
+  // Pixels whose centre lies within the disc (cv::circle's fill also takes the pixels
+  // its outline passes through: half a pixel more all round).
+  for (int y = 0; y < disc_.rows; ++y) {
+    auto* row = disc_.ptr<uchar>(y);
+    const double dy = window.y + y - c.y;
+    for (int x = 0; x < disc_.cols; ++x) {
+      const double dx = window.x + x - c.x;
+      if (dx * dx + dy * dy <= r * r) row[x] = 255;
+    }
+  }
+  cv::bitwise_and(robot, disc_, robot);
+  // Its holes and notches filled (a floor feature of the robot's grey under it): the
+  // top is convex, so is what is seen of it.
+  cv::findNonZero(robot, points_);
+  if (points_.size() >= 3) {
+    cv::convexHull(points_, hull_);
+    cv::fillConvexPoly(robot, hull_, cv::Scalar(255), cv::LINE_8);
+    cv::bitwise_and(robot, disc_, robot);  // the fill's edge pixels may stand past it
+  }
   cv::Mat region = united_(window);
-  cv::bitwise_or(region, fill_(cv::Rect(1, 1, mask_.cols, mask_.rows)), region);
+  cv::bitwise_or(region, robot, region);
   return OkStatus();
 }
 
 Result<cv::Mat> AppearanceAccumulator::Composite(const FloorCalibration& floor,
-                                                 const RectifyOptions& raster) const {
-  Result<cv::Mat> map = RectificationMap(floor, raster);
+                                                 const RectifyOptions& raster,
+                                                 double height_mm) const {
+  Result<cv::Mat> map = RectificationMap(floor, raster, height_mm);
   if (!map) return map.error();
   if (united_.empty()) return cv::Mat(cv::Mat::zeros(map->size(), CV_8U));
   cv::Mat warped;

@@ -258,7 +258,7 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   const double tol = options.intervals.arc_tolerance_mm;
   const cv::Mat path_counts = PathComposite(path, footprint, raster->raster);
   if (appearance_error) return *appearance_error;
-  Result<cv::Mat> appearance = appearance_acc.Composite(floor, raster->raster);
+  Result<cv::Mat> appearance = appearance_acc.Composite(floor, raster->raster, height);
   if (!appearance) return appearance.error();
   e.by_path = ComputeRealRunMetrics(arena, SweptRegion(path, footprint, tol),
                                     e.path_length_mm, options.dx_mm);

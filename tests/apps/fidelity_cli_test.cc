@@ -4,7 +4,10 @@
 // arena (a flat robot; one 30 mm tall within 0.3 points) and on a round one whose
 // file's grid is larger than the camera's view; each truth inside its interval. Videos at
 // 30 frames a second: at 15 the chords between frames cut each turn's corner, which alone
-// takes about 0.1 points of C (docs/evaluation.md, "Fidelity").
+// takes about 0.1 points of C (docs/evaluation.md, "Fidelity"). The appearance
+// composite within 1 point of the truth, and its IoU with the path composite at least
+// 0.97, on a cluttered floor (floor features, an occluder, a shadow, light drift) and
+// for a 30 mm tall robot over floor features.
 #include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -83,12 +86,14 @@ class Fidelity : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.out;
   }
 
-  nlohmann::json RenderAndEvaluate(const fs::path& arena, double height_mm = 0) {
+  // `scene`: more of the renderer's flags (floor features, an occluder, a shadow).
+  nlohmann::json RenderAndEvaluate(const fs::path& arena, double height_mm = 0,
+                                   const std::string& scene = "") {
     const std::string height = " --robot-height-mm " + std::to_string(height_mm);
     auto r = Topocover("render --truth " + (dir_ / "truth.csv").string() + " --floor " +
                        (dir_ / "floor.yml").string() + " --background " + kOverhead +
                        "/background.png --arena " + arena.string() + " --out " +
-                       (dir_ / "run.avi").string() + height + " --fps 30");
+                       (dir_ / "run.avi").string() + height + " --fps 30 " + scene);
     EXPECT_EQ(r.exit_code, 0) << r.out;
     r = Topocover("evaluate " + (dir_ / "run.avi").string() + " --floor " +
                       (dir_ / "floor.yml").string() + " --arena " + arena.string() +
@@ -114,6 +119,17 @@ class Fidelity : public ::testing::Test {
     if (!l_interval) return;
     EXPECT_LE(j["L_interval"][0].get<double>(), truth.l);
     EXPECT_GE(j["L_interval"][1].get<double>(), truth.l);
+  }
+
+  // The appearance composite's C within 1 point of the truth, and its IoU with the
+  // path composite at least 0.97.
+  void ExpectAppearance(const nlohmann::json& j, const Truth& truth) {
+    ASSERT_TRUE(j.contains("composites")) << j.dump();
+    const double c = j["composites"]["appearance"]["C"], iou = j["composites"]["iou"];
+    std::printf("appearance C %.4f (truth %.4f), IoU %.3f, %lld of %lld frames lost\n", c,
+                truth.c, iou, j["lost"].get<long long>(), j["frames"].get<long long>());
+    EXPECT_NEAR(c, truth.c, 0.01);
+    EXPECT_GE(iou, 0.97);
   }
 
   fs::path dir_;
@@ -171,6 +187,42 @@ TEST_F(Fidelity, ARoundArenaWhoseGridIsLargerThanTheView) {
                            sides * side * kR + kPi * kR * kR;
   ExpectTruth(RenderAndEvaluate(dir_ / "arena.env"),
               TruthOf(ZigzagSweptArea(-250, 250, 8), coverable, length));
+}
+
+// The appearance composite counts the robot and nothing else: the robot crosses four
+// static discs of its own size (floor features in the background), a shadow moves with
+// it (35% darker, 12 mm and 8 mm off its base), an object hides it for a second, and
+// the light falls by 20% over the video.
+const std::string kCluttered =
+    "--distractors 4 --occlusion-start 20 --occlusion 1 --shadow-darkness 0.35 "
+    "--shadow-offset-mm 12,8 --drift 0.2";
+
+TEST_F(Fidelity, TheAppearanceCompositeOnAClutteredFloor) {
+  {
+    std::ofstream env(dir_ / "arena.env");
+    env << "units mm\nsize 440 440\norigin -220 -220\n";
+  }
+  const double length = WriteZigzag(dir_ / "truth.csv", -220 + kR, -190, 190, 6);
+  const double coverable = 440.0 * 440.0 - (4 - kPi) * kR * kR;
+  const Truth truth = TruthOf(ZigzagSweptArea(-190, 190, 6), coverable, length);
+  const nlohmann::json j = RenderAndEvaluate(dir_ / "arena.env", 0, kCluttered);
+  ExpectAppearance(j, truth);
+  // The path composite within the suite's goal of 0.5 points: the second hidden here
+  // spans a turn, which the straight bridge over the gap cuts (0.4 points).
+  ASSERT_TRUE(j.contains("C"));
+  EXPECT_NEAR(j["C"].get<double>(), truth.c, 0.005);
+}
+
+TEST_F(Fidelity, TheAppearanceCompositeOfARobot30mmTallOverFloorFeatures) {
+  // Its top is placed on the floor from its height: parallax does not move it.
+  {
+    std::ofstream env(dir_ / "arena.env");
+    env << "units mm\nsize 440 440\norigin -220 -220\n";
+  }
+  const double length = WriteZigzag(dir_ / "truth.csv", -220 + kR, -190, 190, 6);
+  const double coverable = 440.0 * 440.0 - (4 - kPi) * kR * kR;
+  ExpectAppearance(RenderAndEvaluate(dir_ / "arena.env", 30, "--distractors 4"),
+                   TruthOf(ZigzagSweptArea(-190, 190, 6), coverable, length));
 }
 
 }  // namespace

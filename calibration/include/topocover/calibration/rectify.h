@@ -24,9 +24,11 @@ struct RectifyOptions {
 Point2d FloorToRectified(const RectifyOptions& options, const Point2d& floor_mm);
 Point2d RectifiedToFloor(const RectifyOptions& options, const Point2d& pixel);
 
-// For every output pixel, the source pixel it samples (CV_32FC2), for cv::remap.
+// For every output pixel, the source pixel it samples (CV_32FC2), for cv::remap: the
+// pixel of the point `height_mm` above that floor point (a robot's top, to place what
+// is seen of it over the floor it covers).
 Result<cv::Mat> RectificationMap(const FloorCalibration& floor,
-                                 const RectifyOptions& options);
+                                 const RectifyOptions& options, double height_mm = 0.0);
 
 // Warps `frame` (bilinear); pixels whose floor point the camera does not see are 0.
 Result<cv::Mat> RectifyFrame(const cv::Mat& frame, const FloorCalibration& floor,

@@ -1,7 +1,12 @@
 // The appearance composite (our reading of the thesis's section 7.4): the robot
 // segmented in every frame against the background model (pixels that differ by
 // more than a threshold, cleaned by a morphological opening), warped onto the
-// metric floor raster and united over the video. Streaming.
+// metric floor raster and united over the video. Streaming. Gated by the track
+// (AddTracked), it counts the robot and nothing else: of each frame's foreground only
+// the part of the region at the tracked robot that lies within the robot's top as
+// the camera sees it (a disc of its image radius), its convex hull; a shadow, an arm
+// or an occluder beside or touching it is not counted, nor anything in frames where
+// it was lost.
 #pragma once
 
 #include "topocover/calibration/floor.h"
@@ -11,12 +16,16 @@
 #include <opencv2/core.hpp>
 
 #include <string>
+#include <vector>
 
 namespace topocover {
 
 struct AppearanceOptions {
   int threshold = 25;  // grey levels of difference to the background
   int open_px = 2;     // radius of the opening that removes noise
+  // AddTracked: the robot's top is taken as a disc this much wider than its image
+  // radius (the rim's anti-aliasing and blur), pixels.
+  double shape_margin_px = 0.0;
   bool IsValid(std::string* error) const;
 };
 
@@ -30,19 +39,25 @@ class AppearanceAccumulator {
   // size than the first.
   Status Add(const cv::Mat& grey, const cv::Mat& background);
   // Gated by the track: only the foreground region that holds the tracked centre
-  // (`centre_px`, the robot's image radius `radius_px`), looked for within 2.5 radii
-  // of it; an occluder or a shadow elsewhere in the frame is not counted. Frames where
-  // the robot was lost are not to be added.
+  // (`centre_px`, the image radius of the robot's top `radius_px`), within that disc
+  // (widened by shape_margin_px), its convex hull (the top is convex: a floor
+  // feature of the robot's grey under it leaves no hole). Frames where the robot was lost are not to be added.
   Status AddTracked(const cv::Mat& grey, const cv::Mat& background,
                     const Point2d& centre_px, double radius_px);
-  // CV_8U on `raster`, 255 where the robot was seen at least once.
-  Result<cv::Mat> Composite(const FloorCalibration& floor,
-                            const RectifyOptions& raster) const;
+  // The union so far, in the image (CV_8U, 255 where the robot was seen; empty before
+  // the first frame).
+  const cv::Mat& united() const { return united_; }
+  // CV_8U on `raster`, 255 where the robot was seen at least once: what was seen is
+  // placed on the floor from the plane `height_mm` above it (the robot's top, where
+  // AddTracked gated it).
+  Result<cv::Mat> Composite(const FloorCalibration& floor, const RectifyOptions& raster,
+                            double height_mm = 0.0) const;
 
  private:
   Status Check(const cv::Mat& grey, const cv::Mat& background);
   AppearanceOptions options_;
-  cv::Mat kernel_, united_, diff_, mask_, fill_;
+  cv::Mat kernel_, united_, diff_, mask_, fill_, disc_;
+  std::vector<cv::Point> points_, hull_;
 };
 
 // `background` is 8-bit grey, the video's size. Returns CV_8U, 255 where the robot
