@@ -4,14 +4,16 @@
 // Also the decode-only rate of a video named by TOPOCOVER_BENCH_VIDEO (the baseline of
 // bench/evaluate_throughput.sh). Run:
 //   build/bench/bench_evaluation
+#include "topocover/environment/environment_format.h"
+#include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
-#include "topocover/environment/environment_format.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/video_reader.h"
 
 #include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
 
 #include <cstdlib>
 #include <random>
@@ -94,6 +96,29 @@ void BM_DecodeFile(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DecodeFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The appearance composite's cost per frame: one 640 x 480 grey frame, the robot a
+// disc of 12 px radius (a Khepera's top through the overhead-arena camera) moving by
+// a pixel a frame, gated by the track. Beside BM_DecodeFile's time per frame.
+void BM_AppearanceAddTracked(benchmark::State& state) {
+  const cv::Mat background(480, 640, CV_8U, cv::Scalar(120));
+  std::vector<cv::Mat> frames;
+  for (int k = 0; k < 64; ++k) {
+    cv::Mat f = background.clone();
+    cv::circle(f, cv::Point(200 + 4 * k, 240), 12, cv::Scalar(60), cv::FILLED,
+               cv::LINE_AA);
+    frames.push_back(f);
+  }
+  AppearanceAccumulator acc;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ % frames.size();
+    benchmark::DoNotOptimize(
+        acc.AddTracked(frames[i], background, {200.0 + 4.0 * i, 240.0}, 12.0));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AppearanceAddTracked)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace topocover
