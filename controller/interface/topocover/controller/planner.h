@@ -1,5 +1,5 @@
-// A coverage planner drives a Robot one motion command at a time, so that the
-// runner (simulator, Khepera trial) can record a trace and enforce a budget.
+// A coverage planner drives a Robot a step at a time, so that the runner (simulator,
+// Khepera trial: run_loop.h) can record a trace and enforce a budget between steps.
 #pragma once
 
 #include "topocover/controller/robot.h"
@@ -24,7 +24,9 @@ class CoveragePlanner {
 
   virtual std::string_view Name() const = 0;
 
-  // Issues at most one motion command to `robot`.
+  // One step: usually one motion command to `robot`; a planner may issue several in
+  // one step where a move is several commands (a sideways step: a turn, a move and a
+  // turn), or none while it decides. Runners budget what they count (run_loop.h).
   virtual PlannerStatus Step(Robot& robot) = 0;
 
   // The current state and behaviour, for traces and views ("" when not applicable).
