@@ -1,6 +1,7 @@
 topocover_add_library(topocover_core SOURCES
   src/clearance.cc
   src/coverage_metrics.cc
+  src/coverage_timeline.cc
   src/csv_table.cc
   src/error.cc
   src/heading.cc

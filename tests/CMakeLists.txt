@@ -18,6 +18,7 @@ endfunction()
 
 topocover_add_test(core/coverage_metrics core/coverage_metrics_test.cc LIBS topocover_core)
 topocover_add_test(core/heading core/heading_test.cc LIBS topocover_core)
+topocover_add_test(core/coverage_timeline core/coverage_timeline_test.cc LIBS topocover_core)
 topocover_add_test(core/csv_table core/csv_table_test.cc LIBS topocover_core)
 topocover_add_test(controller/random_bounce controller/random_bounce_test.cc
                    LIBS topocover_gridworld topocover_controller)

@@ -48,6 +48,22 @@ TEST(SimCli, JsonHasTheDocumentedKeysAndTheyAreConsistent) {
                    j["covered"].get<double>() / j["cells_reachable"].get<double>());
   EXPECT_DOUBLE_EQ(j["minimal_path_length"].get<double>(),
                    j["cells_reachable"].get<double>() - 1);
+  // Over the course of the run, against the simulator's own visit counts: the path is
+  // productive and transit; the overlap is the cells visited more than once; C(t)
+  // ends at C, and random bounce repeats itself.
+  EXPECT_DOUBLE_EQ(j["productive_path"].get<double>() + j["transit_path"].get<double>(),
+                   j["path_length"].get<double>());
+  EXPECT_DOUBLE_EQ(j["productive_path"].get<double>(), j["covered"].get<double>() - 1);
+  EXPECT_DOUBLE_EQ(j["overlap_ratio"].get<double>(),
+                   (v["twice"].get<double>() + v["more"].get<double>()) /
+                       j["covered"].get<double>());
+  ASSERT_FALSE(j["coverage_curve"].empty());
+  EXPECT_DOUBLE_EQ(j["coverage_curve"].back()[1].get<double>(), j["C"].get<double>());
+  EXPECT_GT(j["transit_path"].get<double>(), 0.0);
+  for (const char* m : {"50", "90", "95", "99"}) {
+    EXPECT_TRUE(j["time_to_coverage"].contains(m)) << m;
+    EXPECT_TRUE(j["time_to_final_coverage"][m].is_number()) << m;
+  }
   EXPECT_DOUBLE_EQ(j["L0"].get<double>(), j["path_length"].get<double>() /
                                               j["minimal_path_length"].get<double>());
   EXPECT_EQ(j["steps"].get<long long>(), 4000);

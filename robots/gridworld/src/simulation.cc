@@ -36,13 +36,16 @@ namespace {
 class SimObserver final : public RunObserver {
  public:
   SimObserver(const CoveragePlanner& planner, const SimRobot& robot, bool record_trace,
-              SimulationResult* result)
+              const GridWorld& world, long long reachable_cells, SimulationResult* result)
       : planner_(planner),
         robot_(robot),
         record_trace_(record_trace),
         result_(result),
         names_(&result->names),
-        last_(robot.cell()) {
+        last_(robot.cell()),
+        width_(world.width()),
+        timeline_(static_cast<std::size_t>(world.width()) * world.height(), reachable_cells,
+                  0.0, std::vector<std::size_t>{Index(robot.cell())}) {
     result_->path.push_back(last_);
     Record();
   }
@@ -55,14 +58,25 @@ class SimObserver final : public RunObserver {
       const int n = std::abs(now.i - last_.i) + std::abs(now.j - last_.j);
       const int si = (now.i > last_.i) - (now.i < last_.i);
       const int sj = (now.j > last_.j) - (now.j < last_.j);
-      for (int k = 1; k <= n; ++k)
-        result_->path.push_back({last_.i + k * si, last_.j + k * sj});
+      for (int k = 1; k <= n; ++k) {
+        const CellIndex c{last_.i + k * si, last_.j + k * sj};
+        result_->path.push_back(c);
+        const std::size_t at = Index(c);
+        timeline_.AddMove(static_cast<double>(robot_.counters().commands), 1.0,
+                          std::span<const std::size_t>(&at, 1));
+      }
       last_ = now;
     }
     Record();
   }
 
+ RunCoverage Coverage() const { return timeline_.Summary(); }
+
  private:
+  std::size_t Index(CellIndex c) const {
+    return static_cast<std::size_t>(c.j) * static_cast<std::size_t>(width_) +
+           static_cast<std::size_t>(c.i);
+  }
   void Record() {
     if (!record_trace_) return;
     result_->trace.push_back({robot_.counters().commands, robot_.cell(), robot_.heading(),
@@ -75,6 +89,8 @@ class SimObserver final : public RunObserver {
   SimulationResult* result_;
   NameTable names_;
   CellIndex last_;
+  int width_;
+  CoverageTimeline timeline_;
 };
 
 }  // namespace
@@ -91,7 +107,8 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
   loop.max_steps = result.max_steps;
   // A planner may think without moving, but not forever.
   loop.max_calls = 4 * result.max_steps + 1000;
-  SimObserver observer(planner, robot, options.record_trace, &result);
+  SimObserver observer(planner, robot, options.record_trace, world, reachable_cells,
+                       &result);
   const RunLoopResult end = RunPlanner(planner, robot, loop, observer);
   switch (end.end) {
     case RunEnd::kFinished:
@@ -116,6 +133,7 @@ SimulationResult RunSimulation(const GridWorld& world, CoveragePlanner& planner,
       break;
   }
   result.stats = ComputeCoverageStats(world, robot.visits(), robot.counters());
+  result.coverage = observer.Coverage();
   return result;
 }
 

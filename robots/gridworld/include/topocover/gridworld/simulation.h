@@ -3,6 +3,7 @@
 
 #include "topocover/controller/planner.h"
 #include "topocover/controller/run_loop.h"
+#include "topocover/core/coverage_timeline.h"
 #include "topocover/gridworld/coverage_stats.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/sim_robot.h"
@@ -36,6 +37,8 @@ struct SimulationResult {
   CoverageStats stats;
   // Every cell the robot stood on, in order, the start first.
   std::vector<CellIndex> path;
+  // Coverage over the run (t in motion commands) of the reachable cells.
+  RunCoverage coverage;
   std::vector<TraceStep> trace;
   // State and behaviour names referenced by the trace.
   std::vector<std::string> names;

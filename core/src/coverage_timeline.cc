@@ -1,0 +1,55 @@
+#include "topocover/core/coverage_timeline.h"
+
+#include <algorithm>
+
+namespace topocover {
+
+CoverageTimeline::CoverageTimeline(std::size_t cells, long long coverable, double start_t,
+                                   std::span<const std::size_t> start_cells)
+    : counts_(cells, 0), coverable_(std::max<long long>(coverable, 1)) {
+  for (std::size_t c : start_cells) {
+    if (c < counts_.size() && counts_[c]++ == 0) ++covered_;
+  }
+  run_.curve.emplace_back(start_t, static_cast<double>(covered_) / coverable_);
+}
+
+void CoverageTimeline::AddMove(double t, double length, std::span<const std::size_t> swept) {
+  long long fresh = 0, counted = 0;
+  for (std::size_t c : swept) {
+    if (c >= counts_.size()) continue;
+    ++counted;
+    if (counts_[c]++ == 0) ++fresh;
+  }
+  run_.path_length += length;
+  const double productive =
+      counted > 0 ? length * static_cast<double>(fresh) / static_cast<double>(counted) : 0.0;
+  run_.productive_path += productive;
+  run_.transit_path += length - productive;
+  if (fresh > 0) {
+    covered_ += fresh;
+    run_.curve.emplace_back(t, static_cast<double>(covered_) / coverable_);
+  }
+}
+
+RunCoverage CoverageTimeline::Summary() const {
+  RunCoverage r = run_;
+  const double final_c = r.curve.back().second;
+  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
+    const double f = kCoverageMilestones[k] / 100.0;
+    for (const auto& [t, c] : r.curve) {
+      if (!r.time_to_coverable[k] && c >= f - 1e-12) r.time_to_coverable[k] = t;
+      if (!r.time_to_final[k] && final_c > 0 && c >= f * final_c - 1e-12)
+        r.time_to_final[k] = t;
+    }
+  }
+  for (std::uint32_t n : counts_) {
+    if (n == 1) ++r.once;
+    if (n == 2) ++r.twice;
+    if (n >= 3) ++r.more;
+  }
+  const long long swept = r.once + r.twice + r.more;
+  r.overlap_ratio = swept > 0 ? static_cast<double>(r.twice + r.more) / swept : 0.0;
+  return r;
+}
+
+}  // namespace topocover
