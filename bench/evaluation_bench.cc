@@ -7,6 +7,7 @@
 #include "topocover/environment/environment_format.h"
 #include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/arena_floor.h"
+#include "topocover/evaluation/floor_timeline.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
 #include "topocover/vision/renderer.h"
@@ -63,6 +64,19 @@ void BM_SweptRegion(benchmark::State& state) {
 }
 // The arc tolerance in micrometres.
 BENCHMARK(BM_SweptRegion)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// Coverage over the course of the trial on the composites' raster (2 mm a pixel):
+// the same path, a time a position.
+void BM_FloorCoverage(benchmark::State& state) {
+  const Result<ArenaRaster> raster = DrawArena(Floor(), 2.0);
+  std::vector<double> t(TrialPath().size());
+  for (std::size_t k = 0; k < t.size(); ++k) t[k] = 0.1 * static_cast<double>(k);
+  double c = 0;
+  for (auto _ : state) c = FloorCoverage(TrialPath(), t, 55.0, *raster).curve.back().second;
+  state.counters["positions"] = static_cast<double>(TrialPath().size());
+  state.counters["C_raster"] = c;
+}
+BENCHMARK(BM_FloorCoverage)->Unit(benchmark::kMillisecond);
 
 void BM_ArenaFloor(benchmark::State& state) {
   Result<Environment> env =

@@ -14,6 +14,7 @@ topocover_add_library(topocover_evaluation SOURCES
   src/intervals.cc
   src/same_run.cc
   src/evaluate_trial.cc
+  src/floor_timeline.cc
 )
 target_link_libraries(topocover_evaluation
   PUBLIC topocover_core topocover_calibration topocover_environment topocover_vision

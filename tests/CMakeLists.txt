@@ -85,6 +85,8 @@ topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/path_shape evaluation/path_shape_test.cc
                    LIBS topocover_evaluation)
+topocover_add_test(evaluation/floor_timeline evaluation/floor_timeline_test.cc
+                   LIBS topocover_evaluation)
 topocover_add_test(evaluation/appearance_composite evaluation/appearance_composite_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/intervals evaluation/intervals_test.cc

@@ -13,7 +13,8 @@ CoverageTimeline::CoverageTimeline(std::size_t cells, long long coverable, doubl
   run_.curve.emplace_back(start_t, static_cast<double>(covered_) / coverable_);
 }
 
-void CoverageTimeline::AddMove(double t, double length, std::span<const std::size_t> swept) {
+void CoverageTimeline::AddMove(double t, double length,
+                               std::span<const std::size_t> swept) {
   long long fresh = 0, counted = 0;
   for (std::size_t c : swept) {
     if (c >= counts_.size()) continue;
@@ -22,7 +23,8 @@ void CoverageTimeline::AddMove(double t, double length, std::span<const std::siz
   }
   run_.path_length += length;
   const double productive =
-      counted > 0 ? length * static_cast<double>(fresh) / static_cast<double>(counted) : 0.0;
+      counted > 0 ? length * static_cast<double>(fresh) / static_cast<double>(counted)
+                  : 0.0;
   run_.productive_path += productive;
   run_.transit_path += length - productive;
   if (fresh > 0) {
@@ -31,17 +33,40 @@ void CoverageTimeline::AddMove(double t, double length, std::span<const std::siz
   }
 }
 
-RunCoverage CoverageTimeline::Summary() const {
-  RunCoverage r = run_;
+namespace {
+
+// The first t where the curve reaches `fraction` of `of` (nullopt: never).
+std::optional<double> TimeTo(const std::vector<std::pair<double, double>>& curve,
+                             double fraction, double of) {
+  if (!(of > 0)) return std::nullopt;
+  for (const auto& [t, c] : curve)
+    if (c >= fraction * of - 1e-12) return t;
+  return std::nullopt;
+}
+
+void Milestones(RunCoverage& r) {
   const double final_c = r.curve.back().second;
   for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
     const double f = kCoverageMilestones[k] / 100.0;
-    for (const auto& [t, c] : r.curve) {
-      if (!r.time_to_coverable[k] && c >= f - 1e-12) r.time_to_coverable[k] = t;
-      if (!r.time_to_final[k] && final_c > 0 && c >= f * final_c - 1e-12)
-        r.time_to_final[k] = t;
-    }
+    r.time_to_coverable[k] = TimeTo(r.curve, f, 1.0);
+    r.time_to_final[k] = TimeTo(r.curve, f, final_c);
   }
+}
+
+}  // namespace
+
+RunCoverage ScaledTo(RunCoverage r, double final_c) {
+  const double last = r.curve.back().second;
+  if (last > 0) {
+    for (auto& point : r.curve) point.second *= final_c / last;
+  }
+  Milestones(r);
+  return r;
+}
+
+RunCoverage CoverageTimeline::Summary() const {
+  RunCoverage r = run_;
+  Milestones(r);
   for (std::uint32_t n : counts_) {
     if (n == 1) ++r.once;
     if (n == 2) ++r.twice;

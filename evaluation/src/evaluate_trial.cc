@@ -2,6 +2,7 @@
 
 #include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/camera_view.h"
+#include "topocover/evaluation/floor_timeline.h"
 #include "topocover/evaluation/image_path.h"
 #include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
@@ -9,6 +10,7 @@
 
 #include <fmt/core.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +52,18 @@ cv::Mat Disagreement(const cv::Mat& path_counts, const cv::Mat& appearance,
   return dis;
 }
 
+// The passes over each pixel of the floor: white never, then a colour scale (1 to 8
+// passes and more), black off the free floor.
+cv::Mat HeatMap(const cv::Mat& passes, const ArenaRaster& raster) {
+  cv::Mat scaled;
+  passes.convertTo(scaled, CV_8U, 255.0 / 8.0);
+  cv::Mat colour;
+  cv::applyColorMap(scaled, colour, cv::COLORMAP_VIRIDIS);
+  colour.setTo(cv::Scalar(255, 255, 255), passes == 0);
+  colour.setTo(cv::Scalar(0, 0, 0), raster.free == 0);
+  return colour;
+}
+
 std::string ReportHtml(const TrialEvaluation& e, double dx_mm) {
   const RealRunMetrics& p = e.by_path;
   std::string html =
@@ -78,11 +92,24 @@ std::string ReportHtml(const TrialEvaluation& e, double dx_mm) {
   }
   html += fmt::format("<tr><th>frames tracked</th><td>{} of {}</td></tr>", e.tracked,
                       e.frames);
+  const RunCoverage& c = e.coverage;
+  html += fmt::format(
+      "<tr><th>productive / transit path</th><td>{:.0f} / {:.0f} mm</td></tr>"
+      "<tr><th>floor passed more than once</th><td>{:.1f}% of the floor "
+      "covered</td></tr>",
+      c.productive_path, c.transit_path, 100 * c.overlap_ratio);
+  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
+    html += fmt::format("<tr><th>time to {}% of the final coverage</th><td>{}</td></tr>",
+                        kCoverageMilestones[k],
+                        c.time_to_final[k] ? fmt::format("{:.1f} s", *c.time_to_final[k])
+                                           : std::string("never"));
+  }
   html +=
       "</table><p><img src=path_composite.png alt='path composite'>"
       "<img src=appearance_composite.png alt='appearance composite'>"
       "<img src=disagreement.png alt='disagreement: green both, blue path only, red "
-      "appearance only'></p>\n";
+      "appearance only'>"
+      "<img src=heat_map.png alt='passes over the floor'></p>\n";
   return html;
 }
 
@@ -146,6 +173,26 @@ nlohmann::json TrialEvaluation::ToJson() const {
                      .l);
     j["log_partial"] = log->partial;
   }
+  // Over the course of the trial (docs/metrics.md).
+  nlohmann::json curve = nlohmann::json::array();
+  const std::size_t n = coverage.curve.size(), stride = n > 1000 ? (n + 998) / 999 : 1;
+  for (std::size_t k = 0; k < n; k += stride)
+    curve.push_back({coverage.curve[k].first, coverage.curve[k].second});
+  if (n > 0 && (n - 1) % stride != 0)
+    curve.push_back({coverage.curve.back().first, coverage.curve.back().second});
+  j["coverage_curve"] = std::move(curve);
+  nlohmann::json to_coverable = nlohmann::json::object(),
+                 to_final = nlohmann::json::object();
+  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
+    const std::string key = std::to_string(kCoverageMilestones[k]);
+    to_coverable[key] = Optional(coverage.time_to_coverable[k]);
+    to_final[key] = Optional(coverage.time_to_final[k]);
+  }
+  j["time_to_coverage"] = std::move(to_coverable);
+  j["time_to_final_coverage"] = std::move(to_final);
+  j["productive_path_mm"] = coverage.productive_path;
+  j["transit_path_mm"] = coverage.transit_path;
+  j["overlap_ratio"] = coverage.overlap_ratio;
   j["frames"] = frames;
   j["tracked"] = tracked;
   j["lost"] = lost;
@@ -265,6 +312,13 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   e.by_appearance = ComputeRealRunMetricsFromImage(arena, *raster, *appearance,
                                                    e.path_length_mm, options.dx_mm);
   e.iou = MaskIoU(path_counts > 0, *appearance, raster->coverable);
+  std::vector<double> times;
+  times.reserve(track->points.size());
+  for (const TrackPoint& p : track->points) times.push_back(p.t_s);
+  cv::Mat heat;
+  // C(t) on the raster, ending at the exact C.
+  e.coverage = ScaledTo(FloorCoverage(path, times, footprint.diameter_mm, *raster, &heat),
+                        e.by_path.metrics.coverage);
   // Intervals by resampling every error source (intervals.h).
   const RunForIntervals run{image_path,
                             floor,
@@ -278,7 +332,8 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   for (const auto& [name, image] :
        {std::pair{"path_composite.png", ShadeComposite(path_counts, *raster)},
         {"appearance_composite.png", ShadeComposite(*appearance, *raster)},
-        {"disagreement.png", Disagreement(path_counts, *appearance, *raster)}}) {
+        {"disagreement.png", Disagreement(path_counts, *appearance, *raster)},
+        {"heat_map.png", HeatMap(heat, *raster)}}) {
     if (Status s = WriteImage(out / name, image); !s) return s.error();
   }
   if (Status s = WriteFile(out / "metrics.json", e.ToJson().dump(2) + "\n"); !s)

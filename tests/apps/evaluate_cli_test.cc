@@ -56,6 +56,15 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
   EXPECT_GT(j["C"].get<double>(), 0.45);
   EXPECT_LT(j["C"].get<double>(), 0.75);
   EXPECT_GT(j["composites"]["iou"].get<double>(), 0.8);
+  // Over the course of the trial: the path is productive and transit; C(t) ends at the
+  // raster's C, within a point of the exact one; a zigzag of 4 strips repeats little.
+  EXPECT_NEAR(j["productive_path_mm"].get<double>() + j["transit_path_mm"].get<double>(),
+              j["path_length_mm"].get<double>(),
+              1e-6 * j["path_length_mm"].get<double>());
+  ASSERT_FALSE(j["coverage_curve"].empty());
+  EXPECT_NEAR(j["coverage_curve"].back()[1].get<double>(), j["C"].get<double>(), 0.01);
+  EXPECT_LT(j["overlap_ratio"].get<double>(), 0.2);
+  EXPECT_TRUE(j["time_to_final_coverage"]["90"].is_number());
   // The intervals hold their estimates.
   ASSERT_TRUE(j["C_interval"].is_array());
   EXPECT_LE(j["C_interval"][0].get<double>(), j["C"].get<double>());
@@ -65,8 +74,9 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
     EXPECT_GE(j["L_interval"][1].get<double>(), j["L"].get<double>());
   }
   EXPECT_NEAR(j["path_length_mm"].get<double>(), 4 * 300 + 3 * 55, 0.05 * 1365);
-  for (const char* f : {"report.html", "metrics.json", "path_composite.png",
-                        "appearance_composite.png", "disagreement.png", "path.csv"}) {
+  for (const char* f :
+       {"report.html", "metrics.json", "path_composite.png", "appearance_composite.png",
+        "disagreement.png", "heat_map.png", "path.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "ev" / f)) << f;
   }
   // An arena placed out of the camera's view is refused, saying how much.

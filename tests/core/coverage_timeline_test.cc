@@ -78,5 +78,19 @@ TEST(CoverageTimeline, AMoveSweepingSeveralCellsIsProductiveByItsShareOfNewOnes)
   EXPECT_DOUBLE_EQ(r.curve.back().second, 0.5);
 }
 
+TEST(CoverageTimeline, ScaledToTheExactCTheMilestonesFollow) {
+  // The zigzag's curve scaled to end at 0.6: 50% of the coverable area is then first
+  // reached where the unscaled curve reached 0.5 / 0.6 of 12 cells, 10 cells, step 9.
+  const Cells order = Zigzag();
+  CoverageTimeline t(12, 12, 0.0, Cells{order[0]});
+  for (std::size_t k = 1; k < order.size(); ++k)
+    t.AddMove(static_cast<double>(k), 1.0, Cells{order[k]});
+  const RunCoverage r = ScaledTo(t.Summary(), 0.6);
+  EXPECT_DOUBLE_EQ(r.curve.back().second, 0.6);
+  EXPECT_EQ(r.time_to_coverable[0], 9.0);
+  EXPECT_FALSE(r.time_to_coverable[1]);
+  EXPECT_EQ(r.time_to_final[0], 5.0);  // half of the final: 6 cells, as before
+}
+
 }  // namespace
 }  // namespace topocover

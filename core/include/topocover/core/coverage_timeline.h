@@ -36,6 +36,11 @@ struct RunCoverage {
   double overlap_ratio = 0.0;               // (twice + more) / (once + twice + more)
 };
 
+// `r` with its curve scaled so that it ends at `final_c` (the run's C measured exactly,
+// where the timeline's cells only approximate the floor), and the times to the
+// coverable area's milestones taken anew on it.
+RunCoverage ScaledTo(RunCoverage r, double final_c);
+
 class CoverageTimeline {
  public:
   // `cells`: the cells of the floor raster, indexed 0 .. cells - 1; `coverable`: how

@@ -5,11 +5,13 @@
 // intervals over every error source, and everything written to a folder as it is
 // computed (path.csv first, so a failure later loses nothing):
 //   path.csv, path_composite.png, appearance_composite.png, disagreement.png (green
-//   both, blue path only, red appearance only), metrics.json, report.html.
+//   both, blue path only, red appearance only), heat_map.png (the passes over each
+//   pixel of the floor), metrics.json, report.html.
 #pragma once
 
 #include "topocover/calibration/floor.h"
 #include "topocover/core/error.h"
+#include "topocover/core/coverage_timeline.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/intervals.h"
 #include "topocover/evaluation/real_metrics.h"
@@ -53,6 +55,9 @@ struct TrialEvaluation {
   RealRunMetrics by_path, by_appearance;
   double iou = 0.0;  // of the two composites, over the coverable floor
   MetricIntervals intervals;
+  // Over the course of the trial (floor_timeline.h): t in the video's seconds, on the
+  // composites' raster.
+  RunCoverage coverage;
   double coverable_unseen_mm2 = 0.0, coverable_unseen_fraction = 0.0;
   bool visible_only = false;  // the coverable floor was cut to the camera's view
   std::optional<TrialLogFacts> log;
