@@ -27,18 +27,6 @@ std::vector<char> WorldCellClasses(const GridWorld& world) {
   return classes;
 }
 
-// C(t) as [t, C] pairs, at most `max_points` of them (evenly spaced over the curve's
-// points, the first and the last kept).
-nlohmann::json CurveJson(const std::vector<std::pair<double, double>>& curve,
-                         std::size_t max_points = 1000) {
-  nlohmann::json a = nlohmann::json::array();
-  const std::size_t n = curve.size();
-  const std::size_t stride = n > max_points ? (n + max_points - 2) / (max_points - 1) : 1;
-  for (std::size_t k = 0; k < n; k += stride) a.push_back({curve[k].first, curve[k].second});
-  if (n > 0 && (n - 1) % stride != 0) a.push_back({curve.back().first, curve.back().second});
-  return a;
-}
-
 nlohmann::json MilestonesJson(const std::array<std::optional<double>, 4>& times) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k)
@@ -75,7 +63,7 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   j["max_steps"] = result.max_steps;
   // Over the course of the run (docs/metrics.md): t in motion commands.
   const RunCoverage& rc = result.coverage;
-  j["coverage_curve"] = CurveJson(rc.curve);
+  j["coverage_curve"] = DecimatedCurve(rc.curve);
   j["time_to_coverage"] = MilestonesJson(rc.time_to_coverable);
   j["time_to_final_coverage"] = MilestonesJson(rc.time_to_final);
   j["productive_path"] = rc.productive_path;

@@ -55,6 +55,17 @@ void Milestones(RunCoverage& r) {
 
 }  // namespace
 
+std::vector<std::pair<double, double>> DecimatedCurve(
+    const std::vector<std::pair<double, double>>& curve, std::size_t max_points) {
+  max_points = std::max<std::size_t>(max_points, 2);
+  const std::size_t n = curve.size();
+  const std::size_t stride = n > max_points ? (n + max_points - 2) / (max_points - 1) : 1;
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t k = 0; k < n; k += stride) out.push_back(curve[k]);
+  if (n > 0 && (n - 1) % stride != 0) out.push_back(curve.back());
+  return out;
+}
+
 RunCoverage ScaledTo(RunCoverage r, double final_c) {
   const double last = r.curve.back().second;
   if (last > 0) {

@@ -174,13 +174,7 @@ nlohmann::json TrialEvaluation::ToJson() const {
     j["log_partial"] = log->partial;
   }
   // Over the course of the trial (docs/metrics.md).
-  nlohmann::json curve = nlohmann::json::array();
-  const std::size_t n = coverage.curve.size(), stride = n > 1000 ? (n + 998) / 999 : 1;
-  for (std::size_t k = 0; k < n; k += stride)
-    curve.push_back({coverage.curve[k].first, coverage.curve[k].second});
-  if (n > 0 && (n - 1) % stride != 0)
-    curve.push_back({coverage.curve.back().first, coverage.curve.back().second});
-  j["coverage_curve"] = std::move(curve);
+  j["coverage_curve"] = DecimatedCurve(coverage.curve);
   nlohmann::json to_coverable = nlohmann::json::object(),
                  to_final = nlohmann::json::object();
   for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {

@@ -41,6 +41,11 @@ struct RunCoverage {
 // coverable area's milestones taken anew on it.
 RunCoverage ScaledTo(RunCoverage r, double final_c);
 
+// At most `max_points` (at least 2) of the curve's points, evenly spaced over them,
+// the first and the last kept: for a report.
+std::vector<std::pair<double, double>> DecimatedCurve(
+    const std::vector<std::pair<double, double>>& curve, std::size_t max_points = 1000);
+
 class CoverageTimeline {
  public:
   // `cells`: the cells of the floor raster, indexed 0 .. cells - 1; `coverable`: how
