@@ -1,4 +1,5 @@
 // topocover metrics: C and L of a real run from its path and its arena.
+#include "topocover/evaluation/floor_timeline.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
@@ -54,6 +55,7 @@ int RunMetrics(const MetricsArgs& a) {
   Result<ArenaFloor> floor = ArenaFloorFrom(a.arena, a.diameter_mm);
   if (!floor) return Fail(kExitBadInput, floor.error().ToString());
   std::vector<std::optional<Point2d>> path;
+  std::vector<double> times;  // of the path's positions, s
   if (a.path.empty() && a.truth.empty()) {
     // No path: the robot's start from the arena file, if it says.
     if (floor->arena.start)
@@ -62,10 +64,14 @@ int RunMetrics(const MetricsArgs& a) {
     Result<std::vector<TrackPoint>> p = ReadPathCsv(a.path);
     if (!p) return Fail(kExitBadInput, p.error().ToString());
     path = FloorPositions(*p);
+    for (const TrackPoint& q : *p) times.push_back(q.t_s);
   } else {
     Result<std::vector<TruthPose>> t = LoadTruthCsv(a.truth);
     if (!t) return Fail(kExitBadInput, t.error().ToString());
-    for (const TruthPose& p : *t) path.push_back(Point2d{p.x_mm, p.y_mm});
+    for (const TruthPose& p : *t) {
+      path.push_back(Point2d{p.x_mm, p.y_mm});
+      times.push_back(p.t_s);
+    }
   }
   // C counts the floor the body can reach from where the robot was first seen.
   for (const std::optional<Point2d>& p : path) {
@@ -160,6 +166,12 @@ int RunMetrics(const MetricsArgs& a) {
     j["covered_mm2"] = m.covered_mm2;
     j["coverable_mm2"] = m.coverable_mm2;
     j["dx_mm"] = a.dx_mm;
+    if (times.size() == path.size() && path.size() > 1) {
+      // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.
+      j.update(FloorCoverageJson(
+          ScaledTo(FloorCoverage(path, times, footprint->diameter_mm, *raster),
+                   m.metrics.coverage)));
+    }
     std::cout << j.dump(2) << "\n";
   } else {
     fmt::print("topocover metrics: C {:.2f}%  L0 {}  L {}\n", 100 * m.metrics.coverage,

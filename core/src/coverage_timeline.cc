@@ -22,11 +22,18 @@ void CoverageTimeline::AddMove(double t, double length,
     if (counts_[c]++ == 0) ++fresh;
   }
   run_.path_length += length;
+  // A move too short to sweep any cell (less than a pixel on a floor raster) passes
+  // its length on to the next one that does.
+  if (counted == 0) {
+    pending_ += length;
+    return;
+  }
+  const double carried = length + pending_;
+  pending_ = 0.0;
   const double productive =
-      counted > 0 ? length * static_cast<double>(fresh) / static_cast<double>(counted)
-                  : 0.0;
+      carried * static_cast<double>(fresh) / static_cast<double>(counted);
   run_.productive_path += productive;
-  run_.transit_path += length - productive;
+  run_.transit_path += carried - productive;
   if (fresh > 0) {
     covered_ += fresh;
     run_.curve.emplace_back(t, static_cast<double>(covered_) / coverable_);
@@ -77,6 +84,7 @@ RunCoverage ScaledTo(RunCoverage r, double final_c) {
 
 RunCoverage CoverageTimeline::Summary() const {
   RunCoverage r = run_;
+  r.transit_path += pending_;  // the last moves swept nothing: over covered floor
   Milestones(r);
   for (std::uint32_t n : counts_) {
     if (n == 1) ++r.once;

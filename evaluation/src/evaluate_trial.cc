@@ -173,20 +173,7 @@ nlohmann::json TrialEvaluation::ToJson() const {
                      .l);
     j["log_partial"] = log->partial;
   }
-  // Over the course of the trial (docs/metrics.md).
-  j["coverage_curve"] = DecimatedCurve(coverage.curve);
-  nlohmann::json to_coverable = nlohmann::json::object(),
-                 to_final = nlohmann::json::object();
-  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
-    const std::string key = std::to_string(kCoverageMilestones[k]);
-    to_coverable[key] = Optional(coverage.time_to_coverable[k]);
-    to_final[key] = Optional(coverage.time_to_final[k]);
-  }
-  j["time_to_coverage"] = std::move(to_coverable);
-  j["time_to_final_coverage"] = std::move(to_final);
-  j["productive_path_mm"] = coverage.productive_path;
-  j["transit_path_mm"] = coverage.transit_path;
-  j["overlap_ratio"] = coverage.overlap_ratio;
+  j.update(FloorCoverageJson(coverage));  // over the course of the trial
   j["frames"] = frames;
   j["tracked"] = tracked;
   j["lost"] = lost;

@@ -90,4 +90,25 @@ RunCoverage FloorCoverage(const std::vector<std::optional<Point2d>>& path_mm,
   return timeline.Summary();
 }
 
+nlohmann::json FloorCoverageJson(const RunCoverage& coverage) {
+  auto optional = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  nlohmann::json j;
+  j["coverage_curve"] = DecimatedCurve(coverage.curve);
+  nlohmann::json to_coverable = nlohmann::json::object(),
+                 to_final = nlohmann::json::object();
+  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
+    const std::string key = std::to_string(kCoverageMilestones[k]);
+    to_coverable[key] = optional(coverage.time_to_coverable[k]);
+    to_final[key] = optional(coverage.time_to_final[k]);
+  }
+  j["time_to_coverage"] = std::move(to_coverable);
+  j["time_to_final_coverage"] = std::move(to_final);
+  j["productive_path_mm"] = coverage.productive_path;
+  j["transit_path_mm"] = coverage.transit_path;
+  j["overlap_ratio"] = coverage.overlap_ratio;
+  return j;
+}
+
 }  // namespace topocover

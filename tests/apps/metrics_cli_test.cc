@@ -41,6 +41,18 @@ TEST(MetricsCli, AZigzagTruthOverASquareArena) {
   EXPECT_GT(j["C"].get<double>(), 0.95);
   EXPECT_NEAR(j["L"].get<double>(), 1.0, 0.1);
   EXPECT_TRUE(fs::exists(dir / "path_composite.png"));
+  // A zigzag of touching strips: all but the joins' overlap productive, C(t) ending at
+  // C and growing with time (the strips are driven at one speed).
+  EXPECT_NEAR(j["productive_path_mm"].get<double>() + j["transit_path_mm"].get<double>(),
+              j["path_length_mm"].get<double>(),
+              1e-6 * j["path_length_mm"].get<double>());
+  EXPECT_GT(j["productive_path_mm"].get<double>(),
+            0.95 * j["path_length_mm"].get<double>());
+  EXPECT_LT(j["overlap_ratio"].get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(j["coverage_curve"].back()[1].get<double>(), j["C"].get<double>());
+  const double t50 = j["time_to_final_coverage"]["50"],
+               t99 = j["time_to_final_coverage"]["99"];
+  EXPECT_NEAR(t50 / t99, 0.5, 0.05);
 }
 
 TEST(MetricsCli, BadInputIsNamed) {

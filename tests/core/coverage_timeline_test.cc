@@ -48,7 +48,7 @@ TEST(CoverageTimeline, ARunThatDoublesBackCountsItsTransitAndRepeats) {
   CoverageTimeline t(12, 12, 0.0, Cells{order[0]});
   for (std::size_t k = 1; k < order.size(); ++k)
     t.AddMove(static_cast<double>(k), 1.0, Cells{order[k]});
-  // A turn: no cell swept, all transit, time spent.
+  // A turn: no cell swept, no length.
   t.AddMove(9.0, 0.0, Cells{});
   const RunCoverage r = t.Summary();
   EXPECT_EQ(r.productive_path, 5.0);
@@ -76,6 +76,19 @@ TEST(CoverageTimeline, AMoveSweepingSeveralCellsIsProductiveByItsShareOfNewOnes)
   EXPECT_DOUBLE_EQ(r.productive_path, 2.5);
   EXPECT_DOUBLE_EQ(r.transit_path, 7.5);
   EXPECT_DOUBLE_EQ(r.curve.back().second, 0.5);
+}
+
+TEST(CoverageTimeline, MovesShorterThanACellPassTheirLengthOn) {
+  // Four moves of 0.25 sweep nothing; the fifth sweeps one new cell: all 1.25 of them
+  // productive. A last move over nothing is transit.
+  CoverageTimeline t(4, 4, 0.0, Cells{0});
+  for (int k = 1; k <= 4; ++k) t.AddMove(k, 0.25, Cells{});
+  t.AddMove(5, 0.25, Cells{1});
+  t.AddMove(6, 0.5, Cells{});
+  const RunCoverage r = t.Summary();
+  EXPECT_DOUBLE_EQ(r.productive_path, 1.25);
+  EXPECT_DOUBLE_EQ(r.transit_path, 0.5);
+  EXPECT_DOUBLE_EQ(r.path_length, 1.75);
 }
 
 TEST(CoverageTimeline, ScaledToTheExactCTheMilestonesFollow) {

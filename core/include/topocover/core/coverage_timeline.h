@@ -55,8 +55,9 @@ class CoverageTimeline {
                    std::span<const std::size_t> start_cells);
 
   // A move ending at `t` of `length` (in the path's unit), sweeping `swept` (each
-  // cell once; cells off the coverable floor left out). A move that sweeps nothing
-  // (a turn) counts as transit.
+  // cell once; cells off the coverable floor left out). A move that sweeps no cell
+  // (a turn; a move shorter than a cell) passes its length on to the next move that
+  // sweeps some, or to the transit path at the end.
   void AddMove(double t, double length, std::span<const std::size_t> swept);
 
   RunCoverage Summary() const;
@@ -66,6 +67,7 @@ class CoverageTimeline {
  private:
   std::vector<std::uint32_t> counts_;
   long long coverable_, covered_ = 0;
+  double pending_ = 0.0;  // length of moves that swept no cell yet
   RunCoverage run_;
 };
 

@@ -8,6 +8,8 @@
 #include "topocover/core/geometry.h"
 #include "topocover/evaluation/real_metrics.h"
 
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <vector>
 
@@ -22,5 +24,10 @@ namespace topocover {
 RunCoverage FloorCoverage(const std::vector<std::optional<Point2d>>& path_mm,
                           const std::vector<double>& t_s, double diameter_mm,
                           const ArenaRaster& raster, cv::Mat* heat = nullptr);
+
+// The keys metrics.json gives them (docs/metrics.md): coverage_curve (at most 1,000
+// [t, C] pairs), time_to_coverage, time_to_final_coverage (objects keyed "50", "90",
+// "95", "99", null when never), productive_path_mm, transit_path_mm, overlap_ratio.
+nlohmann::json FloorCoverageJson(const RunCoverage& coverage);
 
 }  // namespace topocover
