@@ -27,6 +27,7 @@ add_executable(topocover
   calibrate_command.cc
   floor_command.cc
   track_command.cc
+  render_command.cc
   emulate_command.cc
   khepera_command.cc
   metrics_command.cc

@@ -25,6 +25,7 @@ Runner AddEvaluateCommand(CLI::App& app);
 Runner AddViewCommands(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);
+Runner AddRenderCommand(CLI::App& app);
 // Registered by AddCalibrateCommand on the calibrate subcommand.
 Runner AddFloorCommand(CLI::App& calibrate);
 

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner sim = topocover::cli::AddSimCommand(app);
   const topocover::cli::Runner compare = topocover::cli::AddCompareCommand(app);
   const topocover::cli::Runner calibrate = topocover::cli::AddCalibrateCommand(app);
-  const topocover::cli::Runner track_or_render = topocover::cli::AddTrackCommand(app);
+  const topocover::cli::Runner track = topocover::cli::AddTrackCommand(app);
+  const topocover::cli::Runner render = topocover::cli::AddRenderCommand(app);
   const topocover::cli::Runner emulate = topocover::cli::AddEmulateCommand(app);
   const topocover::cli::Runner khepera = topocover::cli::AddKheperaCommand(app);
   const topocover::cli::Runner metrics = topocover::cli::AddMetricsCommand(app);
@@ -34,8 +35,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("sim")) return sim();
   if (app.got_subcommand("compare")) return compare();
   if (app.got_subcommand("calibrate")) return calibrate();
-  if (app.got_subcommand("track") || app.got_subcommand("render"))
-    return track_or_render();
+  if (app.got_subcommand("track")) return track();
+  if (app.got_subcommand("render")) return render();
   if (app.got_subcommand("emulate")) return emulate();
   if (app.got_subcommand("khepera")) return khepera();
   if (app.got_subcommand("metrics")) return metrics();

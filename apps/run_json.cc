@@ -189,4 +189,78 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
   return j;
 }
 
+nlohmann::json RunForViewer(const TopologicalCoverage& controller,
+                            const std::vector<TraceEntry>& trace,
+                            const std::string& port) {
+  const FreeSpaceBelief& b = *controller.belief();
+  // The part of the belief grid that is known or was driven on, with a margin.
+  int lo_u = 0, hi_u = 0, lo_v = 0, hi_v = 0;
+  bool any = false;
+  auto include = [&](CellIndex c) {
+    lo_u = any ? std::min(lo_u, c.i) : c.i;
+    hi_u = any ? std::max(hi_u, c.i) : c.i;
+    lo_v = any ? std::min(lo_v, c.j) : c.j;
+    hi_v = any ? std::max(hi_v, c.j) : c.j;
+    any = true;
+  };
+  for (int j = 0; j < b.height(); ++j) {
+    for (int i = 0; i < b.width(); ++i) {
+      const CellIndex c{i - b.origin().i, j - b.origin().j};
+      if (b.State(c) != CellState::kUnknown) include(c);
+    }
+  }
+  for (const TraceEntry& t : trace) include(t.cell);
+  const CellIndex o{1 - lo_u, 1 - lo_v};  // world cell = map cell + o
+  const int w = hi_u - lo_u + 3, h = hi_v - lo_v + 3;
+  std::vector<char> cls(static_cast<std::size_t>(w) * h, 'u');
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const CellIndex c{i - o.i, j - o.j};
+      const CellState st = b.State(c);
+      cls[static_cast<std::size_t>(j) * w + i] = st == CellState::kObstacle ? 'o'
+                                                 : st == CellState::kFree
+                                                     ? (b.IsSafe(c) ? 's' : 'f')
+                                                     : 'u';
+    }
+  }
+  if (!trace.empty()) {
+    b.VisitSafeCellsFrom(trace.front().cell, [&](CellIndex c) {
+      cls[static_cast<std::size_t>(c.j + o.j) * w + (c.i + o.i)] = 'r';
+      return true;
+    });
+  }
+  static constexpr const char* kHeading[4] = {"E", "N", "W", "S"};
+  nlohmann::json jt = nlohmann::json::array();
+  for (const TraceEntry& t : trace) {
+    jt.push_back({{"step", t.step},
+                  {"x", t.cell.i + o.i},
+                  {"y", t.cell.j + o.j},
+                  {"heading", kHeading[((t.dir % 4) + 4) % 4]},
+                  {"state", t.state},
+                  {"behaviour", t.behaviour}});
+  }
+  const TopologicalMap& map = controller.map();
+  nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
+  for (NodeId id : map.Nodes()) {
+    const NodeData& n = map.node(id);
+    nodes.push_back({{"id", id},
+                     {"tag", n.tag},
+                     {"kind", std::string(ToString(n.kind))},
+                     {"x", n.position.x + o.i},
+                     {"y", n.position.y + o.j}});
+  }
+  for (const MapEdgeView& e : map.Edges()) {
+    edges.push_back({{"source", e.source},
+                     {"target", e.target},
+                     {"kind", std::string(ToString(e.data->kind))}});
+  }
+  return {{"env", "khepera on " + port + " (the robot's belief, map cells)"},
+          {"planner", "topological"},
+          {"sensor_range", 0},
+          {"world", {{"width", w}, {"height", h}, {"cells", RunLengthCells(cls)}}},
+          {"trace", std::move(jt)},
+          {"map", {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}}},
+          {"map_events", MapEventsJson(controller)}};
+}
+
 }  // namespace topocover::cli

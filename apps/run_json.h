@@ -41,4 +41,18 @@ nlohmann::json MapEventsJson(const TopologicalCoverage& controller);
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
                 std::vector<MapImageNode>* nodes, std::vector<MapImageEdge>* edges);
 
+// A controller's run on a robot that has no known world (a Khepera): the trace in its
+// map cells, and run.json for the browser viewer (docs/viewer.md), the world being
+// what the robot knows, its belief grid (map cells dx across, u east, v north on the
+// screen).
+struct TraceEntry {
+  long long step;
+  CellIndex cell;  // map cell (u, v) of the start frame
+  int dir;
+  std::string state, behaviour;
+};
+nlohmann::json RunForViewer(const TopologicalCoverage& controller,
+                            const std::vector<TraceEntry>& trace,
+                            const std::string& port);
+
 }  // namespace topocover::cli
