@@ -166,11 +166,11 @@ int RunMetrics(const MetricsArgs& a) {
     j["covered_mm2"] = m.covered_mm2;
     j["coverable_mm2"] = m.coverable_mm2;
     j["dx_mm"] = a.dx_mm;
-    if (times.size() == path.size() && path.size() > 1) {
+    if (path.size() > 1) {
       // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.
-      j.update(FloorCoverageJson(
-          ScaledTo(FloorCoverage(path, times, footprint->diameter_mm, *raster),
-                   m.metrics.coverage)));
+      Result<RunCoverage> c = FloorCoverage(path, times, footprint->diameter_mm, *raster);
+      if (!c) return Fail(kExitFailure, c.error().ToString());
+      j.update(CoverageJson(ScaledTo(std::move(*c), m.metrics.coverage), "_mm"));
     }
     std::cout << j.dump(2) << "\n";
   } else {

@@ -1,5 +1,7 @@
 #include "run_json.h"
 
+#include "topocover/evaluation/floor_timeline.h"
+
 #include <numbers>
 
 namespace topocover::cli {
@@ -25,13 +27,6 @@ std::vector<char> WorldCellClasses(const GridWorld& world) {
     }
   }
   return classes;
-}
-
-nlohmann::json MilestonesJson(const std::array<std::optional<double>, 4>& times) {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k)
-    j[std::to_string(kCoverageMilestones[k])] = OptionalNumber(times[k]);
-  return j;
 }
 
 }  // namespace
@@ -62,13 +57,7 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   j["bumps"] = s.bumps;
   j["max_steps"] = result.max_steps;
   // Over the course of the run (docs/metrics.md): t in motion commands.
-  const RunCoverage& rc = result.coverage;
-  j["coverage_curve"] = DecimatedCurve(rc.curve);
-  j["time_to_coverage"] = MilestonesJson(rc.time_to_coverable);
-  j["time_to_final_coverage"] = MilestonesJson(rc.time_to_final);
-  j["productive_path"] = rc.productive_path;
-  j["transit_path"] = rc.transit_path;
-  j["overlap_ratio"] = rc.overlap_ratio;
+  j.update(CoverageJson(result.coverage, ""));
   j["rotation_rad"] = s.turns * std::numbers::pi / 2;
   j["finished"] = result.finished;
   j["failed"] = result.failed;

@@ -9,8 +9,8 @@
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/environment/default_environment.h"
 #include "topocover/environment/environment_format.h"
-#include "topocover/gridworld/occupancy_image.h"
 #include "topocover/environment/random_environment.h"
+#include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/simulation.h"
 
 #include <benchmark/benchmark.h>
@@ -47,6 +47,31 @@ void BM_FullRunDefault(benchmark::State& state) {
   RunOnce(state, *world);
 }
 BENCHMARK(BM_FullRunDefault)->Unit(benchmark::kMillisecond);
+
+// The coverage timeline's share of that run (RunSimulation builds it as the robot
+// moves): the same run's cells fed to a CoverageTimeline alone, one a move.
+void BM_CoverageTimelineDefault(benchmark::State& state) {
+  Result<Environment> env =
+      ParseEnvironment(DefaultEnvironmentText(), "embedded:default");
+  Result<GridWorld> world = GridWorld::Create(*Rasterize(*env));
+  SimRobot robot(*world);
+  TopologicalCoverage controller;
+  const SimulationResult run = RunSimulation(*world, controller, robot);
+  const std::size_t w = static_cast<std::size_t>(world->width());
+  std::vector<std::size_t> cells;
+  for (const CellIndex& c : run.path)
+    cells.push_back(static_cast<std::size_t>(c.j) * w + static_cast<std::size_t>(c.i));
+  for (auto _ : state) {
+    CoverageTimeline t(w * static_cast<std::size_t>(world->height()),
+                       run.stats.cells_reachable, 0.0,
+                       std::span<const std::size_t>(cells.data(), 1));
+    for (std::size_t k = 1; k < cells.size(); ++k)
+      t.AddMove(static_cast<double>(k), 1.0, std::span<const std::size_t>(&cells[k], 1));
+    benchmark::DoNotOptimize(t.Summary());
+  }
+  state.counters["moves"] = static_cast<double>(cells.size() - 1);
+}
+BENCHMARK(BM_CoverageTimelineDefault)->Unit(benchmark::kMicrosecond);
 
 // The baseline in the same process: the bare simulator, driven by random bounce for
 // the topological controller's number of steps on the same world (sensing every

@@ -1,10 +1,8 @@
 #include "topocover/evaluation/appearance_composite.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <cmath>
-#include <filesystem>
 
 namespace topocover {
 
@@ -33,15 +31,6 @@ Status AppearanceAccumulator::Check(const cv::Mat& grey, const cv::Mat& backgrou
                  "appearance"};
   }
   if (united_.empty()) united_ = cv::Mat::zeros(grey.size(), CV_8U);
-  return OkStatus();
-}
-
-Status AppearanceAccumulator::Add(const cv::Mat& grey, const cv::Mat& background) {
-  if (Status s = Check(grey, background); !s) return s;
-  cv::absdiff(grey, background, diff_);
-  cv::threshold(diff_, mask_, options_.threshold, 255, cv::THRESH_BINARY);
-  if (options_.open_px > 0) cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, kernel_);
-  cv::bitwise_or(united_, mask_, united_);
   return OkStatus();
 }
 
@@ -113,26 +102,6 @@ Result<cv::Mat> AppearanceAccumulator::Composite(const FloorCalibration& floor,
   cv::remap(united_, warped, *map, cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
             cv::Scalar());
   return warped;
-}
-
-Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& background,
-                                    const FloorCalibration& floor,
-                                    const RectifyOptions& raster,
-                                    const AppearanceOptions& o) {
-  std::string why;
-  if (!o.IsValid(&why)) return Error{why, "appearance"};
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(video, ec))
-    return Error{"no such video file", video};
-  cv::VideoCapture cap(video, cv::CAP_FFMPEG);
-  if (!cap.isOpened()) return Error{"cannot open the video", video};
-  AppearanceAccumulator acc(o);
-  cv::Mat frame, grey;
-  while (cap.read(frame)) {
-    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-    if (Status s = acc.Add(grey, background); !s) return Error{s.error().message, video};
-  }
-  return acc.Composite(floor, raster);
 }
 
 double MaskIoU(const cv::Mat& a, const cv::Mat& b, const cv::Mat& region) {

@@ -128,14 +128,20 @@ Status WriteImage(const fs::path& path, const cv::Mat& image) {
 }  // namespace
 
 bool TrialEvaluationOptions::IsValid(std::string* error) const {
-  if (!(robot_diameter_mm > 0) || !(robot_height_mm >= 0) || !(dx_mm > 0) ||
-      !(mm_per_px > 0) || !(max_gap_s >= 0)) {
-    if (error)
-      *error =
-          "the robot's diameter, the strip width and the resolution must be positive, "
-          "the robot's height and the longest gap not negative";
+  auto fail = [error](const std::string& why) {
+    if (error) *error = why;
     return false;
-  }
+  };
+  if (!(robot_diameter_mm > 0) || !std::isfinite(robot_diameter_mm))
+    return fail("robot_diameter_mm must be a positive length");
+  if (!(robot_height_mm >= 0) || !std::isfinite(robot_height_mm))
+    return fail("robot_height_mm must not be negative");
+  if (!(dx_mm > 0) || !std::isfinite(dx_mm))
+    return fail("dx_mm must be a positive length");
+  if (!(mm_per_px > 0) || !std::isfinite(mm_per_px))
+    return fail("mm_per_px must be a positive length");
+  if (!(max_gap_s >= 0) || !std::isfinite(max_gap_s))
+    return fail("max_gap_s must not be negative");
   return intervals.IsValid(error);
 }
 
@@ -173,7 +179,7 @@ nlohmann::json TrialEvaluation::ToJson() const {
                      .l);
     j["log_partial"] = log->partial;
   }
-  j.update(FloorCoverageJson(coverage));  // over the course of the trial
+  j.update(CoverageJson(coverage, "_mm"));  // over the course of the trial
   j["frames"] = frames;
   j["tracked"] = tracked;
   j["lost"] = lost;
@@ -298,8 +304,10 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   for (const TrackPoint& p : track->points) times.push_back(p.t_s);
   cv::Mat heat;
   // C(t) on the raster, ending at the exact C.
-  e.coverage = ScaledTo(FloorCoverage(path, times, footprint.diameter_mm, *raster, &heat),
-                        e.by_path.metrics.coverage);
+  Result<RunCoverage> coverage =
+      FloorCoverage(path, times, footprint.diameter_mm, *raster, &heat);
+  if (!coverage) return coverage.error();
+  e.coverage = ScaledTo(std::move(*coverage), e.by_path.metrics.coverage);
   // Intervals by resampling every error source (intervals.h).
   const RunForIntervals run{image_path,
                             floor,

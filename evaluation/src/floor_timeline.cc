@@ -19,9 +19,14 @@ double SegmentDistance2(const Point2d& p, const Point2d& a, const Point2d& b) {
 
 }  // namespace
 
-RunCoverage FloorCoverage(const std::vector<std::optional<Point2d>>& path_mm,
-                          const std::vector<double>& t_s, double diameter_mm,
-                          const ArenaRaster& raster, cv::Mat* heat) {
+Result<RunCoverage> FloorCoverage(const std::vector<std::optional<Point2d>>& path_mm,
+                                  const std::vector<double>& t_s, double diameter_mm,
+                                  const ArenaRaster& raster, cv::Mat* heat) {
+  if (t_s.size() != path_mm.size()) {
+    return Error{"the path has " + std::to_string(path_mm.size()) + " positions but " +
+                     std::to_string(t_s.size()) + " times",
+                 "floor coverage"};
+  }
   const cv::Mat& coverable = raster.coverable;
   const int w = coverable.cols, h = coverable.rows;
   const RectifyOptions& o = raster.raster;
@@ -90,7 +95,8 @@ RunCoverage FloorCoverage(const std::vector<std::optional<Point2d>>& path_mm,
   return timeline.Summary();
 }
 
-nlohmann::json FloorCoverageJson(const RunCoverage& coverage) {
+nlohmann::json CoverageJson(const RunCoverage& coverage,
+                            const std::string& length_suffix) {
   auto optional = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
@@ -105,8 +111,8 @@ nlohmann::json FloorCoverageJson(const RunCoverage& coverage) {
   }
   j["time_to_coverage"] = std::move(to_coverable);
   j["time_to_final_coverage"] = std::move(to_final);
-  j["productive_path_mm"] = coverage.productive_path;
-  j["transit_path_mm"] = coverage.transit_path;
+  j["productive_path" + length_suffix] = coverage.productive_path;
+  j["transit_path" + length_suffix] = coverage.transit_path;
   j["overlap_ratio"] = coverage.overlap_ratio;
   return j;
 }

@@ -42,7 +42,7 @@ TEST(FloorCoverage, AStraightRunIsAllProductiveAndCoversItsCapsule) {
   Drive(-kD / 2, kD / 2, &path, &t);
   const ArenaRaster floor = OpenFloor();
   cv::Mat heat;
-  const RunCoverage r = FloorCoverage(path, t, 2 * kR, floor, &heat);
+  const RunCoverage r = *FloorCoverage(path, t, 2 * kR, floor, &heat);
   const double capsule = 2 * kR * kD + kPi * kR * kR;  // 13,376 mm^2
   EXPECT_NEAR(r.curve.back().second * kFloor, capsule, 0.01 * capsule);
   EXPECT_NEAR(r.path_length, kD, 1e-9);
@@ -66,7 +66,7 @@ TEST(FloorCoverage, DrivingBackIsAllTransitAndPassesAgainOverAllButTheTurn) {
   Drive(-kD / 2, kD / 2, &path, &t);
   Drive(kD / 2, -kD / 2, &path, &t);
   cv::Mat heat;
-  const RunCoverage r = FloorCoverage(path, t, 2 * kR, OpenFloor(), &heat);
+  const RunCoverage r = *FloorCoverage(path, t, 2 * kR, OpenFloor(), &heat);
   const double capsule = 2 * kR * kD + kPi * kR * kR, turn = kPi * kR * kR;
   EXPECT_NEAR(r.path_length, 2 * kD, 1e-9);
   EXPECT_NEAR(r.transit_path, kD, 0.02 * kD);
@@ -81,10 +81,17 @@ TEST(FloorCoverage, DrivingBackIsAllTransitAndPassesAgainOverAllButTheTurn) {
 TEST(FloorCoverage, ALossIsNotSweptAndThePathResumesWithItsDisc) {
   std::vector<std::optional<Point2d>> path{Point2d{-50, 0}, std::nullopt, Point2d{50, 0}};
   const std::vector<double> t{0, 1, 2};
-  const RunCoverage r = FloorCoverage(path, t, 2 * kR, OpenFloor());
+  const RunCoverage r = *FloorCoverage(path, t, 2 * kR, OpenFloor());
   EXPECT_NEAR(r.curve.back().second * kFloor, 2 * kPi * kR * kR,
               0.01 * 2 * kPi * kR * kR);
   EXPECT_EQ(r.path_length, 0.0);
+}
+
+TEST(FloorCoverage, APathAndTimesOfDifferentLengthsAreAnError) {
+  const std::vector<std::optional<Point2d>> path{Point2d{0, 0}, Point2d{1, 0}};
+  const Result<RunCoverage> r = FloorCoverage(path, {0.0}, 2 * kR, OpenFloor());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("2 positions but 1 times"), std::string::npos);
 }
 
 }  // namespace

@@ -35,13 +35,11 @@ struct AppearanceOptions {
 class AppearanceAccumulator {
  public:
   explicit AppearanceAccumulator(const AppearanceOptions& options = {});
-  // `grey` and `background`: 8-bit grey of one size. Errors on a frame of another
-  // size than the first.
-  Status Add(const cv::Mat& grey, const cv::Mat& background);
   // Gated by the track: only the foreground region that holds the tracked centre
   // (`centre_px`, the image radius of the robot's top `radius_px`), within that disc
   // (widened by shape_margin_px), its convex hull (the top is convex: a floor
-  // feature of the robot's grey under it leaves no hole). Frames where the robot was lost are not to be added.
+  // feature of the robot's grey under it leaves no hole). Frames where the robot was lost
+  // are not to be added.
   Status AddTracked(const cv::Mat& grey, const cv::Mat& background,
                     const Point2d& centre_px, double radius_px);
   // The union so far, in the image (CV_8U, 255 where the robot was seen; empty before
@@ -59,13 +57,6 @@ class AppearanceAccumulator {
   cv::Mat kernel_, united_, diff_, mask_, fill_, disc_;
   std::vector<cv::Point> points_, hull_;
 };
-
-// `background` is 8-bit grey, the video's size. Returns CV_8U, 255 where the robot
-// was seen at least once, on `raster`.
-Result<cv::Mat> AppearanceComposite(const std::string& video, const cv::Mat& background,
-                                    const FloorCalibration& floor,
-                                    const RectifyOptions& raster,
-                                    const AppearanceOptions& options = {});
 
 // Intersection over union of two binary masks within `region`.
 double MaskIoU(const cv::Mat& a, const cv::Mat& b, const cv::Mat& region);

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "topocover/core/error.h"
-#include "topocover/evaluation/floor_region.h"
 #include "topocover/environment/arena.h"
+#include "topocover/evaluation/floor_region.h"
 
 #include <string>
 

@@ -10,8 +10,8 @@
 #pragma once
 
 #include "topocover/calibration/floor.h"
-#include "topocover/core/error.h"
 #include "topocover/core/coverage_timeline.h"
+#include "topocover/core/error.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/intervals.h"
 #include "topocover/evaluation/real_metrics.h"
