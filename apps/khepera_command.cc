@@ -253,19 +253,9 @@ int RunKhepera(const KheperaArgs& a) {
   log.Write(summary);
   summary.erase("type");
   if (!a.out_dir.empty() && controller.belief()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.out_dir, ec);
-    const nlohmann::json run = RunForViewer(controller, trace, a.port);
-    const std::string json_path =
-        (std::filesystem::path(a.out_dir) / "run.json").string();
-    std::ofstream(json_path) << run.dump() << "\n";
-    Result<std::string> page = BuildRunReport(run, json_path);
-    if (page) {
-      std::ofstream((std::filesystem::path(a.out_dir) / "report.html").string(),
-                    std::ios::binary)
-          << *page;
-    } else {
-      std::cerr << "topocover khepera: " << page.error().ToString() << "\n";
+    if (Status s = WriteRunFolder(a.out_dir, BeliefRunRecord(controller, trace, a.port));
+        !s) {
+      std::cerr << "topocover khepera: --out: " << s.error().ToString() << "\n";
     }
   }
   if (a.json) {

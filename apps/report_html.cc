@@ -48,57 +48,9 @@ std::string Fill(std::string_view page, const std::string& data) {
   return out;
 }
 
-class Reader {
- public:
-  explicit Reader(const std::string& source) : source_(source) {}
-  std::optional<Error> error;
-
-  const nlohmann::json* Get(const nlohmann::json& obj, const char* key,
-                            nlohmann::json::value_t type, const char* what) {
-    if (error) return nullptr;
-    const auto it = obj.find(key);
-    const bool ok =
-        it != obj.end() &&
-        (it->type() == type ||
-         (type == nlohmann::json::value_t::number_float && it->is_number()) ||
-         (type == nlohmann::json::value_t::number_integer && it->is_number_integer()));
-    if (!ok) {
-      error =
-          Error{std::string("run.json: '") + key + "' is missing or not " + what +
-                    " (files from `topocover sim --out` have it; re-run the simulation "
-                    "if this one is older)",
-                source_};
-      return nullptr;
-    }
-    return &*it;
-  }
-
- private:
-  const std::string& source_;
-};
-
 }  // namespace
 
-Result<std::string> BuildRunReport(const nlohmann::json& run, const std::string& source) {
-  using VT = nlohmann::json::value_t;
-  if (!run.is_object()) return Error{"run.json: not a JSON object", source};
-  Reader r(source);
-  const nlohmann::json* world = r.Get(run, "world", VT::object, "an object");
-  const nlohmann::json* trace = r.Get(run, "trace", VT::array, "an array");
-  if (r.error) return *r.error;
-  const nlohmann::json* width = r.Get(*world, "width", VT::number_integer, "an integer");
-  const nlohmann::json* height =
-      r.Get(*world, "height", VT::number_integer, "an integer");
-  const nlohmann::json* cells = r.Get(*world, "cells", VT::string, "a string");
-  if (r.error) return *r.error;
-  const long long w = width->get<long long>(), h = height->get<long long>();
-  if (w < 1 || h < 1 || w > 65535 || h > 65535) {
-    return Error{"run.json: world size " + std::to_string(w) + " x " + std::to_string(h) +
-                     " is out of range",
-                 source};
-  }
-  if (trace->empty()) return Error{"run.json: 'trace' is empty", source};
-
+Result<std::string> BuildRunReport(const RunRecord& run) {
   std::vector<std::uint8_t> xs, ys, hs, ss, bs, steps;
   std::map<std::string, int> state_index, behaviour_index;
   std::vector<std::string> states, behaviours;
@@ -108,55 +60,39 @@ Result<std::string> BuildRunReport(const nlohmann::json& run, const std::string&
     if (added) names.push_back(name);
     return static_cast<std::uint8_t>(it->second);
   };
-  std::size_t n = 0;
-  for (const nlohmann::json& t : *trace) {
-    const std::string at = "trace[" + std::to_string(n) + "]";
-    if (!t.is_object() || !t.contains("x") || !t.contains("y") || !t.contains("step") ||
-        !t["x"].is_number_integer() || !t["y"].is_number_integer() ||
-        !t["step"].is_number_integer()) {
-      return Error{"run.json: " + at + " needs integer 'x', 'y' and 'step'", source};
-    }
-    const long long x = t["x"].get<long long>(), y = t["y"].get<long long>();
-    if (x < 0 || y < 0 || x >= w || y >= h) {
-      return Error{"run.json: " + at + " is outside the world", source};
-    }
-    AppendLittleEndian(&xs, static_cast<std::uint16_t>(x));
-    AppendLittleEndian(&ys, static_cast<std::uint16_t>(y));
-    AppendLittleEndian(&steps, static_cast<std::uint32_t>(t["step"].get<long long>()));
-    const std::string heading = t.value("heading", "N");
+  for (const RunTraceStep& t : run.trace) {
+    AppendLittleEndian(&xs, static_cast<std::uint16_t>(t.x));
+    AppendLittleEndian(&ys, static_cast<std::uint16_t>(t.y));
+    AppendLittleEndian(&steps, static_cast<std::uint32_t>(t.step));
     const std::size_t hk =
-        std::string_view("NESW").find(heading.empty() ? '?' : heading[0]);
+        std::string_view("NESW").find(t.heading.empty() ? '?' : t.heading[0]);
     hs.push_back(static_cast<std::uint8_t>(hk == std::string_view::npos ? 0 : hk));
-    ss.push_back(index(state_index, states, t.value("state", "")));
-    bs.push_back(index(behaviour_index, behaviours, t.value("behaviour", "")));
+    ss.push_back(index(state_index, states, t.state));
+    bs.push_back(index(behaviour_index, behaviours, t.behaviour));
     if (states.size() > 255 || behaviours.size() > 255) {
-      return Error{"run.json: more than 255 distinct states or behaviours", source};
+      return Error{"run.json: more than 255 distinct states or behaviours", run.env};
     }
-    ++n;
   }
 
   nlohmann::json data;
-  data["meta"] = {{"env", run.value("env", "")},
-                  {"planner", run.value("planner", "")},
-                  {"sensor_range", run.value("sensor_range", 0.0)},
-                  {"width", w},
-                  {"height", h}};
-  data["cells"] = *cells;
-  data["trace"] = {
-      {"n", n},          {"x", Base64(xs)}, {"y", Base64(ys)},      {"h", Base64(hs)},
-      {"s", Base64(ss)}, {"b", Base64(bs)}, {"step", Base64(steps)}};
+  data["meta"] = {{"env", run.env},
+                  {"planner", run.planner},
+                  {"sensor_range", run.sensor_range},
+                  {"width", run.world.width},
+                  {"height", run.world.height}};
+  data["cells"] = run.world.cells;
+  data["trace"] = {{"n", run.trace.size()}, {"x", Base64(xs)}, {"y", Base64(ys)},
+                   {"h", Base64(hs)},       {"s", Base64(ss)}, {"b", Base64(bs)},
+                   {"step", Base64(steps)}};
   data["names"] = {{"state", states}, {"behaviour", behaviours}};
   data["map"] = nullptr;
-  if (const auto m = run.find("map"); m != run.end() && m->is_object()) {
+  if (run.map) {
     nlohmann::json nodes = nlohmann::json::array();
-    for (const nlohmann::json& node : m->value("nodes", nlohmann::json::array())) {
-      nodes.push_back({node.value("tag", 0), node.value("x", 0.0), node.value("y", 0.0)});
-    }
+    for (const RunMapNode& node : run.map->nodes)
+      nodes.push_back({node.tag, node.x, node.y});
     nlohmann::json events = nlohmann::json::array();
-    for (const nlohmann::json& e : run.value("map_events", nlohmann::json::array())) {
-      events.push_back({e.value("step", 0LL), e.value("op", ""), e.value("tag", 0),
-                        e.value("other", 0), e.value("kind", "")});
-    }
+    for (const RunMapEvent& e : run.map_events)
+      events.push_back({e.step, e.op, e.tag, e.other.value_or(0), e.kind});
     data["map"] = {{"nodes", std::move(nodes)}, {"events", std::move(events)}};
   }
   return Fill(kViewerHtml, data.dump());

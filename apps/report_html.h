@@ -5,7 +5,7 @@
 
 #include "topocover/core/error.h"
 
-#include <nlohmann/json.hpp>
+#include "run_record.h"
 
 #include <string>
 #include <string_view>
@@ -16,10 +16,10 @@ namespace topocover::cli {
 extern const std::string_view kViewerHtml;
 extern const std::string_view kEditorHtml;
 
-// The run viewer for a run.json document (docs/run-json.md): world view, map
-// view, inspector, statistics and replay. `source` names the document in errors,
-// which say which key is missing or wrong.
-Result<std::string> BuildRunReport(const nlohmann::json& run, const std::string& source);
+// The run viewer for a run (docs/run-json.md): world view, map view, inspector,
+// statistics and replay; an error for a trace of more than 255 distinct states or
+// behaviours.
+Result<std::string> BuildRunReport(const RunRecord& run);
 
 // The environment editor, opened on `env_text` (may be empty: a new 50 x 50 grid)
 // named `name`. `can_run`: the page is served and may ask the server to run it.

@@ -2,6 +2,10 @@
 
 #include "topocover/evaluation/floor_timeline.h"
 
+#include "report_html.h"
+
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 namespace topocover::cli {
@@ -76,16 +80,15 @@ std::string RunLengthCells(const std::vector<char>& classes) {
   return out;
 }
 
-nlohmann::json MapEventsJson(const TopologicalCoverage& controller) {
-  nlohmann::json events = nlohmann::json::array();
+std::vector<RunMapEvent> MapEvents(const TopologicalCoverage& controller) {
+  std::vector<RunMapEvent> events;
   for (const MapEvent& e : controller.map_events()) {
-    nlohmann::json ev = {
-        {"step", e.step}, {"op", std::string(ToString(e.op))}, {"tag", e.tag}};
+    RunMapEvent ev{e.step, std::string(ToString(e.op)), e.tag, std::nullopt, {}};
     if (e.op == MapEvent::Op::kAddEdge || e.op == MapEvent::Op::kRemoveEdge) {
-      ev["other"] = e.other_tag;
-      ev["kind"] = std::string(ToString(e.edge_kind));
+      ev.other = e.other_tag;
+      ev.kind = std::string(ToString(e.edge_kind));
     } else {
-      ev["kind"] = std::string(ToString(e.node_kind));
+      ev.kind = std::string(ToString(e.node_kind));
     }
     events.push_back(std::move(ev));
   }
@@ -110,77 +113,58 @@ void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
   }
 }
 
-nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
+RunRecord SimRunRecord(const RunInfo& info, const GridWorld& world,
                        const SimulationResult& result,
                        const TopologicalCoverage* controller) {
-  nlohmann::json j = SummaryJson(info, world, result);
-  nlohmann::json path = nlohmann::json::array();
-  for (const CellIndex& c : result.path) path.push_back({c.i, c.j});
-  j["path"] = std::move(path);
-  nlohmann::json trace = nlohmann::json::array();
+  RunRecord run;
+  run.summary = SummaryJson(info, world, result);
+  run.env = info.env;
+  run.planner = info.planner;
+  run.sensor_range = info.sensor_range;
+  run.path = result.path;
   for (const TraceStep& t : result.trace) {
-    trace.push_back({{"step", t.step},
-                     {"x", t.cell.i},
-                     {"y", t.cell.j},
-                     {"heading", std::string(ToString(t.heading))},
-                     {"state", result.names[t.state]},
-                     {"behaviour", result.names[t.behaviour]}});
+    run.trace.push_back({t.step, t.cell.i, t.cell.j, std::string(ToString(t.heading)),
+                         result.names[t.state], result.names[t.behaviour]});
   }
-  j["trace"] = std::move(trace);
-  j["world"] = {{"width", world.width()},
-                {"height", world.height()},
-                {"cells", RunLengthCells(WorldCellClasses(world))}};
-  if (controller) {
-    std::vector<MapImageNode> nodes;
-    std::vector<MapImageEdge> edges;
-    MapInWorld(*controller, world, &nodes, &edges);
-    const TopologicalMap& map = controller->map();
-    nlohmann::json jn = nlohmann::json::array();
-    std::size_t k = 0;
-    for (NodeId id : map.Nodes()) {
-      const NodeData& n = map.node(id);
-      jn.push_back({{"id", id},
-                    {"tag", n.tag},
-                    {"kind", nodes[k].kind},
-                    {"x", nodes[k].position.x},
-                    {"y", nodes[k].position.y},
-                    {"u", n.position.x},
-                    {"v", n.position.y}});
-      ++k;
-    }
-    nlohmann::json je = nlohmann::json::array();
-    for (const MapEdgeView& e : map.Edges()) {
-      je.push_back({{"source", e.source},
-                    {"target", e.target},
-                    {"kind", std::string(ToString(e.data->kind))},
-                    {"length", e.data->length},
-                    {"behaviour", std::string(ToString(e.data->behaviour))}});
-    }
-    j["map"] = {{"nodes", std::move(jn)}, {"edges", std::move(je)}};
-    nlohmann::json log = nlohmann::json::array();
-    for (const ControllerLogEntry& e : controller->log()) {
-      log.push_back({{"step", e.step},
-                     {"state", std::string(ToString(e.state))},
-                     {"behaviour", std::string(ToString(e.behaviour))},
-                     {"note", e.note}});
-    }
-    j["log"] = std::move(log);
-    // Node tags are those of "map"; edges removed later appear only here.
-    j["map_events"] = MapEventsJson(*controller);
-    const TopologicalCoverageSummary& sum = controller->summary();
-    j["controller"] = {{"cells", sum.cells},
-                       {"splits", sum.splits},
-                       {"merges", sum.merges},
-                       {"travels", sum.travels},
-                       {"frontier_recoveries", sum.frontier_recoveries},
-                       {"probes", sum.probes}};
+  run.world = {world.width(), world.height(), RunLengthCells(WorldCellClasses(world))};
+  if (!controller) return run;
+  std::vector<MapImageNode> nodes;
+  std::vector<MapImageEdge> edges;
+  MapInWorld(*controller, world, &nodes, &edges);
+  const TopologicalMap& map = controller->map();
+  RunMap& m = run.map.emplace();
+  std::size_t k = 0;
+  for (NodeId id : map.Nodes()) {
+    const NodeData& n = map.node(id);
+    m.nodes.push_back({static_cast<long long>(id), n.tag, nodes[k].kind,
+                       nodes[k].position.x, nodes[k].position.y, n.position.x,
+                       n.position.y});
+    ++k;
   }
-  return j;
+  for (const MapEdgeView& e : map.Edges()) {
+    m.edges.push_back({static_cast<long long>(e.source), static_cast<long long>(e.target),
+                       std::string(ToString(e.data->kind)), e.data->length,
+                       std::string(ToString(e.data->behaviour))});
+  }
+  run.log.emplace();
+  for (const ControllerLogEntry& e : controller->log()) {
+    run.log->push_back({e.step, std::string(ToString(e.state)),
+                        std::string(ToString(e.behaviour)), e.note});
+  }
+  // Node tags are those of the map; edges removed later appear only here.
+  run.map_events = MapEvents(*controller);
+  const TopologicalCoverageSummary& sum = controller->summary();
+  run.summary["controller"] = {{"cells", sum.cells},
+                               {"splits", sum.splits},
+                               {"merges", sum.merges},
+                               {"travels", sum.travels},
+                               {"frontier_recoveries", sum.frontier_recoveries},
+                               {"probes", sum.probes}};
+  return run;
 }
 
-nlohmann::json RunForViewer(const TopologicalCoverage& controller,
-                            const std::vector<TraceEntry>& trace,
-                            const std::string& port) {
+RunRecord BeliefRunRecord(const TopologicalCoverage& controller,
+                          const std::vector<TraceEntry>& trace, const std::string& port) {
   const FreeSpaceBelief& b = *controller.belief();
   // The part of the belief grid that is known or was driven on, with a margin.
   int lo_u = 0, hi_u = 0, lo_v = 0, hi_v = 0;
@@ -219,37 +203,45 @@ nlohmann::json RunForViewer(const TopologicalCoverage& controller,
     });
   }
   static constexpr const char* kHeading[4] = {"E", "N", "W", "S"};
-  nlohmann::json jt = nlohmann::json::array();
+  RunRecord run;
+  run.env = "khepera on " + port + " (the robot's belief, map cells)";
+  run.planner = "topological";
+  run.world = {w, h, RunLengthCells(cls)};
   for (const TraceEntry& t : trace) {
-    jt.push_back({{"step", t.step},
-                  {"x", t.cell.i + o.i},
-                  {"y", t.cell.j + o.j},
-                  {"heading", kHeading[((t.dir % 4) + 4) % 4]},
-                  {"state", t.state},
-                  {"behaviour", t.behaviour}});
+    run.trace.push_back({t.step, t.cell.i + o.i, t.cell.j + o.j,
+                         kHeading[((t.dir % 4) + 4) % 4], t.state, t.behaviour});
   }
   const TopologicalMap& map = controller.map();
-  nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
+  RunMap& m = run.map.emplace();
   for (NodeId id : map.Nodes()) {
     const NodeData& n = map.node(id);
-    nodes.push_back({{"id", id},
-                     {"tag", n.tag},
-                     {"kind", std::string(ToString(n.kind))},
-                     {"x", n.position.x + o.i},
-                     {"y", n.position.y + o.j}});
+    m.nodes.push_back({static_cast<long long>(id), n.tag, std::string(ToString(n.kind)),
+                       n.position.x + o.i, n.position.y + o.j, std::nullopt,
+                       std::nullopt});
   }
   for (const MapEdgeView& e : map.Edges()) {
-    edges.push_back({{"source", e.source},
-                     {"target", e.target},
-                     {"kind", std::string(ToString(e.data->kind))}});
+    m.edges.push_back({static_cast<long long>(e.source), static_cast<long long>(e.target),
+                       std::string(ToString(e.data->kind)), std::nullopt, std::nullopt});
   }
-  return {{"env", "khepera on " + port + " (the robot's belief, map cells)"},
-          {"planner", "topological"},
-          {"sensor_range", 0},
-          {"world", {{"width", w}, {"height", h}, {"cells", RunLengthCells(cls)}}},
-          {"trace", std::move(jt)},
-          {"map", {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}}},
-          {"map_events", MapEventsJson(controller)}};
+  run.map_events = MapEvents(controller);
+  return run;
+}
+
+Status WriteRunFolder(const std::string& dir, const RunRecord& run) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{"cannot create the output folder: " + ec.message(), dir};
+  const std::filesystem::path folder(dir);
+  if (Status s = WriteRunRecord(run, (folder / "run.json").string()); !s) return s;
+  Result<std::string> page = BuildRunReport(run);
+  if (!page) return page.error();
+  const std::string html_path = (folder / "report.html").string();
+  std::ofstream out(html_path, std::ios::binary);
+  if (!out) return Error{"cannot write", html_path};
+  out << *page;
+  out.close();
+  if (!out) return Error{"write failed", html_path};
+  return OkStatus();
 }
 
 }  // namespace topocover::cli

@@ -1,5 +1,6 @@
-// JSON documents of a simulation run: the summary `topocover sim --json` prints,
-// and run.json, which adds the path and the trace (docs/run-json.md).
+// A run's documents: the summary `topocover sim --json` prints, and the run record
+// (run.json, docs/run-json.md) of a simulator run or of a controller's run on a
+// robot whose world is only what it knows.
 #pragma once
 
 #include "topocover/controller/topological_coverage.h"
@@ -7,6 +8,7 @@
 #include "topocover/gridworld/map_image.h"
 #include "topocover/gridworld/simulation.h"
 
+#include "run_record.h"
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -24,9 +26,9 @@ struct RunInfo {
 
 nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
                            const SimulationResult& result);
-// The summary plus "path" ([[i, j], ...]) and "trace", and for the topological
-// controller "map" and "log".
-nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
+// The summary with the path, the trace and the world, and for the topological
+// controller its map, log, map events and summary ("controller").
+RunRecord SimRunRecord(const RunInfo& info, const GridWorld& world,
                        const SimulationResult& result,
                        const TopologicalCoverage* controller);
 
@@ -34,25 +36,28 @@ nlohmann::json RunJson(const RunInfo& info, const GridWorld& world,
 // to east, run-length coded ("o52f1r48..."; docs/run-json.md).
 std::string RunLengthCells(const std::vector<char>& classes);
 
-// run.json's "map_events": the controller's map changes in order (docs/run-json.md).
-nlohmann::json MapEventsJson(const TopologicalCoverage& controller);
+// The controller's map changes in order (docs/run-json.md).
+std::vector<RunMapEvent> MapEvents(const TopologicalCoverage& controller);
 
 // The controller's map in world cells (its map frame is the robot's start frame).
 void MapInWorld(const TopologicalCoverage& controller, const GridWorld& world,
                 std::vector<MapImageNode>* nodes, std::vector<MapImageEdge>* edges);
 
 // A controller's run on a robot that has no known world (a Khepera): the trace in its
-// map cells, and run.json for the browser viewer (docs/viewer.md), the world being
-// what the robot knows, its belief grid (map cells dx across, u east, v north on the
-// screen).
+// map cells, and the run record for the browser viewer (docs/viewer.md), the world
+// being what the robot knows, its belief grid (map cells dx across, u east, v north
+// on the screen).
 struct TraceEntry {
   long long step;
   CellIndex cell;  // map cell (u, v) of the start frame
   int dir;
   std::string state, behaviour;
 };
-nlohmann::json RunForViewer(const TopologicalCoverage& controller,
-                            const std::vector<TraceEntry>& trace,
-                            const std::string& port);
+RunRecord BeliefRunRecord(const TopologicalCoverage& controller,
+                          const std::vector<TraceEntry>& trace, const std::string& port);
+
+// Writes DIR/run.json and DIR/report.html (the browser viewer) for a run; DIR is
+// created if missing.
+Status WriteRunFolder(const std::string& dir, const RunRecord& run);
 
 }  // namespace topocover::cli

@@ -108,23 +108,8 @@ Status WriteOutputs(const std::string& dir, const RunInfo& info, const GridWorld
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create output folder: " + ec.message(), dir};
-  const std::string json_path = (std::filesystem::path(dir) / "run.json").string();
-  const nlohmann::json run = RunJson(info, world, r, controller);
-  {
-    std::ofstream out(json_path);
-    if (!out) return Error{"cannot write", json_path};
-    out << run.dump() << "\n";
-    if (!out) return Error{"write failed", json_path};
-  }
-  {
-    const std::string html_path = (std::filesystem::path(dir) / "report.html").string();
-    Result<std::string> page = BuildRunReport(run, json_path);
-    if (!page) return page.error();
-    std::ofstream out(html_path, std::ios::binary);
-    if (!out) return Error{"cannot write", html_path};
-    out << *page;
-    if (!out) return Error{"write failed", html_path};
-  }
+  if (Status s = WriteRunFolder(dir, SimRunRecord(info, world, r, controller)); !s)
+    return s;
   if (Status s = WriteWorldImage((std::filesystem::path(dir) / "world.png").string(),
                                  world, visits, r.path);
       !s) {

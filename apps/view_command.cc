@@ -55,13 +55,9 @@ struct PageArgs {
 
 int RunView(const PageArgs& a) {
   if (!a.IsValid()) return Fail("view", kExitBadInput, "give --out FILE or --serve");
-  Result<std::string> text = ReadText(a.input, "run file");
-  if (!text) return Fail("view", kExitBadInput, text.error().ToString());
-  nlohmann::json run = nlohmann::json::parse(*text, nullptr, false);
-  if (run.is_discarded()) {
-    return Fail("view", kExitBadInput, a.input + ": not valid JSON");
-  }
-  Result<std::string> page = BuildRunReport(run, a.input);
+  Result<RunRecord> run = ReadRunRecord(a.input);
+  if (!run) return Fail("view", kExitBadInput, run.error().ToString());
+  Result<std::string> page = BuildRunReport(*run);
   if (!page) return Fail("view", kExitBadInput, page.error().ToString());
   if (!a.out.empty()) {
     if (Status s = WriteText(a.out, *page); !s) {
@@ -83,7 +79,7 @@ int RunView(const PageArgs& a) {
 
 // Runs the topological controller on an environment text: the run.json document,
 // or the parser's or the world's error.
-Result<nlohmann::json> SimulateText(const std::string& text, const std::string& name) {
+Result<RunRecord> SimulateText(const std::string& text, const std::string& name) {
   Result<Environment> env = ParseEnvironment(text, name);
   if (!env) return env.error();
   Result<WorldMap> map = Rasterize(*env);
@@ -95,8 +91,9 @@ Result<nlohmann::json> SimulateText(const std::string& text, const std::string& 
   SimulationOptions o;
   o.record_trace = true;
   const SimulationResult result = RunSimulation(*world, controller, robot, o);
-  return RunJson(RunInfo{name, "topological", 1, SimRobotOptions{}.sensor_range_cells},
-                 *world, result, &controller);
+  return SimRunRecord(
+      RunInfo{name, "topological", 1, SimRobotOptions{}.sensor_range_cells}, *world,
+      result, &controller);
 }
 
 int RunEdit(const PageArgs& a) {
@@ -123,9 +120,9 @@ int RunEdit(const PageArgs& a) {
           const std::string& body) -> HttpReply {
         if (IsPageRequest(method, path)) return {200, "text/html; charset=utf-8", page};
         if (method == "POST" && path == "/run") {
-          Result<nlohmann::json> run = SimulateText(body, name);
+          Result<RunRecord> run = SimulateText(body, name);
           if (!run) return {400, "text/plain; charset=utf-8", run.error().ToString()};
-          Result<std::string> report = BuildRunReport(*run, name);
+          Result<std::string> report = BuildRunReport(*run);
           if (!report)
             return {400, "text/plain; charset=utf-8", report.error().ToString()};
           return {200, "text/html; charset=utf-8", std::move(*report)};
