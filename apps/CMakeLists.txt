@@ -18,7 +18,7 @@ topocover_set_warnings(topocover_local_server)
 
 # A run's record (run.json), its builders from a simulator run and from a
 # controller's belief, and the browser views of runs and environments.
-add_library(topocover_run_record run_record.cc run_json.cc report_html.cc
+add_library(topocover_run_record run_record.cc run_json.cc sim_job.cc report_html.cc
             ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc)
 target_include_directories(topocover_run_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topocover_run_record

@@ -1,6 +1,7 @@
 topocover_add_library(topocover_gridworld SOURCES
   src/occupancy_image.cc
   src/rasterize.cc
+  src/world_source.cc
   src/grid_world.cc
   src/sector_stencil.cc
   src/sim_robot.cc
