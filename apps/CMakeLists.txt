@@ -16,15 +16,18 @@ target_include_directories(topocover_local_server PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(topocover_local_server PUBLIC topocover_core PRIVATE Boost::headers fmt::fmt)
 topocover_set_warnings(topocover_local_server)
 
-# A run's record (run.json), its builders from a simulator run and from a
-# controller's belief, and the browser views of runs and environments.
-add_library(topocover_run_record run_record.cc run_json.cc sim_job.cc report_html.cc
+# The commands' pipelines as library calls: a simulator run, a Khepera trial, the
+# planner sweep; a run's record (run.json) and its browser views; figures drawn by
+# gnuplot.
+add_library(topocover_runs run_record.cc run_json.cc sim_job.cc khepera_trial.cc
+            planner_sweep.cc gnuplot_figure.cc report_html.cc
             ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc)
-target_include_directories(topocover_run_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(topocover_run_record
-  PUBLIC topocover_controller topocover_gridworld topocover_core nlohmann_json::nlohmann_json
-  PRIVATE topocover_evaluation Boost::headers)
-topocover_set_warnings(topocover_run_record)
+target_include_directories(topocover_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(topocover_runs
+  PUBLIC topocover_controller topocover_gridworld topocover_khepera topocover_core
+         nlohmann_json::nlohmann_json
+  PRIVATE topocover_evaluation topocover_environment Boost::headers fmt::fmt)
+topocover_set_warnings(topocover_runs)
 
 add_executable(topocover
   main.cc
@@ -40,6 +43,6 @@ add_executable(topocover
   metrics_command.cc
   evaluate_command.cc
 )
-target_link_libraries(topocover PRIVATE topocover_run_record topocover_local_server topocover_evaluation topocover_khepera topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
+target_link_libraries(topocover PRIVATE topocover_runs topocover_local_server topocover_evaluation topocover_khepera topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}
                                         CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 topocover_set_warnings(topocover)

@@ -1,0 +1,125 @@
+#include "gnuplot_figure.h"
+
+#include <fcntl.h>
+#include <fmt/core.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+extern char** environ;
+
+namespace topocover::cli {
+namespace {
+
+// A string as a gnuplot single-quoted literal.
+std::string Quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string Script(const Figure& f, const std::string& data, const std::string& stem) {
+  std::string plot;
+  for (std::size_t k = 0; k < f.series.size(); ++k) {
+    const FigureSeries& s = f.series[k];
+    plot += fmt::format(
+        "{}{} index {} using 1:2 {} title {}", k ? ", \\\n     " : "", Quoted(data), k,
+        s.style == FigureSeries::Style::kLine ? "with lines linewidth 2"
+                                              : "with points pointtype 7 pointsize 0.6",
+        Quoted(s.title));
+  }
+  std::string range;
+  if (f.y_range)
+    range = fmt::format("set yrange [{}:{}]\n", f.y_range->first, f.y_range->second);
+  const std::string body = fmt::format(
+      "set title {}\nset xlabel {}\nset ylabel {}\nset grid\nset key top left box "
+      "opaque\n{}plot {}\n",
+      Quoted(f.title), Quoted(f.x_label), Quoted(f.y_label), range, plot);
+  return fmt::format(
+      "# Drawn by topocover; run `gnuplot {}` to draw it again.\n"
+      "set terminal pngcairo size 1200,800 font 'DejaVu Sans,16'\nset output {}\n{}"
+      "set terminal pdfcairo size 6in,4in font 'DejaVu Sans,10'\nset output {}\n{}",
+      std::filesystem::path(stem).filename().string() + ".gp", Quoted(stem + ".png"),
+      body, Quoted(stem + ".pdf"), body);
+}
+
+}  // namespace
+
+bool Figure::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (series.empty()) return fail("a figure needs at least one series");
+  for (const FigureSeries& s : series) {
+    if (s.x.size() != s.y.size())
+      return fail("series '" + s.title + "' has " + std::to_string(s.x.size()) +
+                  " x values and " + std::to_string(s.y.size()) + " y values");
+    if (s.x.empty()) return fail("series '" + s.title + "' is empty");
+  }
+  if (y_range && !(y_range->first < y_range->second))
+    return fail("the y range must run upwards");
+  return true;
+}
+
+Status DrawFigure(const Figure& figure, const std::string& stem) {
+  if (std::string why; !figure.IsValid(&why)) return Error{why, stem};
+  const std::string data = stem + ".dat", script = stem + ".gp";
+  {
+    std::ofstream out(data);
+    for (const FigureSeries& s : figure.series) {
+      out << "# " << s.title << "\n";
+      for (std::size_t k = 0; k < s.x.size(); ++k) {
+        if (std::isfinite(s.x[k]) && std::isfinite(s.y[k]))
+          out << fmt::format("{:.9g} {:.9g}\n", s.x[k], s.y[k]);
+      }
+      out << "\n\n";
+    }
+    out.close();
+    if (!out) return Error{"cannot write the figure's data", data};
+  }
+  {
+    std::ofstream out(script);
+    out << Script(figure, data, stem);
+    out.close();
+    if (!out) return Error{"cannot write the figure's script", script};
+  }
+  // gnuplot's messages go to STEM.log, kept only when it fails.
+  const std::string log = stem + ".log";
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string arg0 = "gnuplot", arg1 = script;
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (spawned != 0) {
+    std::filesystem::remove(log);
+    return Error{"gnuplot is not installed (Debian: apt-get install gnuplot-nox)",
+                 script};
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::ifstream in(log);
+    std::string line, first;
+    while (first.empty() && std::getline(in, line)) first = line;
+    return Error{
+        "gnuplot failed" + (first.empty() ? "" : ": " + first) + " (see " + log + ")",
+        script};
+  }
+  std::filesystem::remove(log);
+  return OkStatus();
+}
+
+}  // namespace topocover::cli

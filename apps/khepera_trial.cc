@@ -1,0 +1,230 @@
+#include "khepera_trial.h"
+
+#include "topocover/controller/run_loop.h"
+
+#include "run_json.h"
+#include <fmt/core.h>
+
+#include <chrono>
+#include <memory>
+#include <numbers>
+
+namespace topocover::cli {
+namespace {
+
+// What the trial records at each step: the controller's log lines into the trial
+// log, the trace for the viewer, the progress; and what stops it (the cancel flag,
+// the link lost).
+class TrialObserver final : public RunObserver {
+ public:
+  TrialObserver(const TopologicalCoverage& controller, const khepera::KheperaRobot& robot,
+                khepera::TrialLogWriter& log, std::function<double()> elapsed, double dx,
+                bool keep_trace, const std::atomic<bool>* cancel,
+                std::function<std::string()> stop_reason,
+                std::function<void(const KheperaTrialProgress&)> progress)
+      : controller_(controller),
+        robot_(robot),
+        log_(log),
+        elapsed_(std::move(elapsed)),
+        dx_(dx),
+        keep_trace_(keep_trace),
+        cancel_(cancel),
+        stop_reason_(std::move(stop_reason)),
+        progress_(std::move(progress)) {
+    Record(0);
+  }
+
+  void AfterStep(PlannerStatus) override {
+    ++steps_;
+    Record(steps_);
+    for (; logged_ < controller_.log().size(); ++logged_) {
+      const ControllerLogEntry& e = controller_.log()[logged_];
+      log_.Write(khepera::TrialLogWriter::State(elapsed_(), e.step, ToString(e.state),
+                                                ToString(e.behaviour), e.note));
+    }
+    if (progress_ && elapsed_() - last_progress_ >= 1.0) {
+      last_progress_ = elapsed_();
+      progress_({last_progress_, robot_.encoder_distance_mm(), steps_,
+                 std::string(controller_.State()), std::string(controller_.Behaviour())});
+    }
+  }
+  std::string StopReason() const override {
+    if (cancel_ && *cancel_) return stop_reason_ ? stop_reason_() : "stopped";
+    if (robot_.link_error()) return "link error: " + robot_.link_error()->ToString();
+    return {};
+  }
+
+  const std::vector<TraceEntry>& trace() const { return trace_; }
+
+ private:
+  void Record(long long step) {
+    if (!keep_trace_) return;
+    const Pose2d p = robot_.Odometry();
+    const long q = std::lround(p.theta / (std::numbers::pi / 2));
+    trace_.push_back({step,
+                      {static_cast<int>(std::lround(p.x / dx_)),
+                       static_cast<int>(std::lround(p.y / dx_))},
+                      static_cast<int>(((q % 4) + 4) % 4),
+                      std::string(controller_.State()),
+                      std::string(controller_.Behaviour())});
+  }
+
+  const TopologicalCoverage& controller_;
+  const khepera::KheperaRobot& robot_;
+  khepera::TrialLogWriter& log_;
+  std::function<double()> elapsed_;
+  double dx_;
+  bool keep_trace_;
+  const std::atomic<bool>* cancel_;
+  std::function<std::string()> stop_reason_;
+  std::function<void(const KheperaTrialProgress&)> progress_;
+  std::vector<TraceEntry> trace_;
+  std::size_t logged_ = 0;
+  long long steps_ = 0;
+  double last_progress_ = 0;
+};
+
+std::string EndReason(const RunLoopResult& end, long long max_steps) {
+  switch (end.end) {
+    case RunEnd::kFinished:
+      return "coverage complete";
+    case RunEnd::kFailed:
+      return "controller failed: " + end.reason;
+    case RunEnd::kBudget:
+    case RunEnd::kCallLimit:
+      return "the step budget of " + std::to_string(max_steps) + " ended the run";
+    case RunEnd::kStopped:
+      break;
+  }
+  return end.reason;
+}
+
+}  // namespace
+
+bool KheperaTrialOptions::IsValid(std::string* error) const {
+  std::string why;
+  auto fail = [&](const char* part) {
+    if (error) *error = std::string(part) + ": " + why;
+    return false;
+  };
+  if (!serial.IsValid(&why)) return fail("serial");
+  if (!robot.IsValid(&why)) return fail("robot");
+  if (!controller.IsValid(&why)) return fail("controller");
+  if (!motion.IsValid(&why)) return fail("motion");
+  if (max_steps < 1) {
+    why = "the step budget must be at least 1";
+    return fail("controller");
+  }
+  return true;
+}
+
+nlohmann::json KheperaTrialSummary::ToJson() const {
+  return {{"reason", khepera::Printable(reason)},
+          {"finished", finished},
+          {"motors_stopped", motors_stopped},
+          {"steps", steps},
+          {"encoder_path_mm", encoder_path_mm},
+          {"duration_s", duration_s},
+          {"commands", link.commands},
+          {"retries", link.retries},
+          {"timeouts", link.timeouts},
+          {"dropped_lines", link.dropped_lines},
+          {"malformed_replies", malformed_replies},
+          {"suspicious_encoder_reads", suspicious_encoder_reads},
+          {"contacts", contacts},
+          {"approaches", motion.approaches},
+          {"wall_follows", motion.wall_follows},
+          {"band_passes", motion.band_passes},
+          {"bypasses", motion.bypasses},
+          {"bypasses_abandoned", motion.bypasses_abandoned},
+          {"obstacles_cleared", obstacles_cleared},
+          {"state", state},
+          {"map_nodes", map_nodes},
+          {"map_edges", map_edges}};
+}
+
+std::string KheperaTrialSummary::BriefReport() const {
+  std::string out = fmt::format("topocover khepera: {}\n", reason);
+  out += fmt::format("  encoder path ||Pa||   {:9.1f} mm\n", encoder_path_mm);
+  out += fmt::format("  duration              {:9.1f} s\n", duration_s);
+  out += fmt::format("  steps                 {:9d}\n", steps);
+  out += fmt::format("  commands / retries / timeouts  {} / {} / {}\n", link.commands,
+                     link.retries, link.timeouts);
+  out += fmt::format("  motors                {}\n",
+                     motors_stopped ? "stopped (D,0,0)" : "NOT confirmed stopped");
+  return out;
+}
+
+Result<KheperaTrialResult> RunKheperaTrial(
+    const KheperaTrialOptions& o, khepera::SerialTransport& transport,
+    khepera::TrialLogWriter& log, const std::atomic<bool>* cancel,
+    std::function<std::string()> stop_reason,
+    std::function<void(const KheperaTrialProgress&)> progress) {
+  if (std::string why; !o.IsValid(&why)) return Error{why, ""};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  log.Write({{"type", "start"},
+             {"port", o.port},
+             {"baud", o.serial.baud},
+             {"strip_step_mm", o.controller.strip_step},
+             {"clearance_cells", o.controller.clearance_cells},
+             {"range_tolerance_mm", o.controller.range_tolerance},
+             {"free_views_to_clear", o.controller.free_views_to_clear}});
+  transport.SetObserver([&](const khepera::ExchangeRecord& r) {
+    log.Write(khepera::TrialLogWriter::Exchange(r));
+  });
+  Result<std::unique_ptr<khepera::KheperaRobot>> connected =
+      khepera::KheperaRobot::Connect(&transport, o.robot);
+  if (!connected) {
+    log.Write(
+        {{"type", "end"}, {"reason", khepera::Printable(connected.error().ToString())}});
+    return Error{"cannot talk to the robot: " + connected.error().ToString(), o.port};
+  }
+  khepera::KheperaRobot& robot = **connected;
+  robot.SetCancelFlag(cancel);
+  robot.SetSampleObserver([&](const khepera::KheperaRobot::SensorSample& s) {
+    log.Write(khepera::TrialLogWriter::Sample(elapsed(), s));
+  });
+
+  auto floor_motion = std::make_unique<FloorMotion>(o.motion);
+  const FloorMotion& motion = *floor_motion;
+  TopologicalCoverage controller(o.controller, std::move(floor_motion));
+  const double dx =
+      o.controller.strip_step > 0 ? o.controller.strip_step : o.robot.body_diameter_mm;
+  TrialObserver observer(controller, robot, log, elapsed, dx, o.keep_record, cancel,
+                         std::move(stop_reason), std::move(progress));
+  RunLoopOptions loop;
+  loop.max_steps = o.max_steps;
+  const RunLoopResult end = RunPlanner(controller, robot, loop, observer);
+  // Whatever ended the run, the motors stop (the link may be gone: then it fails).
+  const Status stopped = robot.Stop();
+
+  KheperaTrialResult result;
+  KheperaTrialSummary& s = result.summary;
+  s.reason = EndReason(end, o.max_steps);
+  s.finished = end.end == RunEnd::kFinished;
+  s.motors_stopped = stopped.ok();
+  s.steps = end.calls;
+  s.encoder_path_mm = robot.encoder_distance_mm();
+  s.duration_s = elapsed();
+  s.link = transport.stats();
+  s.malformed_replies = robot.malformed_replies();
+  s.suspicious_encoder_reads = robot.suspicious_counts();
+  s.contacts = controller.summary().contacts + motion.summary().contacts;
+  s.motion = motion.summary();
+  s.obstacles_cleared =
+      controller.belief() ? controller.belief()->cleared_obstacles() : 0;
+  s.state = std::string(controller.State());
+  s.map_nodes = controller.map().NodeCount();
+  s.map_edges = controller.map().EdgeCount();
+  nlohmann::json end_line = s.ToJson();
+  end_line["type"] = "end";
+  log.Write(end_line);
+  if (o.keep_record && controller.belief())
+    result.record = BeliefRunRecord(controller, observer.trace(), o.port);
+  return result;
+}
+
+}  // namespace topocover::cli
