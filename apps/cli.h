@@ -3,6 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace topocover::cli {
 
 // Exit codes of every subcommand.
@@ -10,6 +14,32 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure =
     1;  // the job ran but failed, or output could not be written
 inline constexpr int kExitBadInput = 2;  // bad usage, or an input file that is wrong
+
+// A flag's value given by name and stored as the named value (an enum or an
+// integer): `->transform(Choice<Detector>({{"topocover", kTopocover}, ...}))`. A name
+// not in the list is refused with "expected a, b or c, got 'x'".
+template <class T>
+CLI::Validator Choice(std::vector<std::pair<std::string, T>> choices) {
+  std::string expected, names;
+  for (std::size_t k = 0; k < choices.size(); ++k) {
+    expected += (k == 0                    ? ""
+                 : k + 1 == choices.size() ? " or "
+                                           : ", ") +
+                choices[k].first;
+    names += (k == 0 ? "" : "|") + choices[k].first;
+  }
+  return CLI::Validator(
+      [choices, expected](std::string& value) -> std::string {
+        for (const auto& [name, v] : choices) {
+          if (value == name) {
+            value = std::to_string(static_cast<long long>(v));
+            return {};
+          }
+        }
+        return "expected " + expected + ", got '" + value + "'";
+      },
+      names);
+}
 
 // Each subcommand registers itself on `app` and returns a runner, called after
 // parsing when the subcommand was chosen; the runner returns the exit code.

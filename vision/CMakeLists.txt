@@ -4,8 +4,9 @@ topocover_add_library(topocover_vision SOURCES
   src/tracker.cc
   src/renderer.cc
   src/track_video.cc
+  src/track_report.cc
   src/video_reader.cc
 )
 target_link_libraries(topocover_vision
-  PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS}
+  PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS} nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::LIBAV fmt::fmt)
