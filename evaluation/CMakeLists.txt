@@ -15,6 +15,7 @@ topocover_add_library(topocover_evaluation SOURCES
   src/same_run.cc
   src/evaluate_trial.cc
   src/floor_timeline.cc
+  src/evaluate_path.cc
 )
 target_link_libraries(topocover_evaluation
   PUBLIC topocover_core topocover_calibration topocover_environment topocover_vision

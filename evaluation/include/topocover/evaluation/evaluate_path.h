@@ -1,0 +1,76 @@
+// C and L of a real run from a path over its arena (`topocover metrics`): from the
+// footprint's exact sweep, or from a composite image on the arena's raster; ||Pa|| from
+// the path, or from the trial's encoders (checked to be the same run).
+#pragma once
+
+#include "topocover/core/coverage_timeline.h"
+#include "topocover/core/error.h"
+#include "topocover/core/geometry.h"
+#include "topocover/evaluation/arena_floor.h"
+#include "topocover/evaluation/footprint.h"
+#include "topocover/evaluation/real_metrics.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace topocover {
+
+// The trial's own account of its path (a Khepera trial log).
+struct EncoderPath {
+  std::string source;  // the log, for errors
+  double encoder_path_mm = 0;
+  std::vector<Point2d> odometry_mm;  // of the sensor samples; may be empty
+  bool partial = false;              // the log has no end record
+};
+
+struct PathRunInputs {
+  // The robot's floor positions (nullopt where it was lost) and their times, s; the
+  // path may be empty when C comes from a composite (then the arena's start, if it
+  // names one, stands for it).
+  std::vector<std::optional<Point2d>> path_mm;
+  std::vector<double> times_s;
+  std::string path_source;  // the file, for errors
+  std::string path_kind;    // "path" (the tracker's) or "truth"
+  std::optional<EncoderPath> encoders;
+  // A composite on the arena's raster, 8-bit grey, covered where not white.
+  std::optional<cv::Mat> composite;
+  std::string composite_source;
+};
+
+struct PathRunOptions {
+  Footprint footprint;     // what the robot sweeps
+  double dx_mm = 55.0;     // the strips' spacing in ||Pm||
+  double mm_per_px = 2.0;  // the composite's raster
+
+  bool IsValid(std::string* error) const;
+};
+
+struct PathRunEvaluation {
+  RealRunMetrics metrics;
+  double path_length_mm = 0;    // ||Pa|| used: the encoders' when given
+  double floor_path_mm = 0;     // the path's own length on the floor
+  std::string path_source;      // "encoders", "path" or "truth"
+  std::string coverage_source;  // "composite", "path" or "truth"
+  std::optional<EncoderPath> encoders;
+  double dx_mm = 0;
+  std::optional<RunCoverage> coverage;  // C(t), where the path has two positions
+  cv::Mat composite;                    // the covered floor shaded on the arena (BGR)
+
+  nlohmann::json ToJson() const;  // docs/metrics.md
+  std::string BriefReport() const;
+};
+
+// Errors: a path whose first position is not where the robot fits in the arena, a
+// path mostly outside it, a composite of another size than the arena's raster, a
+// trial log of another run.
+// `arena_source` names the arena in them.
+Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
+                                          const std::string& arena_source,
+                                          const PathRunInputs& inputs,
+                                          const PathRunOptions& options);
+
+}  // namespace topocover

@@ -1,0 +1,159 @@
+#include "topocover/evaluation/evaluate_path.h"
+
+#include "topocover/evaluation/floor_timeline.h"
+#include "topocover/evaluation/same_run.h"
+#include "topocover/evaluation/swept_region.h"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+namespace topocover {
+namespace {
+
+nlohmann::json Optional(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+bool PathRunOptions::IsValid(std::string* error) const {
+  if (!footprint.IsValid(error)) return false;
+  if (!(dx_mm > 0) || !std::isfinite(dx_mm)) {
+    if (error) *error = "the strips' spacing must be a positive length";
+    return false;
+  }
+  if (!(mm_per_px > 0) || !std::isfinite(mm_per_px)) {
+    if (error) *error = "the raster's resolution must be a positive length per pixel";
+    return false;
+  }
+  return true;
+}
+
+Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
+                                          const std::string& arena_source,
+                                          const PathRunInputs& in,
+                                          const PathRunOptions& o) {
+  if (std::string why; !o.IsValid(&why)) return Error{why, ""};
+  std::vector<std::optional<Point2d>> path = in.path_mm;
+  if (path.empty() && floor.arena.start)
+    path.push_back(Point2d{floor.arena.start->x, floor.arena.start->y});
+  // C counts the floor the body can reach from where the robot was first seen.
+  for (const std::optional<Point2d>& p : path) {
+    if (!p) continue;
+    if (!RestrictToReachable(&floor, *p)) {
+      return Error{fmt::format("the path's first position ({:.0f}, {:.0f}) mm is not "
+                               "where the robot fits in the arena {}; check the arena's "
+                               "origin",
+                               p->x, p->y, arena_source),
+                   in.path_source};
+    }
+    break;
+  }
+  double length = 0;
+  int outside = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (!path[k]) continue;
+    const Point2d& p = *path[k];
+    if (p.x < floor.arena.min_mm.x || p.y < floor.arena.min_mm.y ||
+        p.x > floor.arena.max_mm.x || p.y > floor.arena.max_mm.y) {
+      ++outside;
+    }
+    if (k > 0 && path[k - 1]) length += Distance(*path[k - 1], p);
+  }
+  if (!path.empty() && outside > static_cast<int>(path.size()) / 10) {
+    return Error{fmt::format("{} of {} positions lie outside the arena {} (does its "
+                             "origin match the floor calibration?)",
+                             outside, path.size(), arena_source),
+                 in.path_source};
+  }
+  Result<ArenaRaster> raster = DrawArena(floor, o.mm_per_px);
+  if (!raster) return raster.error();
+  cv::Mat image;  // the covered floor as a picture (and C's source with a composite)
+  if (in.composite) {
+    const cv::Mat& img = *in.composite;
+    if (img.size() != raster->free.size()) {
+      return Error{fmt::format("the composite is {} x {} px but the arena's raster at "
+                               "{} mm/px is {} x {}",
+                               img.cols, img.rows, o.mm_per_px, raster->free.cols,
+                               raster->free.rows),
+                   in.composite_source};
+    }
+    image = img < 250;
+  } else {
+    image = PathComposite(path, o.footprint, raster->raster);
+  }
+  if (in.encoders && path.size() > 1) {
+    if (Status same = CheckSameRun(in.encoders->encoder_path_mm, in.encoders->odometry_mm,
+                                   in.encoders->source, path, length, in.path_source);
+        !same) {
+      return same.error();
+    }
+  }
+  PathRunEvaluation e;
+  // ||Pa||: the trial's encoders when its log is given, else the path's length.
+  e.path_length_mm = in.encoders ? in.encoders->encoder_path_mm : length;
+  e.floor_path_mm = length;
+  e.path_source = in.encoders ? "encoders" : in.path_kind;
+  e.coverage_source = in.composite ? "composite" : in.path_kind;
+  e.encoders = in.encoders;
+  e.dx_mm = o.dx_mm;
+  e.metrics =
+      in.composite
+          ? ComputeRealRunMetricsFromImage(floor, *raster, image, e.path_length_mm,
+                                           o.dx_mm)
+          : ComputeRealRunMetrics(
+                floor, SweptRegion(path, o.footprint, floor.options.arc_tolerance_mm),
+                e.path_length_mm, o.dx_mm);
+  if (path.size() > 1 && !in.times_s.empty()) {
+    // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.
+    Result<RunCoverage> c =
+        FloorCoverage(path, in.times_s, o.footprint.diameter_mm, *raster);
+    if (!c) return c.error();
+    e.coverage = ScaledTo(std::move(*c), e.metrics.metrics.coverage);
+  }
+  e.composite = ShadeComposite(image, *raster);
+  return e;
+}
+
+nlohmann::json PathRunEvaluation::ToJson() const {
+  nlohmann::json j;
+  j["C"] = metrics.metrics.coverage;
+  j["L0"] = Optional(metrics.metrics.l0);
+  j["L"] = Optional(metrics.metrics.l);
+  j["path_length_mm"] = path_length_mm;
+  j["path_source"] = path_source;
+  j["coverage_source"] = coverage_source;
+  if (encoders) {
+    j["encoder_path_mm"] = encoders->encoder_path_mm;
+    j["floor_path_mm"] = floor_path_mm;
+    j["path_difference_mm"] = encoders->encoder_path_mm - floor_path_mm;
+    j["log_partial"] = encoders->partial;
+  }
+  j["minimal_path_mm"] = metrics.metrics.minimal_path_length;
+  j["covered_mm2"] = metrics.covered_mm2;
+  j["coverable_mm2"] = metrics.coverable_mm2;
+  j["dx_mm"] = dx_mm;
+  if (coverage) j.update(CoverageJson(*coverage, "_mm"));
+  return j;
+}
+
+std::string PathRunEvaluation::BriefReport() const {
+  const PathMetrics& m = metrics.metrics;
+  std::string out =
+      fmt::format("topocover metrics: C {:.2f}%  L0 {}  L {}\n", 100 * m.coverage,
+                  m.l0 ? fmt::format("{:.3f}", *m.l0) : "n/a",
+                  m.l ? fmt::format("{:.3f}", *m.l) : "n/a");
+  out += fmt::format(
+      "  path {:.1f} mm ({}), minimal path {:.1f} mm (strips of {:.0f} mm)\n",
+      path_length_mm, encoders ? "encoders" : "floor path", m.minimal_path_length, dx_mm);
+  if (encoders) {
+    out += fmt::format("  floor path {:.1f} mm: the encoders say {:+.1f} mm more\n",
+                       floor_path_mm, encoders->encoder_path_mm - floor_path_mm);
+  }
+  out += fmt::format("  covered {:.0f} of {:.0f} mm^2\n", metrics.covered_mm2,
+                     metrics.coverable_mm2);
+  return out;
+}
+
+}  // namespace topocover
