@@ -11,7 +11,7 @@ topocover_add_library(topocover_calibration SOURCES
   src/rectify.cc
 )
 target_link_libraries(topocover_calibration
-  PUBLIC topocover_core
+  PUBLIC topocover_core nlohmann_json::nlohmann_json
   PRIVATE Ceres::ceres ${OpenCV_LIBS} fmt::fmt pugixml::pugixml)
 # rectify.h takes and returns cv::Mat: OpenCV core is public.
 target_link_libraries(topocover_calibration PUBLIC opencv_core)

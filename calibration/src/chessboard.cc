@@ -4,18 +4,18 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace topocover {
 
 bool BoardSpec::IsValid(std::string* error) const {
   if (cols < 2 || rows < 2 || cols > 100 || rows > 100) {
-    if (error)
-      *error = "a board needs 2 to 100 inner corners each way (e.g. --board 9x6)";
+    if (error) *error = "a board needs 2 to 100 inner corners each way (e.g. 9x6)";
     return false;
   }
   if (!(square_mm > 0)) {
-    if (error) *error = "the square size must be positive (--square-mm)";
+    if (error) *error = "the square size must be positive";
     return false;
   }
   return true;
@@ -59,6 +59,38 @@ Result<ChessboardView> FindChessboard(const std::string& path, const BoardSpec& 
   view.height = grey.rows;
   for (const cv::Point2f& p : corners) view.corners.push_back({p.x, p.y});
   return view;
+}
+
+Result<BoardSpec> ParseBoardSpec(const std::string& corners, double square_mm) {
+  BoardSpec b;
+  b.square_mm = square_mm;
+  int consumed = 0;
+  if (std::sscanf(corners.c_str(), "%dx%d%n", &b.cols, &b.rows, &consumed) != 2 ||
+      consumed != static_cast<int>(corners.size())) {
+    return Error{"expected inner corners as COLSxROWS (e.g. 9x6), got '" + corners + "'",
+                 ""};
+  }
+  std::string why;
+  if (!b.IsValid(&why)) return Error{why, ""};
+  return b;
+}
+
+ChessboardViews FindChessboards(const std::vector<std::string>& images,
+                                const BoardSpec& board) {
+  ChessboardViews out;
+  for (const std::string& f : images) {
+    Result<ChessboardView> v = FindChessboard(f, board);
+    if (!v) {
+      out.skipped.push_back(v.error().ToString());
+    } else if (!out.views.empty() &&
+               (v->width != out.views[0].width || v->height != out.views[0].height)) {
+      out.skipped.push_back(f + ": size " + std::to_string(v->width) + " x " +
+                            std::to_string(v->height) + " differs from the first view's");
+    } else {
+      out.views.push_back(std::move(*v));
+    }
+  }
+  return out;
 }
 
 }  // namespace topocover

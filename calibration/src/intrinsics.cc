@@ -1,5 +1,7 @@
 #include "topocover/calibration/intrinsics.h"
 
+#include "topocover/calibration/camera_yaml.h"
+
 #include "reprojection_cost.h"
 #include <ceres/ceres.h>
 #include <fmt/core.h>
@@ -38,6 +40,59 @@ std::string IntrinsicsSummary::BriefReport() const {
       converged ? "" : " (not converged)");
 }
 
+nlohmann::json IntrinsicsSummary::ToJson(const std::vector<ChessboardView>& views) const {
+  nlohmann::json j;
+  nlohmann::json images = nlohmann::json::array(), outliers = nlohmann::json::array();
+  for (const ChessboardView& v : views) images.push_back(v.source);
+  for (int k : outlier_views) outliers.push_back(views[k].source);
+  j["views_used"] = views.size();
+  j["images"] = std::move(images);
+  j["rms_px"] = rms_px;
+  j["per_view_rms_px"] = per_view_rms_px;
+  j["outlier_views"] = std::move(outliers);
+  j["fx"] = camera.fx;
+  j["fy"] = camera.fy;
+  j["cx"] = camera.cx;
+  j["cy"] = camera.cy;
+  j["distortion"] = camera.distortion;
+  j["image_width"] = camera.width;
+  j["image_height"] = camera.height;
+  j["sigma"] = {{"fx", sigma[0]}, {"fy", sigma[1]}, {"cx", sigma[2]},
+                {"cy", sigma[3]}, {"k1", sigma[4]}, {"k2", sigma[5]},
+                {"p1", sigma[6]}, {"p2", sigma[7]}, {"k3", sigma[8]}};
+  j["iterations"] = iterations;
+  j["converged"] = converged;
+  return j;
+}
+
+std::string IntrinsicsSummary::FullReport(
+    const std::vector<ChessboardView>& views) const {
+  const CameraIntrinsics& c = camera;
+  std::string out = fmt::format("  fx {:10.3f} +- {:.3f}   fy {:10.3f} +- {:.3f}\n", c.fx,
+                                sigma[0], c.fy, sigma[1]);
+  out += fmt::format("  cx {:10.3f} +- {:.3f}   cy {:10.3f} +- {:.3f}\n", c.cx, sigma[2],
+                     c.cy, sigma[3]);
+  out += fmt::format("  k1 {:.5f}  k2 {:.5f}  p1 {:.6f}  p2 {:.6f}  k3 {:.5f}\n",
+                     c.distortion[0], c.distortion[1], c.distortion[2], c.distortion[3],
+                     c.distortion[4]);
+  out += fmt::format("  RMS reprojection error {:.4f} px\n", rms_px);
+  for (std::size_t k = 0; k < views.size() && k < per_view_rms_px.size(); ++k) {
+    const bool outlier = std::find(outlier_views.begin(), outlier_views.end(),
+                                   static_cast<int>(k)) != outlier_views.end();
+    out += fmt::format("    {:<40} {:.4f} px{}\n", views[k].source, per_view_rms_px[k],
+                       outlier ? "  OUTLIER" : "");
+  }
+  return out;
+}
+
+Status WriteIntrinsicsYaml(const std::string& path, const IntrinsicsSummary& s) {
+  CameraYamlExtras extras;
+  extras.avg_reprojection_error = s.rms_px;
+  extras.per_view_reprojection_errors = s.per_view_rms_px;
+  extras.sigma.assign(s.sigma.begin(), s.sigma.end());
+  return WriteCameraYaml(path, s.camera, extras);
+}
+
 Result<IntrinsicsSummary> CalibrateIntrinsics(const std::vector<ChessboardView>& views,
                                               const BoardSpec& board,
                                               const IntrinsicsOptions& options) {
@@ -46,8 +101,7 @@ Result<IntrinsicsSummary> CalibrateIntrinsics(const std::vector<ChessboardView>&
     return Error{why, "calibration options"};
   if (views.size() < 3) {
     return Error{
-        "need at least 3 views with the board, got " + std::to_string(views.size()),
-        "--images"};
+        "need at least 3 views with the board, got " + std::to_string(views.size()), ""};
   }
   const int width = views[0].width, height = views[0].height;
   const std::vector<Point3d> board_points = BoardPoints(board);

@@ -33,4 +33,16 @@ struct ChessboardView {
 Result<ChessboardView> FindChessboard(const std::string& image_path,
                                       const BoardSpec& board);
 
+// A board's inner corners as "COLSxROWS" (e.g. "9x6"), with its square side.
+Result<BoardSpec> ParseBoardSpec(const std::string& corners, double square_mm);
+
+// The views of `images` that show the board, all of the first one's size; each image
+// left out is named in `skipped` with the reason.
+struct ChessboardViews {
+  std::vector<ChessboardView> views;
+  std::vector<std::string> skipped;
+};
+ChessboardViews FindChessboards(const std::vector<std::string>& images,
+                                const BoardSpec& board);
+
 }  // namespace topocover

@@ -9,6 +9,8 @@
 #include "topocover/calibration/chessboard.h"
 #include "topocover/core/error.h"
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -47,7 +49,16 @@ struct IntrinsicsSummary {
   bool converged = false;
 
   std::string BriefReport() const;
+  // The summary with each view named by its image (`views` as calibrated):
+  // views_used, images, rms_px, per_view_rms_px, outlier_views, the intrinsics, sigma,
+  // iterations, converged.
+  nlohmann::json ToJson(const std::vector<ChessboardView>& views) const;
+  // The intrinsics with their sigmas and each view's error, a line each.
+  std::string FullReport(const std::vector<ChessboardView>& views) const;
 };
+
+// camera.yml (OpenCV's layout) with the fit's errors and sigmas beside the camera.
+Status WriteIntrinsicsYaml(const std::string& path, const IntrinsicsSummary& summary);
 
 // Needs at least 3 views of the same image size.
 Result<IntrinsicsSummary> CalibrateIntrinsics(const std::vector<ChessboardView>& views,
