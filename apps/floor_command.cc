@@ -4,9 +4,7 @@
 
 #include "cli.h"
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <iostream>
 #include <memory>
@@ -33,11 +31,11 @@ int Fail(int code, const std::string& m) {
 
 int RunFloor(const FloorArgs& a) {
   Result<std::vector<FloorCorrespondence>> points = LoadFloorPoints(a.points);
-  if (!points) return Fail(kExitBadInput, points.error().ToString());
+  if (!points) return Fail(kExitBadInput, "--points: " + points.error().ToString());
   std::optional<CameraIntrinsics> camera;
   if (!a.camera.empty()) {
     Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
-    if (!c) return Fail(kExitBadInput, c.error().ToString());
+    if (!c) return Fail(kExitBadInput, "--camera: " + c.error().ToString());
     camera = *c;
   }
   cv::Mat image;
@@ -62,53 +60,14 @@ int RunFloor(const FloorArgs& a) {
   if (!s) return Fail(kExitBadInput, s.error().ToString());
   if (!a.out.empty()) {
     if (Status w = WriteFloorYaml(a.out, *s); !w)
-      return Fail(kExitFailure, w.error().ToString());
+      return Fail(kExitFailure, "--out: " + w.error().ToString());
   }
   if (!a.check.empty()) {
     if (image.empty()) return Fail(kExitBadInput, "--check needs --image");
-    for (const FloorCorrespondence& p : *points) {
-      const Point2d r = FloorToImage(s->calibration, p.floor_mm);
-      const cv::Point measured(cvRound(p.pixel.x), cvRound(p.pixel.y));
-      const cv::Point back(cvRound(r.x), cvRound(r.y));
-      cv::circle(image, measured, 4, cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
-      cv::line(image, measured, back, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
-      cv::drawMarker(image, back, cv::Scalar(0, 0, 255), cv::MARKER_CROSS, 7, 1,
-                     cv::LINE_AA);
-    }
-    if (!cv::imwrite(a.check, image))
-      return Fail(kExitFailure, a.check + ": cannot write");
+    if (!cv::imwrite(a.check, DrawFloorCheck(image, *points, s->calibration)))
+      return Fail(kExitFailure, "--check: " + a.check + ": cannot write");
   }
-  const FloorCalibration& f = s->calibration;
-  if (a.json) {
-    nlohmann::json j;
-    j["model"] = f.model == FloorModel::kPlanar ? "planar" : "pose";
-    j["points"] = points->size();
-    j["rms_px"] = s->rms_px;
-    j["mean_error_mm"] = s->mean_error_mm;
-    j["max_error_mm"] = s->max_error_mm;
-    j["loo_mean_error_mm"] = s->loo_mean_error_mm;
-    j["fx"] = f.camera.fx;
-    j["fy"] = f.camera.fy;
-    j["cx"] = f.camera.cx;
-    j["cy"] = f.camera.cy;
-    j["distortion"] = f.camera.distortion;
-    j["rotation_vector"] = f.rotation;
-    j["translation_vector_mm"] = f.translation;
-    std::cout << j.dump(2) << "\n";
-  } else {
-    fmt::print(
-        "topocover calibrate floor: {} model, {} points\n",
-        f.model == FloorModel::kPlanar ? "planar (Tsai-like)" : "pose (known intrinsics)",
-        points->size());
-    fmt::print("  reprojection RMS          {:.3f} px\n", s->rms_px);
-    fmt::print("  floor error mean / max    {:.3f} / {:.3f} mm\n", s->mean_error_mm,
-               s->max_error_mm);
-    fmt::print("  leave-one-out mean error  {:.3f} mm\n", s->loo_mean_error_mm);
-    fmt::print("  f {:.2f} {:.2f}  c {:.2f} {:.2f}  k1 {:.5f} k2 {:.5f}\n", f.camera.fx,
-               f.camera.fy, f.camera.cx, f.camera.cy, f.camera.distortion[0],
-               f.camera.distortion[1]);
-    fmt::print("  camera height above the floor {:.1f} mm\n", std::abs(f.translation[2]));
-  }
+  std::cout << (a.json ? s->ToJson().dump(2) + "\n" : s->BriefReport());
   return kExitOk;
 }
 

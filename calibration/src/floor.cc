@@ -5,8 +5,10 @@
 #include "floor_params.h"
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+#include <fmt/core.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <pugixml.hpp>
 
 #include <cmath>
@@ -478,6 +480,58 @@ Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
     return Error{std::string("malformed floor file: ") + e.what(), path};
   }
   return f;
+}
+
+nlohmann::json FloorSummary::ToJson() const {
+  const FloorCalibration& f = calibration;
+  nlohmann::json j;
+  j["model"] = f.model == FloorModel::kPlanar ? "planar" : "pose";
+  j["points"] = error_mm.size();
+  j["rms_px"] = rms_px;
+  j["mean_error_mm"] = mean_error_mm;
+  j["max_error_mm"] = max_error_mm;
+  j["loo_mean_error_mm"] = loo_mean_error_mm;
+  j["fx"] = f.camera.fx;
+  j["fy"] = f.camera.fy;
+  j["cx"] = f.camera.cx;
+  j["cy"] = f.camera.cy;
+  j["distortion"] = f.camera.distortion;
+  j["rotation_vector"] = f.rotation;
+  j["translation_vector_mm"] = f.translation;
+  return j;
+}
+
+std::string FloorSummary::BriefReport() const {
+  const FloorCalibration& f = calibration;
+  std::string out = fmt::format(
+      "topocover calibrate floor: {} model, {} points\n",
+      f.model == FloorModel::kPlanar ? "planar (Tsai-like)" : "pose (known intrinsics)",
+      error_mm.size());
+  out += fmt::format("  reprojection RMS          {:.3f} px\n", rms_px);
+  out += fmt::format("  floor error mean / max    {:.3f} / {:.3f} mm\n", mean_error_mm,
+                     max_error_mm);
+  out += fmt::format("  leave-one-out mean error  {:.3f} mm\n", loo_mean_error_mm);
+  out += fmt::format("  f {:.2f} {:.2f}  c {:.2f} {:.2f}  k1 {:.5f} k2 {:.5f}\n",
+                     f.camera.fx, f.camera.fy, f.camera.cx, f.camera.cy,
+                     f.camera.distortion[0], f.camera.distortion[1]);
+  out += fmt::format("  camera height above the floor {:.1f} mm\n",
+                     std::abs(f.translation[2]));
+  return out;
+}
+
+cv::Mat DrawFloorCheck(const cv::Mat& image,
+                       const std::vector<FloorCorrespondence>& points,
+                       const FloorCalibration& calibration) {
+  cv::Mat out = image.clone();
+  for (const FloorCorrespondence& p : points) {
+    const Point2d r = FloorToImage(calibration, p.floor_mm);
+    const cv::Point measured(cvRound(p.pixel.x), cvRound(p.pixel.y));
+    const cv::Point back(cvRound(r.x), cvRound(r.y));
+    cv::circle(out, measured, 4, cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
+    cv::line(out, measured, back, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
+    cv::drawMarker(out, back, cv::Scalar(0, 0, 255), cv::MARKER_CROSS, 7, 1, cv::LINE_AA);
+  }
+  return out;
 }
 
 }  // namespace topocover

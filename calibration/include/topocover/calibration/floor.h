@@ -14,6 +14,9 @@
 #include "topocover/calibration/camera_model.h"
 #include "topocover/core/error.h"
 
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -65,7 +68,18 @@ struct FloorSummary {
   double max_error_mm = 0.0;
   double loo_mean_error_mm = 0.0;  // the same, each point left out of its own fit
   std::vector<double> error_mm;    // per point
+
+  // model, points, rms_px, the floor errors, the intrinsics, rotation_vector and
+  // translation_vector_mm.
+  nlohmann::json ToJson() const;
+  std::string BriefReport() const;
 };
+
+// The points over an image of the view: each measured pixel circled in green, its
+// reprojection crossed in red, a yellow line between them.
+cv::Mat DrawFloorCheck(const cv::Mat& image,
+                       const std::vector<FloorCorrespondence>& points,
+                       const FloorCalibration& calibration);
 
 // Needs 4 or more points, not all on one line. `camera` is used (and kept fixed)
 // by FloorModel::kPose.
