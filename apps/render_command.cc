@@ -25,72 +25,46 @@ int Fail(const char* cmd, int code, const std::string& m) {
 struct RenderArgs {
   std::string truth, floor, background, out, arena, camera;
   int distractors = 0;
-  double fps = 15.0, occlusion_start = 0.0, occlusion = 0.0, noise = 2.0, flicker = 0.03;
-  double height_mm = 0.0;
-  double drift = 0.0, shadow_darkness = 0.0, shadow_blur_mm = 6.0;
   std::vector<double> shadow_offset_mm{0.0, 0.0};
-  double arm_start = 0.0, arm = 0.0, exposure = 0.03;
-  std::uint64_t seed = 1;
+  RenderOptions render;
 };
 
-int RunRender(const RenderArgs& a) {
+int RunRender(RenderArgs a) {
   Result<std::vector<TruthPose>> truth = LoadTruthCsv(a.truth);
-  if (!truth) return Fail("render", kExitBadInput, truth.error().ToString());
+  if (!truth)
+    return Fail("render", kExitBadInput, "--truth: " + truth.error().ToString());
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
-  if (!floor) return Fail("render", kExitBadInput, floor.error().ToString());
+  if (!floor)
+    return Fail("render", kExitBadInput, "--floor: " + floor.error().ToString());
   if (!a.camera.empty()) {
     // Intrinsics from a chessboard calibration replace the floor file's.
     Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
-    if (!c) return Fail("render", kExitBadInput, c.error().ToString());
+    if (!c) return Fail("render", kExitBadInput, "--camera: " + c.error().ToString());
     floor->camera = *c;
   }
   cv::Mat background = cv::imread(a.background, cv::IMREAD_COLOR);
-  if (background.empty()) {
-    return Fail("render", kExitBadInput, a.background + ": cannot read the background");
-  }
-  std::vector<FloorDisc> discs;
-  std::vector<FloorWall> walls;
-  double wall_mm = 0;
+  if (background.empty())
+    return Fail("render", kExitBadInput,
+                "--background: " + a.background + ": cannot read");
   if (!a.arena.empty()) {
-    // The arena's obstacles on the floor (its origin applied), drawn as thick as the
-    // arena says its walls are.
     Result<Environment> env = LoadEnvironmentFile(a.arena);
-    if (!env) return Fail("render", kExitBadInput, env.error().ToString());
+    if (!env) return Fail("render", kExitBadInput, "--arena: " + env.error().ToString());
     Result<Arena> arena = ArenaFromEnvironment(*env);
-    if (!arena) return Fail("render", kExitBadInput, arena.error().ToString());
-    for (const ArenaWall& w : arena->walls) {
-      walls.push_back({w.a_mm, w.b_mm});
-      wall_mm = w.thickness_mm;
-    }
-    for (const ArenaDisc& d : arena->discs) discs.push_back({d.centre_mm, d.radius_mm});
+    if (!arena)
+      return Fail("render", kExitBadInput, "--arena: " + arena.error().ToString());
+    DrawArenaShapes(&background, *floor, *arena);
   }
-  // A wall's surface (zero thickness) is drawn 2 mm wide, so that it shows.
-  DrawFloorShapes(&background, *floor, discs, walls, 70, std::max(wall_mm, 2.0));
   if (a.distractors > 0) {
     DrawFloorShapes(&background, *floor,
-                    RandomDistractors(a.distractors, 55.0, 350.0, a.seed + 1), {}, 110);
+                    RandomDistractors(a.distractors, 55.0, 350.0, a.render.seed + 1), {},
+                    110);
   }
-  RenderOptions o;
-  o.fps = a.fps;
-  o.robot_height_mm = a.height_mm;
-  o.occlusion_start_s = a.occlusion_start;
-  o.occlusion_s = a.occlusion;
-  o.noise_sigma = a.noise;
-  o.flicker = a.flicker;
-  o.exposure_s = a.exposure;
-  o.brightness_drift = a.drift;
-  o.shadow_darkness = a.shadow_darkness;
-  o.shadow_blur_mm = a.shadow_blur_mm;
-  o.shadow_offset_mm = {a.shadow_offset_mm[0], a.shadow_offset_mm[1]};
-  o.arm_start_s = a.arm_start;
-  o.arm_s = a.arm;
-  o.seed = a.seed;
-  Result<RenderSummary> s = RenderVideo(*truth, *floor, background, o, a.out);
+  a.render.shadow_offset_mm = {a.shadow_offset_mm[0], a.shadow_offset_mm[1]};
+  Result<RenderSummary> s = RenderVideo(*truth, *floor, background, a.render, a.out);
   if (!s) return Fail("render", kExitBadInput, s.error().ToString());
   const std::string truth_px = a.out + ".truth.csv";
-  if (Status w = WriteTruthPixelsCsv(truth_px, s->truth_px); !w) {
+  if (Status w = WriteTruthPixelsCsv(truth_px, s->truth_px); !w)
     return Fail("render", kExitFailure, w.error().ToString());
-  }
   fmt::print("topocover render: {} frames to {}, truth in pixels {}\n", s->frames, a.out,
              truth_px);
   return kExitOk;
@@ -116,28 +90,28 @@ Runner AddRenderCommand(CLI::App& app) {
          "Static robot-sized grey discs on the floor (within 350 mm of the origin)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
-  ren->add_option("--fps", r->fps, "Frame rate")->capture_default_str();
-  ren->add_option("--robot-height-mm", r->height_mm,
+  ren->add_option("--fps", r->render.fps, "Frame rate")->capture_default_str();
+  ren->add_option("--robot-height-mm", r->render.robot_height_mm,
                   "The robot is a cylinder this tall (its top and side in parallax)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10000.0));
-  ren->add_option("--occlusion-start", r->occlusion_start, "Occlusion start, s")
+  ren->add_option("--occlusion-start", r->render.occlusion_start_s, "Occlusion start, s")
       ->capture_default_str();
-  ren->add_option("--occlusion", r->occlusion, "Occlusion length, s (0: none)")
+  ren->add_option("--occlusion", r->render.occlusion_s, "Occlusion length, s (0: none)")
       ->capture_default_str();
-  ren->add_option("--noise", r->noise, "Sensor noise sigma, grey levels")
+  ren->add_option("--noise", r->render.noise_sigma, "Sensor noise sigma, grey levels")
       ->capture_default_str();
-  ren->add_option("--flicker", r->flicker, "Flicker amplitude (relative)")
+  ren->add_option("--flicker", r->render.flicker, "Flicker amplitude (relative)")
       ->capture_default_str();
-  ren->add_option("--exposure", r->exposure,
+  ren->add_option("--exposure", r->render.exposure_s,
                   "Exposure, s: the robot is blurred over its motion in this time")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  ren->add_option("--drift", r->drift,
+  ren->add_option("--drift", r->render.brightness_drift,
                   "The light falls by this fraction from the first frame to the last")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
-  ren->add_option("--shadow-darkness", r->shadow_darkness,
+  ren->add_option("--shadow-darkness", r->render.shadow_darkness,
                   "A shadow moving with the robot darkens the floor by this fraction "
                   "(0: none)")
       ->capture_default_str()
@@ -147,16 +121,17 @@ Runner AddRenderCommand(CLI::App& app) {
       ->expected(2)
       ->delimiter(',')
       ->capture_default_str();
-  ren->add_option("--shadow-blur-mm", r->shadow_blur_mm, "The shadow rim's blur (sigma)")
+  ren->add_option("--shadow-blur-mm", r->render.shadow_blur_mm,
+                  "The shadow rim's blur (sigma)")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1000.0));
-  ren->add_option("--arm-start", r->arm_start,
+  ren->add_option("--arm-start", r->render.arm_start_s,
                   "A person's arm reaches in from the left at this time, s")
       ->capture_default_str();
-  ren->add_option("--arm", r->arm, "How long the arm is in view, s (0: none)")
+  ren->add_option("--arm", r->render.arm_s, "How long the arm is in view, s (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));
-  ren->add_option("--seed", r->seed, "Noise seed")->capture_default_str();
+  ren->add_option("--seed", r->render.seed, "Noise seed")->capture_default_str();
   ren->add_option("--out", r->out, "Video to write (.avi, MJPG) or frames/%05d.png")
       ->required();
   return [r]() { return RunRender(*r); };

@@ -8,5 +8,5 @@ topocover_add_library(topocover_vision SOURCES
   src/video_reader.cc
 )
 target_link_libraries(topocover_vision
-  PUBLIC topocover_core topocover_calibration ${OpenCV_LIBS} nlohmann_json::nlohmann_json
+  PUBLIC topocover_core topocover_calibration topocover_environment ${OpenCV_LIBS} nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::LIBAV fmt::fmt)

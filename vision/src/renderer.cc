@@ -116,6 +116,19 @@ void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
     cv::fillPoly(*background, polys, cv::Scalar::all(grey), cv::LINE_AA);
 }
 
+void DrawArenaShapes(cv::Mat* background, const FloorCalibration& floor,
+                     const Arena& arena, int grey) {
+  std::vector<FloorDisc> discs;
+  std::vector<FloorWall> walls;
+  double wall_mm = 0;
+  for (const ArenaWall& w : arena.walls) {
+    walls.push_back({w.a_mm, w.b_mm});
+    wall_mm = std::max(wall_mm, w.thickness_mm);
+  }
+  for (const ArenaDisc& d : arena.discs) discs.push_back({d.centre_mm, d.radius_mm});
+  DrawFloorShapes(background, floor, discs, walls, grey, std::max(wall_mm, 2.0));
+}
+
 std::vector<FloorDisc> RandomDistractors(int count, double robot_diameter_mm,
                                          double radius_mm, std::uint64_t seed) {
   cv::RNG rng(seed);

@@ -7,6 +7,7 @@
 
 #include "topocover/calibration/floor.h"
 #include "topocover/core/error.h"
+#include "topocover/environment/arena.h"
 
 #include <opencv2/core.hpp>
 
@@ -80,6 +81,12 @@ void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
                      const std::vector<FloorDisc>& discs,
                      const std::vector<FloorWall>& walls, int grey,
                      double wall_mm = 10.0);
+
+// An arena's walls and discs (its origin applied) drawn on the background in grey
+// `grey`, walls as thick as the arena says (a zero-thickness wall, a surface, 2 mm so
+// that it shows).
+void DrawArenaShapes(cv::Mat* background, const FloorCalibration& floor,
+                     const Arena& arena, int grey = 70);
 
 // `count` discs of the robot's size at seeded random places within `radius_mm` of
 // the floor origin: distractors a tracker must not lock onto.
