@@ -1,7 +1,8 @@
 // topocover emulate: a Khepera behind a pseudo-terminal, in an arena.
-#include "topocover/environment/arena.h"
+#include "topocover/environment/default_environment.h"
 #include "topocover/environment/environment_format.h"
 #include "topocover/khepera/emulator.h"
+#include "topocover/khepera/khepera_arena.h"
 
 #include "cli.h"
 #include <fmt/core.h>
@@ -19,99 +20,49 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
-// The embedded arena: 600 x 600 mm with a box and a cylinder, centred on the
-// overhead-arena camera's floor origin (datasets/arenas/khepera_box_cylinder.env).
-constexpr const char* kDefaultArena = R"(# topocover's embedded Khepera arena (mm)
-units mm
-size 600 600
-origin -300 -300
-line 150 380 260 380
-line 260 380 260 450
-line 260 450 150 450
-line 150 450 150 380
-circle 420 200 40
-start 60 60 N
-)";
-
 struct EmulateArgs {
   std::string arena;
-  std::string link;
-  std::string truth;
-  int baud = 9600;
-  double speedup = 1.0;
+  std::string faults;
   std::uint64_t seed = 1;
   double duration_s = 0;  // 0: until a signal
-  bool lockstep = false;
-  double client_timeout_s = 0.05;
-  std::string faults;
+  khepera::EmulatorOptions emulator;
 };
 
-// The arena in its own frame (the origin shifts only the truth written): every
-// obstacle surface as a segment (thick walls as their bodies' sides), and the discs.
-Result<khepera::KheperaWorld> WorldFrom(const Environment& env, Pose2d* start) {
-  Environment local = env;
-  local.origin.reset();
-  Result<Arena> arena = ArenaFromEnvironment(local);
-  if (!arena) return Error{"a Khepera arena needs 'units mm'", env.source, 1};
-  khepera::KheperaWorld w;
-  for (const ArenaWall& s : arena->SurfaceSegments()) w.walls.push_back({s.a_mm, s.b_mm});
-  for (const ArenaDisc& d : arena->discs) w.discs.push_back({d.centre_mm, d.radius_mm});
-  *start = arena->start.value_or(Pose2d{60, 60, HeadingAngle(Heading::kNorth)});
-  return w;
+int Fail(const std::string& m) {
+  std::cerr << "topocover emulate: " << m << "\n";
+  return kExitBadInput;
 }
 
-int RunEmulate(const EmulateArgs& a) {
+int RunEmulate(EmulateArgs a) {
   Result<Environment> env = a.arena.empty()
-                                ? ParseEnvironment(kDefaultArena, "embedded:arena")
+                                ? ParseEnvironment(DefaultKheperaArenaText(),
+                                                   std::string(kDefaultKheperaArenaName))
                                 : LoadEnvironmentFile(a.arena);
-  if (!env) {
-    std::cerr << "topocover emulate: " << env.error().ToString() << "\n";
-    return kExitBadInput;
-  }
-  Pose2d start;
-  Result<khepera::KheperaWorld> world = WorldFrom(*env, &start);
-  if (!world) {
-    std::cerr << "topocover emulate: " << world.error().ToString() << "\n";
-    return kExitBadInput;
+  if (!env) return Fail("--arena: " + env.error().ToString());
+  Result<khepera::KheperaArena> arena = khepera::KheperaArenaFrom(*env);
+  if (!arena) return Fail("--arena: " + arena.error().ToString());
+  a.emulator.truth_origin = arena->origin_mm;
+  if (!a.faults.empty()) {
+    Result<khepera::FaultOptions> f = khepera::ParseFaults(a.faults);
+    if (!f) return Fail("--faults: " + f.error().ToString());
+    a.emulator.faults = *f;
   }
   khepera::KheperaModelOptions mo;
   mo.seed = a.seed;
-  khepera::EmulatorOptions eo;
-  eo.baud = a.baud;
-  eo.speedup = a.speedup;
-  eo.lockstep = a.lockstep;
-  eo.client_timeout_s = a.client_timeout_s;
-  eo.link = a.link;
-  eo.truth_path = a.truth;
-  if (env->origin) eo.truth_origin = *env->origin;
-  if (!a.faults.empty()) {
-    Result<khepera::FaultOptions> f = khepera::ParseFaults(a.faults);
-    if (!f) {
-      std::cerr << "topocover emulate: " << f.error().ToString() << "\n";
-      return kExitBadInput;
-    }
-    eo.faults = *f;
-  }
-  auto e =
-      khepera::Emulator::Open(khepera::KheperaModel(std::move(*world), start, mo), eo);
-  if (!e) {
-    std::cerr << "topocover emulate: " << e.error().ToString() << "\n";
-    return kExitBadInput;
-  }
+  auto e = khepera::Emulator::Open(
+      khepera::KheperaModel(std::move(arena->world), arena->start, mo), a.emulator);
+  if (!e) return Fail(e.error().ToString());
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   (*e)->Start();
   fmt::print("{}\n", (*e)->slave_path());
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
-  while (!g_stop) {
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  while (!g_stop && (a.duration_s <= 0 || elapsed() <= a.duration_s))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (a.duration_s > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-            a.duration_s) {
-      break;
-    }
-  }
   (*e)->Stop();
   std::cerr << "topocover emulate: " << (*e)->commands_handled() << " commands handled\n";
   return kExitOk;
@@ -125,21 +76,24 @@ Runner AddEmulateCommand(CLI::App& app) {
       "emulate", "A Khepera behind a pseudo-terminal; prints its path");
   cmd->add_option("--arena", a->arena,
                   "Arena environment (units mm); default: embedded 600 x 600 mm");
-  cmd->add_option("--link", a->link, "A stable symlink to the pty");
-  cmd->add_option("--baud", a->baud, "Baud rate (latency)")->capture_default_str();
+  cmd->add_option("--link", a->emulator.link, "A stable symlink to the pty");
+  cmd->add_option("--baud", a->emulator.baud, "Baud rate (latency)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({9600, 19200, 38400, 57600, 115200}));
   CLI::Option* speedup =
-      cmd->add_option("--speedup", a->speedup, "Run the world N times faster")
-          ->capture_default_str();
-  cmd->add_option("--truth", a->truth,
+      cmd->add_option("--speedup", a->emulator.speedup, "Run the world N times faster")
+          ->capture_default_str()
+          ->check(CLI::Range(1e-6, 1000.0));
+  cmd->add_option("--truth", a->emulator.truth_path,
                   "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad; on the "
                   "floor, shifted by the arena's origin)");
   cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
-  cmd->add_flag("--lockstep", a->lockstep,
+  cmd->add_flag("--lockstep", a->emulator.lockstep,
                 "Virtual time: the world advances only by what the exchanges cost in "
                 "the robot's time (the same trial gives the same numbers on any host; "
                 "not with --speedup)")
       ->excludes(speedup);
-  cmd->add_option("--client-timeout", a->client_timeout_s,
+  cmd->add_option("--client-timeout", a->emulator.client_timeout_s,
                   "With --lockstep: the robot time that passes when a reply is dropped "
                   "or stalled past the client's deadline, s")
       ->capture_default_str()

@@ -57,7 +57,7 @@ int RunFloor(const FloorArgs& a) {
                     image.cols, image.rows, a.camera, camera->width, camera->height));
   }
   Result<FloorSummary> s = CalibrateFloor(*points, o, camera ? &*camera : nullptr);
-  if (!s) return Fail(kExitBadInput, s.error().ToString());
+  if (!s) return Fail(kExitBadInput, "--points: " + s.error().ToString());
   if (!a.out.empty()) {
     if (Status w = WriteFloorYaml(a.out, *s); !w)
       return Fail(kExitFailure, "--out: " + w.error().ToString());

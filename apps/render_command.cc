@@ -90,7 +90,9 @@ Runner AddRenderCommand(CLI::App& app) {
          "Static robot-sized grey discs on the floor (within 350 mm of the origin)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
-  ren->add_option("--fps", r->render.fps, "Frame rate")->capture_default_str();
+  ren->add_option("--fps", r->render.fps, "Frame rate")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 1000.0));
   ren->add_option("--robot-height-mm", r->render.robot_height_mm,
                   "The robot is a cylinder this tall (its top and side in parallax)")
       ->capture_default_str()
@@ -98,11 +100,14 @@ Runner AddRenderCommand(CLI::App& app) {
   ren->add_option("--occlusion-start", r->render.occlusion_start_s, "Occlusion start, s")
       ->capture_default_str();
   ren->add_option("--occlusion", r->render.occlusion_s, "Occlusion length, s (0: none)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   ren->add_option("--noise", r->render.noise_sigma, "Sensor noise sigma, grey levels")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   ren->add_option("--flicker", r->render.flicker, "Flicker amplitude (relative)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
   ren->add_option("--exposure", r->render.exposure_s,
                   "Exposure, s: the robot is blurred over its motion in this time")
       ->capture_default_str()

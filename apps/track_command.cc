@@ -57,6 +57,9 @@ int RunTrack(TrackArgs a) {
     if (!c) return Fail(kExitBadInput, "--camera: " + c.error().ToString());
     floor->camera = *c;
   }
+  if (!floor && a.track.tracker.radius_px <= 0)
+    return Fail(kExitBadInput,
+                "give --radius-px or --floor (the robot's size in pixels)");
   if (isatty(STDERR_FILENO)) a.track.progress = ShowProgress;
   std::error_code ec;
   fs::create_directories(a.out, ec);

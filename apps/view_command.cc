@@ -248,7 +248,8 @@ Runner AddViewCommands(CLI::App& app) {
                 "Grid side for --random, cells (obstacles scale with the area)")
       ->capture_default_str();
   n->add_option("--cell-size", env->cell_size_m, "Metres per cell for `units mm` files")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   n->add_flag("--json", env->json, "Print JSON (shapes, counts, canonical text)");
 
   return [=, &app]() -> int {

@@ -72,7 +72,7 @@ struct PoseCost {
 Status CheckGeometry(const std::vector<FloorCorrespondence>& points) {
   if (points.size() < 4) {
     return Error{"need at least 4 floor points, got " + std::to_string(points.size()),
-                 "--points"};
+                 ""};
   }
   double mx = 0, my = 0;
   for (const auto& p : points) {
@@ -89,7 +89,7 @@ Status CheckGeometry(const std::vector<FloorCorrespondence>& points) {
   const double small = tr / 2 - std::sqrt(std::max(0.0, tr * tr / 4 - det));
   if (!(tr > 0) || small / tr < 1e-6) {
     return Error{"the floor points are collinear: a line does not fix a plane",
-                 "--points"};
+                 ""};
   }
   return OkStatus();
 }
@@ -125,11 +125,11 @@ Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOpt
   cv::Mat rvec, tvec;
   try {
     if (!cv::solvePnP(object, image, k, d, rvec, tvec)) {
-      return Error{"cannot estimate the camera's pose from the points", "--points"};
+      return Error{"cannot estimate the camera's pose from the points", ""};
     }
   } catch (const cv::Exception& e) {
     return Error{std::string("cannot estimate the camera's pose: ") + e.what(),
-                 "--points"};
+                 ""};
   }
   Fit fit;
   ceres::Problem problem;
@@ -363,7 +363,7 @@ Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& poin
   if (!options.IsValid(&why)) return Error{why, "floor options"};
   if (Status s = CheckGeometry(points); !s) return s.error();
   if (options.model == FloorModel::kPose && !camera) {
-    return Error{"the pose model needs the camera's intrinsics (--camera)", "--camera"};
+    return Error{"the pose model needs the camera's intrinsics", ""};
   }
   CameraIntrinsics base;
   if (camera) base = *camera;

@@ -19,4 +19,18 @@ start 2 2 N
 )";
 }
 
+std::string_view DefaultKheperaArenaText() {
+  return R"(# topocover's embedded Khepera arena (mm)
+units mm
+size 600 600
+origin -300 -300
+line 150 380 260 380
+line 260 380 260 450
+line 260 450 150 450
+line 150 450 150 380
+circle 420 200 40
+start 60 60 N
+)";
+}
+
 }  // namespace topocover

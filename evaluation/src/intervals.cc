@@ -157,7 +157,7 @@ MetricInterval Central95(std::vector<double> v, double estimate) {
 
 bool IntervalOptions::IsValid(std::string* error) const {
   if (resamples < 10 || resamples > 100000) {
-    if (error) *error = "--resamples must be 10 to 100000";
+    if (error) *error = "the resamples must be 10 to 100000";
     return false;
   }
   if (!(min_track_sigma_px >= 0 && min_track_sigma_px <= 100)) {
@@ -165,7 +165,7 @@ bool IntervalOptions::IsValid(std::string* error) const {
     return false;
   }
   if (!(height_sigma_mm >= 0 && height_sigma_mm <= 1000)) {
-    if (error) *error = "--robot-height-sigma-mm must be 0 to 1000";
+    if (error) *error = "the robot height's sigma must be 0 to 1000 mm";
     return false;
   }
   if (!(arc_tolerance_mm > 0) || threads < 0 || threads > 64) {

@@ -6,8 +6,9 @@ topocover_add_library(topocover_khepera SOURCES
   src/serial_transport.cc
   src/khepera_robot.cc
   src/trial_log.cc
+  src/khepera_arena.cc
 )
-target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_robot_interface)
+target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_environment topocover_robot_interface)
 find_package(Threads REQUIRED)
 target_link_libraries(topocover_khepera PUBLIC Threads::Threads)
 target_link_libraries(topocover_khepera PUBLIC nlohmann_json::nlohmann_json PRIVATE Boost::headers fmt::fmt)

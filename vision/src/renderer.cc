@@ -25,7 +25,7 @@ bool RenderOptions::IsValid(std::string* error) const {
     return false;
   }
   if (!(brightness_drift >= 0 && brightness_drift < 1)) {
-    if (error) *error = "--drift must be in [0, 1)";
+    if (error) *error = "the brightness drift must be in [0, 1)";
     return false;
   }
   if (!(shadow_darkness >= 0 && shadow_darkness < 1) || !(shadow_blur_mm > 0) ||
@@ -330,12 +330,12 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
                                   const std::string& out) {
   std::string why;
   if (!o.IsValid(&why)) return Error{why, "render"};
-  if (truth.size() < 2) return Error{"a truth needs at least two poses", "--truth"};
+  if (truth.size() < 2) return Error{"a truth needs at least two poses", ""};
   if (background.empty() || background.type() != CV_8UC3) {
-    return Error{"the background must be an 8-bit colour image", "--background"};
+    return Error{"the background must be an 8-bit colour image", ""};
   }
   if (Status s = CheckImageSize(floor.camera, background.cols, background.rows,
-                                "background", "--background");
+                                "background", "");
       !s) {
     return s.error();
   }
@@ -357,7 +357,7 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
   if (!(duration * o.fps < 1e7)) {
     return Error{"the truth spans " + std::to_string(duration) +
                      " s: more than 10 million frames at this frame rate",
-                 "--truth"};
+                 ""};
   }
   const long long frames = static_cast<long long>(std::floor(duration * o.fps)) + 1;
   cv::Mat acc, base_f, base, canvas, small, frame, noise_img(background.size(), CV_32FC3);

@@ -138,7 +138,7 @@ bool TrackVideoOptions::IsValid(std::string* error) const {
     return false;
   }
   if (!(sequence_fps > 0)) {
-    if (error) *error = "--fps must be positive";
+    if (error) *error = "the sequence's frame rate must be positive";
     return false;
   }
   return true;
@@ -151,7 +151,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   if (!o.IsValid(&why)) return Error{why, "tracking options"};
   if (o.tracker.radius_px <= 0 && !floor) {
     return Error{
-        "the robot's radius in pixels is needed: give --radius-px or a floor calibration",
+        "the robot's radius in pixels is needed, or a floor calibration",
         path};
   }
   Result<FrameSource> first = FrameSource::Open(path, o.sequence_fps);

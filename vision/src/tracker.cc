@@ -11,11 +11,11 @@ namespace topocover {
 
 bool TrackerOptions::IsValid(std::string* error) const {
   if (!(robot_diameter_mm > 0 && robot_diameter_mm <= 1e5)) {
-    if (error) *error = "--robot-diameter-mm must be in (0, 100000]";
+    if (error) *error = "the robot's diameter must be in (0, 100000] mm";
     return false;
   }
   if (!(robot_height_mm >= 0 && robot_height_mm <= 1e4)) {
-    if (error) *error = "--robot-height-mm must be in [0, 10000]";
+    if (error) *error = "the robot's height must be in [0, 10000] mm";
     return false;
   }
   if (!(radius_px >= 0) || !(min_window_radii >= 1.5) ||

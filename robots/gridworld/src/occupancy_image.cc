@@ -78,7 +78,7 @@ Status CheckSizes(const std::string& path, double resolution_m, double cell_size
     return Error{"the plan would be " + std::to_string(static_cast<long long>(w)) +
                      " x " + std::to_string(static_cast<long long>(h)) +
                      " cells; at most " + std::to_string(kMaxGridSideCells) +
-                     " per side (use a larger --cell-size)",
+                     " per side (use a larger cell size)",
                  path};
   }
   return OkStatus();
@@ -88,11 +88,11 @@ Status CheckSizes(const std::string& path, double resolution_m, double cell_size
 
 bool OccupancyImageOptions::IsValid(std::string* error) const {
   if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) {
-    if (error) *error = "--resolution must be a positive number of metres per pixel";
+    if (error) *error = "the resolution must be a positive number of metres per pixel";
     return false;
   }
   if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m)) {
-    if (error) *error = "--cell-size must be a positive number of metres";
+    if (error) *error = "the cell size must be a positive number of metres";
     return false;
   }
   if (free_threshold < 0 || free_threshold > 255) {
@@ -156,7 +156,7 @@ Result<WorldMap> LoadRosMapYaml(const std::string& path, double cell_size_m) {
   if (!(free_thresh >= 0.0 && free_thresh <= occupied && occupied <= 1.0)) {
     return Error{"need 0 <= free_thresh <= occupied_thresh <= 1", path};
   }
-  if (!(cell_size_m > 0.0)) return Error{"--cell-size must be positive", path};
+  if (!(cell_size_m > 0.0)) return Error{"the cell size must be positive", path};
   std::filesystem::path image_path(image_name);
   if (image_path.is_relative())
     image_path = std::filesystem::path(path).parent_path() / image_path;

@@ -86,7 +86,7 @@ void RasterizeCircle(const CircleShape& c, Grid<std::uint8_t>* grid) {
 
 Result<WorldMap> Rasterize(const Environment& env, const RasterOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) return Error{why, "--cell-size"};
+  if (!options.IsValid(&why)) return Error{why, env.source};
   const double scale =
       env.unit == LengthUnit::kMillimetres ? 1.0 / options.cell_size_mm : 1.0;
   const double w_cells = std::ceil(env.width * scale - 1e-9);

@@ -24,7 +24,7 @@ class NameTable {
 
 bool SimulationOptions::IsValid(std::string* error) const {
   if (max_steps < 0) {
-    if (error) *error = "--max-steps must not be negative";
+    if (error) *error = "the step budget must not be negative";
     return false;
   }
   return true;

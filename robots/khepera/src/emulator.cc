@@ -40,7 +40,7 @@ Result<FaultOptions> ParseFaults(const std::string& text) {
     const std::string part = text.substr(start, end - start);
     const std::size_t eq = part.find('=');
     if (eq == std::string::npos)
-      return Error{"expected key=value, got '" + part + "'", "--faults"};
+      return Error{"expected key=value, got '" + part + "'", ""};
     const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
     try {
       std::size_t used = 0;
@@ -63,16 +63,16 @@ Result<FaultOptions> ParseFaults(const std::string& text) {
       } else {
         return Error{"unknown fault '" + key +
                          "' (expected drop, garble, stall, disconnect, seed)",
-                     "--faults"};
+                     ""};
       }
-      if (used != value.size()) return Error{"bad value in '" + part + "'", "--faults"};
+      if (used != value.size()) return Error{"bad value in '" + part + "'", ""};
     } catch (const std::exception&) {
-      return Error{"bad value in '" + part + "'", "--faults"};
+      return Error{"bad value in '" + part + "'", ""};
     }
     start = end + 1;
   }
   std::string why;
-  if (!f.IsValid(&why)) return Error{why, "--faults"};
+  if (!f.IsValid(&why)) return Error{why, ""};
   return f;
 }
 
@@ -89,13 +89,13 @@ bool EmulatorOptions::IsValid(std::string* error) const {
   for (int b : {9600, 19200, 38400, 57600, 115200}) {
     if (baud == b) {
       if (!(speedup > 0 && speedup <= 1000)) {
-        if (error) *error = "--speedup must be in (0, 1000]";
+        if (error) *error = "the speed-up must be in (0, 1000]";
         return false;
       }
       return true;
     }
   }
-  if (error) *error = "--baud must be 9600, 19200, 38400, 57600 or 115200";
+  if (error) *error = "the baud rate must be 9600, 19200, 38400, 57600 or 115200";
   return false;
 }
 

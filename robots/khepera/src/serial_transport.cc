@@ -27,7 +27,7 @@ bool SerialOptions::IsValid(std::string* error) const {
   bool baud_ok = false;
   for (int b : {9600, 19200, 38400, 57600, 115200}) baud_ok = baud_ok || baud == b;
   if (!baud_ok) {
-    if (error) *error = "--baud must be 9600, 19200, 38400, 57600 or 115200";
+    if (error) *error = "the baud rate must be 9600, 19200, 38400, 57600 or 115200";
     return false;
   }
   if (!(timeout_s > 0) || retries < 0 || retries > 100) {
