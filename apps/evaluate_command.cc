@@ -20,15 +20,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvaluateArgs {
-  std::string video, floor, camera, background, out, log;
+  std::string video, floor, camera, out, log;
   ArenaFlags arena;
-  bool visible_only = false;
-  double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0, height_mm = 0.0;
   FootprintFlags footprint;
-  double max_gap_s = 3.0;
-  int resamples = 30;
-  double min_track_sigma_px = 0.05, height_sigma_mm = 0.0;
   bool json = false;
+  TrialEvaluationOptions options;
 };
 
 int Fail(int code, const std::string& m) {
@@ -36,40 +32,31 @@ int Fail(int code, const std::string& m) {
   return code;
 }
 
-int RunEvaluate(const EvaluateArgs& a) {
+int RunEvaluate(EvaluateArgs a) {
   TrialInputs in;
   in.video = a.video;
   in.arena_file = a.arena.file;
-  const Result<Footprint> footprint = FootprintFrom(a.footprint, a.diameter_mm);
+  const Result<Footprint> footprint =
+      FootprintFrom(a.footprint, a.options.robot_diameter_mm);
   if (!footprint) return Fail(kExitBadInput, footprint.error().ToString());
   in.footprint = *footprint;
   Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
-  if (!floor) return Fail(kExitBadInput, floor.error().ToString());
+  if (!floor) return Fail(kExitBadInput, "--floor: " + floor.error().ToString());
   in.floor = *floor;
   if (!a.camera.empty()) {
     Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
-    if (!c) return Fail(kExitBadInput, c.error().ToString());
+    if (!c) return Fail(kExitBadInput, "--camera: " + c.error().ToString());
     in.floor.camera = *c;
   }
   if (!a.log.empty()) {
     Result<khepera::TrialLogSummary> t = khepera::ReadTrialLog(a.log);
-    if (!t) return Fail(kExitBadInput, t.error().ToString());
+    if (!t) return Fail(kExitBadInput, "--log: " + t.error().ToString());
     in.log = TrialLogFacts{a.log, t->encoder_path_mm, t->odometry_mm, t->partial};
   }
-  Result<ArenaFloor> arena = ArenaFloorFrom(a.arena, a.diameter_mm);
-  if (!arena) return Fail(kExitBadInput, arena.error().ToString());
+  Result<ArenaFloor> arena = ArenaFloorFrom(a.arena, a.options.robot_diameter_mm);
+  if (!arena) return Fail(kExitBadInput, "--arena: " + arena.error().ToString());
   in.arena = std::move(*arena);
-  TrialEvaluationOptions o;
-  o.background = a.background;
-  o.robot_diameter_mm = a.diameter_mm;
-  o.robot_height_mm = a.height_mm;
-  o.dx_mm = a.dx_mm;
-  o.mm_per_px = a.mm_per_px;
-  o.max_gap_s = a.max_gap_s;
-  o.visible_only = a.visible_only;
-  o.intervals.resamples = a.resamples;
-  o.intervals.min_track_sigma_px = a.min_track_sigma_px;
-  o.intervals.height_sigma_mm = a.height_sigma_mm;
+  TrialEvaluationOptions& o = a.options;
   o.intervals.arc_tolerance_mm = std::max(a.arena.arc_tolerance_mm, 0.01);
   Result<TrialEvaluation> e = EvaluateTrial(std::move(in), o, a.out);
   if (!e) {
@@ -99,41 +86,43 @@ Runner AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--floor", a->floor, "floor.yml (camera and floor)")->required();
   cmd->add_option("--camera", a->camera, "Intrinsics replacing the floor file's");
   AddArenaFlags(cmd, &a->arena);
-  cmd->add_flag("--visible-only", a->visible_only,
+  cmd->add_flag("--visible-only", a->options.visible_only,
                 "Measure only the coverable floor in the camera's view (reports the "
                 "fraction left out) instead of refusing");
-  cmd->add_option("--background", a->background,
+  cmd->add_option("--background", a->options.background,
                   "Background image (default: median of frames)");
-  cmd->add_option("--robot-diameter-mm", a->diameter_mm,
+  cmd->add_option("--robot-diameter-mm", a->options.robot_diameter_mm,
                   "The robot's diameter on the floor")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--robot-height-mm", a->height_mm,
+  cmd->add_option("--robot-height-mm", a->options.robot_height_mm,
                   "Height of the robot's top above the floor: pixels are projected onto "
                   "that plane")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10000.0));
   AddFootprintFlags(cmd, &a->footprint);
-  cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
+  cmd->add_option("--dx-mm", a->options.dx_mm, "Inter-strip distance of ||Pm||")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--mm-per-px", a->mm_per_px,
+  cmd->add_option("--mm-per-px", a->options.mm_per_px,
                   "Resolution of the composites' pictures and of the appearance "
                   "composite")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--max-gap", a->max_gap_s, "Bridge tracking losses up to this long, s")
+  cmd->add_option("--max-gap", a->options.max_gap_s,
+                  "Bridge tracking losses up to this long, s")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--resamples", a->resamples, "Resamples for the C and L intervals")
+  cmd->add_option("--resamples", a->options.intervals.resamples,
+                  "Resamples for the C and L intervals")
       ->capture_default_str()
       ->check(CLI::Range(10, 1000));
-  cmd->add_option("--min-track-sigma-px", a->min_track_sigma_px,
+  cmd->add_option("--min-track-sigma-px", a->options.intervals.min_track_sigma_px,
                   "The intervals move each frame by its fit's standard error, at least "
                   "this (px)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
-  cmd->add_option("--robot-height-sigma-mm", a->height_sigma_mm,
+  cmd->add_option("--robot-height-sigma-mm", a->options.intervals.height_sigma_mm,
                   "The robot height's uncertainty for the intervals (1 sigma, mm)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));

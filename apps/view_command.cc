@@ -1,8 +1,7 @@
 // topocover view: the run viewer in a browser; topocover edit: the environment
-// editor; topocover env: check an environment file as the simulator reads it.
+// editor in a browser.
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/environment/environment_format.h"
-#include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/simulation.h"
 
 #include "cli.h"
@@ -132,80 +131,6 @@ int RunEdit(const PageArgs& a) {
   return s ? kExitOk : Fail("edit", kExitBadInput, "--serve: " + s.error().ToString());
 }
 
-struct EnvArgs {
-  std::string file;
-  std::optional<std::uint64_t> random_seed;
-  int side = 50;
-  double cell_size_m = 0.055;
-  bool json = false;
-};
-
-int RunEnv(const EnvArgs& a) {
-  if (a.random_seed) {
-    if (a.side < 3 || a.side > kMaxGridSideCells) {
-      return Fail("env", kExitBadInput,
-                  "--side: must be 3 to " + std::to_string(kMaxGridSideCells) + " cells");
-    }
-    std::cout << WriteEnvironment(
-        RandomEnvironment(*a.random_seed, RandomEnvironmentOptions::Scaled(a.side)));
-    return kExitOk;
-  }
-  if (a.file.empty()) return Fail("env", kExitBadInput, "give a FILE or --random SEED");
-  Result<Environment> env = LoadEnvironmentFile(a.file);
-  if (!env) return Fail("env", kExitBadInput, env.error().ToString());
-  RasterOptions r;
-  r.cell_size_mm = a.cell_size_m * 1000.0;
-  Result<WorldMap> map = Rasterize(*env, r);
-  if (!map) return Fail("env", kExitBadInput, map.error().ToString());
-  Result<GridWorld> world = GridWorld::Create(std::move(*map));
-  if (!world) return Fail("env", kExitBadInput, world.error().ToString());
-  long long obstacles = 0, standable = 0;
-  for (int j = 0; j < world->height(); ++j) {
-    for (int i = 0; i < world->width(); ++i) {
-      obstacles += world->IsObstacle({i, j});
-      standable += world->IsStandable({i, j});
-    }
-  }
-  const long long reachable = [&] {
-    const Grid<std::uint8_t> m = world->ReachableFrom(world->start().cell);
-    long long n = 0;
-    for (std::uint8_t v : m.data()) n += v != 0;
-    return n;
-  }();
-  if (!a.json) {
-    std::cout << WriteEnvironment(*env);
-    fmt::print("# {} x {} cells: {} obstacle, {} the robot may stand on, {} reachable\n",
-               world->width(), world->height(), obstacles, standable, reachable);
-    return kExitOk;
-  }
-  nlohmann::json shapes = nlohmann::json::array();
-  for (const Shape& s : env->shapes) {
-    if (const auto* l = std::get_if<LineShape>(&s)) {
-      shapes.push_back(
-          {{"type", "line"}, {"x0", l->x0}, {"y0", l->y0}, {"x1", l->x1}, {"y1", l->y1}});
-    } else {
-      const auto& c = std::get<CircleShape>(s);
-      shapes.push_back({{"type", "circle"}, {"cx", c.cx}, {"cy", c.cy}, {"r", c.r}});
-    }
-  }
-  nlohmann::json j = {{"file", a.file},
-                      {"units", env->unit == LengthUnit::kMillimetres ? "mm" : "cells"},
-                      {"width", env->width},
-                      {"height", env->height},
-                      {"shapes", shapes},
-                      {"grid", {{"width", world->width()}, {"height", world->height()}}},
-                      {"obstacle_cells", obstacles},
-                      {"standable_cells", standable},
-                      {"reachable_cells", reachable},
-                      {"start",
-                       {{"x", world->start().cell.i},
-                        {"y", world->start().cell.j},
-                        {"heading", std::string(ToString(world->start().heading))}}},
-                      {"canonical", WriteEnvironment(*env)}};
-  std::cout << j.dump(2) << "\n";
-  return kExitOk;
-}
-
 }  // namespace
 
 Runner AddViewCommands(CLI::App& app) {
@@ -234,28 +159,9 @@ Runner AddViewCommands(CLI::App& app) {
   e->add_option("--port", edit->port, "Port for --serve (0: any free port)")
       ->capture_default_str();
 
-  auto env = std::make_shared<EnvArgs>();
-  CLI::App* n = app.add_subcommand(
-      "env",
-      "Check an environment file as the simulator reads it: its canonical text, "
-      "shapes and cell counts");
-  auto* file = n->add_option("file", env->file, "Environment file");
-  auto* random = n->add_option("--random", env->random_seed,
-                               "Print a seeded random environment of lines and circles "
-                               "instead (the generator of docs/results.md)");
-  random->excludes(file);
-  n->add_option("--side", env->side,
-                "Grid side for --random, cells (obstacles scale with the area)")
-      ->capture_default_str();
-  n->add_option("--cell-size", env->cell_size_m, "Metres per cell for `units mm` files")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  n->add_flag("--json", env->json, "Print JSON (shapes, counts, canonical text)");
-
   return [=, &app]() -> int {
     if (app.got_subcommand("view")) return RunView(*view);
-    if (app.got_subcommand("edit")) return RunEdit(*edit);
-    return RunEnv(*env);
+    return RunEdit(*edit);
   };
 }
 

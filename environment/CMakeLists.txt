@@ -9,4 +9,4 @@ topocover_add_library(topocover_environment SOURCES
   src/default_environment.cc
   src/random_environment.cc
 )
-target_link_libraries(topocover_environment PUBLIC topocover_core)
+target_link_libraries(topocover_environment PUBLIC topocover_core nlohmann_json::nlohmann_json)

@@ -47,4 +47,22 @@ std::string WriteEnvironment(const Environment& env) {
   return out;
 }
 
+nlohmann::json EnvironmentJson(const Environment& env) {
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const Shape& s : env.shapes) {
+    if (const auto* l = std::get_if<LineShape>(&s)) {
+      shapes.push_back(
+          {{"type", "line"}, {"x0", l->x0}, {"y0", l->y0}, {"x1", l->x1}, {"y1", l->y1}});
+    } else {
+      const auto& c = std::get<CircleShape>(s);
+      shapes.push_back({{"type", "circle"}, {"cx", c.cx}, {"cy", c.cy}, {"r", c.r}});
+    }
+  }
+  return {{"units", env.unit == LengthUnit::kMillimetres ? "mm" : "cells"},
+          {"width", env.width},
+          {"height", env.height},
+          {"shapes", std::move(shapes)},
+          {"canonical", WriteEnvironment(env)}};
+}
+
 }  // namespace topocover

@@ -62,4 +62,17 @@ Grid<std::uint8_t> GridWorld::ReachableFrom(CellIndex start) const {
   return reached;
 }
 
+WorldCensus CountCells(const GridWorld& world) {
+  WorldCensus n;
+  for (int j = 0; j < world.height(); ++j) {
+    for (int i = 0; i < world.width(); ++i) {
+      n.obstacle += world.IsObstacle({i, j});
+      n.standable += world.IsStandable({i, j});
+    }
+  }
+  for (std::uint8_t v : world.ReachableFrom(world.start().cell).data())
+    n.reachable += v != 0;
+  return n;
+}
+
 }  // namespace topocover

@@ -5,6 +5,8 @@
 #include "topocover/core/error.h"
 #include "topocover/environment/environment.h"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <string_view>
 
@@ -19,5 +21,9 @@ Result<Environment> LoadEnvironmentFile(const std::string& path);
 // Writes the text format. ParseEnvironment(WriteEnvironment(env)) == env: numbers
 // are written in their shortest exact (round-trip) decimal form.
 std::string WriteEnvironment(const Environment& env);
+
+// The environment as JSON: units ("mm" or "cells"), width, height, shapes (lines
+// x0 y0 x1 y1, circles cx cy r) and its canonical text.
+nlohmann::json EnvironmentJson(const Environment& env);
 
 }  // namespace topocover

@@ -45,4 +45,13 @@ class GridWorld {
   StartCell start_;
 };
 
+// How many cells of a world are obstacles, may be stood on, and are reachable (4-
+// connected, standable) from its start.
+struct WorldCensus {
+  long long obstacle = 0;
+  long long standable = 0;
+  long long reachable = 0;
+};
+WorldCensus CountCells(const GridWorld& world);
+
 }  // namespace topocover
