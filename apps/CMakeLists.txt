@@ -32,6 +32,7 @@ topocover_set_warnings(topocover_runs)
 add_executable(topocover
   main.cc
   view_command.cc
+  edit_command.cc
   env_command.cc
   sim_command.cc
   compare_command.cc

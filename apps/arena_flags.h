@@ -3,8 +3,8 @@
 #pragma once
 
 #include "topocover/core/error.h"
-#include "topocover/evaluation/arena_floor.h"
 #include "topocover/environment/environment_format.h"
+#include "topocover/evaluation/arena_floor.h"
 
 #include <CLI/CLI.hpp>
 

@@ -51,8 +51,8 @@ Runner AddEmulateCommand(CLI::App& app);
 Runner AddKheperaCommand(CLI::App& app);
 Runner AddMetricsCommand(CLI::App& app);
 Runner AddEvaluateCommand(CLI::App& app);
-// Registers `view` and `edit`.
-Runner AddViewCommands(CLI::App& app);
+Runner AddViewCommand(CLI::App& app);
+Runner AddEditCommand(CLI::App& app);
 Runner AddEnvCommand(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);

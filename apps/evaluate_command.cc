@@ -1,6 +1,6 @@
 // topocover evaluate: a coverage trial's video in, its C and L out, with both
 // composite images compared and a report.
-#include "topocover/calibration/camera_yaml.h"
+#include "topocover/calibration/floor.h"
 #include "topocover/evaluation/evaluate_trial.h"
 #include "topocover/khepera/trial_log.h"
 
@@ -40,14 +40,9 @@ int RunEvaluate(EvaluateArgs a) {
       FootprintFrom(a.footprint, a.options.robot_diameter_mm);
   if (!footprint) return Fail(kExitBadInput, footprint.error().ToString());
   in.footprint = *footprint;
-  Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
-  if (!floor) return Fail(kExitBadInput, "--floor: " + floor.error().ToString());
+  Result<FloorCalibration> floor = ReadFloorWithCamera(a.floor, a.camera);
+  if (!floor) return Fail(kExitBadInput, floor.error().ToString());
   in.floor = *floor;
-  if (!a.camera.empty()) {
-    Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
-    if (!c) return Fail(kExitBadInput, "--camera: " + c.error().ToString());
-    in.floor.camera = *c;
-  }
   if (!a.log.empty()) {
     Result<khepera::TrialLogSummary> t = khepera::ReadTrialLog(a.log);
     if (!t) return Fail(kExitBadInput, "--log: " + t.error().ToString());

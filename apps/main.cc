@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner khepera = topocover::cli::AddKheperaCommand(app);
   const topocover::cli::Runner metrics = topocover::cli::AddMetricsCommand(app);
   const topocover::cli::Runner evaluate = topocover::cli::AddEvaluateCommand(app);
-  const topocover::cli::Runner view = topocover::cli::AddViewCommands(app);
+  const topocover::cli::Runner view = topocover::cli::AddViewCommand(app);
+  const topocover::cli::Runner edit = topocover::cli::AddEditCommand(app);
   const topocover::cli::Runner env = topocover::cli::AddEnvCommand(app);
   try {
     app.parse(argc, argv);
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("khepera")) return khepera();
   if (app.got_subcommand("metrics")) return metrics();
   if (app.got_subcommand("evaluate")) return evaluate();
-  if (app.got_subcommand("view") || app.got_subcommand("edit")) return view();
+  if (app.got_subcommand("view")) return view();
+  if (app.got_subcommand("edit")) return edit();
   if (app.got_subcommand("env")) return env();
   return topocover::cli::kExitBadInput;
 }

@@ -1,6 +1,5 @@
 // topocover render: synthetic overhead videos of a robot following a truth, through a
 // calibrated camera, to test the tracker and the evaluation on.
-#include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
 #include "topocover/environment/arena.h"
 #include "topocover/environment/environment_format.h"
@@ -33,15 +32,9 @@ int RunRender(RenderArgs a) {
   Result<std::vector<TruthPose>> truth = LoadTruthCsv(a.truth);
   if (!truth)
     return Fail("render", kExitBadInput, "--truth: " + truth.error().ToString());
-  Result<FloorCalibration> floor = ReadFloorYaml(a.floor);
-  if (!floor)
-    return Fail("render", kExitBadInput, "--floor: " + floor.error().ToString());
-  if (!a.camera.empty()) {
-    // Intrinsics from a chessboard calibration replace the floor file's.
-    Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
-    if (!c) return Fail("render", kExitBadInput, "--camera: " + c.error().ToString());
-    floor->camera = *c;
-  }
+  // Intrinsics from a chessboard calibration (--camera) replace the floor file's.
+  Result<FloorCalibration> floor = ReadFloorWithCamera(a.floor, a.camera);
+  if (!floor) return Fail("render", kExitBadInput, floor.error().ToString());
   cv::Mat background = cv::imread(a.background, cv::IMREAD_COLOR);
   if (background.empty())
     return Fail("render", kExitBadInput,

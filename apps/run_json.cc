@@ -1,11 +1,11 @@
 #include "run_json.h"
 
+#include "topocover/core/text_file.h"
 #include "topocover/evaluation/floor_timeline.h"
 
 #include "report_html.h"
 
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 
 namespace topocover::cli {
@@ -235,13 +235,7 @@ Status WriteRunFolder(const std::string& dir, const RunRecord& run) {
   if (Status s = WriteRunRecord(run, (folder / "run.json").string()); !s) return s;
   Result<std::string> page = BuildRunReport(run);
   if (!page) return page.error();
-  const std::string html_path = (folder / "report.html").string();
-  std::ofstream out(html_path, std::ios::binary);
-  if (!out) return Error{"cannot write", html_path};
-  out << *page;
-  out.close();
-  if (!out) return Error{"write failed", html_path};
-  return OkStatus();
+  return WriteTextFile((folder / "report.html").string(), *page);
 }
 
 }  // namespace topocover::cli

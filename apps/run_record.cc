@@ -1,7 +1,6 @@
 #include "run_record.h"
 
-#include <fstream>
-#include <sstream>
+#include "topocover/core/text_file.h"
 
 namespace topocover::cli {
 namespace {
@@ -238,23 +237,15 @@ Result<RunRecord> RunRecordFromJson(const nlohmann::json& doc,
 }
 
 Result<RunRecord> ReadRunRecord(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot open the run file", path};
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Error{"cannot read the run file", path};
-  const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+  Result<std::string> text = ReadTextFile(path, "the run file");
+  if (!text) return text.error();
+  const nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
   if (doc.is_discarded()) return Error{"not valid JSON", path};
   return RunRecordFromJson(doc, path);
 }
 
 Status WriteRunRecord(const RunRecord& run, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) return Error{"cannot write", path};
-  out << ToJson(run).dump() << "\n";
-  out.close();
-  if (!out) return Error{"write failed", path};
-  return OkStatus();
+  return WriteTextFile(path, ToJson(run).dump() + "\n");
 }
 
 }  // namespace topocover::cli

@@ -1,6 +1,7 @@
 #include "sim_job.h"
 
 #include "topocover/controller/topological_coverage.h"
+#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/map_image.h"
 #include "topocover/gridworld/world_image.h"
 
@@ -91,6 +92,24 @@ Result<SimJob> RunSimJob(const SimJobOptions& options) {
   Grid<std::uint32_t> visits = robot.visits();
   return SimJob{std::move(info),   std::move(*world), std::move(*planner),
                 std::move(result), std::move(visits), seconds};
+}
+
+Result<RunRecord> SimulateEnvironmentText(const std::string& text,
+                                          const std::string& name) {
+  Result<Environment> env = ParseEnvironment(text, name);
+  if (!env) return env.error();
+  Result<WorldMap> map = Rasterize(*env);
+  if (!map) return map.error();
+  Result<GridWorld> world = GridWorld::Create(std::move(*map));
+  if (!world) return world.error();
+  SimRobot robot(*world);
+  TopologicalCoverage controller;
+  SimulationOptions o;
+  o.record_trace = true;
+  const SimulationResult result = RunSimulation(*world, controller, robot, o);
+  return SimRunRecord(
+      RunInfo{name, "topological", 1, SimRobotOptions{}.sensor_range_cells}, *world,
+      result, &controller);
 }
 
 Status WriteSimFolder(const std::string& dir, const SimJob& job) {

@@ -43,6 +43,11 @@ struct SimJob {
 // Errors are the world's (file, line) or the planner's.
 Result<SimJob> RunSimJob(const SimJobOptions& options);
 
+// The topological controller on an environment's text (the editor's Run): its run
+// record, or the parser's or the world's error.
+Result<RunRecord> SimulateEnvironmentText(const std::string& text,
+                                          const std::string& name);
+
 // DIR/run.json, report.html, world.png and, for the topological controller, map.png.
 Status WriteSimFolder(const std::string& dir, const SimJob& job);
 

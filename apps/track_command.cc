@@ -1,5 +1,4 @@
 // topocover track VIDEO: the robot's path from overhead video.
-#include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
 #include "topocover/vision/track_report.h"
 #include "topocover/vision/track_video.h"
@@ -47,15 +46,11 @@ void ShowProgress(long long done, long long total, double s) {
 int RunTrack(TrackArgs a) {
   std::optional<FloorCalibration> floor;
   if (!a.floor.empty()) {
-    Result<FloorCalibration> f = ReadFloorYaml(a.floor);
-    if (!f) return Fail(kExitBadInput, "--floor: " + f.error().ToString());
+    Result<FloorCalibration> f = ReadFloorWithCamera(a.floor, a.camera);
+    if (!f) return Fail(kExitBadInput, f.error().ToString());
     floor = *f;
-  }
-  if (!a.camera.empty()) {
-    if (!floor) return Fail(kExitBadInput, "--camera needs --floor (the camera's pose)");
-    Result<CameraIntrinsics> c = ReadCameraYaml(a.camera);
-    if (!c) return Fail(kExitBadInput, "--camera: " + c.error().ToString());
-    floor->camera = *c;
+  } else if (!a.camera.empty()) {
+    return Fail(kExitBadInput, "--camera needs --floor (the camera's pose)");
   }
   if (!floor && a.track.tracker.radius_px <= 0)
     return Fail(kExitBadInput,

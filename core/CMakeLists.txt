@@ -6,4 +6,5 @@ topocover_add_library(topocover_core SOURCES
   src/error.cc
   src/heading.cc
   src/sensor_stencil.cc
+  src/text_file.cc
 )

@@ -1,5 +1,6 @@
 #include "topocover/calibration/floor.h"
 
+#include "topocover/calibration/camera_yaml.h"
 #include "topocover/core/csv_table.h"
 
 #include "floor_params.h"
@@ -88,8 +89,7 @@ Status CheckGeometry(const std::vector<FloorCorrespondence>& points) {
   const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
   const double small = tr / 2 - std::sqrt(std::max(0.0, tr * tr / 4 - det));
   if (!(tr > 0) || small / tr < 1e-6) {
-    return Error{"the floor points are collinear: a line does not fix a plane",
-                 ""};
+    return Error{"the floor points are collinear: a line does not fix a plane", ""};
   }
   return OkStatus();
 }
@@ -128,8 +128,7 @@ Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOpt
       return Error{"cannot estimate the camera's pose from the points", ""};
     }
   } catch (const cv::Exception& e) {
-    return Error{std::string("cannot estimate the camera's pose: ") + e.what(),
-                 ""};
+    return Error{std::string("cannot estimate the camera's pose: ") + e.what(), ""};
   }
   Fit fit;
   ceres::Problem problem;
@@ -480,6 +479,16 @@ Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
     return Error{std::string("malformed floor file: ") + e.what(), path};
   }
   return f;
+}
+
+Result<FloorCalibration> ReadFloorWithCamera(const std::string& floor_yaml,
+                                             const std::string& camera_yaml) {
+  Result<FloorCalibration> floor = ReadFloorYaml(floor_yaml);
+  if (!floor || camera_yaml.empty()) return floor;
+  Result<CameraIntrinsics> camera = ReadCameraYaml(camera_yaml);
+  if (!camera) return camera.error();
+  floor->camera = *camera;
+  return floor;
 }
 
 nlohmann::json FloorSummary::ToJson() const {

@@ -70,8 +70,8 @@ WorldCensus CountCells(const GridWorld& world) {
       n.standable += world.IsStandable({i, j});
     }
   }
-  for (std::uint8_t v : world.ReachableFrom(world.start().cell).data())
-    n.reachable += v != 0;
+  const Grid<std::uint8_t> reachable = world.ReachableFrom(world.start().cell);
+  for (std::uint8_t v : reachable.data()) n.reachable += v != 0;
   return n;
 }
 

@@ -125,5 +125,9 @@ FloorCalibration SampleFloorCalibration(const FloorCalibration& floor,
 
 Status WriteFloorYaml(const std::string& path, const FloorSummary& summary);
 Result<FloorCalibration> ReadFloorYaml(const std::string& path);
+// floor.yml with, when `camera_yaml` is not empty, the intrinsics of a chessboard
+// calibration (OpenCV YAML) in place of the floor file's. Errors name the file.
+Result<FloorCalibration> ReadFloorWithCamera(const std::string& floor_yaml,
+                                             const std::string& camera_yaml);
 
 }  // namespace topocover
