@@ -44,8 +44,7 @@ std::string Script(const Figure& f, const std::string& data, const std::string& 
       "# Drawn by topocover; run `gnuplot {}` to draw it again.\n"
       "set terminal pngcairo size 1200,800 font 'DejaVu Sans,16'\nset output {}\n{}"
       "set terminal pdfcairo size 6in,4in font 'DejaVu Sans,10'\nset output {}\n{}",
-      std::filesystem::path(stem).filename().string() + ".gp", Quoted(stem + ".png"),
-      body, Quoted(stem + ".pdf"), body);
+      stem + ".gp", Quoted(stem + ".png"), body, Quoted(stem + ".pdf"), body);
 }
 
 }  // namespace
@@ -85,7 +84,9 @@ Status DrawFigure(const Figure& figure, const std::string& stem) {
   }
   {
     std::ofstream out(script);
-    out << Script(figure, data, stem);
+    // Names relative to the script's folder, where gnuplot runs.
+    const std::string name = std::filesystem::path(stem).filename().string();
+    out << Script(figure, name + ".dat", name);
     out.close();
     if (!out) return Error{"cannot write the figure's script", script};
   }
@@ -97,7 +98,10 @@ Status DrawFigure(const Figure& figure, const std::string& stem) {
   posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::string arg0 = "gnuplot", arg1 = script;
+  // gnuplot runs in the figure's folder: the script names its files from there.
+  const std::filesystem::path folder = std::filesystem::path(stem).parent_path();
+  if (!folder.empty()) posix_spawn_file_actions_addchdir_np(&files, folder.c_str());
+  std::string arg0 = "gnuplot", arg1 = std::filesystem::path(script).filename().string();
   char* argv[] = {arg0.data(), arg1.data(), nullptr};
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv, environ);
