@@ -55,11 +55,8 @@ int RunEvaluate(EvaluateArgs a) {
   o.intervals.arc_tolerance_mm = std::max(a.arena.arc_tolerance_mm, 0.01);
   Result<TrialEvaluation> e = EvaluateTrial(std::move(in), o, a.out);
   if (!e) {
-    // The library names its options; the user knows them as flags.
-    std::string m = e.error().ToString();
-    if (const auto k = m.find("(visible_only)"); k != std::string::npos)
-      m.replace(k, 14, "with --visible-only");
-    return Fail(kExitBadInput, m);
+    const std::string flag = e.error().option == "visible_only" ? " (--visible-only)" : "";
+    return Fail(kExitBadInput, e.error().ToString() + flag);
   }
   if (a.json) {
     std::cout << e->ToJson().dump(2) << "\n";

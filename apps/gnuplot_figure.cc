@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
@@ -24,22 +25,47 @@ std::string Quoted(const std::string& s) {
 }
 
 std::string Script(const Figure& f, const std::string& data, const std::string& stem) {
-  std::string plot;
+  std::string plot, xtics;
   for (std::size_t k = 0; k < f.series.size(); ++k) {
     const FigureSeries& s = f.series[k];
-    plot += fmt::format(
-        "{}{} index {} using 1:2 {} title {}", k ? ", \\\n     " : "", Quoted(data), k,
-        s.style == FigureSeries::Style::kLine ? "with lines linewidth 2"
-                                              : "with points pointtype 7 pointsize 0.6",
-        Quoted(s.title));
+    std::string with, using_ = "1:2";
+    switch (s.style) {
+      case FigureSeries::Style::kLine:
+        with = "with lines linewidth 2";
+        break;
+      case FigureSeries::Style::kPoints:
+        with = "with points pointtype 7 pointsize 0.6";
+        break;
+      case FigureSeries::Style::kBox:
+        using_ = fmt::format("({}):2", s.x.front());
+        with = "with boxplot";
+        xtics += fmt::format("{}{} {}", xtics.empty() ? "" : ", ", Quoted(s.title),
+                             s.x.front());
+        break;
+    }
+    if (s.colour > 0) with += fmt::format(" linetype {}", s.colour);
+    plot += fmt::format("{}{} index {} using {} {} {}", k ? ", \\\n     " : "",
+                        Quoted(data), k, using_, with,
+                        s.title.empty() || s.style == FigureSeries::Style::kBox
+                            ? std::string("notitle")
+                            : "title " + Quoted(s.title));
   }
   std::string range;
   if (f.y_range)
     range = fmt::format("set yrange [{}:{}]\n", f.y_range->first, f.y_range->second);
-  const std::string body = fmt::format(
-      "set title {}\nset xlabel {}\nset ylabel {}\nset grid\nset key top left box "
-      "opaque\n{}plot {}\n",
-      Quoted(f.title), Quoted(f.x_label), Quoted(f.y_label), range, plot);
+  if (!xtics.empty()) {
+    double hi = 1;
+    for (const FigureSeries& s : f.series) hi = std::max(hi, s.x.front());
+    range += fmt::format("set xrange [0.5:{}]\n", hi + 0.5);
+    range +=
+        "set style boxplot outliers pointtype 7\nset style fill solid 0.3 border\n"
+        "set xtics (" +
+        xtics + ")\n";
+  }
+  const std::string body =
+      fmt::format("set title {}\nset xlabel {}\nset ylabel {}\nset grid\n{}\n{}plot {}\n",
+                  Quoted(f.title), Quoted(f.x_label), Quoted(f.y_label),
+                  f.legend ? "set key top left box opaque" : "unset key", range, plot);
   return fmt::format(
       "# Drawn by topocover; run `gnuplot {}` to draw it again.\n"
       "set terminal pngcairo size 1200,800 font 'DejaVu Sans,16'\nset output {}\n{}"
@@ -116,10 +142,13 @@ Status DrawFigure(const Figure& figure, const std::string& stem) {
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::ifstream in(log);
-    std::string line, first;
-    while (first.empty() && std::getline(in, line)) first = line;
+    // gnuplot echoes the line it stopped at, then says why: the last line.
+    std::string line, last;
+    while (std::getline(in, line)) {
+      if (!line.empty()) last = line;
+    }
     return Error{
-        "gnuplot failed" + (first.empty() ? "" : ": " + first) + " (see " + log + ")",
+        "gnuplot failed" + (last.empty() ? "" : ": " + last) + " (see " + log + ")",
         script};
   }
   std::filesystem::remove(log);

@@ -13,10 +13,13 @@
 namespace topocover::cli {
 
 struct FigureSeries {
-  enum class Style { kPoints, kLine };
-  std::string title;  // the legend's entry
+  // kBox: a box plot of the y values (median, quartiles, whiskers to 1.5 IQR,
+  // outliers as points) standing at x[0], labelled on the x axis by its title.
+  enum class Style { kPoints, kLine, kBox };
+  std::string title;  // the legend's entry; empty: none
   Style style = Style::kPoints;
-  std::vector<double> x, y;  // the same length
+  std::vector<double> x, y;  // the same length (a box: x[0] its place, repeated)
+  int colour = 0;            // gnuplot's line type, 1, 2, ...; 0: the series' own
 };
 
 struct Figure {
@@ -25,6 +28,7 @@ struct Figure {
   std::string y_label;
   std::vector<FigureSeries> series;
   std::optional<std::pair<double, double>> y_range;  // gnuplot's own when unset
+  bool legend = true;
 
   bool IsValid(std::string* error) const;
 };

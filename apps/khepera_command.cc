@@ -2,9 +2,8 @@
 // behind a serial port (a real one, or `topocover emulate`'s pty).
 #include "cli.h"
 #include "khepera_trial.h"
+#include "progress.h"
 #include "run_json.h"
-#include <fmt/core.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
@@ -47,15 +46,12 @@ int RunKhepera(KheperaArgs a) {
   if (!transport) return fail(kExitBadInput, "--port: " + transport.error().ToString());
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  const bool tty = isatty(STDERR_FILENO);
+  const bool tty = ProgressShown();
   Result<KheperaTrialResult> trial = RunKheperaTrial(
       o, **transport, log, &g_cancel,
       [] { return g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT"; },
       [tty](const KheperaTrialProgress& p) {
-        if (!tty) return;
-        std::cerr << fmt::format("\r{:7.1f} s  {:8.0f} mm  step {:5d}  {} / {}      ",
-                                 p.elapsed_s, p.encoder_path_mm, p.steps, p.state,
-                                 p.behaviour);
+        if (tty) std::cerr << "\r" << p.Line();
       });
   if (tty) std::cerr << "\n";
   if (!trial) return fail(kExitFailure, trial.error().ToString());

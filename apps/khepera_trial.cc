@@ -118,6 +118,11 @@ bool KheperaTrialOptions::IsValid(std::string* error) const {
   return true;
 }
 
+std::string KheperaTrialProgress::Line() const {
+  return fmt::format("{:7.1f} s  {:8.0f} mm  step {:5d}  {} / {}      ", elapsed_s,
+                     encoder_path_mm, steps, state, behaviour);
+}
+
 nlohmann::json KheperaTrialSummary::ToJson() const {
   return {{"reason", khepera::Printable(reason)},
           {"finished", finished},

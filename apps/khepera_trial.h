@@ -58,6 +58,8 @@ struct KheperaTrialProgress {
   double encoder_path_mm = 0;
   long long steps = 0;
   std::string state, behaviour;
+
+  std::string Line() const;  // "  12.0 s      340 mm  step    57  normal / strip"
 };
 
 struct KheperaTrialSummary {

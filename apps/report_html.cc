@@ -10,14 +10,6 @@
 namespace topocover::cli {
 namespace {
 
-std::string Base64(const std::vector<std::uint8_t>& bytes) {
-  using namespace boost::archive::iterators;
-  using It = base64_from_binary<transform_width<const std::uint8_t*, 6, 8>>;
-  std::string out(It(bytes.data()), It(bytes.data() + bytes.size()));
-  out.append((3 - bytes.size() % 3) % 3, '=');
-  return out;
-}
-
 template <class T>
 void AppendLittleEndian(std::vector<std::uint8_t>* out, T v) {
   for (std::size_t b = 0; b < sizeof(T); ++b)
@@ -49,6 +41,14 @@ std::string Fill(std::string_view page, const std::string& data) {
 }
 
 }  // namespace
+
+std::string Base64(const std::vector<std::uint8_t>& bytes) {
+  using namespace boost::archive::iterators;
+  using It = base64_from_binary<transform_width<const std::uint8_t*, 6, 8>>;
+  std::string out(It(bytes.data()), It(bytes.data() + bytes.size()));
+  out.append((3 - bytes.size() % 3) % 3, '=');
+  return out;
+}
 
 Result<std::string> BuildRunReport(const RunRecord& run) {
   std::vector<std::uint8_t> xs, ys, hs, ss, bs, steps;

@@ -7,10 +7,15 @@
 
 #include "run_record.h"
 
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace topocover::cli {
+
+// Base64 of bytes (RFC 4648, padded): images and data inlined in a page.
+std::string Base64(const std::vector<std::uint8_t>& bytes);
 
 // The page's templates (apps/web/*.html, embedded at build time).
 extern const std::string_view kViewerHtml;

@@ -4,18 +4,14 @@
 #include "topocover/vision/track_video.h"
 
 #include "cli.h"
+#include "progress.h"
 #include <fmt/core.h>
-#include <unistd.h>
 
-#include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 namespace topocover::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct TrackArgs {
   std::string video;
@@ -33,16 +29,6 @@ int Fail(int code, const std::string& m) {
   return code;
 }
 
-void ShowProgress(long long done, long long total, double s) {
-  const double rate = done / std::max(s, 1e-9);
-  if (total > 0) {
-    std::cerr << fmt::format("\r{} / {} frames, {:.0f} frames/s, ETA {:.0f} s   ", done,
-                             total, rate, (total - done) / std::max(rate, 1e-9));
-  } else {
-    std::cerr << fmt::format("\r{} frames, {:.0f} frames/s   ", done, rate);
-  }
-}
-
 int RunTrack(TrackArgs a) {
   std::optional<FloorCalibration> floor;
   if (!a.floor.empty()) {
@@ -55,21 +41,17 @@ int RunTrack(TrackArgs a) {
   if (!floor && a.track.tracker.radius_px <= 0)
     return Fail(kExitBadInput,
                 "give --radius-px or --floor (the robot's size in pixels)");
-  if (isatty(STDERR_FILENO)) a.track.progress = ShowProgress;
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec)
-    return Fail(kExitFailure, "--out: " + a.out + ": cannot create: " + ec.message());
+  if (ProgressShown()) {
+    a.track.progress = [](long long done, long long total, double s) {
+      ShowProgress(done, total, s, "frames");
+    };
+  }
   Result<TrackVideoResult> r = TrackVideo(a.video, floor ? &*floor : nullptr, a.track);
   if (a.track.progress) std::cerr << "\n";
   if (!r) return Fail(kExitBadInput, r.error().ToString());
   // Write what was tracked before anything else can fail.
-  const std::string csv = (fs::path(a.out) / "path.csv").string();
-  const std::string tum = (fs::path(a.out) / "path.tum").string();
-  if (Status s = WritePathCsv(csv, r->points); !s)
-    return Fail(kExitFailure, s.error().ToString());
-  if (Status s = WritePathTum(tum, r->points); !s)
-    return Fail(kExitFailure, s.error().ToString());
+  if (Status s = WriteTrackFolder(a.out, r->points); !s)
+    return Fail(kExitFailure, "--out: " + s.error().ToString());
   if (!a.overlay.empty()) {
     if (Status s = WritePathOverlay(a.overlay, a.video, a.track.background_path, *r); !s)
       return Fail(kExitFailure, "--overlay: " + s.error().ToString());
@@ -87,7 +69,7 @@ int RunTrack(TrackArgs a) {
         << "\n";
   } else {
     std::cout << TrackBriefReport(*r, truth ? &*truth : nullptr)
-              << fmt::format("  written: {}, {}\n", csv, tum);
+              << fmt::format("  written: {}/path.csv, path.tum\n", a.out);
   }
   if (r->damage) return Fail(kExitFailure, *r->damage);
   if (r->tracked == 0)

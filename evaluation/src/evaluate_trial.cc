@@ -280,9 +280,9 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
       return Error{
           fmt::format("{:.0f} mm^2 ({:.2f}%) of the coverable floor lies outside "
                       "the camera's view; check the arena's origin, or measure "
-                      "only the part in view (visible_only)",
+                      "only the part in view",
                       e.coverable_unseen_mm2, 100 * e.coverable_unseen_fraction),
-          inputs.arena_file};
+          inputs.arena_file, 0, 0, "visible_only"};
     }
     arena.coverable = arena.coverable.Intersection(view);
     e.visible_only = true;

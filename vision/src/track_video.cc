@@ -150,9 +150,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   std::string why;
   if (!o.IsValid(&why)) return Error{why, "tracking options"};
   if (o.tracker.radius_px <= 0 && !floor) {
-    return Error{
-        "the robot's radius in pixels is needed, or a floor calibration",
-        path};
+    return Error{"the robot's radius in pixels is needed, or a floor calibration", path};
   }
   Result<FrameSource> first = FrameSource::Open(path, o.sequence_fps);
   if (!first) return first.error();
@@ -491,6 +489,15 @@ std::vector<std::optional<Point2d>> FloorPositions(
   out.reserve(points.size());
   for (const TrackPoint& p : points) out.push_back(p.lost ? std::nullopt : p.floor_mm);
   return out;
+}
+
+Status WriteTrackFolder(const std::string& dir, const std::vector<TrackPoint>& points) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{"cannot create the folder: " + ec.message(), dir};
+  const std::filesystem::path folder(dir);
+  if (Status s = WritePathCsv((folder / "path.csv").string(), points); !s) return s;
+  return WritePathTum((folder / "path.tum").string(), points);
 }
 
 }  // namespace topocover

@@ -18,6 +18,10 @@ struct Error {
   // 1-based line and column in `source`; 0 when not applicable.
   int line = 0;
   int column = 0;
+  // The option of a library call that the error is about (its name in the call's
+  // options struct, e.g. "visible_only"), for a command to name the flag that sets
+  // it; empty when none is.
+  std::string option{};
 
   // "source:line:column: message", leaving out the parts that are not set.
   std::string ToString() const;

@@ -78,8 +78,9 @@ struct TrialInputs {
 };
 
 // Evaluates the trial, writing the files above into `out_dir` (created). Errors name
-// the input at fault (an option by its name in TrialEvaluationOptions); the files
-// written up to the error stay.
+// the input at fault, and in Error::option the option (by its name in
+// TrialEvaluationOptions) that would change the outcome; the files written up to the
+// error stay.
 Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
                                       const TrialEvaluationOptions& options,
                                       const std::string& out_dir);

@@ -75,6 +75,8 @@ Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& poin
 Result<std::vector<TrackPoint>> ReadPathCsv(const std::string& path);
 // The floor positions of a path, nullopt where the robot was lost.
 std::vector<std::optional<Point2d>> FloorPositions(const std::vector<TrackPoint>& points);
+// DIR/path.csv and DIR/path.tum; DIR is created if missing.
+Status WriteTrackFolder(const std::string& dir, const std::vector<TrackPoint>& points);
 // TUM: "t x y z qx qy qz qw" per tracked frame, metres on the floor (pixels when
 // there is no floor calibration), z = 0, the yaw from the mark where read, else from
 // the motion.
