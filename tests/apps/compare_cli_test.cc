@@ -1,0 +1,61 @@
+// topocover compare RESULT...: runs made by the simulator compared by planner; the page
+// shows the runs' own numbers; a path that is not a result is named.
+#include "cli_runner.h"
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using topocover::testing::CliRun;
+using topocover::testing::Topocover;
+
+std::string Text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CompareCli, SimulatorRunsComparedByPlanner) {
+  const fs::path dir = fs::temp_directory_path() / "topocover_compare_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string envs = std::string(TOPOCOVER_DATASETS_DIR) + "/environments/";
+  double l_topological = 0;
+  for (const char* planner : {"topological", "boustrophedon-oracle"}) {
+    const CliRun r = Topocover(
+        "sim --env " + envs + "maze.env --planner " + planner + " --json", false);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    std::ofstream(dir / (std::string(planner) + ".json")) << r.out;
+    if (std::string(planner) == "topological")
+      l_topological = nlohmann::json::parse(r.out)["L"].get<double>();
+  }
+  // One run a group: its median, quartiles and range are its own value.
+  const CliRun r = Topocover("compare " + (dir / "topological.json").string() + " " +
+                             (dir / "boustrophedon-oracle.json").string() + " --out " +
+                             (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string csv = Text(dir / "out" / "comparison.csv");
+  const std::string v = fmt::format("{:.9g}", l_topological);
+  EXPECT_NE(csv.find("\"topological\",L,1," + v + "," + v + "," + v + "," + v + "," + v),
+            std::string::npos)
+      << csv;
+  const std::string html = Text(dir / "out" / "comparison.html");
+  EXPECT_NE(html.find(fmt::format("{:.4g}", l_topological)), std::string::npos);
+  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "out" / "box_L.pdf"));
+}
+
+TEST(CompareCli, APathThatIsNoResultIsNamed) {
+  const CliRun r = Topocover("compare /nonexistent/run.json --out /tmp/x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("/nonexistent/run.json"), std::string::npos) << r.out;
+}
+
+}  // namespace
