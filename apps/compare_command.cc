@@ -92,6 +92,9 @@ Runner AddCompareCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("!--no-floorplans", o.floorplans, "Leave the floor plans out");
+  cmd->add_option("--runs", o.runs_dir,
+                  "The sweep also writes every run's summary JSON into this folder "
+                  "(GROUP-ENV-PLANNER.json), to compare with RESULT...");
   cmd->add_option("--sensor-range", o.sensor_range, "Sensor range in cells")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1000.0));

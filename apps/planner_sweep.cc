@@ -3,12 +3,14 @@
 #include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/controller/planner_factory.h"
 #include "topocover/controller/topological_coverage.h"
+#include "topocover/core/text_file.h"
 #include "topocover/environment/environment_format.h"
 #include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/occupancy_image.h"
 #include "topocover/gridworld/simulation.h"
 
 #include "gnuplot_figure.h"
+#include "run_json.h"
 #include <boost/math/statistics/linear_regression.hpp>
 #include <boost/math/statistics/univariate_statistics.hpp>
 #include <fmt/core.h>
@@ -30,8 +32,9 @@ struct Case {
   Result<WorldMap> map;
 };
 
+// One run; its summary JSON into `summary` when given.
 SweepRow RunOne(const Case& c, const GridWorld& world, const std::string& planner_name,
-                double sensor_range, long long max_steps) {
+                double sensor_range, long long max_steps, nlohmann::json* summary) {
   SimRobotOptions ro;
   ro.sensor_range_cells = sensor_range;
   SimRobot robot(world, ro);
@@ -45,6 +48,10 @@ SweepRow RunOne(const Case& c, const GridWorld& world, const std::string& planne
   so.max_steps = max_steps;
   so.record_trace = false;
   const SimulationResult r = RunSimulation(world, *planner, robot, so);
+  if (summary) {
+    *summary = SummaryJson(RunInfo{c.name, planner_name, 1, sensor_range}, world, r);
+    (*summary)["group"] = c.group;
+  }
   SweepRow row;
   row.env = c.name;
   row.group = c.group;
@@ -175,6 +182,11 @@ Result<PlannerSweep> RunPlannerSweep(const PlannerSweepOptions& o,
   if (std::string why; !o.IsValid(&why)) return Error{why, ""};
   Result<std::vector<Case>> cases = Cases(o);
   if (!cases) return cases.error();
+  if (!o.runs_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.runs_dir, ec);
+    if (ec) return Error{"cannot create the folder: " + ec.message(), o.runs_dir};
+  }
   PlannerSweep sweep;
   const auto t0 = std::chrono::steady_clock::now();
   const int total = static_cast<int>(cases->size());
@@ -185,11 +197,22 @@ Result<PlannerSweep> RunPlannerSweep(const PlannerSweepOptions& o,
     if (!world) {
       sweep.skipped.push_back(c.name + ": " + world.error().ToString());
     } else {
-      const SweepRow topo = RunOne(c, *world, "topological", o.sensor_range, 0);
-      sweep.rows.push_back(topo);
-      sweep.rows.push_back(RunOne(c, *world, "boustrophedon-oracle", o.sensor_range, 0));
-      sweep.rows.push_back(
-          RunOne(c, *world, "random-bounce", o.sensor_range, std::max(1LL, topo.steps)));
+      long long topo_steps = 0;
+      for (const char* planner :
+           {"topological", "boustrophedon-oracle", "random-bounce"}) {
+        nlohmann::json summary;
+        // Random bounce runs for the topological controller's step count.
+        const long long budget =
+            std::string(planner) == "random-bounce" ? std::max(1LL, topo_steps) : 0;
+        sweep.rows.push_back(RunOne(c, *world, planner, o.sensor_range, budget,
+                                    o.runs_dir.empty() ? nullptr : &summary));
+        if (std::string(planner) == "topological") topo_steps = sweep.rows.back().steps;
+        if (o.runs_dir.empty()) continue;
+        const std::string file =
+            (fs::path(o.runs_dir) / (c.group + "-" + c.name + "-" + planner + ".json"))
+                .string();
+        if (Status s = WriteTextFile(file, summary.dump(2) + "\n"); !s) return s.error();
+      }
     }
     if (progress) progress(k + 1, total);
   }

@@ -20,6 +20,9 @@ struct PlannerSweepOptions {
   bool floorplans = true;
   double floorplan_cell_m = 0.3;  // metres per cell for floor plans
   double sensor_range = 10.0;     // cells
+  // When set, every run's summary (`topocover sim --json`'s, with its "group") is
+  // written there as GROUP-ENV-PLANNER.json, for `topocover compare RESULT...`.
+  std::string runs_dir;
 
   bool IsValid(std::string* error) const;
 };
@@ -42,7 +45,8 @@ struct PlannerSweep {
   double seconds = 0;
 };
 
-// `progress(done, total)` after each environment. Errors name the file at fault.
+// `progress(done, total)` after each environment. Errors name the file at fault (or
+// the runs folder that cannot be written).
 Result<PlannerSweep> RunPlannerSweep(const PlannerSweepOptions& options,
                                      const std::function<void(int, int)>& progress);
 

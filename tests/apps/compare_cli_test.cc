@@ -52,6 +52,31 @@ TEST(CompareCli, SimulatorRunsComparedByPlanner) {
   EXPECT_TRUE(fs::exists(dir / "out" / "box_L.pdf"));
 }
 
+TEST(CompareCli, TheSweepsRunsAreResultsToCompare) {
+  const fs::path dir = fs::temp_directory_path() / "topocover_compare_sweep";
+  fs::remove_all(dir);
+  const std::string datasets = TOPOCOVER_DATASETS_DIR;
+  CliRun r =
+      Topocover("compare --datasets " + datasets + " --random 3 --no-floorplans --runs " +
+                (dir / "runs").string() + " --out " + (dir / "sweep").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json one =
+      nlohmann::json::parse(Text(dir / "runs" / "random-random-1-topological.json"));
+  EXPECT_EQ(one["group"], "random");
+  EXPECT_EQ(one["planner"], "topological");
+  // The three random worlds' topological runs, grouped by planner: n 3 each.
+  r = Topocover("compare " +
+                (dir / "runs" / "random-random-1-topological.json").string() + " " +
+                (dir / "runs" / "random-random-2-topological.json").string() + " " +
+                (dir / "runs" / "random-random-3-topological.json").string() + " " +
+                (dir / "runs" / "random-random-1-boustrophedon-oracle.json").string() +
+                " --out " + (dir / "compared").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(
+      Text(dir / "compared" / "comparison.csv").find("\"topological\",C,3,1,1,1,1,1"),
+      std::string::npos);
+}
+
 TEST(CompareCli, APathThatIsNoResultIsNamed) {
   const CliRun r = Topocover("compare /nonexistent/run.json --out /tmp/x");
   EXPECT_EQ(r.exit_code, 2);
