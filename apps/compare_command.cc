@@ -7,6 +7,7 @@
 #include "run_comparison.h"
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -28,9 +29,16 @@ int Fail(int code, const std::string& m) {
 
 // Runs already made, compared by a field.
 int CompareResults(const CompareArgs& a) {
+  if (std::string why; !a.comparison.IsValid(&why))
+    return Fail(kExitBadInput, "--group-by, --metric: " + why);
   Result<std::vector<RunDocument>> runs = LoadRunDocuments(a.results);
   if (!runs) return Fail(kExitBadInput, runs.error().ToString());
   const RunComparison c = CompareRuns(*runs, a.comparison);
+  for (const std::string& m : c.metrics) {
+    if (std::none_of(c.summaries.begin(), c.summaries.end(),
+                     [&](const GroupSummary& s) { return s.metric == m; }))
+      Fail(0, "warning: --metric " + m + ": no run has it");
+  }
   if (Status s = WriteComparison(c, a.out_dir); !s)
     return Fail(kExitFailure, "--out: " + s.error().ToString());
   std::cout << c.Markdown();

@@ -3,7 +3,7 @@
 #include "topocover/environment/environment_format.h"
 #include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/grid_world.h"
-#include "topocover/gridworld/world_source.h"
+#include "topocover/gridworld/world_map.h"
 
 #include "cli.h"
 #include <fmt/core.h>
@@ -37,11 +37,9 @@ int RunEnv(const EnvArgs& a) {
   if (a.file.empty()) return Fail("give a FILE or --random SEED");
   Result<Environment> env = LoadEnvironmentFile(a.file);
   if (!env) return Fail(env.error().ToString());
-  WorldSource source;
-  source.env_file = a.file;
-  source.cell_size_m = a.cell_size_m;
-  std::string name;
-  Result<WorldMap> map = LoadWorldMap(source, &name);
+  RasterOptions raster;
+  raster.cell_size_mm = a.cell_size_m * 1000.0;
+  Result<WorldMap> map = Rasterize(*env, raster);
   if (!map) return Fail(map.error().ToString());
   Result<GridWorld> world = GridWorld::Create(std::move(*map));
   if (!world) return Fail(world.error().ToString());

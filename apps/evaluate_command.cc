@@ -55,7 +55,8 @@ int RunEvaluate(EvaluateArgs a) {
   o.intervals.arc_tolerance_mm = std::max(a.arena.arc_tolerance_mm, 0.01);
   Result<TrialEvaluation> e = EvaluateTrial(std::move(in), o, a.out);
   if (!e) {
-    const std::string flag = e.error().option == "visible_only" ? " (--visible-only)" : "";
+    const std::string flag =
+        e.error().option == "visible_only" ? " (--visible-only)" : "";
     return Fail(kExitBadInput, e.error().ToString() + flag);
   }
   if (a.json) {

@@ -1,5 +1,7 @@
 #include "gnuplot_figure.h"
 
+#include "topocover/core/text_file.h"
+
 #include <fcntl.h>
 #include <fmt/core.h>
 #include <spawn.h>
@@ -95,27 +97,19 @@ bool Figure::IsValid(std::string* error) const {
 Status DrawFigure(const Figure& figure, const std::string& stem) {
   if (std::string why; !figure.IsValid(&why)) return Error{why, stem};
   const std::string data = stem + ".dat", script = stem + ".gp";
-  {
-    std::ofstream out(data);
-    for (const FigureSeries& s : figure.series) {
-      out << "# " << s.title << "\n";
-      for (std::size_t k = 0; k < s.x.size(); ++k) {
-        if (std::isfinite(s.x[k]) && std::isfinite(s.y[k]))
-          out << fmt::format("{:.9g} {:.9g}\n", s.x[k], s.y[k]);
-      }
-      out << "\n\n";
+  std::string points;
+  for (const FigureSeries& s : figure.series) {
+    points += "# " + s.title + "\n";
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k]))
+        points += fmt::format("{:.9g} {:.9g}\n", s.x[k], s.y[k]);
     }
-    out.close();
-    if (!out) return Error{"cannot write the figure's data", data};
+    points += "\n\n";
   }
-  {
-    std::ofstream out(script);
-    // Names relative to the script's folder, where gnuplot runs.
-    const std::string name = std::filesystem::path(stem).filename().string();
-    out << Script(figure, name + ".dat", name);
-    out.close();
-    if (!out) return Error{"cannot write the figure's script", script};
-  }
+  if (Status w = WriteTextFile(data, points); !w) return w;
+  // Names relative to the script's folder, where gnuplot runs.
+  const std::string name = std::filesystem::path(stem).filename().string();
+  if (Status w = WriteTextFile(script, Script(figure, name + ".dat", name)); !w) return w;
   // gnuplot's messages go to STEM.log, kept only when it fails.
   const std::string log = stem + ".log";
   posix_spawn_file_actions_t files;

@@ -11,6 +11,7 @@
 
 #include "gnuplot_figure.h"
 #include "run_json.h"
+#include "sim_job.h"
 #include <boost/math/statistics/linear_regression.hpp>
 #include <boost/math/statistics/univariate_statistics.hpp>
 #include <fmt/core.h>
@@ -19,7 +20,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 namespace topocover::cli {
@@ -33,29 +33,25 @@ struct Case {
 };
 
 // One run; its summary JSON into `summary` when given.
-SweepRow RunOne(const Case& c, const GridWorld& world, const std::string& planner_name,
+SweepRow RunOne(const Case& c, const GridWorld& world, std::string_view planner_name,
                 double sensor_range, long long max_steps, nlohmann::json* summary) {
   SimRobotOptions ro;
   ro.sensor_range_cells = sensor_range;
   SimRobot robot(world, ro);
-  PlannerChoice choice;
-  choice.name = planner_name;
-  choice.known_obstacles = &world.obstacles();
-  choice.start = world.start().cell;
-  choice.start_heading = world.start().heading;
-  std::unique_ptr<CoveragePlanner> planner = MakePlanner(choice).value();
+  std::unique_ptr<CoveragePlanner> planner = MakePlannerOn(world, planner_name).value();
   SimulationOptions so;
   so.max_steps = max_steps;
   so.record_trace = false;
   const SimulationResult r = RunSimulation(world, *planner, robot, so);
   if (summary) {
-    *summary = SummaryJson(RunInfo{c.name, planner_name, 1, sensor_range}, world, r);
+    *summary = SummaryJson(RunInfo{c.name, std::string(planner_name), 1, sensor_range},
+                           world, r);
     (*summary)["group"] = c.group;
   }
   SweepRow row;
   row.env = c.name;
   row.group = c.group;
-  row.planner = planner_name;
+  row.planner = std::string(planner_name);
   row.cells = r.stats.cells_reachable;
   row.c = r.stats.metrics.coverage;
   row.l0 = r.stats.metrics.l0.value_or(NAN);
@@ -142,7 +138,7 @@ std::string Markdown(const PlannerSweep& sweep, const PlannerSweepOptions& o,
       "\n| group | planner | runs | complete (C = 1) | with bumps | finished | median "
       "C | median L |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const char* group : {"dataset", "random", "floorplan"}) {
-    for (const char* planner : {"topological", "boustrophedon-oracle", "random-bounce"}) {
+    for (std::string_view planner : kPlannerNames) {
       std::vector<double> cs, ls;
       int n = 0, complete = 0, bumped = 0, finished = 0;
       for (const SweepRow& r : rows) {
@@ -198,19 +194,18 @@ Result<PlannerSweep> RunPlannerSweep(const PlannerSweepOptions& o,
       sweep.skipped.push_back(c.name + ": " + world.error().ToString());
     } else {
       long long topo_steps = 0;
-      for (const char* planner :
-           {"topological", "boustrophedon-oracle", "random-bounce"}) {
+      for (std::string_view planner : kPlannerNames) {
         nlohmann::json summary;
         // Random bounce runs for the topological controller's step count.
         const long long budget =
-            std::string(planner) == "random-bounce" ? std::max(1LL, topo_steps) : 0;
+            planner == "random-bounce" ? std::max(1LL, topo_steps) : 0;
         sweep.rows.push_back(RunOne(c, *world, planner, o.sensor_range, budget,
                                     o.runs_dir.empty() ? nullptr : &summary));
-        if (std::string(planner) == "topological") topo_steps = sweep.rows.back().steps;
+        if (planner == "topological") topo_steps = sweep.rows.back().steps;
         if (o.runs_dir.empty()) continue;
-        const std::string file =
-            (fs::path(o.runs_dir) / (c.group + "-" + c.name + "-" + planner + ".json"))
-                .string();
+        const std::string file = (fs::path(o.runs_dir) / (c.group + "-" + c.name + "-" +
+                                                          std::string(planner) + ".json"))
+                                     .string();
         if (Status s = WriteTextFile(file, summary.dump(2) + "\n"); !s) return s.error();
       }
     }
@@ -227,17 +222,16 @@ Status WriteSweepTables(const PlannerSweep& sweep, const PlannerSweepOptions& o,
   fs::create_directories(dir, ec);
   if (ec) return Error{"cannot create the folder: " + ec.message(), dir};
   const fs::path folder(dir);
-  std::ofstream csv(folder / "planners.csv");
-  csv << "env,group,planner,cells_reachable,C,L0,L,steps,bumps,map_nodes,map_edges,"
-         "landmarks,finished,failure\n";
+  std::string csv =
+      "env,group,planner,cells_reachable,C,L0,L,steps,bumps,map_nodes,map_edges,"
+      "landmarks,finished,failure\n";
   for (const SweepRow& r : sweep.rows) {
-    csv << fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{},{},{},{},{},{},\"{}\"\n",
-                       r.env, r.group, r.planner, r.cells, r.c, r.l0, r.l, r.steps,
-                       r.bumps, r.nodes, r.edges, r.landmarks, r.finished ? 1 : 0,
-                       r.failure);
+    csv +=
+        fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{},{},{},{},{},{},\"{}\"\n", r.env,
+                    r.group, r.planner, r.cells, r.c, r.l0, r.l, r.steps, r.bumps,
+                    r.nodes, r.edges, r.landmarks, r.finished ? 1 : 0, r.failure);
   }
-  csv.close();
-  if (!csv) return Error{"cannot write", (folder / "planners.csv").string()};
+  if (Status s = WriteTextFile((folder / "planners.csv").string(), csv); !s) return s;
   // Path length against complexity: the topological controller on random worlds.
   std::vector<double> landmarks, cells, l;
   for (const SweepRow& r : sweep.rows) {
@@ -270,11 +264,7 @@ Status WriteSweepTables(const PlannerSweep& sweep, const PlannerSweepOptions& o,
     if (Status s = DrawFigure(figure, (folder / "complexity").string()); !s) return s;
   }
   *markdown = Markdown(sweep, o, trend);
-  std::ofstream md(folder / "planners.md");
-  md << *markdown;
-  md.close();
-  if (!md) return Error{"cannot write", (folder / "planners.md").string()};
-  return OkStatus();
+  return WriteTextFile((folder / "planners.md").string(), *markdown);
 }
 
 }  // namespace topocover::cli

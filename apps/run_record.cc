@@ -141,31 +141,35 @@ Result<RunRecord> RunRecordFromJson(const nlohmann::json& doc,
   static const nlohmann::json kAbsent;
   const auto world_it = doc.find("world");
   Fields world(world_it != doc.end() ? *world_it : kAbsent, "world", source, &error);
-  run.world.width = world.Get<int>("width", VT::number_integer, "an integer");
-  run.world.height = world.Get<int>("height", VT::number_integer, "an integer");
+  // Read wide and checked here: a size or a cell past int would wrap.
+  const long long w = world.Get<long long>("width", VT::number_integer, "an integer");
+  const long long h = world.Get<long long>("height", VT::number_integer, "an integer");
   run.world.cells = world.Get<std::string>("cells", VT::string, "a string");
   const nlohmann::json* trace = top.Array("trace", /*required=*/true);
   if (error) return *error;
-  const int w = run.world.width, h = run.world.height;
   if (w < 1 || h < 1 || w > 65535 || h > 65535) {
     return Error{"run.json: world size " + std::to_string(w) + " x " + std::to_string(h) +
                      " is out of range",
                  source};
   }
+  run.world.width = static_cast<int>(w);
+  run.world.height = static_cast<int>(h);
   if (trace->empty()) return Error{"run.json: 'trace' is empty", source};
   for (std::size_t k = 0; k < trace->size() && !error; ++k) {
     const std::string at = "trace[" + std::to_string(k) + "]";
     Fields f((*trace)[k], at, source, &error);
     RunTraceStep t;
     t.step = f.Get<long long>("step", VT::number_integer, "an integer");
-    t.x = f.Get<int>("x", VT::number_integer, "an integer");
-    t.y = f.Get<int>("y", VT::number_integer, "an integer");
+    const long long x = f.Get<long long>("x", VT::number_integer, "an integer");
+    const long long y = f.Get<long long>("y", VT::number_integer, "an integer");
     t.heading = f.Optional<std::string>("heading", VT::string, "a string").value_or("N");
     t.state = f.Optional<std::string>("state", VT::string, "a string").value_or("");
     t.behaviour =
         f.Optional<std::string>("behaviour", VT::string, "a string").value_or("");
-    if (!error && (t.x < 0 || t.y < 0 || t.x >= w || t.y >= h))
+    if (!error && (x < 0 || y < 0 || x >= w || y >= h))
       return Error{"run.json: " + at + " is outside the world", source};
+    t.x = static_cast<int>(x);
+    t.y = static_cast<int>(y);
     run.trace.push_back(std::move(t));
   }
   if (const nlohmann::json* path = top.Array("path", /*required=*/false)) {

@@ -62,7 +62,8 @@ Runner AddSimCommand(CLI::App& app) {
                   "Coverage planner: topological, boustrophedon-oracle (reads the known "
                   "grid: the reference for L) or random-bounce")
       ->capture_default_str()
-      ->check(CLI::IsMember({"topological", "boustrophedon-oracle", "random-bounce"}));
+      ->check(CLI::IsMember(
+          std::vector<std::string>(kPlannerNames.begin(), kPlannerNames.end())));
   sim->add_option("--seed", o.seed, "Seed of randomised planners")->capture_default_str();
   sim->add_option("--sensor-range", o.robot.sensor_range_cells,
                   "Range of the 8 sensors, in cells")

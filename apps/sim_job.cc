@@ -1,7 +1,6 @@
 #include "sim_job.h"
 
 #include "topocover/controller/topological_coverage.h"
-#include "topocover/environment/environment_format.h"
 #include "topocover/gridworld/map_image.h"
 #include "topocover/gridworld/world_image.h"
 
@@ -74,13 +73,8 @@ Result<SimJob> RunSimJob(const SimJobOptions& options) {
   if (!map) return map.error();
   Result<GridWorld> world = GridWorld::Create(std::move(*map));
   if (!world) return world.error();
-  PlannerChoice choice;
-  choice.name = options.planner;
-  choice.seed = options.seed;
-  choice.known_obstacles = &world->obstacles();
-  choice.start = world->start().cell;
-  choice.start_heading = world->start().heading;
-  Result<std::unique_ptr<CoveragePlanner>> planner = MakePlanner(choice);
+  Result<std::unique_ptr<CoveragePlanner>> planner =
+      MakePlannerOn(*world, options.planner, options.seed);
   if (!planner) return planner.error();
   SimRobot robot(*world, options.robot);
   const auto t0 = std::chrono::steady_clock::now();
@@ -94,22 +88,26 @@ Result<SimJob> RunSimJob(const SimJobOptions& options) {
                 std::move(result), std::move(visits), seconds};
 }
 
+Result<std::unique_ptr<CoveragePlanner>> MakePlannerOn(const GridWorld& world,
+                                                       std::string_view name,
+                                                       std::uint64_t seed) {
+  PlannerChoice choice;
+  choice.name = name;
+  choice.seed = seed;
+  choice.known_obstacles = &world.obstacles();
+  choice.start = world.start().cell;
+  choice.start_heading = world.start().heading;
+  return MakePlanner(choice);
+}
+
 Result<RunRecord> SimulateEnvironmentText(const std::string& text,
                                           const std::string& name) {
-  Result<Environment> env = ParseEnvironment(text, name);
-  if (!env) return env.error();
-  Result<WorldMap> map = Rasterize(*env);
-  if (!map) return map.error();
-  Result<GridWorld> world = GridWorld::Create(std::move(*map));
-  if (!world) return world.error();
-  SimRobot robot(*world);
-  TopologicalCoverage controller;
-  SimulationOptions o;
-  o.record_trace = true;
-  const SimulationResult result = RunSimulation(*world, controller, robot, o);
-  return SimRunRecord(
-      RunInfo{name, "topological", 1, SimRobotOptions{}.sensor_range_cells}, *world,
-      result, &controller);
+  SimJobOptions o;
+  o.world.env_text = text;
+  o.world.env_text_name = name;
+  Result<SimJob> job = RunSimJob(o);
+  if (!job) return job.error();
+  return SimRunRecord(job->info, job->world, job->result, job->controller());
 }
 
 Status WriteSimFolder(const std::string& dir, const SimJob& job) {

@@ -43,6 +43,12 @@ struct SimJob {
 // Errors are the world's (file, line) or the planner's.
 Result<SimJob> RunSimJob(const SimJobOptions& options);
 
+// The planner of that name (kPlannerNames) for a run on `world` (the oracle reads its
+// obstacles; random bounce takes `seed`).
+Result<std::unique_ptr<CoveragePlanner>> MakePlannerOn(const GridWorld& world,
+                                                       std::string_view name,
+                                                       std::uint64_t seed = 1);
+
 // The topological controller on an environment's text (the editor's Run): its run
 // record, or the parser's or the world's error.
 Result<RunRecord> SimulateEnvironmentText(const std::string& text,

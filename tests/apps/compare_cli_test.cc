@@ -81,6 +81,16 @@ TEST(CompareCli, APathThatIsNoResultIsNamed) {
   const CliRun r = Topocover("compare /nonexistent/run.json --out /tmp/x");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("/nonexistent/run.json"), std::string::npos) << r.out;
+  const fs::path one = fs::temp_directory_path() / "topocover_compare_one.json";
+  std::ofstream(one) << R"({"planner": "topological", "C": 1})";
+  const CliRun g = Topocover("compare " + one.string() + " --group-by '' --out /tmp/x");
+  EXPECT_EQ(g.exit_code, 2);
+  EXPECT_NE(g.out.find("--group-by"), std::string::npos) << g.out;
+  const CliRun m =
+      Topocover("compare " + one.string() + " --metric Cx --out " +
+                (fs::temp_directory_path() / "topocover_compare_one").string());
+  EXPECT_EQ(m.exit_code, 0) << m.out;
+  EXPECT_NE(m.out.find("--metric Cx: no run has it"), std::string::npos) << m.out;
 }
 
 }  // namespace

@@ -72,7 +72,8 @@ TEST(RunComparison, AnyFieldGroupsARunWithoutItIsInNone) {
 TEST(RunComparison, TablesAndFiguresAreWritten) {
   const fs::path dir = fs::temp_directory_path() / "topocover_comparison";
   fs::remove_all(dir);
-  std::vector<RunDocument> runs = {MadeRun("a", 0.5, 1), MadeRun("a", 0.7, 2), MadeRun("b", 0.9, 3)};
+  std::vector<RunDocument> runs = {MadeRun("a", 0.5, 1), MadeRun("a", 0.7, 2),
+                                   MadeRun("b", 0.9, 3)};
   const RunComparison c = CompareRuns(runs, {});
   const Status written = WriteComparison(c, dir.string());
   ASSERT_TRUE(written) << written.error().ToString();

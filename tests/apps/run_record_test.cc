@@ -94,6 +94,12 @@ TEST(RunRecord, TheTraceMustBeNonEmptyAndInsideTheWorld) {
   doc = ToJson(TwoStepRun());
   doc["world"]["height"] = 0;
   EXPECT_NE(ErrorOf(doc).find("world size 3 x 0 is out of range"), std::string::npos);
+  doc = ToJson(TwoStepRun());
+  doc["world"]["width"] = 4294967299LL;  // 2^32 + 3: an int would read 3
+  EXPECT_NE(ErrorOf(doc).find("is out of range"), std::string::npos);
+  doc = ToJson(TwoStepRun());
+  doc["trace"][1]["x"] = 4294967297LL;  // 2^32 + 1
+  EXPECT_NE(ErrorOf(doc).find("trace[1] is outside the world"), std::string::npos);
 }
 
 }  // namespace

@@ -54,9 +54,9 @@ TEST(SimCli, JsonHasTheDocumentedKeysAndTheyAreConsistent) {
   EXPECT_DOUBLE_EQ(j["productive_path"].get<double>() + j["transit_path"].get<double>(),
                    j["path_length"].get<double>());
   EXPECT_DOUBLE_EQ(j["productive_path"].get<double>(), j["covered"].get<double>() - 1);
-  EXPECT_DOUBLE_EQ(j["overlap_ratio"].get<double>(),
-                   (v["twice"].get<double>() + v["more"].get<double>()) /
-                       j["covered"].get<double>());
+  EXPECT_DOUBLE_EQ(
+      j["overlap_ratio"].get<double>(),
+      (v["twice"].get<double>() + v["more"].get<double>()) / j["covered"].get<double>());
   ASSERT_FALSE(j["coverage_curve"].empty());
   EXPECT_DOUBLE_EQ(j["coverage_curve"].back()[1].get<double>(), j["C"].get<double>());
   EXPECT_GT(j["transit_path"].get<double>(), 0.0);

@@ -14,8 +14,8 @@ bool WorldSource::IsValid(std::string* error) const {
     if (error) *error = m;
     return false;
   };
-  if (!env_file.empty() && !map_file.empty())
-    return fail("give an environment or an occupancy map, not both");
+  if ((!env_file.empty()) + (!env_text.empty()) + (!map_file.empty()) > 1)
+    return fail("give one environment file, environment text or occupancy map");
   if (!(resolution_m > 0) || !std::isfinite(resolution_m))
     return fail("the map's resolution must be a positive number of metres per pixel");
   if (!(cell_size_m > 0) || !std::isfinite(cell_size_m))
@@ -35,10 +35,11 @@ Result<WorldMap> LoadWorldMap(const WorldSource& source, std::string* name) {
     o.cell_size_m = source.cell_size_m;
     return LoadOccupancyImage(source.map_file, o);
   }
-  Result<Environment> env = source.env_file.empty()
-                                ? ParseEnvironment(DefaultEnvironmentText(),
-                                                   std::string(kDefaultEnvironmentName))
-                                : LoadEnvironmentFile(source.env_file);
+  Result<Environment> env =
+      !source.env_file.empty()   ? LoadEnvironmentFile(source.env_file)
+      : !source.env_text.empty() ? ParseEnvironment(source.env_text, source.env_text_name)
+                                 : ParseEnvironment(DefaultEnvironmentText(),
+                                                    std::string(kDefaultEnvironmentName));
   if (!env) return env.error();
   *name = env->source;
   RasterOptions r;

@@ -11,6 +11,9 @@ namespace topocover {
 
 struct WorldSource {
   std::string env_file;  // docs/environment-format.md
+  // Or the environment's text itself, named `env_text_name` in errors and run.json.
+  std::string env_text;
+  std::string env_text_name = "environment";
   std::string map_file;  // PNG/PGM (free when >= 250) or ROS map_server YAML
   // Metres per pixel of map_file (a YAML names its own).
   double resolution_m = 0.05;
