@@ -41,6 +41,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavuti
 set(TOPOCOVER_DATASETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/datasets)
 
 add_subdirectory(core)
+add_subdirectory(report)
 add_subdirectory(environment)
 add_subdirectory(controller)
 add_subdirectory(robots/gridworld)

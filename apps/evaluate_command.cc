@@ -43,6 +43,8 @@ int RunEvaluate(EvaluateArgs a) {
   Result<FloorCalibration> floor = ReadFloorWithCamera(a.floor, a.camera);
   if (!floor) return Fail(kExitBadInput, floor.error().ToString());
   in.floor = *floor;
+  in.floor_file = a.floor;
+  in.camera_file = a.camera;
   if (!a.log.empty()) {
     Result<khepera::TrialLogSummary> t = khepera::ReadTrialLog(a.log);
     if (!t) return Fail(kExitBadInput, "--log: " + t.error().ToString());

@@ -8,3 +8,6 @@ topocover_add_library(topocover_core SOURCES
   src/sensor_stencil.cc
   src/text_file.cc
 )
+configure_file(version/version.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/topocover/core/version.h @ONLY)
+target_include_directories(topocover_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)

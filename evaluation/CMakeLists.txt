@@ -14,10 +14,12 @@ topocover_add_library(topocover_evaluation SOURCES
   src/intervals.cc
   src/same_run.cc
   src/evaluate_trial.cc
+  src/evaluation_report.cc
   src/floor_timeline.cc
   src/evaluate_path.cc
+  src/path_turns.cc
 )
 target_link_libraries(topocover_evaluation
   PUBLIC topocover_core topocover_calibration topocover_environment topocover_vision
          nlohmann_json::nlohmann_json ${OpenCV_LIBS}
-  PRIVATE PkgConfig::GEOS fmt::fmt)
+  PRIVATE PkgConfig::GEOS fmt::fmt Boost::headers topocover_report)

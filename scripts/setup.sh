@@ -28,16 +28,26 @@ if [[ ${#missing[@]} -gt 0 ]]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# From the npm registry, pinned, installed once per build folder: uPlot, the charts
+# the HTML reports inline (embedded at build time, report/CMakeLists.txt), and
 # playwright-core for the browser tests (no browser download: it drives Debian's
-# chromium). Pinned; installed once per build folder.
-playwright_version=1.66.0
+# chromium).
+npm_packages=(uplot@1.6.32 playwright-core@1.66.0)
 web_tools="$build_dir/web-tools"
-if [[ ! -f "$web_tools/node_modules/playwright-core/package.json" ]] ||
-   ! grep -q "\"version\": \"$playwright_version\"" "$web_tools/node_modules/playwright-core/package.json"; then
-  echo "setup: installing playwright-core $playwright_version into $web_tools" >&2
+npm_missing=()
+for spec in "${npm_packages[@]}"; do
+  name="${spec%@*}" version="${spec##*@}"
+  manifest="$web_tools/node_modules/$name/package.json"
+  if [[ ! -f "$manifest" ]] || ! grep -q "\"version\": \"$version\"" "$manifest"; then
+    npm_missing+=("$spec")
+  fi
+done
+if [[ ${#npm_missing[@]} -gt 0 ]]; then
+  echo "setup: installing from the npm registry into $web_tools: ${npm_missing[*]}" >&2
   mkdir -p "$web_tools"
+  # Every package at once: an install of some alone would remove the others.
   npm install --prefix "$web_tools" --no-save --no-audit --no-fund --loglevel=error \
-    "playwright-core@$playwright_version" >/dev/null
+    "${npm_packages[@]}" >/dev/null
 fi
 
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then

@@ -91,6 +91,8 @@ topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/path_shape evaluation/path_shape_test.cc
                    LIBS topocover_evaluation)
+topocover_add_test(evaluation/path_turns evaluation/path_turns_test.cc
+                   LIBS topocover_evaluation)
 topocover_add_test(evaluation/floor_timeline evaluation/floor_timeline_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/appearance_composite evaluation/appearance_composite_test.cc
@@ -115,7 +117,7 @@ set_tests_properties(apps/khepera_cli PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 find_program(TOPOCOVER_NODE node)
 find_program(TOPOCOVER_CHROMIUM NAMES chromium chromium-browser)
 if(TOPOCOVER_NODE AND TOPOCOVER_CHROMIUM)
-  foreach(page viewer editor)
+  foreach(page viewer editor evaluation_report)
     add_test(NAME web/${page}
              COMMAND ${TOPOCOVER_NODE} --test --test-reporter=spec
                      ${CMAKE_CURRENT_SOURCE_DIR}/web/${page}.test.mjs)

@@ -27,7 +27,7 @@ bool PathRunOptions::IsValid(std::string* error) const {
     if (error) *error = "the raster's resolution must be a positive length per pixel";
     return false;
   }
-  return true;
+  return turns.IsValid(error);
 }
 
 Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
@@ -112,6 +112,7 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
     if (!c) return c.error();
     e.coverage = ScaledTo(std::move(*c), e.metrics.metrics.coverage);
   }
+  if (path.size() > 1) e.turns = CountTurns(path, o.turns);
   e.composite = ShadeComposite(image, *raster);
   return e;
 }
@@ -135,6 +136,10 @@ nlohmann::json PathRunEvaluation::ToJson() const {
   j["coverable_mm2"] = metrics.coverable_mm2;
   j["dx_mm"] = dx_mm;
   if (coverage) j.update(CoverageJson(*coverage, "_mm"));
+  if (turns) {
+    j["turns"] = turns->turns;
+    j["rotation_rad"] = turns->rotation_rad;
+  }
   return j;
 }
 

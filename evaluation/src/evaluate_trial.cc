@@ -1,13 +1,16 @@
 #include "topocover/evaluation/evaluate_trial.h"
 
+#include "topocover/core/version.h"
 #include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/camera_view.h"
 #include "topocover/evaluation/floor_timeline.h"
 #include "topocover/evaluation/image_path.h"
 #include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
+#include "topocover/vision/track_report.h"
 #include "topocover/vision/track_video.h"
 
+#include "evaluation_report.h"
 #include <fmt/core.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -52,65 +55,36 @@ cv::Mat Disagreement(const cv::Mat& path_counts, const cv::Mat& appearance,
   return dis;
 }
 
-// The passes over each pixel of the floor: white never, then a colour scale (1 to 8
-// passes and more), black off the free floor.
-cv::Mat HeatMap(const cv::Mat& passes, const ArenaRaster& raster) {
-  cv::Mat scaled;
-  passes.convertTo(scaled, CV_8U, 255.0 / 8.0);
-  cv::Mat colour;
-  cv::applyColorMap(scaled, colour, cv::COLORMAP_VIRIDIS);
-  colour.setTo(cv::Scalar(255, 255, 255), passes == 0);
-  colour.setTo(cv::Scalar(0, 0, 0), raster.free == 0);
-  return colour;
-}
-
-std::string ReportHtml(const TrialEvaluation& e, double dx_mm) {
-  const RealRunMetrics& p = e.by_path;
-  std::string html =
-      "<!doctype html><meta charset=utf-8><title>topocover evaluation</title>"
-      "<style>body{font-family:sans-serif;margin:2em}td,th{padding:4px "
-      "10px;text-align:left}img{max-width:45%;margin:4px;border:1px solid #ccc}</style>"
-      "<h1>Evaluation of " +
-      e.video + "</h1><table>";
-  html += fmt::format("<tr><th>C (path composite)</th><td>{:.2f}%</td></tr>",
-                      100 * p.metrics.coverage);
-  html += fmt::format("<tr><th>C (appearance composite)</th><td>{:.2f}%</td></tr>",
-                      100 * e.by_appearance.metrics.coverage);
-  html += fmt::format("<tr><th>IoU of the composites</th><td>{:.3f}</td></tr>", e.iou);
-  html += fmt::format("<tr><th>L0</th><td>{}</td></tr>", Fixed3(p.metrics.l0));
-  html += fmt::format("<tr><th>L</th><td>{}</td></tr>", Fixed3(p.metrics.l));
-  html +=
-      fmt::format("<tr><th>path length</th><td>{:.1f} mm</td></tr>", e.path_length_mm);
-  html += fmt::format(
-      "<tr><th>minimal path (strips of {:.0f} mm)</th><td>{:.1f} mm</td></tr>", dx_mm,
-      p.metrics.minimal_path_length);
-  if (e.log) {
-    html += fmt::format(
-        "<tr><th>encoder path (trial log)</th><td>{:.1f} mm ({:+.1f} mm against the "
-        "video's)</td></tr>",
-        e.log->encoder_path_mm, e.log->encoder_path_mm - e.path_length_mm);
-  }
-  html += fmt::format("<tr><th>frames tracked</th><td>{} of {}</td></tr>", e.tracked,
-                      e.frames);
-  const RunCoverage& c = e.coverage;
-  html += fmt::format(
-      "<tr><th>productive / transit path</th><td>{:.0f} / {:.0f} mm</td></tr>"
-      "<tr><th>floor passed more than once</th><td>{:.1f}% of the floor "
-      "covered</td></tr>",
-      c.productive_path, c.transit_path, 100 * c.overlap_ratio);
-  for (std::size_t k = 0; k < kCoverageMilestones.size(); ++k) {
-    html += fmt::format("<tr><th>time to {}% of the final coverage</th><td>{}</td></tr>",
-                        kCoverageMilestones[k],
-                        c.time_to_final[k] ? fmt::format("{:.1f} s", *c.time_to_final[k])
-                                           : std::string("never"));
-  }
-  html +=
-      "</table><p><img src=path_composite.png alt='path composite'>"
-      "<img src=appearance_composite.png alt='appearance composite'>"
-      "<img src=disagreement.png alt='disagreement: green both, blue path only, red "
-      "appearance only'>"
-      "<img src=heat_map.png alt='passes over the floor'></p>\n";
-  return html;
+// The frame with the free floor's outline (the walls' surfaces) in yellow, the edge
+// of the coverable floor in light blue, and the tracked path.
+cv::Mat FrameOverlay(const cv::Mat& grey, const FloorCalibration& floor,
+                     const ArenaFloor& arena, const TrackVideoResult& track) {
+  if (grey.empty()) return {};
+  cv::Mat canvas;
+  cv::cvtColor(grey, canvas, cv::COLOR_GRAY2BGR);
+  auto draw = [&](const FloorRegion& region, const cv::Scalar& colour, int thickness) {
+    for (const FloorPolygon& poly : region.Polygons()) {
+      std::vector<std::vector<cv::Point>> rings;
+      for (const std::vector<Point2d>* ring = &poly.outer; ring;) {
+        std::vector<cv::Point> pts;
+        for (const Point2d& p : *ring) {
+          const Point2d px = FloorToImage(floor, p);
+          if (std::isfinite(px.x) && std::isfinite(px.y))
+            pts.emplace_back(static_cast<int>(std::lround(px.x * 4)),
+                             static_cast<int>(std::lround(px.y * 4)));
+        }
+        rings.push_back(std::move(pts));
+        const std::size_t k = rings.size() - 1;
+        ring = k < poly.holes.size() ? &poly.holes[k] : nullptr;
+      }
+      cv::polylines(canvas, rings, true, colour, thickness, cv::LINE_AA, 2);
+    }
+  };
+  // Where the two edges meet (along a straight wall) the walls' line shows on top.
+  draw(arena.coverable, cv::Scalar(255, 200, 0), 3);
+  draw(arena.free, cv::Scalar(0, 220, 255), 1);
+  DrawTrackedPath(&canvas, track.points, track.video_fps);
+  return canvas;
 }
 
 Status WriteFile(const fs::path& path, const std::string& text) {
@@ -180,10 +154,14 @@ nlohmann::json TrialEvaluation::ToJson() const {
     j["log_partial"] = log->partial;
   }
   j.update(CoverageJson(coverage, "_mm"));  // over the course of the trial
+  j["turns"] = turns.turns;
+  j["rotation_rad"] = turns.rotation_rad;
   j["frames"] = frames;
   j["tracked"] = tracked;
   j["lost"] = lost;
   if (damage) j["damage"] = *damage;
+  j["inputs"] = inputs;
+  j["suite_version"] = std::string(kSuiteVersion);
   return j;
 }
 
@@ -219,8 +197,10 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   // (an occluder, a shadow or a person's arm elsewhere is not counted).
   AppearanceAccumulator appearance_acc;
   std::optional<Error> appearance_error;
+  cv::Mat shown_frame;  // a frame with the robot in view, for the report
   o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint& p) {
     if (appearance_error || p.lost || !p.floor_mm) return;
+    if (shown_frame.empty() || p.frame % 30 == 0) grey.copyTo(shown_frame);
     const double radius = ImageRadius(floor, *p.floor_mm, diameter, height);
     if (Status s = appearance_acc.AddTracked(grey, background, {p.u_px, p.v_px}, radius);
         !s) {
@@ -247,6 +227,26 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   e.lost = track->lost;
   e.damage = track->damage;
   e.log = log;
+  e.inputs = {{"video", video},
+              {"floor", inputs.floor_file},
+              {"arena", inputs.arena_file},
+              {"robot_diameter_mm", diameter},
+              {"robot_height_mm", height},
+              {"footprint", footprint.shape == Footprint::Shape::kDisc
+                                ? fmt::format("disc {:g} mm", footprint.diameter_mm)
+                                : fmt::format("rectangle {:g} x {:g} mm",
+                                              footprint.width_mm, footprint.length_mm)},
+              {"dx_mm", options.dx_mm},
+              {"mm_per_px", options.mm_per_px},
+              {"max_gap_s", options.max_gap_s},
+              {"resamples", options.intervals.resamples},
+              {"visible_only", options.visible_only}};
+  if (!inputs.camera_file.empty()) e.inputs["camera"] = inputs.camera_file;
+  if (!options.background.empty()) e.inputs["background"] = options.background;
+  if (log) e.inputs["log"] = log->path;
+  e.track_quality.reserve(track->points.size());
+  for (const TrackPoint& p : track->points)
+    e.track_quality.push_back({p.t_s, p.confidence, p.lost});
   // Short losses (an occlusion, a few missed frames) are bridged by a straight line:
   // the robot went on moving; longer ones stay gaps.
   const auto max_gap = static_cast<std::size_t>(
@@ -308,6 +308,7 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
       FloorCoverage(path, times, footprint.diameter_mm, *raster, &heat);
   if (!coverage) return coverage.error();
   e.coverage = ScaledTo(std::move(*coverage), e.by_path.metrics.coverage);
+  e.turns = CountTurns(path, options.turns);
   // Intervals by resampling every error source (intervals.h).
   const RunForIntervals run{image_path,
                             floor,
@@ -318,17 +319,32 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
                             e.by_path.metrics.coverage,
                             e.by_path.metrics.l};
   e.intervals = ResampleIntervals(arena, run, options.intervals);
+  EvaluationImages images;
+  images.path_composite = ShadeComposite(path_counts, *raster);
+  images.appearance_composite = ShadeComposite(*appearance, *raster);
+  images.disagreement = Disagreement(path_counts, *appearance, *raster);
+  images.heat_map = HeatMapImage(heat, *raster);
   for (const auto& [name, image] :
-       {std::pair{"path_composite.png", ShadeComposite(path_counts, *raster)},
-        {"appearance_composite.png", ShadeComposite(*appearance, *raster)},
-        {"disagreement.png", Disagreement(path_counts, *appearance, *raster)},
-        {"heat_map.png", HeatMap(heat, *raster)}}) {
+       {std::pair{"path_composite.png", images.path_composite},
+        {"appearance_composite.png", images.appearance_composite},
+        {"disagreement.png", images.disagreement},
+        {"heat_map.png", images.heat_map}}) {
     if (Status s = WriteImage(out / name, image); !s) return s.error();
   }
-  if (Status s = WriteFile(out / "metrics.json", e.ToJson().dump(2) + "\n"); !s)
+  const nlohmann::json metrics = e.ToJson();
+  if (Status s = WriteFile(out / "metrics.json", metrics.dump(2) + "\n"); !s)
     return s.error();
-  if (Status s = WriteFile(out / "report.html", ReportHtml(e, options.dx_mm)); !s)
+  // The report's copies of the composites carry a scale bar (the files stay pictures
+  // of the floor alone: `topocover metrics --composite` reads them).
+  for (cv::Mat* image :
+       {&images.path_composite, &images.appearance_composite, &images.disagreement}) {
+    DrawScaleBar(image, options.mm_per_px);
+  }
+  images.frame_overlay = FrameOverlay(shown_frame, floor, arena, *track);
+  if (Status s = WriteFile(out / "report.html", EvaluationReportHtml(e, metrics, images));
+      !s) {
     return s.error();
+  }
   // A log from another run is an error, once everything above is written.
   if (log) {
     if (Status same = CheckSameRun(log->encoder_path_mm, log->odometry_mm, log->path,

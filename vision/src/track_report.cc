@@ -58,6 +58,34 @@ std::string TrackBriefReport(const TrackVideoResult& r, const TruthComparison* t
   return out;
 }
 
+void DrawTrackedPath(cv::Mat* canvas, const std::vector<TrackPoint>& points,
+                     double video_fps) {
+  const long long every = std::max<long long>(1, std::lround(video_fps));
+  const TrackPoint* prev = nullptr;
+  bool gap = false;  // frames were lost since `prev`
+  for (const TrackPoint& p : points) {
+    if (p.lost) {
+      gap = prev != nullptr;
+      continue;
+    }
+    const cv::Point2d at(p.u_px, p.v_px);
+    if (prev && gap) {
+      // A lost span: where the robot was last and next seen, joined in red.
+      const cv::Point2d from(prev->u_px, prev->v_px);
+      cv::line(*canvas, from, at, cv::Scalar(0, 0, 230), 2, cv::LINE_AA);
+      cv::drawMarker(*canvas, from, cv::Scalar(0, 0, 230), cv::MARKER_TILTED_CROSS, 9, 2);
+      cv::drawMarker(*canvas, at, cv::Scalar(0, 0, 230), cv::MARKER_TILTED_CROSS, 9, 2);
+    } else if (prev) {
+      cv::line(*canvas, cv::Point2d(prev->u_px, prev->v_px), at, cv::Scalar(0, 200, 0), 1,
+               cv::LINE_AA);
+    }
+    if (p.frame % every == 0)
+      cv::circle(*canvas, at, 3, cv::Scalar(255, 80, 0), 1, cv::LINE_AA);
+    prev = &p;
+    gap = false;
+  }
+}
+
 Status WritePathOverlay(const std::string& png, const std::string& video,
                         const std::string& background, const TrackVideoResult& r) {
   cv::Mat canvas =
@@ -69,23 +97,7 @@ Status WritePathOverlay(const std::string& png, const std::string& video,
     if (!cap.read(canvas) || canvas.empty())
       return Error{"cannot read a first frame to draw the path on", video};
   }
-  const long long every = std::max<long long>(1, std::lround(r.video_fps));
-  const TrackPoint* prev = nullptr;
-  for (const TrackPoint& p : r.points) {
-    if (p.lost) {
-      prev = nullptr;
-      continue;
-    }
-    if (prev) {
-      cv::line(canvas, cv::Point2d(prev->u_px, prev->v_px), cv::Point2d(p.u_px, p.v_px),
-               cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
-    }
-    if (p.frame % every == 0) {
-      cv::circle(canvas, cv::Point2d(p.u_px, p.v_px), 3, cv::Scalar(0, 0, 255), 1,
-                 cv::LINE_AA);
-    }
-    prev = &p;
-  }
+  DrawTrackedPath(&canvas, r.points, r.video_fps);
   if (!cv::imwrite(png, canvas)) return Error{"cannot write", png};
   return OkStatus();
 }

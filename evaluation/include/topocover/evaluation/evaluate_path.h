@@ -8,6 +8,7 @@
 #include "topocover/core/geometry.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/footprint.h"
+#include "topocover/evaluation/path_turns.h"
 #include "topocover/evaluation/real_metrics.h"
 
 #include <nlohmann/json.hpp>
@@ -45,6 +46,7 @@ struct PathRunOptions {
   Footprint footprint;     // what the robot sweeps
   double dx_mm = 55.0;     // the strips' spacing in ||Pm||
   double mm_per_px = 2.0;  // the composite's raster
+  PathTurnsOptions turns;  // how the path's turns are counted
 
   bool IsValid(std::string* error) const;
 };
@@ -58,6 +60,7 @@ struct PathRunEvaluation {
   std::optional<EncoderPath> encoders;
   double dx_mm = 0;
   std::optional<RunCoverage> coverage;  // C(t), where the path has two positions
+  std::optional<PathTurns> turns;       // where the path has two positions
   cv::Mat composite;                    // the covered floor shaded on the arena (BGR)
 
   nlohmann::json ToJson() const;  // docs/metrics.md

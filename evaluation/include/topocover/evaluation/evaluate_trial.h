@@ -14,6 +14,7 @@
 #include "topocover/core/error.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/intervals.h"
+#include "topocover/evaluation/path_turns.h"
 #include "topocover/evaluation/real_metrics.h"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,7 @@ struct TrialEvaluationOptions {
   // Measure only the coverable floor in the camera's view instead of refusing.
   bool visible_only = false;
   IntervalOptions intervals;  // its arc tolerance at least 0.01 mm
+  PathTurnsOptions turns;     // how the path's turns are counted
 
   bool IsValid(std::string* error) const;
 };
@@ -58,9 +60,20 @@ struct TrialEvaluation {
   // Over the course of the trial (floor_timeline.h): t in the video's seconds, on the
   // composites' raster.
   RunCoverage coverage;
+  PathTurns turns;
+  // Per frame: its time (s), the tracker's confidence and whether it was lost.
+  struct FrameQuality {
+    double t_s = 0.0;
+    double confidence = 0.0;
+    bool lost = true;
+  };
+  std::vector<FrameQuality> track_quality;
   double coverable_unseen_mm2 = 0.0, coverable_unseen_fraction = 0.0;
   bool visible_only = false;  // the coverable floor was cut to the camera's view
   std::optional<TrialLogFacts> log;
+  // What was evaluated with what: the files and the options (metrics.json's
+  // "inputs"), so that a result can be cited.
+  nlohmann::json inputs;
 
   // metrics.json.
   nlohmann::json ToJson() const;
@@ -71,9 +84,11 @@ struct TrialEvaluation {
 struct TrialInputs {
   std::string video;  // the trial's overhead video
   FloorCalibration floor;
-  std::string arena_file;  // where `arena` came from, for errors
-  ArenaFloor arena;        // its coverable floor for this robot
-  Footprint footprint;     // what the robot sweeps
+  std::string floor_file;   // where `floor` came from (listed in the report)
+  std::string camera_file;  // intrinsics that replaced the floor file's, if any
+  std::string arena_file;   // where `arena` came from, for errors
+  ArenaFloor arena;         // its coverable floor for this robot
+  Footprint footprint;      // what the robot sweeps
   std::optional<TrialLogFacts> log;
 };
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace topocover {
 
@@ -20,9 +21,16 @@ nlohmann::json TrackSummaryJson(const TrackVideoResult& result, const std::strin
 std::string TrackBriefReport(const TrackVideoResult& result,
                              const TruthComparison* truth);
 
+// The tracked path drawn over an image of the video (BGR): tracked frames joined in
+// green, the detection's centre circled in blue once a second, each lost span (from
+// where the robot was last seen to where it was seen again) a red line between red
+// crosses.
+void DrawTrackedPath(cv::Mat* canvas, const std::vector<TrackPoint>& points,
+                     double video_fps);
+
 // A PNG of the path over the background image (or, when `background` is empty, the
-// video's first frame): tracked frames joined in green, the detection's centre
-// circled in red once a second. Errors name the file that cannot be read or written.
+// video's first frame), drawn by DrawTrackedPath. Errors name the file that cannot be
+// read or written.
 Status WritePathOverlay(const std::string& png, const std::string& video,
                         const std::string& background, const TrackVideoResult& result);
 
