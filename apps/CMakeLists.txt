@@ -26,7 +26,8 @@ target_include_directories(topocover_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topocover_runs
   PUBLIC topocover_controller topocover_gridworld topocover_khepera topocover_core
          nlohmann_json::nlohmann_json
-  PRIVATE topocover_evaluation topocover_environment Boost::headers fmt::fmt)
+  PRIVATE topocover_evaluation topocover_environment topocover_report Boost::headers
+          fmt::fmt)
 topocover_set_warnings(topocover_runs)
 
 add_executable(topocover

@@ -1,7 +1,6 @@
 #include "report_html.h"
 
-#include <boost/archive/iterators/base64_from_binary.hpp>
-#include <boost/archive/iterators/transform_width.hpp>
+#include "topocover/report/html.h"
 
 #include <cstdint>
 #include <map>
@@ -16,39 +15,16 @@ void AppendLittleEndian(std::vector<std::uint8_t>* out, T v) {
     out->push_back(static_cast<std::uint8_t>(v >> (8 * b)));
 }
 
-// Embeds JSON in a <script> element: "</" would end the element early.
-std::string ScriptSafe(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (std::size_t k = 0; k < json.size(); ++k) {
-    if (json[k] == '<' && k + 1 < json.size() && json[k + 1] == '/') {
-      out += "<\\/";
-      ++k;
-    } else {
-      out += json[k];
-    }
-  }
-  return out;
-}
-
 std::string Fill(std::string_view page, const std::string& data) {
   static constexpr std::string_view kMark = "/*TOPOCOVER_DATA*/";
   const std::size_t at = page.find(kMark);
   std::string out(page.substr(0, at));
-  out += ScriptSafe(data);
+  out += report::ScriptSafe(data);
   out += page.substr(at + kMark.size());
   return out;
 }
 
 }  // namespace
-
-std::string Base64(const std::vector<std::uint8_t>& bytes) {
-  using namespace boost::archive::iterators;
-  using It = base64_from_binary<transform_width<const std::uint8_t*, 6, 8>>;
-  std::string out(It(bytes.data()), It(bytes.data() + bytes.size()));
-  out.append((3 - bytes.size() % 3) % 3, '=');
-  return out;
-}
 
 Result<std::string> BuildRunReport(const RunRecord& run) {
   std::vector<std::uint8_t> xs, ys, hs, ss, bs, steps;
@@ -81,9 +57,9 @@ Result<std::string> BuildRunReport(const RunRecord& run) {
                   {"width", run.world.width},
                   {"height", run.world.height}};
   data["cells"] = run.world.cells;
-  data["trace"] = {{"n", run.trace.size()}, {"x", Base64(xs)}, {"y", Base64(ys)},
-                   {"h", Base64(hs)},       {"s", Base64(ss)}, {"b", Base64(bs)},
-                   {"step", Base64(steps)}};
+  data["trace"] = {{"n", run.trace.size()}, {"x", report::Base64(xs)}, {"y", report::Base64(ys)},
+                   {"h", report::Base64(hs)},       {"s", report::Base64(ss)}, {"b", report::Base64(bs)},
+                   {"step", report::Base64(steps)}};
   data["names"] = {{"state", states}, {"behaviour", behaviours}};
   data["map"] = nullptr;
   if (run.map) {

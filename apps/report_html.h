@@ -14,9 +14,6 @@
 
 namespace topocover::cli {
 
-// Base64 of bytes (RFC 4648, padded): images and data inlined in a page.
-std::string Base64(const std::vector<std::uint8_t>& bytes);
-
 // The page's templates (apps/web/*.html, embedded at build time).
 extern const std::string_view kViewerHtml;
 extern const std::string_view kEditorHtml;

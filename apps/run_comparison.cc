@@ -3,13 +3,15 @@
 #include "topocover/core/text_file.h"
 
 #include "gnuplot_figure.h"
-#include "report_html.h"
+#include "topocover/report/html.h"
+#include "topocover/report/line_chart.h"
 #include <boost/math/statistics/univariate_statistics.hpp>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 namespace topocover::cli {
 namespace {
@@ -47,27 +49,31 @@ double Median(std::vector<double> v) {
   return boost::math::statistics::median(v.begin(), v.end());
 }
 
-std::string Html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+// The median and quartiles (the medians of the lower and upper halves) of sorted
+// values (at least one).
+struct Quartiles {
+  double median, q1, q3;
+};
+Quartiles QuartilesOf(const std::vector<double>& sorted) {
+  const std::size_t half = sorted.size() / 2;
+  if (half == 0) return {sorted[0], sorted[0], sorted[0]};
+  return {Median(sorted), Median({sorted.begin(), sorted.begin() + half}),
+          Median({sorted.end() - half, sorted.end()})};
+}
+
+// A run's C at t: the curve holds C from each of its points to the next (its last C
+// after its end, its first before its start).
+double CoverageAt(const std::vector<std::pair<double, double>>& curve, double t) {
+  const auto after = std::upper_bound(curve.begin(), curve.end(), t,
+                                      [](double v, const auto& p) { return v < p.first; });
+  return after == curve.begin() ? curve.front().second : std::prev(after)->second;
+}
+
+// A categorical palette (Tableau 10), one colour per group in turn.
+const char* GroupColour(std::size_t g) {
+  static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                   "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return kColours[g % 10];
 }
 
 std::string Tex(const std::string& s) {
@@ -175,17 +181,42 @@ RunComparison CompareRuns(const std::vector<RunDocument>& runs,
       }
       if (v.empty()) continue;
       std::sort(v.begin(), v.end());
-      const std::size_t half = v.size() / 2;
-      GroupSummary s{g, m, v.size(), Median(v), v.front(), v.back(), v.front(), v.back()};
-      if (half > 0) {
-        s.q1 = Median({v.begin(), v.begin() + half});
-        s.q3 = Median({v.end() - half, v.end()});
-      }
-      c.summaries.push_back(s);
+      const Quartiles q = QuartilesOf(v);
+      c.summaries.push_back({g, m, v.size(), q.median, q.q1, q.q3, v.front(), v.back()});
     }
     c.values.push_back(std::move(values));
   }
   return c;
+}
+
+std::vector<CoverageBand> GroupCoverageBands(const RunComparison& c,
+                                             std::size_t samples) {
+  samples = std::max<std::size_t>(samples, 2);
+  std::vector<CoverageBand> bands;
+  for (const std::string& g : c.groups) {
+    std::vector<const std::vector<std::pair<double, double>>*> curves;
+    double end = 0;
+    for (std::size_t k = 0; k < c.curves.size(); ++k) {
+      if (c.run_group[k] != g || c.curves[k].empty()) continue;
+      curves.push_back(&c.curves[k]);
+      end = std::max(end, c.curves[k].back().first);
+    }
+    if (curves.empty()) continue;
+    CoverageBand b{g, curves.size(), {}, {}, {}, {}};
+    for (std::size_t i = 0; i < samples; ++i) {
+      const double t = end * static_cast<double>(i) / static_cast<double>(samples - 1);
+      std::vector<double> at;
+      for (const auto* curve : curves) at.push_back(CoverageAt(*curve, t));
+      std::sort(at.begin(), at.end());
+      const Quartiles q = QuartilesOf(at);
+      b.t.push_back(t);
+      b.median.push_back(q.median);
+      b.q1.push_back(q.q1);
+      b.q3.push_back(q.q3);
+    }
+    bands.push_back(std::move(b));
+  }
+  return bands;
 }
 
 std::string RunComparison::Csv() const {
@@ -284,40 +315,80 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
       return s;
     figures.push_back("coverage_curves");
   }
-  // One offline page: the table and every figure inlined.
-  std::string html = fmt::format(
-      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-      "<title>topocover: runs compared by {0}</title><style>body{{font-family:sans-serif;"
-      "max-width:1100px;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:"
-      "1px solid #ccc;padding:2px 8px;text-align:right}}td:first-child,td:nth-child(2)"
-      "{{text-align:left}}img{{max-width:100%}}</style></head><body>\n"
+  // One offline page: the table, every figure inlined, and C(t) by group as an
+  // interactive chart.
+  std::string html = report::PageStart("topocover: runs compared by " + c.group_by);
+  html += fmt::format(
       "<h1>Runs compared by {0}</h1>\n<p>{1} runs; median, quartiles (Q1, Q3: the "
       "medians of the lower and upper halves) and range per group. Tables as "
       "<a href=\"comparison.csv\">CSV</a>, <a href=\"comparison.md\">Markdown</a>, "
       "<a href=\"comparison.tex\">LaTeX</a>.</p>\n<table id=\"summary\"><tr><th>metric"
       "</th><th>{0}</th><th>n</th><th>median</th><th>Q1</th><th>Q3</th><th>min</th>"
       "<th>max</th></tr>\n",
-      Html(c.group_by), c.sources.size());
+      report::Escape(c.group_by), c.sources.size());
   for (const GroupSummary& s : c.summaries) {
     html += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}"
         "</td><td>{:.4g}</td><td>{:.4g}</td></tr>\n",
-        Html(s.metric), Html(s.group), s.n, s.median, s.q1, s.q3, s.min, s.max);
+        report::Escape(s.metric), report::Escape(s.group), s.n, s.median, s.q1, s.q3,
+        s.min, s.max);
   }
   html += "</table>\n";
+  const std::vector<CoverageBand> bands = GroupCoverageBands(c);
+  if (!bands.empty()) {
+    report::LineChart chart;
+    chart.id = "coverage-by-group";
+    chart.title = fmt::format(
+        "Coverage over time by {}: the median C(t) of each group's runs (solid) and its "
+        "quartiles (dashed); t in motion commands on the grid, seconds on the floor",
+        c.group_by);
+    chart.x_label = "t";
+    chart.y_label = "C (%)";
+    chart.y_min = 0;
+    chart.y_max = 100;
+    for (std::size_t g = 0; g < bands.size(); ++g) {
+      const CoverageBand& b = bands[g];
+      const std::size_t colour =
+          std::find(c.groups.begin(), c.groups.end(), b.group) - c.groups.begin();
+      for (const auto& [name, values, dashed] :
+           {std::tuple{"median", &b.median, false}, {"Q1", &b.q1, true},
+            {"Q3", &b.q3, true}}) {
+        report::ChartSeries s;
+        s.label = fmt::format("{} ({} runs): {}", b.group, b.runs, name);
+        s.colour = GroupColour(colour);
+        s.dashed = dashed;
+        for (std::size_t i = 0; i < b.t.size(); ++i)
+          s.points.push_back({b.t[i], 100 * (*values)[i]});
+        chart.series.push_back(std::move(s));
+      }
+    }
+    html += report::ChartHtml(chart);
+  }
+  html += "<div class=\"figures\">\n";
   for (const std::string& stem : figures) {
     Result<std::string> png =
         ReadTextFile((folder / (stem + ".png")).string(), "a figure");
     if (!png) return png.error();
-    html += fmt::format(
-        "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0} "
-        "(<a href=\"{0}.pdf\">PDF</a>)</figcaption></figure>\n",
-        stem, Base64(std::vector<std::uint8_t>(png->begin(), png->end())));
+    report::ImageFigure f;
+    f.id = stem;
+    f.src = report::DataUri(
+        "image/png", std::vector<std::uint8_t>(png->begin(), png->end()));
+    f.alt = stem;
+    f.caption = stem == "coverage_curves"
+                    ? "Every run's C(t), coloured by group (gnuplot; also as PDF)"
+                    : fmt::format("{} by {}: box plot of the runs (gnuplot; also as PDF)",
+                                  stem.substr(4), c.group_by);
+    f.link = stem + ".pdf";
+    html += report::FigureHtml(f);
   }
-  html += "<h2>Runs</h2>\n<ul>\n";
-  for (std::size_t k = 0; k < c.sources.size(); ++k)
-    html += fmt::format("<li>{}: {}</li>\n", Html(c.run_group[k]), Html(c.sources[k]));
-  html += "</ul>\n</body></html>\n";
+  html += "</div>\n<h2>Runs</h2>\n<ul>\n";
+  for (std::size_t k = 0; k < c.sources.size(); ++k) {
+    html += fmt::format("<li>{}: {}</li>\n", report::Escape(c.run_group[k]),
+                        report::Escape(c.sources[k]));
+  }
+  html += "</ul>\n";
+  if (!bands.empty()) html += report::ChartLibraryHtml();
+  html += report::PageEnd();
   return WriteTextFile((folder / "comparison.html").string(), html);
 }
 

@@ -68,9 +68,22 @@ struct RunComparison {
 RunComparison CompareRuns(const std::vector<RunDocument>& runs,
                           const ComparisonOptions& options);
 
+// The runs' C(t) of each group that has some, summarised: at `samples` times evenly
+// spaced from 0 to the group's longest run, the median and quartiles of its runs' C
+// (each run's C held from one point of its curve to the next, its final C after its
+// end).
+struct CoverageBand {
+  std::string group;
+  std::size_t runs = 0;
+  std::vector<double> t, median, q1, q3;
+};
+std::vector<CoverageBand> GroupCoverageBands(const RunComparison& comparison,
+                                             std::size_t samples = 200);
+
 // DIR/comparison.csv, .md, .tex, box_<metric>.png/.pdf (with their gnuplot scripts),
-// coverage_curves.png/.pdf where runs have C(t), and comparison.html: the tables and
-// the figures in one offline page.
+// coverage_curves.png/.pdf where runs have C(t), and comparison.html: the tables, the
+// figures and C(t) by group (GroupCoverageBands) as an interactive chart, in one
+// offline page.
 Status WriteComparison(const RunComparison& comparison, const std::string& dir);
 
 }  // namespace topocover::cli

@@ -63,6 +63,7 @@ std::string ChartHtml(const LineChart& chart) {
     series.push_back({{"label", s.label},
                       {"colour", s.colour},
                       {"points_only", s.points_only},
+                      {"dashed", s.dashed},
                       {"x", std::move(xs)},
                       {"y", std::move(ys)}});
   }

@@ -14,6 +14,7 @@
     const series = [{ label: spec.x_label }];
     for (const s of spec.series) {
       const one = { label: s.label, stroke: s.colour, width: 1.5, spanGaps: false };
+      if (s.dashed) one.dash = [6, 4];
       if (s.points_only) {
         one.paths = () => null;
         one.points = { show: true, size: 5, fill: s.colour, stroke: s.colour };

@@ -57,6 +57,35 @@ TEST(RunComparison, MedianQuartilesAndRangePerGroup) {
   EXPECT_DOUBLE_EQ(t->median, 30);
 }
 
+TEST(RunComparison, CoverageOverTimeByGroupHoldsEachRunsC) {
+  // Three runs of group a, their C stepping up at hand-picked times; one of b.
+  auto run = [](const std::string& g, std::vector<std::pair<double, double>> curve) {
+    nlohmann::json j = {{"planner", g}, {"C", curve.back().second}};
+    j["coverage_curve"] = curve;
+    return RunDocument{g + ".json", j};
+  };
+  const std::vector<RunDocument> runs = {
+      run("a", {{0, 0.0}, {4, 0.4}, {8, 0.8}}), run("a", {{0, 0.2}, {2, 0.6}, {10, 1.0}}),
+      run("a", {{0, 0.1}, {5, 0.5}}), run("b", {{0, 0.3}, {1, 0.9}})};
+  const std::vector<CoverageBand> bands = GroupCoverageBands(CompareRuns(runs, {}), 11);
+  ASSERT_EQ(bands.size(), 2u);
+  const CoverageBand& a = bands[0];
+  EXPECT_EQ(a.group, "a");
+  EXPECT_EQ(a.runs, 3u);
+  ASSERT_EQ(a.t.size(), 11u);
+  EXPECT_DOUBLE_EQ(a.t.back(), 10);  // the group's longest run
+  // At t = 4: C 0.4, 0.6, 0.1 -> median 0.4, quartiles 0.1 and 0.6.
+  EXPECT_DOUBLE_EQ(a.median[4], 0.4);
+  EXPECT_DOUBLE_EQ(a.q1[4], 0.1);
+  EXPECT_DOUBLE_EQ(a.q3[4], 0.6);
+  // At t = 9, past the third run's end: 0.8, 0.6, 0.5 -> median 0.6.
+  EXPECT_DOUBLE_EQ(a.median[9], 0.6);
+  // At t = 10: 0.8, 1.0, 0.5.
+  EXPECT_DOUBLE_EQ(a.median[10], 0.8);
+  EXPECT_DOUBLE_EQ(bands[1].median[0], 0.3);
+  EXPECT_DOUBLE_EQ(bands[1].median[10], 0.9);
+}
+
 TEST(RunComparison, AnyFieldGroupsARunWithoutItIsInNone) {
   std::vector<RunDocument> runs = {MadeRun("a", 1, 1), MadeRun("b", 1, 1)};
   runs[0].doc["arena"] = "two_rooms";

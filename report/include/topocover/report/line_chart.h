@@ -18,6 +18,7 @@ struct ChartSeries {
   std::vector<std::pair<double, std::optional<double>>> points;
   std::string colour = "#1f77b4";  // CSS colour
   bool points_only = false;        // markers, no line (events such as lost frames)
+  bool dashed = false;
 };
 
 struct LineChart {
