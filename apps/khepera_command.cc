@@ -1,5 +1,6 @@
 // topocover khepera: a coverage trial with the topological controller on a Khepera
 // behind a serial port (a real one, or `topocover emulate`'s pty).
+#include "arena_flags.h"
 #include "cli.h"
 #include "khepera_trial.h"
 #include "progress.h"
@@ -25,6 +26,7 @@ struct KheperaArgs {
   std::string log;
   bool json = false;
   std::string out_dir;
+  ArenaFlags arena;  // optional: the run's metrics from the odometry on its floor
 };
 
 int RunKhepera(KheperaArgs a) {
@@ -38,6 +40,18 @@ int RunKhepera(KheperaArgs a) {
   o.motion.bypass_obstacles = o.motion.bypass_obstacles && o.motion.approach_obstacles;
   o.keep_record = !a.out_dir.empty();
   if (std::string why; !o.IsValid(&why)) return fail(kExitBadInput, why);
+  // The arena is read before the trial: a bad file is found before the robot moves.
+  std::optional<ArenaFloor> arena;
+  if (!a.arena.file.empty()) {
+    Result<ArenaFloor> f = ArenaFloorFrom(a.arena, o.robot.body_diameter_mm);
+    if (!f) return fail(kExitBadInput, "--arena: " + f.error().ToString());
+    if (!f->arena.start) {
+      return fail(kExitBadInput, "--arena: " + a.arena.file +
+                                     ": names no start pose, so the trial's odometry "
+                                     "cannot be placed on its floor");
+    }
+    arena = std::move(*f);
+  }
   khepera::TrialLogWriter log;
   if (Status s = log.Open(a.log); !s)
     return fail(kExitBadInput, "--log: " + s.error().ToString());
@@ -55,13 +69,31 @@ int RunKhepera(KheperaArgs a) {
       });
   if (tty) std::cerr << "\n";
   if (!trial) return fail(kExitFailure, trial.error().ToString());
+  const KheperaTrialSummary& summary = trial->summary;
+  nlohmann::json json = summary.ToJson();
+  std::string report = summary.BriefReport();
+  int code = summary.finished ? kExitOk : kExitFailure;
+  if (arena) {
+    const double dx = o.controller.strip_step > 0 ? o.controller.strip_step
+                                                  : o.robot.body_diameter_mm;
+    Result<nlohmann::json> m = OdometryRunMetrics(trial->odometry, *arena, a.arena.file,
+                                                  o.robot.body_diameter_mm, dx);
+    if (m) {
+      json.update(*m);
+      report += fmt::format("  from the odometry     C {:.2f}%  L {}\n", 100 * (*m)["C"].get<double>(),
+                            (*m)["L"].is_number() ? fmt::format("{:.3f}", (*m)["L"].get<double>()) : "n/a");
+    } else {
+      std::cerr << "topocover khepera: --arena: " << m.error().ToString() << "\n";
+      code = kExitBadInput;
+    }
+  }
   if (trial->record) {
+    trial->record->summary = json;
     if (Status s = WriteRunFolder(a.out_dir, *trial->record); !s)
       std::cerr << "topocover khepera: --out: " << s.error().ToString() << "\n";
   }
-  const KheperaTrialSummary& summary = trial->summary;
-  std::cout << (a.json ? summary.ToJson().dump(2) + "\n" : summary.BriefReport());
-  return summary.finished ? kExitOk : kExitFailure;
+  std::cout << (a.json ? json.dump(2) + "\n" : report);
+  return code;
 }
 
 }  // namespace
@@ -136,6 +168,9 @@ Runner AddKheperaCommand(CLI::App& app) {
   cmd->add_option("--max-steps", o.max_steps, "Safety cap on controller steps")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  AddArenaFlags(cmd, &a->arena, /*required=*/false,
+                "The arena the trial runs in (units mm, with its start pose): the run's "
+                "C, L and C(t) from the robot's odometry placed on its floor");
   cmd->add_option("--out", a->out_dir,
                   "Folder for run.json and report.html: the run in the browser viewer "
                   "(the robot's belief, its map, the replay)");

@@ -1,6 +1,7 @@
 #include "khepera_trial.h"
 
 #include "topocover/controller/run_loop.h"
+#include "topocover/evaluation/evaluate_path.h"
 
 #include "run_json.h"
 #include <fmt/core.h>
@@ -145,7 +146,14 @@ nlohmann::json KheperaTrialSummary::ToJson() const {
           {"obstacles_cleared", obstacles_cleared},
           {"state", state},
           {"map_nodes", map_nodes},
-          {"map_edges", map_edges}};
+          {"map_edges", map_edges},
+          {"controller",
+           {{"cells", controller.cells},
+            {"splits", controller.splits},
+            {"merges", controller.merges},
+            {"travels", controller.travels},
+            {"frontier_recoveries", controller.frontier_recoveries},
+            {"probes", controller.probes}}}};
 }
 
 std::string KheperaTrialSummary::BriefReport() const {
@@ -189,8 +197,11 @@ Result<KheperaTrialResult> RunKheperaTrial(
   }
   khepera::KheperaRobot& robot = **connected;
   robot.SetCancelFlag(cancel);
+  KheperaTrialResult result;
   robot.SetSampleObserver([&](const khepera::KheperaRobot::SensorSample& s) {
-    log.Write(khepera::TrialLogWriter::Sample(elapsed(), s));
+    const double t = elapsed();
+    log.Write(khepera::TrialLogWriter::Sample(t, s));
+    result.odometry.push_back({t, s.odometry});
   });
 
   auto floor_motion = std::make_unique<FloorMotion>(o.motion);
@@ -206,7 +217,6 @@ Result<KheperaTrialResult> RunKheperaTrial(
   // Whatever ended the run, the motors stop (the link may be gone: then it fails).
   const Status stopped = robot.Stop();
 
-  KheperaTrialResult result;
   KheperaTrialSummary& s = result.summary;
   s.reason = EndReason(end, o.max_steps);
   s.finished = end.end == RunEnd::kFinished;
@@ -224,12 +234,44 @@ Result<KheperaTrialResult> RunKheperaTrial(
   s.state = std::string(controller.State());
   s.map_nodes = controller.map().NodeCount();
   s.map_edges = controller.map().EdgeCount();
+  s.controller = controller.summary();
   nlohmann::json end_line = s.ToJson();
   end_line["type"] = "end";
   log.Write(end_line);
-  if (o.keep_record && controller.belief())
+  if (o.keep_record && controller.belief()) {
     result.record = BeliefRunRecord(controller, observer.trace(), o.port);
+    result.record->summary = s.ToJson();
+  }
   return result;
+}
+
+Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
+                                          const ArenaFloor& arena,
+                                          const std::string& arena_source,
+                                          double robot_diameter_mm, double dx_mm) {
+  if (!arena.arena.start) {
+    return Error{"the arena names no start pose: the trial's odometry cannot be placed "
+                 "on its floor",
+                 arena_source};
+  }
+  const Pose2d& start = *arena.arena.start;
+  const double c = std::cos(start.theta), sn = std::sin(start.theta);
+  PathRunInputs in;
+  in.path_source = "the trial's odometry";
+  in.path_kind = "odometry";
+  for (const OdometrySample& o : odometry) {
+    in.path_mm.push_back(Point2d{start.x + c * o.pose.x - sn * o.pose.y,
+                                 start.y + sn * o.pose.x + c * o.pose.y});
+    in.times_s.push_back(o.t_s);
+  }
+  PathRunOptions options;
+  options.footprint.diameter_mm = robot_diameter_mm;
+  options.dx_mm = dx_mm;
+  Result<PathRunEvaluation> e = EvaluatePathRun(arena, arena_source, in, options);
+  if (!e) return e.error();
+  nlohmann::json j = e->ToJson();
+  j["metrics_source"] = "odometry";
+  return j;
 }
 
 }  // namespace topocover::cli

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "topocover/controller/floor_motion.h"
+#include "topocover/evaluation/arena_floor.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/khepera/khepera_robot.h"
 #include "topocover/khepera/serial_transport.h"
@@ -78,15 +79,36 @@ struct KheperaTrialSummary {
   std::string state;
   std::size_t map_nodes = 0;
   std::size_t map_edges = 0;
+  TopologicalCoverageSummary controller;  // cells, landmarks, travels
 
   nlohmann::json ToJson() const;  // the trial log's "end" line without its "type"
   std::string BriefReport() const;
 };
 
+// The robot's odometry at one of its sensor readings: in its start frame (mm,
+// radians), t on the host's clock since the trial began.
+struct OdometrySample {
+  double t_s = 0;
+  Pose2d pose;
+};
+
 struct KheperaTrialResult {
   KheperaTrialSummary summary;
   std::optional<RunRecord> record;  // with keep_record: the belief, map and trace
+  std::vector<OdometrySample> odometry;
 };
+
+// The trial's run metrics from its own odometry (docs/khepera.md, "Run metrics"):
+// the odometry placed on the arena's floor at the arena's `start` pose, and measured
+// as `topocover metrics` measures a path (C, L, C(t), productive and transit path,
+// overlap, turns), a disc footprint of the robot's body and strips one body apart.
+// An estimate: it holds the odometry's drift. The JSON has the keys of
+// PathRunEvaluation::ToJson and "metrics_source": "odometry". Errors name
+// `arena_source` when the arena has no start, or the path does not fit it.
+Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
+                                          const ArenaFloor& arena,
+                                          const std::string& arena_source,
+                                          double robot_diameter_mm, double dx_mm);
 
 // Runs the trial on a transport opened with options.serial until coverage is
 // complete, the controller fails, the step budget ends, `cancel` is set (stop_reason

@@ -175,8 +175,9 @@ void ExpectRecorded(const Trial& t, double c, double l) {
 TEST(KheperaTrial, TheEmbeddedArena) {
   const fs::path run = fs::temp_directory_path() / "topocover_khepera_cli_box_run";
   fs::remove_all(run);
-  const Trial t =
-      RunTrial("box", kArenas / "khepera_box_cylinder.env", "", "--out " + run.string());
+  const fs::path arena = kArenas / "khepera_box_cylinder.env";
+  const Trial t = RunTrial("box", arena, "",
+                           "--out " + run.string() + " --arena " + arena.string());
   ExpectRecorded(t, 0.9087, 1.2196);
   EXPECT_GE(t.summary["bypasses"].get<long long>(), 1);
   // --out: the run for the browser viewer, which topocover view reads too.
@@ -188,6 +189,17 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_GT(j["trace"].size(), 50u);
   EXPECT_GT(j["map"]["nodes"].size(), 5u);
+  // --arena: the run's metrics from its odometry on the arena's floor, near the
+  // truth's (the emulated encoders slip only where the robot touches).
+  EXPECT_EQ(j["metrics_source"], "odometry");
+  EXPECT_NEAR(j["C"].get<double>(), t.metrics["C"].get<double>(), 0.003);
+  EXPECT_NEAR(j["L"].get<double>(), t.metrics["L"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(j["coverage_curve"].back()[1].get<double>(), j["C"].get<double>());
+  EXPECT_NEAR(j["productive_path_mm"].get<double>() + j["transit_path_mm"].get<double>(),
+              j["path_length_mm"].get<double>(), 1e-6);
+  EXPECT_EQ(j["turns"], t.metrics["turns"]);
+  EXPECT_GT(j["controller"]["travels"].get<int>(), 0);
+  EXPECT_EQ(j["reason"], "coverage complete");  // the trial's summary beside them
 }
 
 TEST(KheperaTrial, TheSameTrialGivesTheSameNumbersOnABusyHost) {
@@ -300,6 +312,18 @@ TEST(KheperaTrial, ABadPortIsNamed) {
   const auto gap = Topocover("khepera --port /dev/null --wall-gap -3");
   EXPECT_EQ(gap.exit_code, 2);
   EXPECT_NE(gap.out.find("--wall-gap"), std::string::npos) << gap.out;
+  // An arena the odometry cannot be placed in is refused before the robot moves.
+  const fs::path no_start = fs::temp_directory_path() / "topocover_khepera_no_start.env";
+  {
+    std::ifstream in(kArenas / "khepera_box_cylinder.env");
+    std::ofstream out(no_start);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("start", 0) != 0) out << line << "\n";
+  }
+  const auto arena = Topocover("khepera --port /dev/null --arena " + no_start.string());
+  EXPECT_EQ(arena.exit_code, 2);
+  EXPECT_NE(arena.out.find("no start pose"), std::string::npos) << arena.out;
+  EXPECT_EQ(Topocover("khepera --port /dev/null --arena /nonexistent.env").exit_code, 2);
   const auto approach = Topocover("khepera --port /dev/null --approach-gap 25");
   EXPECT_EQ(approach.exit_code, 2);
   EXPECT_NE(approach.out.find("--approach-gap"), std::string::npos) << approach.out;
