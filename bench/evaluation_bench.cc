@@ -8,6 +8,7 @@
 #include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/floor_timeline.h"
+#include "topocover/evaluation/path_turns.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
 #include "topocover/vision/renderer.h"
@@ -77,6 +78,15 @@ void BM_FloorCoverage(benchmark::State& state) {
   state.counters["C_raster"] = c;
 }
 BENCHMARK(BM_FloorCoverage)->Unit(benchmark::kMillisecond);
+
+// The path's turns and rotation (Douglas-Peucker, then the vertices' angles).
+void BM_CountTurns(benchmark::State& state) {
+  PathTurns turns;
+  for (auto _ : state) turns = CountTurns(TrialPath());
+  state.counters["positions"] = static_cast<double>(TrialPath().size());
+  state.counters["turns"] = static_cast<double>(turns.turns);
+}
+BENCHMARK(BM_CountTurns)->Unit(benchmark::kMillisecond);
 
 void BM_ArenaFloor(benchmark::State& state) {
   Result<Environment> env =
