@@ -20,6 +20,7 @@ struct FigureSeries {
   Style style = Style::kPoints;
   std::vector<double> x, y;  // the same length (a box: x[0] its place, repeated)
   int colour = 0;            // gnuplot's line type, 1, 2, ...; 0: the series' own
+  bool dashed = false;       // kLine: dashed and thinner
 };
 
 struct Figure {

@@ -257,7 +257,7 @@ Status WriteSweepTables(const PlannerSweep& sweep, const PlannerSweepOptions& o,
     figure.y_label = "normalised path length L";
     figure.series = {
         {"one run", FigureSeries::Style::kPoints, landmarks, l},
-        {fmt::format("least squares: L = {:.3f} + {:.4f} x  (R^2 = {:.2f})", al, bl, r2l),
+        {fmt::format("least squares: L = {:.3f} + {:.4f} x  (R² = {:.2f})", al, bl, r2l),
          FigureSeries::Style::kLine,
          {0.0, top},
          {al, al + bl * top}}};

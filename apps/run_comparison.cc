@@ -288,26 +288,45 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
     if (Status s = DrawFigure(f, (folder / stem).string()); !s) return s;
     figures.push_back(stem);
   }
+  // C(t): every run's curve overlaid, or for many runs each group's median and
+  // quartiles (GroupCoverageBands).
+  const std::vector<CoverageBand> bands = GroupCoverageBands(c);
+  const auto with_curves = static_cast<std::size_t>(std::count_if(
+      c.curves.begin(), c.curves.end(), [](const auto& v) { return !v.empty(); }));
   Figure curves;
-  curves.title = fmt::format("Coverage over time, by {}", c.group_by);
   curves.x_label = "t (motion commands on the grid, seconds on the floor)";
   curves.y_label = "coverage C";
-  std::vector<bool> named(c.groups.size(), false);
-  for (std::size_t k = 0; k < c.curves.size(); ++k) {
-    if (c.curves[k].empty()) continue;
-    const auto g = static_cast<std::size_t>(
-        std::find(c.groups.begin(), c.groups.end(), c.run_group[k]) - c.groups.begin());
-    FigureSeries s{named[g] ? "" : c.groups[g],
-                   FigureSeries::Style::kLine,
-                   {},
-                   {},
-                   static_cast<int>(g) + 1};
-    named[g] = true;
-    for (const auto& [t, cov] : c.curves[k]) {
-      s.x.push_back(t);
-      s.y.push_back(cov);
+  if (with_curves <= kMaxOverlaidCurves) {
+    curves.title = fmt::format("Coverage over time, by {}", c.group_by);
+    std::vector<bool> named(c.groups.size(), false);
+    for (std::size_t k = 0; k < c.curves.size(); ++k) {
+      if (c.curves[k].empty()) continue;
+      const auto g = static_cast<std::size_t>(
+          std::find(c.groups.begin(), c.groups.end(), c.run_group[k]) - c.groups.begin());
+      FigureSeries s{named[g] ? "" : c.groups[g], FigureSeries::Style::kLine, {}, {},
+                     static_cast<int>(g) + 1};
+      named[g] = true;
+      for (const auto& [t, cov] : c.curves[k]) {
+        s.x.push_back(t);
+        s.y.push_back(cov);
+      }
+      curves.series.push_back(std::move(s));
     }
-    curves.series.push_back(std::move(s));
+  } else {
+    curves.title = fmt::format(
+        "Coverage over time by {}: median of the runs (solid), quartiles (dashed)",
+        c.group_by);
+    for (const CoverageBand& b : bands) {
+      const int colour = static_cast<int>(
+          std::find(c.groups.begin(), c.groups.end(), b.group) - c.groups.begin()) + 1;
+      for (const auto* values : {&b.median, &b.q1, &b.q3}) {
+        FigureSeries s{values == &b.median ? fmt::format("{} ({} runs)", b.group, b.runs)
+                                           : std::string(),
+                       FigureSeries::Style::kLine, b.t, *values, colour};
+        s.dashed = values != &b.median;
+        curves.series.push_back(std::move(s));
+      }
+    }
   }
   if (!curves.series.empty()) {
     curves.y_range = std::make_pair(0.0, 1.02);
@@ -334,7 +353,6 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
         s.min, s.max);
   }
   html += "</table>\n";
-  const std::vector<CoverageBand> bands = GroupCoverageBands(c);
   if (!bands.empty()) {
     report::LineChart chart;
     chart.id = "coverage-by-group";

@@ -80,8 +80,12 @@ struct CoverageBand {
 std::vector<CoverageBand> GroupCoverageBands(const RunComparison& comparison,
                                              std::size_t samples = 200);
 
+// Up to this many runs with C(t), coverage_curves overlays every one; beyond, each
+// group's median and quartiles.
+inline constexpr std::size_t kMaxOverlaidCurves = 30;
+
 // DIR/comparison.csv, .md, .tex, box_<metric>.png/.pdf (with their gnuplot scripts),
-// coverage_curves.png/.pdf where runs have C(t), and comparison.html: the tables, the
+// coverage_curves.png/.pdf where runs have C(t) (kMaxOverlaidCurves), and comparison.html: the tables, the
 // figures and C(t) by group (GroupCoverageBands) as an interactive chart, in one
 // offline page.
 Status WriteComparison(const RunComparison& comparison, const std::string& dir);

@@ -1,0 +1,29 @@
+# Drawn by topocover; run `gnuplot box_turns.gp` to draw it again.
+set terminal pngcairo noenhanced size 1200,800 font 'DejaVu Sans,16'
+set output 'box_turns.png'
+set title 'turns by planner'
+set xlabel 'planner'
+set ylabel 'turns'
+set grid
+unset key
+set xrange [0.5:3.5]
+set style boxplot outliers pointtype 7
+set style fill solid 0.3 border
+set xtics ('boustrophedon-oracle' 1, 'random-bounce' 2, 'topological' 3)
+plot 'box_turns.dat' index 0 using (1):2 with boxplot linetype 1 notitle, \
+     'box_turns.dat' index 1 using (2):2 with boxplot linetype 2 notitle, \
+     'box_turns.dat' index 2 using (3):2 with boxplot linetype 3 notitle
+set terminal pdfcairo noenhanced size 6in,4in font 'DejaVu Sans,10'
+set output 'box_turns.pdf'
+set title 'turns by planner'
+set xlabel 'planner'
+set ylabel 'turns'
+set grid
+unset key
+set xrange [0.5:3.5]
+set style boxplot outliers pointtype 7
+set style fill solid 0.3 border
+set xtics ('boustrophedon-oracle' 1, 'random-bounce' 2, 'topological' 3)
+plot 'box_turns.dat' index 0 using (1):2 with boxplot linetype 1 notitle, \
+     'box_turns.dat' index 1 using (2):2 with boxplot linetype 2 notitle, \
+     'box_turns.dat' index 2 using (3):2 with boxplot linetype 3 notitle
