@@ -19,9 +19,9 @@ struct ArenaFlags {
   double arc_tolerance_mm = FloorGeometryOptions{}.arc_tolerance_mm;
 };
 
-inline void AddArenaFlags(CLI::App* cmd, ArenaFlags* f, bool required = true,
-                          const std::string& arena_help =
-                              "Arena environment (units mm, origin X Y)") {
+inline void AddArenaFlags(
+    CLI::App* cmd, ArenaFlags* f, bool required = true,
+    const std::string& arena_help = "Arena environment (units mm, origin X Y)") {
   cmd->add_option("--arena", f->file, arena_help)->required(required);
   cmd->add_option("--wall-mm", f->wall_mm,
                   "Thickness of the arena's lines, centred on them (default: the file's "

@@ -70,8 +70,10 @@ std::string Script(const Figure& f, const std::string& data, const std::string& 
                   f.legend ? "set key top left box opaque" : "unset key", range, plot);
   return fmt::format(
       "# Drawn by topocover; run `gnuplot {}` to draw it again.\n"
-      "set terminal pngcairo noenhanced size 1200,800 font 'DejaVu Sans,16'\nset output {}\n{}"
-      "set terminal pdfcairo noenhanced size 6in,4in font 'DejaVu Sans,10'\nset output {}\n{}",
+      "set terminal pngcairo noenhanced size 1200,800 font 'DejaVu Sans,16'\nset output "
+      "{}\n{}"
+      "set terminal pdfcairo noenhanced size 6in,4in font 'DejaVu Sans,10'\nset output "
+      "{}\n{}",
       stem + ".gp", Quoted(stem + ".png"), body, Quoted(stem + ".pdf"), body);
 }
 

@@ -74,14 +74,15 @@ int RunKhepera(KheperaArgs a) {
   std::string report = summary.BriefReport();
   int code = summary.finished ? kExitOk : kExitFailure;
   if (arena) {
-    const double dx = o.controller.strip_step > 0 ? o.controller.strip_step
-                                                  : o.robot.body_diameter_mm;
+    const double dx =
+        o.controller.strip_step > 0 ? o.controller.strip_step : o.robot.body_diameter_mm;
     Result<nlohmann::json> m = OdometryRunMetrics(trial->odometry, *arena, a.arena.file,
                                                   o.robot.body_diameter_mm, dx);
     if (m) {
       json.update(*m);
-      report += fmt::format("  from the odometry     C {:.2f}%  L {}\n", 100 * (*m)["C"].get<double>(),
-                            (*m)["L"].is_number() ? fmt::format("{:.3f}", (*m)["L"].get<double>()) : "n/a");
+      report += fmt::format(
+          "  from the odometry     C {:.2f}%  L {}\n", 100 * (*m)["C"].get<double>(),
+          (*m)["L"].is_number() ? fmt::format("{:.3f}", (*m)["L"].get<double>()) : "n/a");
     } else {
       std::cerr << "topocover khepera: --arena: " << m.error().ToString() << "\n";
       code = kExitBadInput;

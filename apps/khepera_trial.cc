@@ -250,9 +250,10 @@ Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odo
                                           const std::string& arena_source,
                                           double robot_diameter_mm, double dx_mm) {
   if (!arena.arena.start) {
-    return Error{"the arena names no start pose: the trial's odometry cannot be placed "
-                 "on its floor",
-                 arena_source};
+    return Error{
+        "the arena names no start pose: the trial's odometry cannot be placed "
+        "on its floor",
+        arena_source};
   }
   const Pose2d& start = *arena.arena.start;
   const double c = std::cos(start.theta), sn = std::sin(start.theta);

@@ -1,10 +1,10 @@
 #include "run_comparison.h"
 
 #include "topocover/core/text_file.h"
-
-#include "gnuplot_figure.h"
 #include "topocover/report/html.h"
 #include "topocover/report/line_chart.h"
+
+#include "gnuplot_figure.h"
 #include <boost/math/statistics/univariate_statistics.hpp>
 #include <fmt/core.h>
 
@@ -64,8 +64,8 @@ Quartiles QuartilesOf(const std::vector<double>& sorted) {
 // A run's C at t: the curve holds C from each of its points to the next (its last C
 // after its end, its first before its start).
 double CoverageAt(const std::vector<std::pair<double, double>>& curve, double t) {
-  const auto after = std::upper_bound(curve.begin(), curve.end(), t,
-                                      [](double v, const auto& p) { return v < p.first; });
+  const auto after = std::upper_bound(
+      curve.begin(), curve.end(), t, [](double v, const auto& p) { return v < p.first; });
   return after == curve.begin() ? curve.front().second : std::prev(after)->second;
 }
 
@@ -105,6 +105,7 @@ const std::vector<std::string> kDefaultMetrics = {"C",
                                                   "overlap_ratio",
                                                   "turns",
                                                   "rotation_rad",
+                                                  "strips",
                                                   "time_to_coverage.50",
                                                   "time_to_coverage.90",
                                                   "time_to_coverage.99"};
@@ -303,7 +304,10 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
       if (c.curves[k].empty()) continue;
       const auto g = static_cast<std::size_t>(
           std::find(c.groups.begin(), c.groups.end(), c.run_group[k]) - c.groups.begin());
-      FigureSeries s{named[g] ? "" : c.groups[g], FigureSeries::Style::kLine, {}, {},
+      FigureSeries s{named[g] ? "" : c.groups[g],
+                     FigureSeries::Style::kLine,
+                     {},
+                     {},
                      static_cast<int>(g) + 1};
       named[g] = true;
       for (const auto& [t, cov] : c.curves[k]) {
@@ -317,8 +321,10 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
         "Coverage over time by {}: median of the runs (solid), quartiles (dashed)",
         c.group_by);
     for (const CoverageBand& b : bands) {
-      const int colour = static_cast<int>(
-          std::find(c.groups.begin(), c.groups.end(), b.group) - c.groups.begin()) + 1;
+      const int colour =
+          static_cast<int>(std::find(c.groups.begin(), c.groups.end(), b.group) -
+                           c.groups.begin()) +
+          1;
       for (const auto* values : {&b.median, &b.q1, &b.q3}) {
         FigureSeries s{values == &b.median ? fmt::format("{} ({} runs)", b.group, b.runs)
                                            : std::string(),
@@ -368,9 +374,9 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
       const CoverageBand& b = bands[g];
       const std::size_t colour =
           std::find(c.groups.begin(), c.groups.end(), b.group) - c.groups.begin();
-      for (const auto& [name, values, dashed] :
-           {std::tuple{"median", &b.median, false}, {"Q1", &b.q1, true},
-            {"Q3", &b.q3, true}}) {
+      for (const auto& [name, values, dashed] : {std::tuple{"median", &b.median, false},
+                                                 {"Q1", &b.q1, true},
+                                                 {"Q3", &b.q3, true}}) {
         report::ChartSeries s;
         s.label = fmt::format("{} ({} runs): {}", b.group, b.runs, name);
         s.colour = GroupColour(colour);
@@ -389,8 +395,8 @@ Status WriteComparison(const RunComparison& c, const std::string& dir) {
     if (!png) return png.error();
     report::ImageFigure f;
     f.id = stem;
-    f.src = report::DataUri(
-        "image/png", std::vector<std::uint8_t>(png->begin(), png->end()));
+    f.src =
+        report::DataUri("image/png", std::vector<std::uint8_t>(png->begin(), png->end()));
     f.alt = stem;
     f.caption = stem == "coverage_curves"
                     ? "Every run's C(t), coloured by group (gnuplot; also as PDF)"

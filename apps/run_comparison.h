@@ -36,7 +36,7 @@ struct ComparisonOptions {
 };
 
 // C, L, L0, the path's length, productive and transit parts (in cells or mm), the
-// overlap ratio, turns, rotation, and the times to 50, 90 and 99% coverage.
+// overlap ratio, turns, rotation, strips, and the times to 50, 90 and 99% coverage.
 extern const std::vector<std::string> kDefaultMetrics;
 
 // One metric over one group: n runs that have it, its median, quartiles (medians of

@@ -2,6 +2,7 @@
 
 #include "topocover/core/text_file.h"
 #include "topocover/evaluation/floor_timeline.h"
+#include "topocover/evaluation/path_turns.h"
 
 #include "report_html.h"
 
@@ -63,6 +64,11 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   // Over the course of the run (docs/metrics.md): t in motion commands.
   j.update(CoverageJson(result.coverage, ""));
   j["rotation_rad"] = s.turns * std::numbers::pi / 2;
+  // Strips: straight runs of at least 3 cells (evaluation/path_turns.h).
+  std::vector<std::optional<Point2d>> cells;
+  cells.reserve(result.path.size());
+  for (const CellIndex& c : result.path) cells.push_back(Point2d{1.0 * c.i, 1.0 * c.j});
+  j["strips"] = CountTurns(cells, {1e-6, 0.0, 30.0, 3.0}).strips;
   j["finished"] = result.finished;
   j["failed"] = result.failed;
   j["failure"] = result.failure;

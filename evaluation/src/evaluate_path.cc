@@ -139,6 +139,7 @@ nlohmann::json PathRunEvaluation::ToJson() const {
   if (turns) {
     j["turns"] = turns->turns;
     j["rotation_rad"] = turns->rotation_rad;
+    j["strips"] = turns->strips;
   }
   return j;
 }

@@ -156,6 +156,7 @@ nlohmann::json TrialEvaluation::ToJson() const {
   j.update(CoverageJson(coverage, "_mm"));  // over the course of the trial
   j["turns"] = turns.turns;
   j["rotation_rad"] = turns.rotation_rad;
+  j["strips"] = turns.strips;
   j["frames"] = frames;
   j["tracked"] = tracked;
   j["lost"] = lost;

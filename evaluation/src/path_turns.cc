@@ -17,7 +17,7 @@ using BgLine = bg::model::linestring<BgPoint>;
 // Adds the turns and rotation of one unbroken piece of the path.
 void AddPiece(const BgLine& piece, const PathTurnsOptions& o, PathTurns* out) {
   BgLine line;
-  bg::simplify(piece, line, o.tolerance_mm);
+  bg::simplify(piece, line, o.tolerance);
   // Consecutive repeats would give a heading of no direction.
   BgLine distinct;
   for (const BgPoint& p : line) {
@@ -25,6 +25,9 @@ void AddPiece(const BgLine& piece, const PathTurnsOptions& o, PathTurns* out) {
         bg::get<1>(p) != bg::get<1>(distinct.back())) {
       distinct.push_back(p);
     }
+  }
+  for (std::size_t k = 1; k < distinct.size(); ++k) {
+    if (bg::distance(distinct[k - 1], distinct[k]) >= o.min_strip_length) ++out->strips;
   }
   if (distinct.size() < 3) return;
   const double min_turn = o.min_turn_deg * std::numbers::pi / 180.0;
@@ -40,8 +43,8 @@ void AddPiece(const BgLine& piece, const PathTurnsOptions& o, PathTurns* out) {
                  by = bg::get<1>(distinct[k + 1]) - bg::get<1>(distinct[k]);
     const double change = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
     out->rotation_rad += std::abs(change);
-    // A segment longer than merge_mm before this vertex ends the group before it.
-    if (k > 1 && std::hypot(ax, ay) >= o.merge_mm) close_group();
+    // A segment longer than merge_length before this vertex ends the group before it.
+    if (k > 1 && std::hypot(ax, ay) >= o.merge_length) close_group();
     group += change;
   }
   close_group();
@@ -54,12 +57,15 @@ bool PathTurnsOptions::IsValid(std::string* error) const {
     if (error) *error = why;
     return false;
   };
-  if (!(tolerance_mm >= 0) || !std::isfinite(tolerance_mm))
-    return fail("tolerance_mm must not be negative");
-  if (!(merge_mm >= 0) || !std::isfinite(merge_mm))
-    return fail("merge_mm must not be negative");
+  // Boost's Douglas-Peucker keeps a collinear point at a tolerance of 0.
+  if (!(tolerance > 0) || !std::isfinite(tolerance))
+    return fail("the turns' tolerance must be a positive length");
+  if (!(merge_length >= 0) || !std::isfinite(merge_length))
+    return fail("the turns' merge_length must not be negative");
   if (!(min_turn_deg > 0 && min_turn_deg <= 180))
     return fail("min_turn_deg must be in (0, 180]");
+  if (!(min_strip_length > 0) || !std::isfinite(min_strip_length))
+    return fail("min_strip_length must be a positive length");
   return true;
 }
 

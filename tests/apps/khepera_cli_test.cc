@@ -176,8 +176,8 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   const fs::path run = fs::temp_directory_path() / "topocover_khepera_cli_box_run";
   fs::remove_all(run);
   const fs::path arena = kArenas / "khepera_box_cylinder.env";
-  const Trial t = RunTrial("box", arena, "",
-                           "--out " + run.string() + " --arena " + arena.string());
+  const Trial t =
+      RunTrial("box", arena, "", "--out " + run.string() + " --arena " + arena.string());
   ExpectRecorded(t, 0.9087, 1.2196);
   EXPECT_GE(t.summary["bypasses"].get<long long>(), 1);
   // --out: the run for the browser viewer, which topocover view reads too.

@@ -71,6 +71,19 @@ TEST(SimCli, JsonHasTheDocumentedKeysAndTheyAreConsistent) {
   EXPECT_EQ(j["env"], "embedded:default");
 }
 
+TEST(SimCli, AnEmptyRoomsBoustrophedonHasAStripPerColumn) {
+  // 46 x 46 reachable cells: 46 columns, each a strip of 45 moves, joined by steps of
+  // one cell (two 90 degree turns each).
+  const CliRun r =
+      Topocover("sim --json --planner boustrophedon-oracle --env " +
+                std::string(TOPOCOVER_DATASETS_DIR) + "/environments/empty_room.env");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["cells_reachable"], 46 * 46);
+  EXPECT_EQ(j["strips"], 46);
+  EXPECT_EQ(j["turns"], 2 * 45);
+}
+
 TEST(SimCli, OutWritesWorldPngAndRunJson) {
   const fs::path dir = fs::temp_directory_path() / "topocover_sim_cli_out";
   fs::remove_all(dir);

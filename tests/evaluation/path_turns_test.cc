@@ -49,6 +49,7 @@ TEST(CountTurns, AStraightRunWithTrackerNoiseHasNone) {
   const PathTurns t = CountTurns(path);
   EXPECT_EQ(t.turns, 0);
   EXPECT_LT(t.rotation_rad, 0.02);
+  EXPECT_EQ(t.strips, 1);
 }
 
 TEST(CountTurns, AZigzagTurnsTwiceAtEveryStripEnd) {
@@ -57,6 +58,7 @@ TEST(CountTurns, AZigzagTurnsTwiceAtEveryStripEnd) {
     const PathTurns t = CountTurns(Zigzag(strips, 400, 55));
     EXPECT_EQ(t.turns, 2 * (strips - 1)) << strips;
     EXPECT_NEAR(t.rotation_rad, (strips - 1) * kPi, 1e-9) << strips;
+    EXPECT_EQ(t.strips, strips);  // the 55 mm steps between them are not strips
   }
 }
 
@@ -95,6 +97,7 @@ TEST(CountTurns, ASmoothArcRotatesWithoutTurning) {
   }
   const PathTurns t = CountTurns(path);
   EXPECT_EQ(t.turns, 0);
+  EXPECT_EQ(t.strips, 0);
   EXPECT_GT(t.rotation_rad, 2 * kPi - 0.4);
   EXPECT_LE(t.rotation_rad, 2 * kPi);
 }
@@ -110,12 +113,28 @@ TEST(CountTurns, NoTurnIsCountedAcrossALoss) {
   EXPECT_EQ(t.rotation_rad, 0);
 }
 
+TEST(CountTurns, AGridPathInCells) {
+  // A boustrophedon of 4 columns 6 cells tall on the grid, a cell a step: 4 strips, 6
+  // right-angled turns, no simplification needed.
+  Path path;
+  for (int col = 0; col < 4; ++col) {
+    for (int k = 0; k < 6; ++k)
+      path.push_back(Point2d{static_cast<double>(col), col % 2 ? 5.0 - k : k * 1.0});
+  }
+  const PathTurns t = CountTurns(path, {1e-6, 0.0, 30.0, 3.0});
+  EXPECT_EQ(t.strips, 4);
+  EXPECT_EQ(t.turns, 6);
+  EXPECT_NEAR(t.rotation_rad, 3 * kPi, 1e-9);
+}
+
 TEST(PathTurnsOptions, RefusesWhatCannotBeRight) {
   std::string why;
   EXPECT_TRUE(PathTurnsOptions{}.IsValid(&why));
-  EXPECT_FALSE((PathTurnsOptions{-1, 30, 30}.IsValid(&why)));
-  EXPECT_FALSE((PathTurnsOptions{2, 30, 0}.IsValid(&why)));
-  EXPECT_FALSE((PathTurnsOptions{2, NAN, 30}.IsValid(&why)));
+  EXPECT_FALSE((PathTurnsOptions{-1, 30, 30, 165}.IsValid(&why)));
+  EXPECT_FALSE((PathTurnsOptions{2, 30, 0, 165}.IsValid(&why)));
+  EXPECT_FALSE((PathTurnsOptions{2, NAN, 30, 165}.IsValid(&why)));
+  EXPECT_FALSE((PathTurnsOptions{2, 30, 30, 0}.IsValid(&why)));
+  EXPECT_FALSE((PathTurnsOptions{0, 30, 30, 165}.IsValid(&why)));
 }
 
 }  // namespace
