@@ -41,6 +41,24 @@ test("the statistics shown are run.json's", async () => {
   await page.screenshot({ path: path.join(screenshots, "viewer.png") });
 });
 
+test("the run metrics shown are run.json's, and C(t) is its curve", async () => {
+  const shown = await page.$$eval("#metrics [data-key]", (els) =>
+    els.map((e) => ({ key: e.dataset.key, value: e.dataset.value, text: e.textContent.trim() })));
+  const at = (key) => key.split(".").reduce((v, k) => (v == null ? undefined : v[k]), run);
+  for (const key of ["C", "L", "path_length", "transit_path", "overlap_ratio", "turns",
+                     "strips", "controller.travels", "time_to_coverage.90"]) {
+    const s = shown.find((x) => x.key === key);
+    assert.ok(s, `${key} is not shown`);
+    assert.equal(Number(s.value), at(key), key);
+  }
+  // Printed to its digits: C as a percentage, counts whole.
+  assert.equal(shown.find((x) => x.key === "C").text, (100 * run.C).toFixed(2) + "%");
+  assert.equal(shown.find((x) => x.key === "strips").text, String(run.strips));
+  const y = await page.evaluate(() => Array.from(document.getElementById("coverage-over-time").chart.data[1]));
+  assert.equal(y.length, run.coverage_curve.length);
+  assert.ok(Math.abs(y.at(-1) - 100 * run.C) < 1e-9);
+});
+
 test("a click on a cell of the map view lists its nodes and their edges", async () => {
   // The cell of the node with the most edges.
   const degree = new Map();
