@@ -89,6 +89,9 @@ int RunMetrics(const MetricsArgs& a) {
         (std::filesystem::path(a.out) / "path_composite.png").string();
     if (!cv::imwrite(png, e->composite))
       return Fail(kExitFailure, png + ": cannot write");
+    const std::string heat = (std::filesystem::path(a.out) / "heat_map.png").string();
+    if (!e->heat_map.empty() && !cv::imwrite(heat, e->heat_map))
+      return Fail(kExitFailure, heat + ": cannot write");
   }
   std::cout << (a.json ? e->ToJson().dump(2) + "\n" : e->BriefReport());
   return kExitOk;
@@ -120,7 +123,8 @@ Runner AddMetricsCommand(CLI::App& app) {
                   "Resolution of the composite's picture (and of C with --composite)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--out", a->out, "Folder for path_composite.png");
+  cmd->add_option("--out", a->out,
+                  "Folder for path_composite.png and heat_map.png (the passes)");
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   return [a]() { return RunMetrics(*a); };
 }

@@ -1,5 +1,7 @@
 #include "topocover/evaluation/evaluate_path.h"
 
+#include "evaluation_report.h"
+
 #include "topocover/evaluation/floor_timeline.h"
 #include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
@@ -107,9 +109,11 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
                 e.path_length_mm, o.dx_mm);
   if (path.size() > 1 && !in.times_s.empty()) {
     // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.
+    cv::Mat passes;
     Result<RunCoverage> c =
-        FloorCoverage(path, in.times_s, o.footprint.diameter_mm, *raster);
+        FloorCoverage(path, in.times_s, o.footprint.diameter_mm, *raster, &passes);
     if (!c) return c.error();
+    e.heat_map = HeatMapImage(passes, *raster);
     e.coverage = ScaledTo(std::move(*c), e.metrics.metrics.coverage);
   }
   if (path.size() > 1) e.turns = CountTurns(path, o.turns);

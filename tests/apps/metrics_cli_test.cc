@@ -41,6 +41,7 @@ TEST(MetricsCli, AZigzagTruthOverASquareArena) {
   EXPECT_GT(j["C"].get<double>(), 0.95);
   EXPECT_NEAR(j["L"].get<double>(), 1.0, 0.1);
   EXPECT_TRUE(fs::exists(dir / "path_composite.png"));
+  EXPECT_TRUE(fs::exists(dir / "heat_map.png"));
   // A zigzag of touching strips: all but the joins' overlap productive, C(t) ending at
   // C and growing with time (the strips are driven at one speed).
   EXPECT_NEAR(j["productive_path_mm"].get<double>() + j["transit_path_mm"].get<double>(),

@@ -62,6 +62,9 @@ struct PathRunEvaluation {
   std::optional<RunCoverage> coverage;  // C(t), where the path has two positions
   std::optional<PathTurns> turns;       // where the path has two positions
   cv::Mat composite;                    // the covered floor shaded on the arena (BGR)
+  // The passes over the floor and the coverable floor left uncovered (BGR, with a
+  // scale bar; the evaluation report's heat map), where C(t) was computed.
+  cv::Mat heat_map;
 
   nlohmann::json ToJson() const;  // docs/metrics.md
   std::string BriefReport() const;
