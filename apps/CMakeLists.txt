@@ -1,10 +1,11 @@
 set(TOPOCOVER_WEB_PAGES ${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html
-                        ${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html)
+                        ${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html
+                        ${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.html)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
-          -DNAMESPACE=topocover::cli "-DNAMES=kViewerHtml\;kEditorHtml"
-          "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html"
+          -DNAMESPACE=topocover::cli "-DNAMES=kViewerHtml\;kEditorHtml\;kMonitorHtml"
+          "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.html"
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   DEPENDS ${TOPOCOVER_WEB_PAGES} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the browser pages")
@@ -20,12 +21,13 @@ topocover_set_warnings(topocover_local_server)
 # planner sweep; a run's record (run.json) and its browser views; figures drawn by
 # gnuplot.
 add_library(topocover_runs run_record.cc run_json.cc sim_job.cc khepera_trial.cc
+            trial_monitor.cc
             planner_sweep.cc run_comparison.cc gnuplot_figure.cc report_html.cc
             ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc)
 target_include_directories(topocover_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topocover_runs
   PUBLIC topocover_controller topocover_gridworld topocover_khepera topocover_evaluation
-         topocover_core nlohmann_json::nlohmann_json
+         topocover_local_server topocover_core nlohmann_json::nlohmann_json
   PRIVATE topocover_environment topocover_report Boost::headers
           fmt::fmt)
 topocover_set_warnings(topocover_runs)

@@ -5,11 +5,14 @@
 #include "khepera_trial.h"
 #include "progress.h"
 #include "run_json.h"
+#include "trial_monitor.h"
 
 #include <atomic>
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <thread>
 
 namespace topocover::cli {
 namespace {
@@ -27,6 +30,7 @@ struct KheperaArgs {
   bool json = false;
   std::string out_dir;
   ArenaFlags arena;  // optional: the run's metrics from the odometry on its floor
+  std::optional<int> monitor_port;  // the live monitor's (0: any free port)
 };
 
 int RunKhepera(KheperaArgs a) {
@@ -58,6 +62,21 @@ int RunKhepera(KheperaArgs a) {
   Result<std::unique_ptr<khepera::SerialTransport>> transport =
       khepera::SerialTransport::Open(o.port, o.serial);
   if (!transport) return fail(kExitBadInput, "--port: " + transport.error().ToString());
+  // The live monitor: its server on a thread of its own; the trial only publishes.
+  TrialMonitor monitor;
+  std::unique_ptr<LocalServer> server;
+  std::thread serving;
+  if (a.monitor_port) {
+    LocalServerOptions so;
+    so.port = *a.monitor_port;
+    Result<std::unique_ptr<LocalServer>> s =
+        LocalServer::Listen(so, MonitorHandler(monitor));
+    if (!s) return fail(kExitBadInput, "--monitor-port: " + s.error().ToString());
+    server = std::move(*s);
+    std::cerr << "topocover khepera: monitor on http://127.0.0.1:" << server->port()
+              << "/" << std::endl;
+    serving = std::thread([&server] { server->Run(/*stop_on_signals=*/false); });
+  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const bool tty = ProgressShown();
@@ -66,8 +85,16 @@ int RunKhepera(KheperaArgs a) {
       [] { return g_signal == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT"; },
       [tty](const KheperaTrialProgress& p) {
         if (tty) std::cerr << "\r" << p.Line();
-      });
+      },
+      a.monitor_port ? &monitor : nullptr);
   if (tty) std::cerr << "\n";
+  if (server) {
+    // Long enough for the pages open to get the final state, then the server stops.
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(2.5 * kMonitorEventInterval));
+    server->Stop();
+    serving.join();
+  }
   if (!trial) return fail(kExitFailure, trial.error().ToString());
   const KheperaTrialSummary& summary = trial->summary;
   nlohmann::json json = summary.ToJson();
@@ -169,6 +196,10 @@ Runner AddKheperaCommand(CLI::App& app) {
   cmd->add_option("--max-steps", o.max_steps, "Safety cap on controller steps")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--monitor-port", a->monitor_port,
+                  "Serve a live view of the trial on 127.0.0.1 at this port (0: any free "
+                  "port; the URL is printed): map, pose, coverage so far, link health")
+      ->check(CLI::Range(0, 65535));
   AddArenaFlags(cmd, &a->arena, /*required=*/false,
                 "The arena the trial runs in (units mm, with its start pose): the run's "
                 "C, L and C(t) from the robot's odometry placed on its floor");

@@ -4,11 +4,14 @@
 #include "topocover/evaluation/evaluate_path.h"
 
 #include "run_json.h"
+#include "trial_monitor.h"
 #include <fmt/core.h>
 
+#include <cctype>
 #include <chrono>
 #include <memory>
 #include <numbers>
+#include <set>
 
 namespace topocover::cli {
 namespace {
@@ -22,7 +25,9 @@ class TrialObserver final : public RunObserver {
                 khepera::TrialLogWriter& log, std::function<double()> elapsed, double dx,
                 bool keep_trace, const std::atomic<bool>* cancel,
                 std::function<std::string()> stop_reason,
-                std::function<void(const KheperaTrialProgress&)> progress)
+                std::function<void(const KheperaTrialProgress&)> progress,
+                TrialMonitor* monitor, std::function<nlohmann::json()> counts,
+                std::string port)
       : controller_(controller),
         robot_(robot),
         log_(log),
@@ -31,7 +36,10 @@ class TrialObserver final : public RunObserver {
         keep_trace_(keep_trace),
         cancel_(cancel),
         stop_reason_(std::move(stop_reason)),
-        progress_(std::move(progress)) {
+        progress_(std::move(progress)),
+        monitor_(monitor),
+        counts_(std::move(counts)),
+        port_(std::move(port)) {
     Record(0);
   }
 
@@ -43,6 +51,7 @@ class TrialObserver final : public RunObserver {
       log_.Write(khepera::TrialLogWriter::State(elapsed_(), e.step, ToString(e.state),
                                                 ToString(e.behaviour), e.note));
     }
+    if (monitor_ && elapsed_() - last_publish_ >= kMonitorPublishInterval) Publish("");
     if (progress_ && elapsed_() - last_progress_ >= 1.0) {
       last_progress_ = elapsed_();
       progress_({last_progress_, robot_.encoder_distance_mm(), steps_,
@@ -56,6 +65,60 @@ class TrialObserver final : public RunObserver {
   }
 
   const std::vector<TraceEntry>& trace() const { return trace_; }
+
+  // The monitor's snapshot (docs/khepera.md, "Live monitor"); `end_reason` non-empty
+  // at the end.
+  void Publish(const std::string& end_reason) {
+    if (!monitor_ || !controller_.belief()) return;
+    last_publish_ = elapsed_();
+    const RunRecord r = BeliefRunRecord(controller_, trace_, port_);
+    const Pose2d p = robot_.Odometry();
+    nlohmann::json j = counts_ ? counts_() : nlohmann::json::object();
+    j["step"] = steps_;
+    j["t_s"] = last_publish_;
+    j["finished"] = !end_reason.empty();
+    j["reason"] = end_reason;
+    j["state"] = std::string(controller_.State());
+    j["behaviour"] = std::string(controller_.Behaviour());
+    j["pose"] = {{"x", p.x}, {"y", p.y}, {"theta", p.theta}};
+    j["encoder_path_mm"] = robot_.encoder_distance_mm();
+    j["world"] = {
+        {"width", r.world.width}, {"height", r.world.height}, {"cells", r.world.cells}};
+    // The coverage so far, in map cells: those stood on over the reachable safe cells
+    // the belief knows.
+    long long reachable = 0;
+    for (std::size_t k = 0; k < r.world.cells.size();) {
+      const char c = r.world.cells[k];
+      std::size_t e = k + 1;
+      while (e < r.world.cells.size() &&
+             std::isdigit(static_cast<unsigned char>(r.world.cells[e])))
+        ++e;
+      if (c == 'r') reachable += std::stoll(r.world.cells.substr(k + 1, e - k - 1));
+      k = e;
+    }
+    std::set<std::pair<long long, long long>> visited;
+    nlohmann::json path = nlohmann::json::array();
+    for (const RunTraceStep& t : r.trace) {
+      visited.insert({t.x, t.y});
+      path.push_back({t.x, t.y});
+    }
+    j["coverage"] = {{"cells_visited", visited.size()},
+                     {"cells_reachable", reachable},
+                     {"fraction", reachable > 0 ? static_cast<double>(visited.size()) /
+                                                      static_cast<double>(reachable)
+                                                : 0.0}};
+    j["path"] = std::move(path);
+    const RunTraceStep& last = r.trace.back();
+    j["cell"] = {{"x", last.x}, {"y", last.y}, {"heading", last.heading}};
+    nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
+    for (const RunMapNode& n : r.map->nodes)
+      nodes.push_back(
+          {{"id", n.id}, {"tag", n.tag}, {"kind", n.kind}, {"x", n.x}, {"y", n.y}});
+    for (const RunMapEdge& e : r.map->edges)
+      edges.push_back({{"source", e.source}, {"target", e.target}, {"kind", e.kind}});
+    j["map"] = {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}};
+    monitor_->Publish(j.dump());
+  }
 
  private:
   void Record(long long step) {
@@ -80,9 +143,13 @@ class TrialObserver final : public RunObserver {
   std::function<std::string()> stop_reason_;
   std::function<void(const KheperaTrialProgress&)> progress_;
   std::vector<TraceEntry> trace_;
+  TrialMonitor* monitor_;
+  std::function<nlohmann::json()> counts_;
+  std::string port_;
   std::size_t logged_ = 0;
   long long steps_ = 0;
   double last_progress_ = 0;
+  double last_publish_ = -1e9;
 };
 
 std::string EndReason(const RunLoopResult& end, long long max_steps) {
@@ -172,7 +239,7 @@ Result<KheperaTrialResult> RunKheperaTrial(
     const KheperaTrialOptions& o, khepera::SerialTransport& transport,
     khepera::TrialLogWriter& log, const std::atomic<bool>* cancel,
     std::function<std::string()> stop_reason,
-    std::function<void(const KheperaTrialProgress&)> progress) {
+    std::function<void(const KheperaTrialProgress&)> progress, TrialMonitor* monitor) {
   if (std::string why; !o.IsValid(&why)) return Error{why, ""};
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
@@ -209,8 +276,17 @@ Result<KheperaTrialResult> RunKheperaTrial(
   TopologicalCoverage controller(o.controller, std::move(floor_motion));
   const double dx =
       o.controller.strip_step > 0 ? o.controller.strip_step : o.robot.body_diameter_mm;
-  TrialObserver observer(controller, robot, log, elapsed, dx, o.keep_record, cancel,
-                         std::move(stop_reason), std::move(progress));
+  auto counts = [&]() -> nlohmann::json {
+    const khepera::TransportStats link = transport.stats();
+    return {{"commands", link.commands},
+            {"retries", link.retries},
+            {"timeouts", link.timeouts},
+            {"contacts", controller.summary().contacts + motion.summary().contacts},
+            {"bypasses", motion.summary().bypasses}};
+  };
+  TrialObserver observer(controller, robot, log, elapsed, dx, o.keep_record || monitor,
+                         cancel, std::move(stop_reason), std::move(progress), monitor,
+                         counts, o.port);
   RunLoopOptions loop;
   loop.max_steps = o.max_steps;
   const RunLoopResult end = RunPlanner(controller, robot, loop, observer);
@@ -238,6 +314,7 @@ Result<KheperaTrialResult> RunKheperaTrial(
   nlohmann::json end_line = s.ToJson();
   end_line["type"] = "end";
   log.Write(end_line);
+  observer.Publish(s.reason);
   if (o.keep_record && controller.belief()) {
     result.record = BeliefRunRecord(controller, observer.trace(), o.port);
     result.record->summary = s.ToJson();

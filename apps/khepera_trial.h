@@ -5,8 +5,8 @@
 #pragma once
 
 #include "topocover/controller/floor_motion.h"
-#include "topocover/evaluation/arena_floor.h"
 #include "topocover/controller/topological_coverage.h"
+#include "topocover/evaluation/arena_floor.h"
 #include "topocover/khepera/khepera_robot.h"
 #include "topocover/khepera/serial_transport.h"
 #include "topocover/khepera/trial_log.h"
@@ -20,6 +20,8 @@
 #include <string>
 
 namespace topocover::cli {
+
+class TrialMonitor;
 
 struct KheperaTrialOptions {
   std::string port;  // what the transport was opened on, for the log and the record
@@ -114,11 +116,13 @@ Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odo
 // complete, the controller fails, the step budget ends, `cancel` is set (stop_reason
 // names why) or the link is lost; the motors are stopped in every case. An error only
 // when the options are invalid or the robot does not answer (the log's "end" line
-// says so too).
+// says so too). `monitor`, when given, gets the trial's state as it goes and at the
+// end (trial_monitor.h).
 Result<KheperaTrialResult> RunKheperaTrial(
     const KheperaTrialOptions& options, khepera::SerialTransport& transport,
     khepera::TrialLogWriter& log, const std::atomic<bool>* cancel,
     std::function<std::string()> stop_reason,
-    std::function<void(const KheperaTrialProgress&)> progress);
+    std::function<void(const KheperaTrialProgress&)> progress,
+    TrialMonitor* monitor = nullptr);
 
 }  // namespace topocover::cli

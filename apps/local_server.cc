@@ -5,6 +5,7 @@
 #include <boost/beast/http.hpp>
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -66,6 +67,7 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void Reply(HttpReply reply) {
+    if (reply.events) return StartEvents(std::move(reply));
     response_.emplace(static_cast<http::status>(reply.status), 11);
     response_->set(http::field::content_type, reply.content_type);
     response_->set(http::field::cache_control, "no-store");
@@ -76,6 +78,44 @@ class Session : public std::enable_shared_from_this<Session> {
     http::async_write(
         stream_, *response_,
         [self = shared_from_this()](beast::error_code, std::size_t) { self->Close(); });
+  }
+
+  // Server-sent events: the header, then an event a tick while the client takes them.
+  void StartEvents(HttpReply reply) {
+    events_ = std::move(reply.events);
+    interval_ = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(std::max(0.01, reply.event_interval_s)));
+    timer_.emplace(stream_.get_executor());
+    out_ =
+        "HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nCache-Control: "
+        "no-store\r\nConnection: close\r\n\r\n";
+    Write();
+  }
+
+  void Write() {
+    stream_.expires_after(Timeout());
+    asio::async_write(stream_, asio::buffer(out_),
+                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                        if (ec) return self->Close();
+                        self->stream_.expires_never();
+                        self->Tick();
+                      });
+  }
+
+  void Tick() {
+    timer_->expires_after(interval_);
+    timer_->async_wait([self = shared_from_this()](beast::error_code ec) {
+      if (ec) return self->Close();
+      std::optional<std::string> event;
+      try {
+        event = self->events_();
+      } catch (const std::exception&) {
+        return self->Close();
+      }
+      if (!event) return self->Tick();
+      self->out_ = "data: " + *event + "\n\n";
+      self->Write();
+    });
   }
 
   void Close() {
@@ -90,6 +130,11 @@ class Session : public std::enable_shared_from_this<Session> {
   const HttpHandler& handler_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::optional<http::response<http::string_body>> response_;
+  // An event stream's.
+  std::function<std::optional<std::string>()> events_;
+  std::chrono::steady_clock::duration interval_{};
+  std::optional<asio::steady_timer> timer_;
+  std::string out_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
-// The browser views' --serve: an HTTP/1.1 server on 127.0.0.1 only (Boost.Beast).
-// Each connection is read asynchronously under a size limit and a time limit, then
-// answered and closed, so a slow or malformed client never holds up the others.
+// The browser views' --serve and the live trial monitor: an HTTP/1.1 server on
+// 127.0.0.1 only (Boost.Beast). Each connection is read asynchronously under a size
+// limit and a time limit, then answered and closed, or kept as a stream of
+// server-sent events, so a slow or malformed client never holds up the others.
 #pragma once
 
 #include "topocover/core/error.h"
@@ -8,14 +9,28 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 namespace topocover::cli {
 
 struct HttpReply {
+  HttpReply() = default;
+  HttpReply(int status_code, std::string type, std::string text)
+      : status(status_code), content_type(std::move(type)), body(std::move(text)) {}
+
   int status = 200;
   std::string content_type = "text/html; charset=utf-8";
   std::string body;
+  // Set: a stream of server-sent events (text/event-stream) instead of the body. Every
+  // `event_interval_s` the server calls `events` (on its own thread) and sends what it
+  // returns as one event (one line: no newline in it), or nothing when it returns
+  // nullopt. The next call waits until the last event is written, so a slow client
+  // gets fewer events, never a backlog; one that takes none for the request timeout
+  // is dropped. The stream ends when the client goes or the server stops.
+  std::function<std::optional<std::string>()> events;
+  double event_interval_s = 0.25;
 };
 
 using HttpHandler = std::function<HttpReply(

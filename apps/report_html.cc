@@ -76,8 +76,8 @@ std::string RunMetricsHtml(const nlohmann::json& summary) {
     table += report::TableRow(label, cell);
   }
   if (table.empty()) return "";
-  std::string html = "<div><h2>Run metrics</h2><table id=\"metrics\">\n" + table +
-                     "</table></div>\n";
+  std::string html =
+      "<div><h2>Run metrics</h2><table id=\"metrics\">\n" + table + "</table></div>\n";
   const auto curve = summary.find("coverage_curve");
   if (curve != summary.end() && curve->is_array() && !curve->empty()) {
     report::LineChart chart;
@@ -96,7 +96,8 @@ std::string RunMetricsHtml(const nlohmann::json& summary) {
     }
     chart.series.push_back(std::move(s));
     if (chart.IsValid(nullptr))
-      html += "<div>" + report::ChartHtml(chart) + "</div>\n" + report::ChartLibraryHtml();
+      html +=
+          "<div>" + report::ChartHtml(chart) + "</div>\n" + report::ChartLibraryHtml();
   }
   return html;
 }
@@ -134,8 +135,9 @@ Result<std::string> BuildRunReport(const RunRecord& run) {
                   {"width", run.world.width},
                   {"height", run.world.height}};
   data["cells"] = run.world.cells;
-  data["trace"] = {{"n", run.trace.size()}, {"x", report::Base64(xs)}, {"y", report::Base64(ys)},
-                   {"h", report::Base64(hs)},       {"s", report::Base64(ss)}, {"b", report::Base64(bs)},
+  data["trace"] = {{"n", run.trace.size()},        {"x", report::Base64(xs)},
+                   {"y", report::Base64(ys)},      {"h", report::Base64(hs)},
+                   {"s", report::Base64(ss)},      {"b", report::Base64(bs)},
                    {"step", report::Base64(steps)}};
   data["names"] = {{"state", states}, {"behaviour", behaviours}};
   data["map"] = nullptr;

@@ -117,7 +117,7 @@ set_tests_properties(apps/khepera_cli PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 find_program(TOPOCOVER_NODE node)
 find_program(TOPOCOVER_CHROMIUM NAMES chromium chromium-browser)
 if(TOPOCOVER_NODE AND TOPOCOVER_CHROMIUM)
-  foreach(page viewer editor evaluation_report)
+  foreach(page viewer editor evaluation_report monitor)
     add_test(NAME web/${page}
              COMMAND ${TOPOCOVER_NODE} --test --test-reporter=spec
                      ${CMAKE_CURRENT_SOURCE_DIR}/web/${page}.test.mjs)
@@ -126,6 +126,8 @@ if(TOPOCOVER_NODE AND TOPOCOVER_CHROMIUM)
       TIMEOUT 300
       ENVIRONMENT "TOPOCOVER_BINARY=$<TARGET_FILE:topocover>;TOPOCOVER_DATASETS_DIR=${TOPOCOVER_DATASETS_DIR};TOPOCOVER_CHROMIUM=${TOPOCOVER_CHROMIUM};TOPOCOVER_NODE_MODULES=${CMAKE_BINARY_DIR}/web-tools/node_modules;TOPOCOVER_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/web-out")
   endforeach()
+  # Emulated trials, timed: not beside the other trials (apps/khepera_cli).
+  set_tests_properties(web/monitor PROPERTIES RUN_SERIAL TRUE)
 else()
   message(WARNING "Browser tests are not registered: node or chromium is missing "
                   "(scripts/setup.sh installs them).")

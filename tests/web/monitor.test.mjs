@@ -1,0 +1,113 @@
+// The live monitor of a Khepera trial in a real browser: during an emulated trial (in
+// virtual time) the page shows the step advancing; GET /state has the documented
+// keys; at the end the page shows the trial's final state, which is the trial's own
+// summary. And that the monitor does not hold the trial up: the same trial's commands
+// per second with it and a page open, and without it (printed).
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
+import fs from "node:fs";
+import http from "node:http";
+import path from "node:path";
+import { binary, datasets, launch, out, screenshots } from "./browser.mjs";
+
+const arena = path.join(datasets, "arenas", "khepera_box_cylinder.env");
+let browser;
+
+before(async () => { browser = await launch(); });
+after(async () => { await browser?.close(); });
+
+// Starts the emulator in virtual time on a fresh pty and the trial against it;
+// resolves with the trial's process, its stderr so far, and a promise of its summary.
+async function startTrial(name, extra) {
+  const dir = path.join(out, name);
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(dir, { recursive: true });
+  const link = path.join(dir, "kh");
+  const emulator = spawn(binary, ["emulate", "--arena", arena, "--lockstep", "--client-timeout", "0.05",
+                                  "--baud", "115200", "--link", link], { stdio: "ignore" });
+  for (let k = 0; k < 200 && !fs.existsSync(link); ++k) await new Promise((r) => setTimeout(r, 25));
+  assert.ok(fs.existsSync(link), "the emulator made no pty");
+  const trial = spawn(binary, ["khepera", "--port", link, "--baud", "115200", "--timeout", "2",
+                               "--retries", "10", "--json", ...extra], { stdio: ["ignore", "pipe", "pipe"] });
+  let stdout = "", stderr = "";
+  trial.stdout.on("data", (d) => { stdout += d; });
+  trial.stderr.on("data", (d) => { stderr += d; });
+  const done = new Promise((resolve) => trial.on("close", (code) => {
+    emulator.kill("SIGINT");
+    resolve({ code, summary: stdout ? JSON.parse(stdout) : null, stderr });
+  }));
+  return { trial, done, stderr: () => stderr };
+}
+
+test("the page follows the trial as it runs and ends on its summary", async () => {
+  const t = await startTrial("monitor-live", ["--monitor-port", "0"]);
+  let url;
+  for (let k = 0; k < 200 && !url; ++k) {
+    url = (t.stderr().match(/monitor on (http:\/\/127\.0\.0\.1:\d+\/)/) || [])[1];
+    if (!url) await new Promise((r) => setTimeout(r, 10));
+  }
+  assert.ok(url, "no monitor URL printed: " + t.stderr());
+  const page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForSelector("body[data-step]", { timeout: 10000 });
+  const first = Number(await page.getAttribute("body", "data-step"));
+  const state = await page.evaluate(async () => (await fetch("/state")).json());
+  for (const key of ["step", "state", "behaviour", "commands", "retries", "timeouts", "coverage", "map", "path"])
+    assert.ok(key in state, `/state has no ${key}`);
+  for (const key of ["x", "y", "theta"]) assert.equal(typeof state.pose[key], "number", `pose.${key}`);
+  // The step advances while the trial runs.
+  await page.waitForFunction((s) => Number(document.body.dataset.step) > s, first, { timeout: 10000 });
+  await page.screenshot({ path: path.join(screenshots, "monitor.png") });
+  const { code, summary } = await t.done;
+  assert.equal(code, 0);
+  // The last state the page got is the trial's end.
+  await page.waitForFunction(() => document.getElementById("status").textContent.startsWith("ended"),
+                             null, { timeout: 5000 });
+  assert.equal(await page.textContent("#status"), "ended: " + summary.reason);
+  assert.equal(Number(await page.textContent("#step")), summary.steps);
+  assert.equal(Number(await page.textContent("#commands")), summary.commands);
+  assert.equal(await page.textContent("#link"), `${summary.retries} / ${summary.timeouts}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("the monitor costs the trial little of its command rate", async () => {
+  // Both trials with the browser doing the same: once the trial has started, a new
+  // page opens on a page of 127.0.0.1 (a renderer process started, on the two cores
+  // the emulator and the trial share); without the monitor a blank page served here,
+  // with it the monitor.
+  const rate = (s) => s.commands / s.duration_s;
+  const blankServer = http.createServer((req, res) => res.end("<p>blank</p>"));
+  await new Promise((r) => blankServer.listen(0, "127.0.0.1", r));
+  const off = await startTrial("monitor-off", []);
+  const blank = await browser.newPage();
+  await blank.goto(`http://127.0.0.1:${blankServer.address().port}/`);
+  const without = await off.done;
+  await blank.close();
+  blankServer.close();
+  const t = await startTrial("monitor-on", ["--monitor-port", "0"]);
+  let url;
+  for (let k = 0; k < 200 && !url; ++k) {
+    url = (t.stderr().match(/monitor on (http:\/\/127\.0\.0\.1:\d+\/)/) || [])[1];
+    if (!url) await new Promise((r) => setTimeout(r, 10));
+  }
+  const page = await browser.newPage();
+  await page.goto(url);
+  const withMonitor = await t.done;
+  await page.close();
+  assert.equal(without.code, 0);
+  assert.equal(withMonitor.code, 0);
+  // The same trial (virtual time): the same commands.
+  assert.equal(withMonitor.summary.commands, without.summary.commands);
+  const ratio = rate(withMonitor.summary) / rate(without.summary);
+  console.log(`commands per second: ${rate(without.summary).toFixed(0)} without the monitor, ` +
+              `${rate(withMonitor.summary).toFixed(0)} with it and a page open (ratio ` +
+              `${ratio.toFixed(3)})`);
+  // In virtual time the emulator and the trial keep both cores busy, so the browser's
+  // own work shows here too (docs/khepera.md, "Live monitor", measures the monitor
+  // alone): a trial held up by its monitor would fall far below this.
+  assert.ok(ratio > 0.5, `the monitor and its page took ${(100 * (1 - ratio)).toFixed(1)}% of the command rate`);
+});
