@@ -27,8 +27,8 @@ add_library(topocover_runs run_record.cc run_json.cc sim_job.cc khepera_trial.cc
 target_include_directories(topocover_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topocover_runs
   PUBLIC topocover_controller topocover_gridworld topocover_khepera topocover_evaluation
-         topocover_local_server topocover_core nlohmann_json::nlohmann_json
-  PRIVATE topocover_environment topocover_report Boost::headers
+         topocover_local_server topocover_report topocover_core nlohmann_json::nlohmann_json
+  PRIVATE topocover_environment Boost::headers
           fmt::fmt)
 topocover_set_warnings(topocover_runs)
 

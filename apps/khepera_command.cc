@@ -7,7 +7,10 @@
 #include "run_json.h"
 #include "trial_monitor.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <atomic>
+#include <filesystem>
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -100,24 +103,46 @@ int RunKhepera(KheperaArgs a) {
   nlohmann::json json = summary.ToJson();
   std::string report = summary.BriefReport();
   int code = summary.finished ? kExitOk : kExitFailure;
+  cv::Mat heat_map;
   if (arena) {
     const double dx =
         o.controller.strip_step > 0 ? o.controller.strip_step : o.robot.body_diameter_mm;
-    Result<nlohmann::json> m = OdometryRunMetrics(trial->odometry, *arena, a.arena.file,
-                                                  o.robot.body_diameter_mm, dx);
+    Result<OdometryMetrics> m = OdometryRunMetrics(trial->odometry, *arena, a.arena.file,
+                                                   o.robot.body_diameter_mm, dx);
     if (m) {
-      json.update(*m);
+      const nlohmann::json& j = m->json;
+      json.update(j);
+      heat_map = m->heat_map;
       report += fmt::format(
-          "  from the odometry     C {:.2f}%  L {}\n", 100 * (*m)["C"].get<double>(),
-          (*m)["L"].is_number() ? fmt::format("{:.3f}", (*m)["L"].get<double>()) : "n/a");
+          "  from the odometry     C {:.2f}%  L {}\n", 100 * j["C"].get<double>(),
+          j["L"].is_number() ? fmt::format("{:.3f}", j["L"].get<double>()) : "n/a");
     } else {
       std::cerr << "topocover khepera: --arena: " << m.error().ToString() << "\n";
       code = kExitBadInput;
     }
   }
   if (trial->record) {
-    trial->record->summary = json;
-    if (Status s = WriteRunFolder(a.out_dir, *trial->record); !s)
+    trial->record->summary.update(json);
+    std::vector<report::ImageFigure> figures;
+    if (!heat_map.empty()) {
+      // The floor as the odometry says it was covered, beside the belief.
+      std::vector<std::uint8_t> png;
+      cv::imencode(".png", heat_map, png);
+      const std::string file = (std::filesystem::path(a.out_dir) / "heat_map.png").string();
+      std::filesystem::create_directories(a.out_dir);
+      if (!cv::imwrite(file, heat_map))
+        std::cerr << "topocover khepera: --out: cannot write " << file << "\n";
+      figures.push_back(
+          {"heat-map", report::DataUri("image/png", png),
+           "the floor covered, from the odometry",
+           "The arena's floor (north up) as the robot's odometry says it was covered: "
+           "passes 1 to 8 and more on viridis, the coverable floor never covered red, "
+           "floor the body cannot reach light grey (an estimate: it holds the "
+           "odometry's drift)",
+           {},
+           "heat_map.png"});
+    }
+    if (Status s = WriteRunFolder(a.out_dir, *trial->record, figures); !s)
       std::cerr << "topocover khepera: --out: " << s.error().ToString() << "\n";
   }
   std::cout << (a.json ? json.dump(2) + "\n" : report);

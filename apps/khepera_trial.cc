@@ -7,11 +7,13 @@
 #include "trial_monitor.h"
 #include <fmt/core.h>
 
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <memory>
 #include <numbers>
 #include <set>
+#include <tuple>
 
 namespace topocover::cli {
 namespace {
@@ -52,6 +54,7 @@ class TrialObserver final : public RunObserver {
                                                 ToString(e.behaviour), e.note));
     }
     if (monitor_ && elapsed_() - last_publish_ >= kMonitorPublishInterval) Publish("");
+    if (counts_ && keep_trace_) NoteLinkAndEvents();
     if (progress_ && elapsed_() - last_progress_ >= 1.0) {
       last_progress_ = elapsed_();
       progress_({last_progress_, robot_.encoder_distance_mm(), steps_,
@@ -65,6 +68,16 @@ class TrialObserver final : public RunObserver {
   }
 
   const std::vector<TraceEntry>& trace() const { return trace_; }
+  // Per second of the host's clock: t, commands, retries, timeouts.
+  const std::vector<std::array<double, 4>>& link_health() const { return link_health_; }
+  // Contacts and bypasses as they happened: the step, "contact" or "bypass", and the
+  // map cell the robot stood in then.
+  struct Event {
+    long long step;
+    std::string kind;
+    CellIndex cell;
+  };
+  const std::vector<Event>& events() const { return events_; }
 
   // The monitor's snapshot (docs/khepera.md, "Live monitor"); `end_reason` non-empty
   // at the end.
@@ -121,6 +134,21 @@ class TrialObserver final : public RunObserver {
   }
 
  private:
+  void NoteLinkAndEvents() {
+    const nlohmann::json c = counts_();
+    const double t = elapsed_();
+    if (link_health_.empty() || t - link_health_.back()[0] >= 1.0) {
+      link_health_.push_back({t, c.at("commands").get<double>(),
+                              c.at("retries").get<double>(), c.at("timeouts").get<double>()});
+    }
+    for (const auto& [kind, key, seen] :
+         {std::tuple{"contact", "contacts", &contacts_seen_},
+          std::tuple{"bypass", "bypasses", &bypasses_seen_}}) {
+      const long long now = c.at(key).get<long long>();
+      for (; *seen < now; ++*seen) events_.push_back({steps_, kind, trace_.back().cell});
+    }
+  }
+
   void Record(long long step) {
     if (!keep_trace_) return;
     const Pose2d p = robot_.Odometry();
@@ -150,6 +178,9 @@ class TrialObserver final : public RunObserver {
   long long steps_ = 0;
   double last_progress_ = 0;
   double last_publish_ = -1e9;
+  std::vector<std::array<double, 4>> link_health_;
+  std::vector<Event> events_;
+  long long contacts_seen_ = 0, bypasses_seen_ = 0;
 };
 
 std::string EndReason(const RunLoopResult& end, long long max_steps) {
@@ -318,11 +349,35 @@ Result<KheperaTrialResult> RunKheperaTrial(
   if (o.keep_record && controller.belief()) {
     result.record = BeliefRunRecord(controller, observer.trace(), o.port);
     result.record->summary = s.ToJson();
+    // The trial's course for its report: the link's health over time and where the
+    // contacts and bypasses happened (in the record's world cells).
+    nlohmann::json health = {{"t_s", nlohmann::json::array()},
+                             {"commands", nlohmann::json::array()},
+                             {"retries", nlohmann::json::array()},
+                             {"timeouts", nlohmann::json::array()}};
+    for (const auto& [t, commands, retries, timeouts] : observer.link_health()) {
+      health["t_s"].push_back(t);
+      health["commands"].push_back(commands);
+      health["retries"].push_back(retries);
+      health["timeouts"].push_back(timeouts);
+    }
+    result.record->summary["link_health"] = std::move(health);
+    const RunTraceStep& first = result.record->trace.front();
+    const CellIndex o_cell{first.x - observer.trace().front().cell.i,
+                           first.y - observer.trace().front().cell.j};
+    nlohmann::json events = nlohmann::json::array();
+    for (const TrialObserver::Event& e : observer.events()) {
+      events.push_back({{"step", e.step},
+                        {"kind", e.kind},
+                        {"x", e.cell.i + o_cell.i},
+                        {"y", e.cell.j + o_cell.j}});
+    }
+    result.record->summary["events"] = std::move(events);
   }
   return result;
 }
 
-Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
+Result<OdometryMetrics> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
                                           const ArenaFloor& arena,
                                           const std::string& arena_source,
                                           double robot_diameter_mm, double dx_mm) {
@@ -347,9 +402,9 @@ Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odo
   options.dx_mm = dx_mm;
   Result<PathRunEvaluation> e = EvaluatePathRun(arena, arena_source, in, options);
   if (!e) return e.error();
-  nlohmann::json j = e->ToJson();
-  j["metrics_source"] = "odometry";
-  return j;
+  OdometryMetrics m{e->ToJson(), e->heat_map};
+  m.json["metrics_source"] = "odometry";
+  return m;
 }
 
 }  // namespace topocover::cli

@@ -13,6 +13,7 @@
 
 #include "run_record.h"
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include <atomic>
 #include <functional>
@@ -106,8 +107,13 @@ struct KheperaTrialResult {
 // overlap, turns), a disc footprint of the robot's body and strips one body apart.
 // An estimate: it holds the odometry's drift. The JSON has the keys of
 // PathRunEvaluation::ToJson and "metrics_source": "odometry". Errors name
-// `arena_source` when the arena has no start, or the path does not fit it.
-Result<nlohmann::json> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
+// `arena_source` when the arena has no start, or the path does not fit it. With the
+// floor's heat map (evaluate's heat_map.png).
+struct OdometryMetrics {
+  nlohmann::json json;
+  cv::Mat heat_map;  // the passes over the floor and the floor left uncovered (BGR)
+};
+Result<OdometryMetrics> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
                                           const ArenaFloor& arena,
                                           const std::string& arena_source,
                                           double robot_diameter_mm, double dx_mm);

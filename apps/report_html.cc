@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -25,6 +26,72 @@ std::string Fill(std::string_view page, const std::string& data) {
   out += report::ScriptSafe(data);
   out += page.substr(at + kMark.size());
   return out;
+}
+
+// A Khepera trial's course (run.json's `link_health` and `events`): the link's
+// commands per second, retries and timeouts over time as charts, and where the
+// contacts and bypasses happened as a table (the world view marks them).
+std::string TrialCourseHtml(const nlohmann::json& summary) {
+  std::string html;
+  const auto health = summary.find("link_health");
+  if (health != summary.end() && health->is_object() && health->contains("t_s")) {
+    const nlohmann::json& h = *health;
+    const std::size_t n = h["t_s"].size();
+    report::LineChart rate, faults;
+    rate.id = "link-rate";
+    rate.title = "The link over time: commands per second (each second of the host's clock)";
+    rate.x_label = "time (s)";
+    rate.y_label = "commands per second";
+    rate.y_min = 0;
+    faults.id = "link-faults";
+    faults.title = "The link over time: retries and timeouts so far";
+    faults.x_label = "time (s)";
+    faults.y_label = "count";
+    faults.y_min = 0;
+    report::ChartSeries commands{"commands per second", {}, "#1f77b4"};
+    report::ChartSeries retries{"retries", {}, "#ff7f0e"}, timeouts{"timeouts", {}, "#d62728"};
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = h["t_s"][k].get<double>();
+      if (k > 0) {
+        const double dt = t - h["t_s"][k - 1].get<double>();
+        if (dt > 0) {
+          commands.points.push_back(
+              {t, (h["commands"][k].get<double>() - h["commands"][k - 1].get<double>()) / dt});
+        }
+      }
+      retries.points.push_back({t, h["retries"][k].get<double>()});
+      timeouts.points.push_back({t, h["timeouts"][k].get<double>()});
+    }
+    double most = 1;  // an axis to 1 at least: no fault is a flat line at 0
+    for (const auto& series : {&retries, &timeouts})
+      for (const auto& [t, v] : series->points) most = std::max(most, v.value_or(0));
+    faults.y_max = most;
+    rate.series.push_back(std::move(commands));
+    faults.series.push_back(std::move(retries));
+    faults.series.push_back(std::move(timeouts));
+    for (const report::LineChart* c : {&rate, &faults}) {
+      if (c->IsValid(nullptr) && !c->series.front().points.empty())
+        html += "<div>" + report::ChartHtml(*c) + "</div>\n";
+    }
+  }
+  const auto events = summary.find("events");
+  if (events != summary.end() && events->is_array()) {
+    std::string rows;
+    for (std::size_t k = 0; k < events->size(); ++k) {
+      const nlohmann::json& e = (*events)[k];
+      if (!e.is_object() || !e.contains("step") || !e.contains("kind")) continue;
+      rows += fmt::format("<tr><td class=\"n\">{}</td><td>{}</td><td class=\"n\">({}, {})</td></tr>\n",
+                          e["step"].dump(), report::Escape(e["kind"].is_string() ? e["kind"].get<std::string>() : e["kind"].dump()),
+                          e.value("x", 0), e.value("y", 0));
+    }
+    html += "<div><h2>Contacts and bypasses</h2>";
+    html += rows.empty() ? std::string("<p id=\"events-none\">none</p>")
+                         : "<table id=\"events\"><tr><th>step</th><th>what</th><th>cell</th></tr>\n" +
+                               rows + "</table>";
+    html += "<p class=\"legend\"><span style=\"background:#ff8c00\"></span>contact "
+            "<span style=\"background:#1565c0\"></span>bypass (marked on the world view)</p></div>\n";
+  }
+  return html;
 }
 
 // The run's metrics over its course (docs/metrics.md) as a table whose every number
@@ -75,9 +142,9 @@ std::string RunMetricsHtml(const nlohmann::json& summary) {
             : report::NumberHtml(r.key, std::nullopt, "never");
     table += report::TableRow(label, cell);
   }
-  if (table.empty()) return "";
-  std::string html =
-      "<div><h2>Run metrics</h2><table id=\"metrics\">\n" + table + "</table></div>\n";
+  std::string html;
+  if (!table.empty())
+    html = "<div><h2>Run metrics</h2><table id=\"metrics\">\n" + table + "</table></div>\n";
   const auto curve = summary.find("coverage_curve");
   if (curve != summary.end() && curve->is_array() && !curve->empty()) {
     report::LineChart chart;
@@ -95,16 +162,17 @@ std::string RunMetricsHtml(const nlohmann::json& summary) {
         s.points.push_back({p[0].get<double>(), 100 * p[1].get<double>()});
     }
     chart.series.push_back(std::move(s));
-    if (chart.IsValid(nullptr))
-      html +=
-          "<div>" + report::ChartHtml(chart) + "</div>\n" + report::ChartLibraryHtml();
+    if (chart.IsValid(nullptr)) html += "<div>" + report::ChartHtml(chart) + "</div>\n";
   }
+  html += TrialCourseHtml(summary);
+  if (html.find("tc-chart") != std::string::npos) html += report::ChartLibraryHtml();
   return html;
 }
 
 }  // namespace
 
-Result<std::string> BuildRunReport(const RunRecord& run) {
+Result<std::string> BuildRunReport(const RunRecord& run,
+                                   const std::vector<report::ImageFigure>& figures) {
   std::vector<std::uint8_t> xs, ys, hs, ss, bs, steps;
   std::map<std::string, int> state_index, behaviour_index;
   std::vector<std::string> states, behaviours;
@@ -140,6 +208,14 @@ Result<std::string> BuildRunReport(const RunRecord& run) {
                    {"s", report::Base64(ss)},      {"b", report::Base64(bs)},
                    {"step", report::Base64(steps)}};
   data["names"] = {{"state", states}, {"behaviour", behaviours}};
+  // A Khepera trial's contacts and bypasses: [step, kind, x, y], marked on the world.
+  data["events"] = nlohmann::json::array();
+  if (const auto e = run.summary.find("events"); e != run.summary.end() && e->is_array()) {
+    for (const nlohmann::json& ev : *e) {
+      if (ev.is_object() && ev.contains("step") && ev.contains("kind"))
+        data["events"].push_back({ev["step"], ev["kind"], ev.value("x", 0), ev.value("y", 0)});
+    }
+  }
   data["map"] = nullptr;
   if (run.map) {
     nlohmann::json nodes = nlohmann::json::array();
@@ -153,7 +229,9 @@ Result<std::string> BuildRunReport(const RunRecord& run) {
   std::string page = Fill(kViewerHtml, data.dump());
   static constexpr std::string_view kMetricsMark = "<!--TOPOCOVER_METRICS-->";
   const std::size_t at = page.find(kMetricsMark);
-  page.replace(at, kMetricsMark.size(), RunMetricsHtml(run.summary));
+  std::string extra = RunMetricsHtml(run.summary);
+  for (const report::ImageFigure& f : figures) extra += "<div>" + report::FigureHtml(f) + "</div>\n";
+  page.replace(at, kMetricsMark.size(), extra);
   return page;
 }
 

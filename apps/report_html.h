@@ -5,6 +5,8 @@
 
 #include "topocover/core/error.h"
 
+#include "topocover/report/html.h"
+
 #include "run_record.h"
 
 #include <cstdint>
@@ -19,9 +21,11 @@ extern const std::string_view kViewerHtml;
 extern const std::string_view kEditorHtml;
 
 // The run viewer for a run (docs/run-json.md): world view, map view, inspector,
-// statistics and replay; an error for a trace of more than 255 distinct states or
-// behaviours.
-Result<std::string> BuildRunReport(const RunRecord& run);
+// statistics and replay, the run's metrics and, for a Khepera trial, its link's health
+// and its contacts and bypasses; `figures` (inlined images) below them. An error for a
+// trace of more than 255 distinct states or behaviours.
+Result<std::string> BuildRunReport(const RunRecord& run,
+                                   const std::vector<report::ImageFigure>& figures = {});
 
 // The environment editor, opened on `env_text` (may be empty: a new 50 x 50 grid)
 // named `name`. `can_run`: the page is served and may ask the server to run it.

@@ -233,13 +233,14 @@ RunRecord BeliefRunRecord(const TopologicalCoverage& controller,
   return run;
 }
 
-Status WriteRunFolder(const std::string& dir, const RunRecord& run) {
+Status WriteRunFolder(const std::string& dir, const RunRecord& run,
+                      const std::vector<report::ImageFigure>& figures) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create the output folder: " + ec.message(), dir};
   const std::filesystem::path folder(dir);
   if (Status s = WriteRunRecord(run, (folder / "run.json").string()); !s) return s;
-  Result<std::string> page = BuildRunReport(run);
+  Result<std::string> page = BuildRunReport(run, figures);
   if (!page) return page.error();
   return WriteTextFile((folder / "report.html").string(), *page);
 }

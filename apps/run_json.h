@@ -3,6 +3,7 @@
 // robot whose world is only what it knows.
 #pragma once
 
+#include "topocover/report/html.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/map_image.h"
@@ -56,8 +57,9 @@ struct TraceEntry {
 RunRecord BeliefRunRecord(const TopologicalCoverage& controller,
                           const std::vector<TraceEntry>& trace, const std::string& port);
 
-// Writes DIR/run.json and DIR/report.html (the browser viewer) for a run; DIR is
-// created if missing.
-Status WriteRunFolder(const std::string& dir, const RunRecord& run);
+// Writes DIR/run.json and DIR/report.html (the browser viewer, with `figures` below
+// the run's metrics) for a run; DIR is created if missing.
+Status WriteRunFolder(const std::string& dir, const RunRecord& run,
+                      const std::vector<report::ImageFigure>& figures = {});
 
 }  // namespace topocover::cli

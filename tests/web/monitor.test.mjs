@@ -41,7 +41,8 @@ async function startTrial(name, extra) {
 }
 
 test("the page follows the trial as it runs and ends on its summary", async () => {
-  const t = await startTrial("monitor-live", ["--monitor-port", "0"]);
+  const t = await startTrial("monitor-live", ["--monitor-port", "0", "--arena", arena,
+                                              "--out", path.join(out, "monitor-live", "run")]);
   let url;
   for (let k = 0; k < 200 && !url; ++k) {
     url = (t.stderr().match(/monitor on (http:\/\/127\.0\.0\.1:\d+\/)/) || [])[1];
@@ -71,6 +72,42 @@ test("the page follows the trial as it runs and ends on its summary", async () =
   assert.equal(Number(await page.textContent("#commands")), summary.commands);
   assert.equal(await page.textContent("#link"), `${summary.retries} / ${summary.timeouts}`);
   assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("the trial's report shows its metrics, its link over time and its contacts and bypasses", async () => {
+  // The run written by the trial above (--out, --arena).
+  const dir = path.join(out, "monitor-live", "run");
+  const run = JSON.parse(fs.readFileSync(path.join(dir, "run.json"), "utf8"));
+  const page = await browser.newPage({ viewport: { width: 1600, height: 900 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto("file://" + path.join(dir, "report.html"));
+  await page.waitForSelector('body[data-ready="1"]');
+  const shown = await page.$$eval("#metrics [data-key]", (els) =>
+    els.map((e) => ({ key: e.dataset.key, value: e.dataset.value })));
+  const at = (key) => key.split(".").reduce((v, k) => (v == null ? undefined : v[k]), run);
+  for (const key of ["C", "L", "path_length_mm", "transit_path_mm", "turns", "strips", "controller.travels"]) {
+    const s = shown.find((x) => x.key === key);
+    assert.ok(s, `${key} is not shown`);
+    assert.equal(Number(s.value), at(key), key);
+  }
+  assert.equal(run.metrics_source, "odometry");
+  // C(t), commands per second, retries and timeouts.
+  assert.equal(await page.getAttribute("body", "data-charts"), "3");
+  const health = await page.evaluate(() => document.getElementById("link-faults").chart.data);
+  assert.deepEqual(Array.from(health[0]), run.link_health.t_s);
+  assert.deepEqual(Array.from(health[1]), run.link_health.retries);
+  // Every contact and bypass listed, as many bypasses as the trial counted.
+  const rows = await page.$$eval("#events tr", (trs) => trs.slice(1).map((tr) => tr.children[1].textContent));
+  assert.equal(rows.length, run.events.length);
+  assert.equal(rows.filter((k) => k === "bypass").length, run.bypasses);
+  assert.ok(run.bypasses >= 1, "the embedded arena's trial passes an obstacle");
+  // The floor as the odometry covered it, inlined and written beside the page.
+  assert.ok(await page.$eval('figure[data-figure="heat-map"] img', (i) => i.naturalWidth > 0));
+  assert.ok(fs.existsSync(path.join(dir, "heat_map.png")));
+  assert.deepEqual(errors, []);
+  await page.screenshot({ path: path.join(screenshots, "trial_report.png"), fullPage: true });
   await page.close();
 });
 
