@@ -96,8 +96,9 @@ std::string TrialCourseHtml(const nlohmann::json& summary) {
 
 // The run's metrics over its course (docs/metrics.md) as a table whose every number
 // names its run.json key, and C(t) as a chart: those of them the run has.
-std::string RunMetricsHtml(const nlohmann::json& summary) {
-  if (!summary.is_object()) return "";
+// The table's rows of the metrics in `m`, each number's key prefixed by `prefix`.
+std::string MetricsRows(const nlohmann::json& m, const std::string& prefix) {
+  const nlohmann::json& summary = m;
   const bool floor = summary.contains("path_length_mm");
   const std::string unit = floor ? " mm" : " cells";
   struct Row {
@@ -136,15 +137,30 @@ std::string RunMetricsHtml(const nlohmann::json& summary) {
       label += " " + r.key.substr(r.key.find('.') + 1) + "%";
     const std::string cell =
         v->is_number()
-            ? report::NumberHtml(r.key, v->get<double>(),
+            ? report::NumberHtml(prefix + r.key, v->get<double>(),
                                  fmt::format("{:.{}f}{}", r.scale * v->get<double>(),
                                              r.digits, r.suffix))
-            : report::NumberHtml(r.key, std::nullopt, "never");
+            : report::NumberHtml(prefix + r.key, std::nullopt, "never");
     table += report::TableRow(label, cell);
   }
+  return table;
+}
+
+std::string RunMetricsHtml(const nlohmann::json& summary) {
+  if (!summary.is_object()) return "";
+  const bool floor = summary.contains("path_length_mm");
+  const std::string table = MetricsRows(summary, "");
   std::string html;
-  if (!table.empty())
-    html = "<div><h2>Run metrics</h2><table id=\"metrics\">\n" + table + "</table></div>\n";
+  if (!table.empty()) {
+    html = fmt::format("<div><h2>Run metrics{}</h2><table id=\"metrics\">\n{}</table></div>\n",
+                       summary.value("metrics_source", "") == "odometry" ? " (odometry)" : "",
+                       table);
+  }
+  // An emulated trial's truth beside it (topocover view --truth).
+  if (const auto truth = summary.find("truth"); truth != summary.end() && truth->is_object()) {
+    html += "<div><h2>Run metrics (the emulator's truth)</h2><table id=\"truth-metrics\">\n" +
+            MetricsRows(*truth, "truth.") + "</table></div>\n";
+  }
   const auto curve = summary.find("coverage_curve");
   if (curve != summary.end() && curve->is_array() && !curve->empty()) {
     report::LineChart chart;

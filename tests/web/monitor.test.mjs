@@ -5,7 +5,7 @@
 // per second with it and a page open, and without it (printed).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { spawn } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import fs from "node:fs";
 import http from "node:http";
 import path from "node:path";
@@ -25,7 +25,9 @@ async function startTrial(name, extra) {
   fs.mkdirSync(dir, { recursive: true });
   const link = path.join(dir, "kh");
   const emulator = spawn(binary, ["emulate", "--arena", arena, "--lockstep", "--client-timeout", "0.05",
-                                  "--baud", "115200", "--link", link], { stdio: "ignore" });
+                                  "--baud", "115200", "--link", link, "--truth", path.join(dir, "truth.csv")],
+                         { stdio: "ignore" });
+  const emulatorDone = new Promise((resolve) => emulator.on("exit", resolve));
   for (let k = 0; k < 200 && !fs.existsSync(link); ++k) await new Promise((r) => setTimeout(r, 25));
   assert.ok(fs.existsSync(link), "the emulator made no pty");
   const trial = spawn(binary, ["khepera", "--port", link, "--baud", "115200", "--timeout", "2",
@@ -33,8 +35,9 @@ async function startTrial(name, extra) {
   let stdout = "", stderr = "";
   trial.stdout.on("data", (d) => { stdout += d; });
   trial.stderr.on("data", (d) => { stderr += d; });
-  const done = new Promise((resolve) => trial.on("close", (code) => {
+  const done = new Promise((resolve) => trial.on("close", async (code) => {
     emulator.kill("SIGINT");
+    await emulatorDone;  // its truth written whole
     resolve({ code, summary: stdout ? JSON.parse(stdout) : null, stderr });
   }));
   return { trial, done, stderr: () => stderr };
@@ -107,8 +110,38 @@ test("the trial's report shows its metrics, its link over time and its contacts 
   assert.ok(await page.$eval('figure[data-figure="heat-map"] img', (i) => i.naturalWidth > 0));
   assert.ok(fs.existsSync(path.join(dir, "heat_map.png")));
   assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("with the emulator's truth, the report shows its metrics and floor beside the belief", async () => {
+  const dir = path.join(out, "monitor-live");
+  const truth = path.join(dir, "truth.csv");
+  const view = spawnSync(binary, ["view", path.join(dir, "run", "run.json"), "--truth", truth,
+                                  "--arena", arena, "--out", path.join(dir, "run", "with_truth.html")],
+                         { encoding: "utf8" });
+  assert.equal(view.status, 0, view.stderr);
+  // The truth's C and L as `topocover metrics` computes them, apart from the page.
+  const metrics = spawnSync(binary, ["metrics", "--truth", truth, "--arena", arena, "--json"],
+                            { encoding: "utf8" });
+  assert.equal(metrics.status, 0, metrics.stderr);
+  const m = JSON.parse(metrics.stdout);
+  const page = await browser.newPage({ viewport: { width: 1600, height: 900 } });
+  await page.goto("file://" + path.join(dir, "run", "with_truth.html"));
+  await page.waitForSelector('body[data-ready="1"]');
+  const value = async (key) => Number(await page.getAttribute(`#truth-metrics [data-key="${key}"]`, "data-value"));
+  assert.equal(await value("truth.C"), m.C);
+  assert.equal(await value("truth.L"), m.L);
+  assert.equal(await value("truth.turns"), m.turns);
+  // The floor the truth covered, and the odometry's, both shown.
+  for (const id of ["truth-heat-map", "heat-map"])
+    assert.ok(await page.$eval(`figure[data-figure="${id}"] img`, (i) => i.naturalWidth > 0), id);
   await page.screenshot({ path: path.join(screenshots, "trial_report.png"), fullPage: true });
   await page.close();
+  // --truth without the arena it ran in is refused.
+  const bad = spawnSync(binary, ["view", path.join(dir, "run", "run.json"), "--truth", truth, "--out", "x.html"],
+                        { encoding: "utf8" });
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr, /--arena/);
 });
 
 test("the monitor costs the trial little of its command rate", async () => {
