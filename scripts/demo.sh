@@ -5,7 +5,8 @@
 #      time (the same trial on any host, as fast as the exchanges go), writing its
 #      true path;
 #   2. `topocover khepera`: the topological coverage controller drives it over the
-#      serial link until coverage is complete (log: trial.jsonl);
+#      serial link until coverage is complete (log: trial.jsonl; its report, with the
+#      emulator's truth beside the robot's belief: trial/report.html);
 #   3. `topocover render`: the overhead video of the trial through the real
 #      overhead-arena camera (datasets/overhead-arena);
 #   4. `topocover evaluate`: the video tracked, both composites, C and L (report.html);
@@ -31,10 +32,13 @@ trap 'kill -INT $emulator 2>/dev/null || true' EXIT
 for _ in $(seq 100); do [[ -e "$out/khepera.pty" ]] && break; sleep 0.05; done
 trial_status=0
 "$bin" khepera --port "$out/khepera.pty" --baud 115200 --timeout 2 --retries 8 \
-  --log "$out/trial.jsonl" || trial_status=$?
+  --log "$out/trial.jsonl" --arena "$arena" --out "$out/trial" || trial_status=$?
 kill -INT "$emulator"; wait "$emulator" 2>/dev/null || true
 trap - EXIT
 [[ $trial_status -eq 0 ]] || { echo "demo: the trial failed ($trial_status)" >&2; exit 1; }
+# The trial's report with the emulator's truth beside the robot's belief.
+"$bin" view "$out/trial/run.json" --truth "$out/truth.csv" --arena "$arena" \
+  --out "$out/trial/report.html" >/dev/null
 
 echo "== 3. its overhead video through the overhead-arena camera" >&2
 "$bin" calibrate floor --points "$root/datasets/overhead-arena/calibrationPoints.xml" \
@@ -61,5 +65,7 @@ print("L                   %14.3f   %14.3f" % (v["L"], t["L"]))
 print("path ||Pa||         %11.0f mm   %11.0f mm   (encoders: %.0f mm)" %
       (v["path_length_mm"], t["path_length_mm"], v["encoder_path_mm"]))
 print("minimal path ||Pm|| %11.0f mm" % v["minimal_path_mm"])
-print("report: %s/evaluation/report.html   (%s s in all)" % (out, seconds))
+print("reports: %s/evaluation/report.html (the video's evaluation),\n"
+      "         %s/trial/report.html (the trial: belief, map, link, truth)   (%s s in all)"
+      % (out, out, seconds))
 PY
