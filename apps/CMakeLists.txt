@@ -1,13 +1,9 @@
-set(TOPOCOVER_WEB_PAGES ${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html
-                        ${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html
-                        ${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.html)
-add_custom_command(
+topocover_embed_text(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
-  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc
-          -DNAMESPACE=topocover::cli "-DNAMES=kViewerHtml\;kEditorHtml\;kMonitorHtml"
-          "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.html"
-          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${TOPOCOVER_WEB_PAGES} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  NAMESPACE topocover::cli
+  NAMES kViewerHtml kEditorHtml kMonitorHtml
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.html ${CMAKE_CURRENT_SOURCE_DIR}/web/editor.html
+        ${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.html
   COMMENT "Embedding the browser pages")
 
 # The browser views' local HTTP server (Boost.Beast), a library of its own so that

@@ -11,17 +11,12 @@ foreach(f dist/uPlot.iife.min.js dist/uPlot.min.css LICENSE)
                         "or set TOPOCOVER_UPLOT_DIR")
   endif()
 endforeach()
-set(uplot_files ${TOPOCOVER_UPLOT_DIR}/dist/uPlot.iife.min.js
-                ${TOPOCOVER_UPLOT_DIR}/dist/uPlot.min.css
-                ${TOPOCOVER_UPLOT_DIR}/LICENSE
-                ${CMAKE_CURRENT_SOURCE_DIR}/web/charts.js)
-add_custom_command(
+topocover_embed_text(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/chart_assets.cc
-  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/chart_assets.cc
-          -DNAMESPACE=topocover::report "-DNAMES=kUplotJs\;kUplotCss\;kUplotLicense\;kChartsJs"
-          "-DFILES=${TOPOCOVER_UPLOT_DIR}/dist/uPlot.iife.min.js\;${TOPOCOVER_UPLOT_DIR}/dist/uPlot.min.css\;${TOPOCOVER_UPLOT_DIR}/LICENSE\;${CMAKE_CURRENT_SOURCE_DIR}/web/charts.js"
-          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${uplot_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  NAMESPACE topocover::report
+  NAMES kUplotJs kUplotCss kUplotLicense kChartsJs
+  FILES ${TOPOCOVER_UPLOT_DIR}/dist/uPlot.iife.min.js ${TOPOCOVER_UPLOT_DIR}/dist/uPlot.min.css
+        ${TOPOCOVER_UPLOT_DIR}/LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/web/charts.js
   COMMENT "Embedding uPlot and the chart renderer")
 
 topocover_add_library(topocover_report SOURCES
