@@ -37,21 +37,12 @@ std::string Fixed3(const std::optional<double>& v) {
 // black off the free floor.
 cv::Mat Disagreement(const cv::Mat& path_counts, const cv::Mat& appearance,
                      const ArenaRaster& raster) {
+  const cv::Mat p = path_counts > 0, q = appearance > 0;
   cv::Mat dis(path_counts.size(), CV_8UC3, cv::Scalar(255, 255, 255));
-  for (int y = 0; y < dis.rows; ++y) {
-    for (int x = 0; x < dis.cols; ++x) {
-      const bool p = path_counts.at<std::uint16_t>(y, x) > 0,
-                 q = appearance.at<uchar>(y, x) > 0;
-      if (!raster.free.at<uchar>(y, x))
-        dis.at<cv::Vec3b>(y, x) = {0, 0, 0};
-      else if (p && q)
-        dis.at<cv::Vec3b>(y, x) = {120, 200, 120};
-      else if (p)
-        dis.at<cv::Vec3b>(y, x) = {220, 120, 40};
-      else if (q)
-        dis.at<cv::Vec3b>(y, x) = {40, 40, 220};
-    }
-  }
+  dis.setTo(cv::Scalar(120, 200, 120), p & q);
+  dis.setTo(cv::Scalar(220, 120, 40), p & ~q);
+  dis.setTo(cv::Scalar(40, 40, 220), q & ~p);
+  dis.setTo(cv::Scalar(0, 0, 0), raster.free == 0);
   return dis;
 }
 

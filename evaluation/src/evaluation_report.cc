@@ -223,23 +223,17 @@ void DrawScaleBar(cv::Mat* image, double mm_per_px) {
 }
 
 cv::Mat HeatMapImage(const cv::Mat& passes, const ArenaRaster& raster) {
-  cv::Mat out(passes.size(), CV_8UC3);
-  std::array<cv::Vec3b, kMaxPasses + 1> shade;
-  for (int n = 1; n <= kMaxPasses; ++n) shade[n] = Viridis(n);
-  for (int y = 0; y < out.rows; ++y) {
-    for (int x = 0; x < out.cols; ++x) {
-      const int n = passes.at<std::uint16_t>(y, x);
-      cv::Vec3b& px = out.at<cv::Vec3b>(y, x);
-      if (!raster.free.at<uchar>(y, x))
-        px = kOutside;
-      else if (!raster.coverable.at<uchar>(y, x))
-        px = kUnreachable;
-      else if (n == 0)
-        px = kUncovered;
-      else
-        px = shade[std::min(n, kMaxPasses)];
-    }
-  }
+  // Passes 1 .. kMaxPasses (and more) onto viridis, then the classes of floor
+  // without a pass painted over it.
+  cv::Mat clamped;
+  cv::min(passes, kMaxPasses, clamped);
+  cv::Mat scaled;
+  clamped.convertTo(scaled, CV_8U, 255.0 / kMaxPasses);
+  cv::Mat out;
+  cv::applyColorMap(scaled, out, cv::COLORMAP_VIRIDIS);
+  out.setTo(cv::Scalar(kUncovered), passes == 0);
+  out.setTo(cv::Scalar(kUnreachable), raster.coverable == 0);
+  out.setTo(cv::Scalar(kOutside), raster.free == 0);
   DrawScaleBar(&out, raster.raster.mm_per_px);
   return out;
 }

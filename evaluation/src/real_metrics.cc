@@ -191,23 +191,28 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
 }
 
 cv::Mat ShadeComposite(const cv::Mat& composite, const ArenaRaster& a) {
-  cv::Mat out(composite.size(), CV_8UC3, cv::Scalar(255, 255, 255));
-  for (int y = 0; y < out.rows; ++y) {
-    for (int x = 0; x < out.cols; ++x) {
-      const int n = composite.type() == CV_16U ? composite.at<std::uint16_t>(y, x)
-                                               : (composite.at<uchar>(y, x) ? 1 : 0);
-      if (!a.free.at<uchar>(y, x)) {
-        out.at<cv::Vec3b>(y, x) = {0, 0, 0};
-      } else if (n > 0) {
-        out.at<cv::Vec3b>(y, x) =
-            cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
-                      static_cast<uchar>(std::max(60, 250 - 35 * n)),
-                      static_cast<uchar>(std::max(20, 190 - 40 * n)));
-      } else if (!a.coverable.at<uchar>(y, x)) {
-        out.at<cv::Vec3b>(y, x) = {215, 215, 215};
-      }
-    }
+  // Passes (or a mask's 1) through a table: darker green the more often covered.
+  cv::Mat passes;
+  if (composite.type() == CV_16U) {
+    cv::Mat clamped;
+    cv::min(composite, 255, clamped);
+    clamped.convertTo(passes, CV_8U);
+  } else {
+    passes = (composite != 0) / 255;
   }
+  cv::Mat table(1, 256, CV_8UC3);
+  for (int n = 0; n < 256; ++n) {
+    table.at<cv::Vec3b>(0, n) = cv::Vec3b(static_cast<uchar>(std::max(40, 230 - 40 * n)),
+                                          static_cast<uchar>(std::max(60, 250 - 35 * n)),
+                                          static_cast<uchar>(std::max(20, 190 - 40 * n)));
+  }
+  cv::Mat passes3, out;
+  cv::merge(std::vector<cv::Mat>{passes, passes, passes}, passes3);
+  cv::LUT(passes3, table, out);
+  const cv::Mat none = passes == 0;
+  out.setTo(cv::Scalar(255, 255, 255), none);
+  out.setTo(cv::Scalar(215, 215, 215), none & (a.coverable == 0));
+  out.setTo(cv::Scalar(0, 0, 0), a.free == 0);
   return out;
 }
 
