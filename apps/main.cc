@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner view = topocover::cli::AddViewCommand(app);
   const topocover::cli::Runner edit = topocover::cli::AddEditCommand(app);
   const topocover::cli::Runner env = topocover::cli::AddEnvCommand(app);
+  const topocover::cli::Runner batch = topocover::cli::AddBatchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -46,5 +47,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("view")) return view();
   if (app.got_subcommand("edit")) return edit();
   if (app.got_subcommand("env")) return env();
+  if (app.got_subcommand("batch")) return batch();
   return topocover::cli::kExitBadInput;
 }

@@ -61,6 +61,8 @@ topocover_add_test(apps/local_server apps/local_server_test.cc
 topocover_add_test(apps/sim_cli apps/sim_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/run_record apps/run_record_test.cc LIBS topocover_runs)
 topocover_add_test(apps/run_comparison apps/run_comparison_test.cc LIBS topocover_runs)
+topocover_add_test(apps/batch_cli apps/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json
+                   LABELS batch)
 topocover_add_test(apps/compare_cli apps/compare_cli_test.cc
                    LIBS nlohmann_json::nlohmann_json fmt::fmt)
 topocover_add_test(apps/gnuplot_figure apps/gnuplot_figure_test.cc
