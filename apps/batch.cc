@@ -310,6 +310,19 @@ Result<BatchManifest> ReadBatchManifest(const std::string& path) {
   return m;
 }
 
+nlohmann::json ListRuns(const BatchManifest& manifest) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const BatchRun& r : manifest.runs) {
+    nlohmann::json inputs = nlohmann::json::array();
+    for (const Key& k : KeysOf(r.kind)) {
+      if (k.type == Type::kPath && r.options.contains(k.name))
+        inputs.push_back(r.options[k.name]);
+    }
+    out.push_back({{"id", r.id}, {"kind", r.kind}, {"inputs", std::move(inputs)}});
+  }
+  return out;
+}
+
 bool BatchOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& why) {
     if (error) *error = why;
@@ -346,11 +359,15 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<const BatchRun*> mine;
   for (std::size_t k = 0; k < manifest.runs.size(); ++k) {
-    if (static_cast<int>(k % static_cast<std::size_t>(options.shard_count)) ==
-        options.shard_index - 1) {
-      mine.push_back(&manifest.runs[k]);
-    }
+    const bool in_shard =
+        static_cast<int>(k % static_cast<std::size_t>(options.shard_count)) ==
+        options.shard_index - 1;
+    const bool wanted =
+        options.only_id.empty() ? in_shard : manifest.runs[k].id == options.only_id;
+    if (wanted) mine.push_back(&manifest.runs[k]);
   }
+  if (!options.only_id.empty() && mine.empty())
+    return Error{"no run of id " + options.only_id + " in the manifest", manifest.source};
   BatchSummary summary;
   summary.runs = static_cast<int>(mine.size());
   std::mutex mutex;

@@ -42,9 +42,16 @@ struct BatchOptions {
   // Run only the runs whose place k (0-based) in the manifest has k % count ==
   // index - 1: shard `index` of `count` (for array jobs on a cluster).
   int shard_index = 1, shard_count = 1;
+  // Non-empty: run only the run of this id (a workflow engine's job; an error if the
+  // manifest has none).
+  std::string only_id;
 
   bool IsValid(std::string* error) const;
 };
+
+// The runs as a workflow engine needs them: [{"id", "kind", "inputs": [the files its
+// options name]}], in the manifest's order.
+nlohmann::json ListRuns(const BatchManifest& manifest);
 
 struct BatchSummary {
   int runs = 0;     // in this shard

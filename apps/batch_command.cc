@@ -19,6 +19,7 @@ struct BatchArgs {
   std::string manifest;
   BatchOptions options;
   std::string shard = "1/1";
+  bool list = false;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
 };
@@ -39,10 +40,18 @@ int RunBatchCommand(BatchArgs a) {
   if (std::string why; !a.options.IsValid(&why)) return Fail(kExitBadInput, why);
   Result<BatchManifest> manifest = ReadBatchManifest(a.manifest);
   if (!manifest) return Fail(kExitBadInput, manifest.error().ToString());
+  if (a.list) {
+    std::cout << ListRuns(*manifest).dump(2) << "\n";
+    return kExitOk;
+  }
   Result<BatchSummary> s = RunBatch(*manifest, a.options, [](const std::string& line) {
     std::cerr << line << std::endl;
   });
-  if (!s) return Fail(kExitFailure, "--out: " + s.error().ToString());
+  if (!s) {
+    const bool id = s.error().message.rfind("no run of id", 0) == 0;
+    return Fail(id ? kExitBadInput : kExitFailure,
+                (id ? "--run: " : "--out: ") + s.error().ToString());
+  }
   std::cout << s->BriefReport();
   return s->failed > 0 ? kExitFailure : kExitOk;
 }
@@ -79,6 +88,11 @@ Runner AddBatchCommand(CLI::App& app) {
   cmd->add_option("--shard", a->shard,
                   "Run shard i of N only (i/N): the runs at places k with k % N = i - 1")
       ->capture_default_str();
+  cmd->add_option("--run", a->options.only_id,
+                  "Run only the run of this id (a workflow engine's job; see --list)");
+  cmd->add_flag("--list", a->list,
+                "Print the manifest's runs as JSON (id, kind, the files each reads) and "
+                "run nothing");
   CLI::App* merge = cmd->add_subcommand(
       "merge", "Join batch folders into one table: TABLE.csv and TABLE.json");
   merge->add_option("dirs", a->merge_dirs, "Batch folders")->required();
@@ -86,6 +100,8 @@ Runner AddBatchCommand(CLI::App& app) {
       ->required();
   return [a, cmd, merge]() {
     if (merge->parsed()) return RunMergeCommand(*a);
+    if (a->list && !a->manifest.empty() && a->options.out_dir.empty())
+      a->options.out_dir = ".";
     if (a->manifest.empty() || a->options.out_dir.empty())
       return Fail(
           kExitBadInput,

@@ -135,6 +135,12 @@ else()
                   "(scripts/setup.sh installs them).")
 endif()
 
+# The batch manifest as a Snakemake workflow (workflow/Snakefile), against a local batch.
+add_test(NAME batch/snakemake
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/snakemake_test.sh $<TARGET_FILE:topocover>
+                 ${TOPOCOVER_DATASETS_DIR} ${CMAKE_SOURCE_DIR}/workflow)
+set_tests_properties(batch/snakemake PROPERTIES LABELS batch TIMEOUT 300)
+
 # The regression trials (datasets/trials/manifest.json), one CTest each so they run
 # in parallel; label `regression` (scripts/test.sh -L regression runs them alone).
 add_executable(test_regression_trials regression/trials_test.cc)

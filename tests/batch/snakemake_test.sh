@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The Snakemake workflow (workflow/Snakefile) on the local machine against a local
+# `topocover batch` of the same manifest: the merged tables are equal but for the
+# runs' times; started again, the workflow has nothing to do.
+#   tests/batch/snakemake_test.sh TOPOCOVER DATASETS_DIR WORKFLOW_DIR
+set -euo pipefail
+bin="$1" datasets="$2" workflow="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+command -v snakemake >/dev/null || { echo "snakemake is not installed (scripts/setup.sh installs it)"; exit 1; }
+cat > "$work/manifest.yml" <<YAML
+matrix:
+  kind: sim
+  env: [$datasets/environments/corridor_3.env, $datasets/environments/wide_room_mm.env]
+  planner: [topological, boustrophedon-oracle]
+  seed: [1, 2]
+YAML
+"$bin" batch "$work/manifest.yml" --out "$work/local" --jobs 2 2>/dev/null
+"$bin" batch merge "$work/local" --out "$work/local/table.csv" >/dev/null
+snakemake -s "$workflow/Snakefile" --directory "$work" --cores 2 --quiet \
+  --config manifest="$work/manifest.yml" out="$work/workflow" topocover="$bin" >"$work/log1" 2>&1 ||
+  { cat "$work/log1"; exit 1; }
+python3 - "$work/local/table.json" "$work/workflow/table.json" <<'PY'
+import json, sys
+tables = []
+for path in sys.argv[1:]:
+    rows = json.load(open(path))
+    for r in rows:
+        r.pop("seconds")
+    tables.append(rows)
+assert len(tables[0]) == 8, f"{len(tables[0])} runs in the local table"
+assert tables[0] == tables[1], "the workflow's table differs from the local batch's"
+print(f"the workflow's table of {len(tables[1])} runs equals the local batch's")
+PY
+snakemake -s "$workflow/Snakefile" --directory "$work" --cores 2 -n \
+  --config manifest="$work/manifest.yml" out="$work/workflow" topocover="$bin" >"$work/log2" 2>&1
+grep -q "Nothing to be done" "$work/log2" || { cat "$work/log2"; echo "started again, it would redo work"; exit 1; }
+echo "started again: nothing to be done"
