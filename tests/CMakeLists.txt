@@ -140,6 +140,10 @@ add_test(NAME batch/snakemake
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/snakemake_test.sh $<TARGET_FILE:topocover>
                  ${TOPOCOVER_DATASETS_DIR} ${CMAKE_SOURCE_DIR}/workflow)
 set_tests_properties(batch/snakemake PROPERTIES LABELS batch TIMEOUT 300)
+add_test(NAME batch/slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_test.sh $<TARGET_FILE:topocover>
+                 ${TOPOCOVER_DATASETS_DIR} ${CMAKE_SOURCE_DIR}/workflow)
+set_tests_properties(batch/slurm PROPERTIES LABELS cluster TIMEOUT 700 SKIP_RETURN_CODE 77)
 
 # The regression trials (datasets/trials/manifest.json), one CTest each so they run
 # in parallel; label `regression` (scripts/test.sh -L regression runs them alone).
