@@ -3,16 +3,25 @@
 #include "topocover/calibration/floor.h"
 #include "topocover/core/text_file.h"
 #include "topocover/core/version.h"
+#include "topocover/evaluation/evaluate_path.h"
 #include "topocover/evaluation/evaluate_trial.h"
+#include "topocover/vision/renderer.h"
 
 #include "arena_flags.h"
 #include "sim_job.h"
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -53,7 +62,12 @@ const std::vector<Key>& KeysOf(const std::string& kind) {
                                              {"max_gap_s", Type::kNumber, false},
                                              {"resamples", Type::kInteger, false},
                                              {"visible_only", Type::kBool, false}};
-  return kind == "sim" ? kSim : kEvaluate;
+  static const std::vector<Key> kTrial = {{"arena", Type::kPath, true},
+                                          {"seed", Type::kInteger, false},
+                                          {"faults", Type::kString, false},
+                                          {"baud", Type::kInteger, false},
+                                          {"max_steps", Type::kInteger, false}};
+  return kind == "sim" ? kSim : kind == "trial" ? kTrial : kEvaluate;
 }
 
 // A YAML scalar as JSON of the key's type, or an error in words.
@@ -102,13 +116,15 @@ Result<BatchRun> RunFrom(const std::map<std::string, YAML::Node>& fields,
                          const std::string& where, const fs::path& base) {
   const auto kind_it = fields.find("kind");
   if (kind_it == fields.end() || !kind_it->second.IsScalar())
-    return Error{where + ": no 'kind' (sim or evaluate)", ""};
+    return Error{where + ": no 'kind' (sim, trial or evaluate)", ""};
   BatchRun run;
   run.kind = kind_it->second.Scalar();
-  if (run.kind != "sim" && run.kind != "evaluate") {
-    return Error{fmt::format("{}: kind '{}' is not a kind of run (sim or evaluate)",
-                             where, run.kind),
-                 ""};
+  if (std::find(std::begin(kBatchKinds), std::end(kBatchKinds), run.kind) ==
+      std::end(kBatchKinds)) {
+    return Error{
+        fmt::format("{}: kind '{}' is not a kind of run (sim, trial or evaluate)", where,
+                    run.kind),
+        ""};
   }
   const std::vector<Key>& keys = KeysOf(run.kind);
   run.options = nlohmann::json::object();
@@ -249,6 +265,122 @@ Result<nlohmann::json> RunEvaluate(const BatchRun& run, const fs::path& dir) {
   Result<TrialEvaluation> e = EvaluateTrial(std::move(in), eo, dir.string());
   if (!e) return e.error();
   return e->ToJson();
+}
+
+// A child process of this binary (/proc/self/exe) with `args`, its stdout to `out`
+// (empty: discarded); its pid or an error.
+Result<pid_t> SpawnSelf(const std::vector<std::string>& args, const fs::path& out) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out.empty() ? "/dev/null" : out.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  std::vector<std::string> all = {"topocover"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc =
+      posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0)
+    return Error{std::string("cannot start: ") + std::strerror(rc), args.front()};
+  return pid;
+}
+
+int WaitFor(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// An emulated Khepera trial in virtual time, as scripts/demo.sh runs one: `topocover
+// emulate --lockstep` behind a pty, `topocover khepera --arena` driving it; the
+// summary is the trial's (with its run metrics from the odometry) and the truth's
+// C, L, L0 and path as truth_C, ....
+Result<nlohmann::json> RunTrial(const BatchRun& run, const fs::path& dir) {
+  const nlohmann::json& o = run.options;
+  const std::string arena = o["arena"].get<std::string>();
+  const std::string baud = std::to_string(o.value("baud", 115200));
+  const fs::path link = dir / "kh";
+  std::vector<std::string> emulate = {
+      "emulate",          "--arena",     arena,     "--lockstep",
+      "--baud",           baud,          "--seed",  std::to_string(o.value("seed", 1)),
+      "--link",           link.string(), "--truth", (dir / "truth.csv").string(),
+      "--client-timeout", "0.05"};
+  if (o.contains("faults")) {
+    emulate.push_back("--faults");
+    emulate.push_back(o["faults"].get<std::string>());
+  }
+  Result<pid_t> emulator = SpawnSelf(emulate, {});
+  if (!emulator) return emulator.error();
+  for (int k = 0; k < 400 && !fs::exists(link); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!fs::exists(link)) {
+    kill(*emulator, SIGKILL);
+    WaitFor(*emulator);
+    return Error{"the emulator made no serial link", arena};
+  }
+  std::vector<std::string> khepera = {"khepera",
+                                      "--port",
+                                      link.string(),
+                                      "--baud",
+                                      baud,
+                                      "--timeout",
+                                      o.contains("faults") ? "0.05" : "2",
+                                      "--retries",
+                                      "10",
+                                      "--log",
+                                      (dir / "trial.jsonl").string(),
+                                      "--arena",
+                                      arena,
+                                      "--out",
+                                      dir.string(),
+                                      "--json"};
+  if (o.contains("max_steps")) {
+    khepera.push_back("--max-steps");
+    khepera.push_back(std::to_string(o["max_steps"].get<long long>()));
+  }
+  Result<pid_t> client = SpawnSelf(khepera, dir / "trial.json");
+  const int code = client ? WaitFor(*client) : -1;
+  kill(*emulator, SIGINT);
+  WaitFor(*emulator);  // its truth written whole
+  if (!client) return client.error();
+  Result<std::string> text =
+      ReadTextFile((dir / "trial.json").string(), "the trial's summary");
+  if (!text) return text.error();
+  nlohmann::json summary = nlohmann::json::parse(*text, nullptr, false);
+  if (!summary.is_object())
+    return Error{fmt::format("the trial ended with exit {} and no summary", code), arena};
+  if (code != 0) {
+    return Error{fmt::format("the trial ended with exit {}: {}", code,
+                             summary.value("reason", std::string("?"))),
+                 arena};
+  }
+  // The truth's numbers beside the odometry's.
+  Result<std::vector<TruthPose>> truth = LoadTruthCsv((dir / "truth.csv").string());
+  if (!truth) return truth.error();
+  ArenaFlags flags;
+  flags.file = arena;
+  Result<ArenaFloor> floor = ArenaFloorFrom(flags, 55.0);
+  if (!floor) return floor.error();
+  PathRunInputs in;
+  in.path_source = (dir / "truth.csv").string();
+  in.path_kind = "truth";
+  for (const TruthPose& p : *truth) {
+    in.path_mm.push_back(Point2d{p.x_mm, p.y_mm});
+    in.times_s.push_back(p.t_s);
+  }
+  Result<PathRunEvaluation> e = EvaluatePathRun(*floor, arena, in, PathRunOptions{});
+  if (!e) return e.error();
+  const nlohmann::json t = e->ToJson();
+  for (const char* key : {"C", "L", "L0", "path_length_mm", "turns"})
+    summary[std::string("truth_") + key] =
+        t.contains(key) ? t[key] : nlohmann::json(nullptr);
+  summary.erase("coverage_curve");
+  return summary;
 }
 
 }  // namespace
@@ -398,8 +530,9 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
       Result<nlohmann::json> result =
           rm ? Result<nlohmann::json>(
                    Error{"cannot create the folder: " + rm.message(), dir.string()})
-          : run.kind == "sim" ? RunSim(run, dir)
-                              : RunEvaluate(run, dir);
+          : run.kind == "sim"   ? RunSim(run, dir)
+          : run.kind == "trial" ? RunTrial(run, dir)
+                                : RunEvaluate(run, dir);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       nlohmann::json record = {{"id", run.id},

@@ -16,7 +16,7 @@
 namespace topocover::cli {
 
 // The kinds of run a manifest may hold.
-inline constexpr const char* kBatchKinds[] = {"sim", "evaluate"};
+inline constexpr const char* kBatchKinds[] = {"sim", "trial", "evaluate"};
 
 struct BatchRun {
   std::string id;          // the run's folder: KIND-HASH of its options

@@ -220,6 +220,31 @@ TEST(BatchCli, AnEvaluateRunIsTheEvaluateCommandsOwn) {
   EXPECT_TRUE(fs::exists(dir / "out" / rows[0]["id"].get<std::string>() / "report.html"));
 }
 
+TEST(BatchCli, ATrialRunIsAnEmulatedTrialWithItsTruth) {
+  const fs::path dir = Fresh("trial");
+  const std::string arena = Dataset("arenas/khepera_box_cylinder.env");
+  Write(dir / "m.yml", "runs:\n  - kind: trial\n    arena: " + arena + "\n    seed: 1\n");
+  const CliRun r =
+      Topocover("batch " + (dir / "m.yml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json rows = Merged({dir / "out"}, dir / "t.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  const nlohmann::json& row = rows[0];
+  EXPECT_EQ(row["reason"], "coverage complete");
+  EXPECT_EQ(row["metrics_source"], "odometry");
+  // The truth's C and L as `topocover metrics --truth` measures them, and as the
+  // recorded trial of seed 1 (apps/khepera_cli) has them.
+  const fs::path truth = dir / "out" / row["id"].get<std::string>() / "truth.csv";
+  const CliRun m = Topocover(
+      "metrics --truth " + truth.string() + " --arena " + arena + " --json", false);
+  ASSERT_EQ(m.exit_code, 0);
+  const nlohmann::json j = nlohmann::json::parse(m.out);
+  EXPECT_EQ(row["truth_C"], j["C"]);
+  EXPECT_EQ(row["truth_L"], j["L"]);
+  EXPECT_NEAR(row["truth_C"].get<double>(), 0.9087, 1e-4);
+  EXPECT_NEAR(row["C"].get<double>(), row["truth_C"].get<double>(), 0.003);
+}
+
 TEST(BatchCli, ABadManifestIsNamed) {
   const fs::path dir = Fresh("bad");
   auto refused = [&](const std::string& text, const std::string& named) {
