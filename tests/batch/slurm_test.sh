@@ -82,14 +82,5 @@ timeout 600 snakemake -s "$workflow/Snakefile" --directory "$work" \
   >"$work/log" 2>&1 || { tail -30 "$work/log"; exit 1; }
 jobs=$(ls "$work"/slurm-*.out 2>/dev/null | wc -l)
 [[ $jobs -eq 4 ]] || { echo "expected 4 Slurm jobs, found $jobs job logs"; exit 1; }
-python3 - "$work/local/table.json" "$work/cluster-run/table.json" <<'PY'
-import json, sys
-tables = []
-for path in sys.argv[1:]:
-    rows = json.load(open(path))
-    for r in rows:
-        r.pop("seconds")
-    tables.append(rows)
-assert tables[0] == tables[1], "the table made on Slurm differs from the local batch's"
-print(f"the table of {len(tables[1])} runs made as Slurm jobs equals the local batch's")
-PY
+python3 "$(dirname "$0")/same_tables.py" "$work/local/table.json" \
+  "$work/cluster-run/table.json" "made as Slurm jobs"

@@ -20,18 +20,8 @@ YAML
 snakemake -s "$workflow/Snakefile" --directory "$work" --cores 2 --quiet \
   --config manifest="$work/manifest.yml" out="$work/workflow" topocover="$bin" >"$work/log1" 2>&1 ||
   { cat "$work/log1"; exit 1; }
-python3 - "$work/local/table.json" "$work/workflow/table.json" <<'PY'
-import json, sys
-tables = []
-for path in sys.argv[1:]:
-    rows = json.load(open(path))
-    for r in rows:
-        r.pop("seconds")
-    tables.append(rows)
-assert len(tables[0]) == 8, f"{len(tables[0])} runs in the local table"
-assert tables[0] == tables[1], "the workflow's table differs from the local batch's"
-print(f"the workflow's table of {len(tables[1])} runs equals the local batch's")
-PY
+python3 "$(dirname "$0")/same_tables.py" "$work/local/table.json" \
+  "$work/workflow/table.json" "made by the workflow" 8
 snakemake -s "$workflow/Snakefile" --directory "$work" --cores 2 -n \
   --config manifest="$work/manifest.yml" out="$work/workflow" topocover="$bin" >"$work/log2" 2>&1
 grep -q "Nothing to be done" "$work/log2" || { cat "$work/log2"; echo "started again, it would redo work"; exit 1; }
