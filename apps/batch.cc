@@ -1,5 +1,6 @@
 #include "batch.h"
 
+#include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
 #include "topocover/core/text_file.h"
 #include "topocover/core/version.h"
@@ -67,7 +68,14 @@ const std::vector<Key>& KeysOf(const std::string& kind) {
                                           {"faults", Type::kString, false},
                                           {"baud", Type::kInteger, false},
                                           {"max_steps", Type::kInteger, false}};
-  return kind == "sim" ? kSim : kind == "trial" ? kTrial : kEvaluate;
+  static const std::vector<Key> kCalibrate = {
+      {"name", Type::kString, true},     {"points", Type::kPath, true},
+      {"camera", Type::kPath, false},    {"width", Type::kInteger, false},
+      {"height", Type::kInteger, false}, {"radial_terms", Type::kInteger, false}};
+  return kind == "sim"         ? kSim
+         : kind == "trial"     ? kTrial
+         : kind == "calibrate" ? kCalibrate
+                               : kEvaluate;
 }
 
 // A YAML scalar as JSON of the key's type, or an error in words.
@@ -142,7 +150,10 @@ Result<BatchRun> RunFrom(const std::map<std::string, YAML::Node>& fields,
                                where, name, run.kind, known),
                    ""};
     }
-    Result<nlohmann::json> v = Value(node, key->type, base);
+    // An evaluation's floor made by a calibrate run of the manifest.
+    const bool by_run = run.kind == "evaluate" && name == "floor" && node.IsScalar() &&
+                        node.Scalar().rfind("calibrate:", 0) == 0;
+    Result<nlohmann::json> v = Value(node, by_run ? Type::kString : key->type, base);
     if (!v) return Error{fmt::format("{}: '{}': {}", where, name, v.error().message), ""};
     run.options[name] = *v;
   }
@@ -236,7 +247,32 @@ Result<nlohmann::json> RunSim(const BatchRun& run, const fs::path& dir) {
   return doc;
 }
 
-Result<nlohmann::json> RunEvaluate(const BatchRun& run, const fs::path& dir) {
+// A floor calibration from its points, as `topocover calibrate floor` makes one:
+// DIR/floor.yml.
+Result<nlohmann::json> RunCalibrate(const BatchRun& run, const fs::path& dir) {
+  const nlohmann::json& o = run.options;
+  Result<std::vector<FloorCorrespondence>> points =
+      LoadFloorPoints(o["points"].get<std::string>());
+  if (!points) return points.error();
+  std::optional<CameraIntrinsics> camera;
+  if (o.contains("camera")) {
+    Result<CameraIntrinsics> c = ReadCameraYaml(o["camera"].get<std::string>());
+    if (!c) return c.error();
+    camera = *c;
+  }
+  FloorOptions fo;
+  fo.model = camera ? FloorModel::kPose : FloorModel::kPlanar;
+  fo.radial_terms = o.value("radial_terms", fo.radial_terms);
+  fo.image_width = o.value("width", 640);
+  fo.image_height = o.value("height", 480);
+  Result<FloorSummary> s = CalibrateFloor(*points, fo, camera ? &*camera : nullptr);
+  if (!s) return s.error();
+  if (Status w = WriteFloorYaml((dir / "floor.yml").string(), *s); !w) return w.error();
+  return s->ToJson();
+}
+
+Result<nlohmann::json> RunEvaluate(const BatchRun& run, const fs::path& dir,
+                                   const fs::path& out_dir) {
   const nlohmann::json& o = run.options;
   TrialEvaluationOptions eo;
   eo.background = o.value("background", "");
@@ -251,6 +287,9 @@ Result<nlohmann::json> RunEvaluate(const BatchRun& run, const fs::path& dir) {
   TrialInputs in;
   in.video = o["video"].get<std::string>();
   in.floor_file = o["floor"].get<std::string>();
+  // A floor the manifest's calibrate run makes.
+  if (!run.needs.empty())
+    in.floor_file = (out_dir / run.needs.front() / "floor.yml").string();
   in.camera_file = o.value("camera", "");
   Result<FloorCalibration> floor = ReadFloorWithCamera(in.floor_file, in.camera_file);
   if (!floor) return floor.error();
@@ -433,6 +472,27 @@ Result<BatchManifest> ReadBatchManifest(const std::string& path) {
     return Error{e.msg, path, e.mark.line + 1, e.mark.column + 1};
   }
   if (m.runs.empty()) return Error{"no runs: give 'runs:' or 'matrix:'", path};
+  // Evaluations of a floor a calibrate run makes: the run named, needed, and its id
+  // part of theirs (a new calibration is a new evaluation).
+  std::map<std::string, const BatchRun*> calibrations;
+  for (const BatchRun& r : m.runs) {
+    if (r.kind != "calibrate") continue;
+    const std::string name = r.options["name"].get<std::string>();
+    const auto [it, added] = calibrations.emplace(name, &r);
+    if (!added && it->second->id != r.id)
+      return Error{"two calibrate runs are named '" + name + "'", path};
+  }
+  for (BatchRun& r : m.runs) {
+    if (r.kind != "evaluate" || !r.options["floor"].is_string()) continue;
+    const std::string floor = r.options["floor"].get<std::string>();
+    if (floor.rfind("calibrate:", 0) != 0) continue;
+    const auto it = calibrations.find(floor.substr(10));
+    if (it == calibrations.end())
+      return Error{"'floor: " + floor + "': no calibrate run of that name", path};
+    r.needs = {it->second->id};
+    r.options["floor_run"] = it->second->id;
+    r.id = r.kind + "-" + Hash(r.options.dump());
+  }
   // The same options twice are one run, done once.
   std::set<std::string> seen;
   std::vector<BatchRun> unique;
@@ -447,10 +507,15 @@ nlohmann::json ListRuns(const BatchManifest& manifest) {
   for (const BatchRun& r : manifest.runs) {
     nlohmann::json inputs = nlohmann::json::array();
     for (const Key& k : KeysOf(r.kind)) {
-      if (k.type == Type::kPath && r.options.contains(k.name))
+      // A floor a calibrate run makes is among `needs`, not a file to wait for.
+      const bool by_run = !r.needs.empty() && std::string(k.name) == "floor";
+      if (k.type == Type::kPath && r.options.contains(k.name) && !by_run)
         inputs.push_back(r.options[k.name]);
     }
-    out.push_back({{"id", r.id}, {"kind", r.kind}, {"inputs", std::move(inputs)}});
+    out.push_back({{"id", r.id},
+                   {"kind", r.kind},
+                   {"inputs", std::move(inputs)},
+                   {"needs", r.needs}});
   }
   return out;
 }
@@ -500,21 +565,51 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
   }
   if (!options.only_id.empty() && mine.empty())
     return Error{"no run of id " + options.only_id + " in the manifest", manifest.source};
+  // First the calibrations: this shard's, and those its evaluations need.
+  std::set<std::string> needed;
+  for (const BatchRun* r : mine) needed.insert(r->needs.begin(), r->needs.end());
+  std::vector<const BatchRun*> first, then;
+  for (const BatchRun* r : mine) (r->kind == "calibrate" ? first : then).push_back(r);
+  for (const BatchRun& r : manifest.runs) {
+    if (needed.count(r.id) && std::find(first.begin(), first.end(), &r) == first.end())
+      first.push_back(&r);
+  }
+  // With --run, the calibration an evaluation needs must be complete already (the
+  // workflow engine ran it as its own job).
+  if (!options.only_id.empty()) {
+    for (const std::string& id : needed) {
+      if (!fs::exists(fs::path(options.out_dir) / id / "run.done.json"))
+        return Error{"its calibration " + id + " is not complete", options.only_id};
+    }
+    first.erase(
+        std::remove_if(first.begin(), first.end(),
+                       [&](const BatchRun* r) { return needed.count(r->id) > 0; }),
+        first.end());
+  }
   BatchSummary summary;
-  summary.runs = static_cast<int>(mine.size());
+  summary.runs = static_cast<int>(first.size() + then.size());
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   int ended = 0;
   auto note = [&](const std::string& line) {
     std::lock_guard<std::mutex> lock(mutex);
     ++ended;
-    if (progress) progress(fmt::format("[{}/{}] {}", ended, mine.size(), line));
+    if (progress) progress(fmt::format("[{}/{}] {}", ended, summary.runs, line));
   };
+  const std::vector<const BatchRun*>* queue = &first;
   auto work = [&] {
-    for (std::size_t k = next++; k < mine.size(); k = next++) {
-      const BatchRun& run = *mine[k];
-      const fs::path dir = fs::path(options.out_dir) / run.id;
-      if (fs::exists(dir / "run.done.json")) {
+    for (std::size_t k = next++; k < queue->size(); k = next++) {
+      const BatchRun& run = *(*queue)[k];
+      const fs::path final_dir = fs::path(options.out_dir) / run.id;
+      // A calibration is made in a folder of its own and renamed into place: two
+      // shards may make the same one at once.
+      const fs::path dir =
+          run.kind == "calibrate"
+              ? fs::path(options.out_dir) /
+                    fmt::format(".{}.{}.{}", run.id, getpid(),
+                                std::hash<std::thread::id>{}(std::this_thread::get_id()))
+              : final_dir;
+      if (fs::exists(final_dir / "run.done.json")) {
         {
           std::lock_guard<std::mutex> lock(mutex);
           ++summary.skipped;
@@ -530,9 +625,10 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
       Result<nlohmann::json> result =
           rm ? Result<nlohmann::json>(
                    Error{"cannot create the folder: " + rm.message(), dir.string()})
-          : run.kind == "sim"   ? RunSim(run, dir)
-          : run.kind == "trial" ? RunTrial(run, dir)
-                                : RunEvaluate(run, dir);
+          : run.kind == "sim"       ? RunSim(run, dir)
+          : run.kind == "trial"     ? RunTrial(run, dir)
+          : run.kind == "calibrate" ? RunCalibrate(run, dir)
+                                    : RunEvaluate(run, dir, options.out_dir);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       nlohmann::json record = {{"id", run.id},
@@ -547,11 +643,22 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
             !s) {
           result = s.error();
         }
+        if (result && dir != final_dir) {
+          std::error_code mv;
+          fs::remove_all(final_dir, mv);  // a failed or cut-short one before
+          fs::rename(dir, final_dir, mv);
+          if (mv) fs::remove_all(dir, mv);  // another shard's is in place: it is the same
+        }
       }
       if (!result) {
         record["status"] = "failed";
         record["error"] = result.error().ToString();
-        (void)WriteAtomically(dir / "run.failed.json", record.dump(2) + "\n");
+        if (dir != final_dir) {
+          std::error_code mv;
+          fs::remove_all(dir, mv);
+          fs::create_directories(final_dir, mv);
+        }
+        (void)WriteAtomically(final_dir / "run.failed.json", record.dump(2) + "\n");
       }
       {
         std::lock_guard<std::mutex> lock(mutex);
@@ -561,11 +668,15 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
                   : fmt::format("{} FAILED: {}", run.id, result.error().ToString()));
     }
   };
-  std::vector<std::thread> pool;
-  const int threads = std::min<int>(options.jobs, static_cast<int>(mine.size()));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  for (const auto* phase : {&first, &then}) {
+    queue = phase;
+    next = 0;
+    std::vector<std::thread> pool;
+    const int threads = std::min<int>(options.jobs, static_cast<int>(phase->size()));
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
   summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;

@@ -16,12 +16,14 @@
 namespace topocover::cli {
 
 // The kinds of run a manifest may hold.
-inline constexpr const char* kBatchKinds[] = {"sim", "trial", "evaluate"};
+inline constexpr const char* kBatchKinds[] = {"sim", "trial", "calibrate", "evaluate"};
 
 struct BatchRun {
   std::string id;          // the run's folder: KIND-HASH of its options
-  std::string kind;        // sim, evaluate
+  std::string kind;        // sim, trial, calibrate, evaluate
   nlohmann::json options;  // the manifest's keys but `kind`, paths made absolute
+  // The runs whose outputs it reads (an evaluation's `floor: calibrate:NAME`), by id.
+  std::vector<std::string> needs;
 };
 
 struct BatchManifest {
@@ -50,7 +52,8 @@ struct BatchOptions {
 };
 
 // The runs as a workflow engine needs them: [{"id", "kind", "inputs": [the files its
-// options name]}], in the manifest's order.
+// options name], "needs": [the ids of the runs whose outputs it reads]}], in the
+// manifest's order.
 nlohmann::json ListRuns(const BatchManifest& manifest);
 
 struct BatchSummary {
@@ -65,9 +68,11 @@ struct BatchSummary {
 };
 
 // Runs the manifest's runs of this shard into options.out_dir/ID/, `progress` given a
-// line per run as it ends. A run is complete once its folder has run.done.json
-// (written last, by rename): its options, the suite's version, its seconds and its
-// summary (sim's JSON, or evaluate's metrics.json). A run that fails leaves
+// line per run as it ends; first the calibrations its evaluations need (in any shard:
+// each made in a folder of its own and renamed into place, so that two shards making
+// one calibration leave one whole), then the rest. A run is complete once its folder has
+// run.done.json (written last, by rename): its options, the suite's version, its seconds
+// and its summary (sim's JSON, or evaluate's metrics.json). A run that fails leaves
 // run.failed.json with its error; it and a run cut short (a folder without
 // run.done.json) are run again the next time. Errors only for the options or the
 // output folder.

@@ -198,16 +198,22 @@ TEST(BatchCli, AnEvaluateRunIsTheEvaluateCommandsOwn) {
                       " --fps 5 --out " + (dir / "trial.avi").string())
                 .exit_code,
             0);
-  // Paths relative to the manifest's folder.
+  // Paths relative to the manifest's folder; the floor made by a calibrate run of the
+  // same points, which the evaluation waits for.
   Write(dir / "m.yml",
-        "runs:\n  - kind: evaluate\n    video: trial.avi\n    floor: floor.yml\n    "
-        "arena: " +
-            arena + "\n    resamples: 10\n");
+        "runs:\n  - kind: evaluate\n    video: trial.avi\n    floor: calibrate:overhead\n"
+        "    arena: " +
+            arena +
+            "\n    resamples: 10\n  - kind: calibrate\n    name: overhead\n"
+            "    points: " +
+            Dataset("overhead-arena/calibrationPoints.xml") + "\n");
   const CliRun r =
       Topocover("batch " + (dir / "m.yml").string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json rows = Merged({dir / "out"}, dir / "t.csv");
-  ASSERT_EQ(rows.size(), 1u);
+  nlohmann::json rows = Merged({dir / "out"}, dir / "t.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(rows[0]["kind"], "calibrate");  // ids sort the calibration first
+  rows.erase(rows.begin());
   const CliRun e =
       Topocover("evaluate " + (dir / "trial.avi").string() + " --floor " +
                     (dir / "floor.yml").string() + " --arena " + arena +
@@ -261,6 +267,10 @@ TEST(BatchCli, ABadManifestIsNamed) {
   refused("runs:\n  - kind: evaluate\n    video: a.avi\n", "needs 'floor'");
   refused("matrix:\n  kind: sim\n  seed: []\n", "lists no values");
   refused("runz: []\n", "'runz' is not a manifest's key");
+  refused(
+      "runs:\n  - kind: evaluate\n    video: a.avi\n    floor: calibrate:nope\n"
+      "    arena: a.env\n",
+      "no calibrate run of that name");
   refused("runs: [\n", "not YAML");
   EXPECT_EQ(Topocover("batch /nonexistent.yml --out x").exit_code, 2);
 }
