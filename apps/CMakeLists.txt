@@ -17,7 +17,7 @@ topocover_set_warnings(topocover_local_server)
 # planner sweep; a run's record (run.json) and its browser views; figures drawn by
 # gnuplot.
 add_library(topocover_runs run_record.cc run_json.cc sim_job.cc khepera_trial.cc
-            trial_monitor.cc batch.cc
+            trial_monitor.cc batch.cc batch_manifest.cc batch_kinds.cc batch_table.cc
             planner_sweep.cc run_comparison.cc gnuplot_figure.cc report_html.cc
             ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc)
 target_include_directories(topocover_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -40,12 +40,10 @@ Result<PathRunInputs> ReadInputs(const MetricsArgs& a) {
     in.path_mm = FloorPositions(*p);
     for (const TrackPoint& q : *p) in.times_s.push_back(q.t_s);
   } else if (!a.truth.empty()) {
-    Result<std::vector<TruthPose>> t = LoadTruthCsv(a.truth);
+    Result<PathRunInputs> t = TruthRunInputs(a.truth);
     if (!t) return Error{"--truth: " + t.error().ToString(), ""};
-    for (const TruthPose& p : *t) {
-      in.path_mm.push_back(Point2d{p.x_mm, p.y_mm});
-      in.times_s.push_back(p.t_s);
-    }
+    in.path_mm = std::move(t->path_mm);
+    in.times_s = std::move(t->times_s);
   }
   if (!a.log.empty()) {
     Result<khepera::TrialLogSummary> t = khepera::ReadTrialLog(a.log);

@@ -1,6 +1,7 @@
 #include "report_html.h"
 
 #include "topocover/report/html.h"
+#include "topocover/report/json_path.h"
 #include "topocover/report/line_chart.h"
 
 #include <fmt/core.h>
@@ -39,7 +40,8 @@ std::string TrialCourseHtml(const nlohmann::json& summary) {
     const std::size_t n = h["t_s"].size();
     report::LineChart rate, faults;
     rate.id = "link-rate";
-    rate.title = "The link over time: commands per second (each second of the host's clock)";
+    rate.title =
+        "The link over time: commands per second (each second of the host's clock)";
     rate.x_label = "time (s)";
     rate.y_label = "commands per second";
     rate.y_min = 0;
@@ -49,14 +51,16 @@ std::string TrialCourseHtml(const nlohmann::json& summary) {
     faults.y_label = "count";
     faults.y_min = 0;
     report::ChartSeries commands{"commands per second", {}, "#1f77b4"};
-    report::ChartSeries retries{"retries", {}, "#ff7f0e"}, timeouts{"timeouts", {}, "#d62728"};
+    report::ChartSeries retries{"retries", {}, "#ff7f0e"},
+        timeouts{"timeouts", {}, "#d62728"};
     for (std::size_t k = 0; k < n; ++k) {
       const double t = h["t_s"][k].get<double>();
       if (k > 0) {
         const double dt = t - h["t_s"][k - 1].get<double>();
         if (dt > 0) {
           commands.points.push_back(
-              {t, (h["commands"][k].get<double>() - h["commands"][k - 1].get<double>()) / dt});
+              {t, (h["commands"][k].get<double>() - h["commands"][k - 1].get<double>()) /
+                      dt});
         }
       }
       retries.points.push_back({t, h["retries"][k].get<double>()});
@@ -80,16 +84,23 @@ std::string TrialCourseHtml(const nlohmann::json& summary) {
     for (std::size_t k = 0; k < events->size(); ++k) {
       const nlohmann::json& e = (*events)[k];
       if (!e.is_object() || !e.contains("step") || !e.contains("kind")) continue;
-      rows += fmt::format("<tr><td class=\"n\">{}</td><td>{}</td><td class=\"n\">({}, {})</td></tr>\n",
-                          e["step"].dump(), report::Escape(e["kind"].is_string() ? e["kind"].get<std::string>() : e["kind"].dump()),
-                          e.value("x", 0), e.value("y", 0));
+      rows += fmt::format(
+          "<tr><td class=\"n\">{}</td><td>{}</td><td class=\"n\">({}, {})</td></tr>\n",
+          e["step"].dump(),
+          report::Escape(e["kind"].is_string() ? e["kind"].get<std::string>()
+                                               : e["kind"].dump()),
+          e.value("x", 0), e.value("y", 0));
     }
     html += "<div><h2>Contacts and bypasses</h2>";
-    html += rows.empty() ? std::string("<p id=\"events-none\">none</p>")
-                         : "<table id=\"events\"><tr><th>step</th><th>what</th><th>cell</th></tr>\n" +
-                               rows + "</table>";
-    html += "<p class=\"legend\"><span style=\"background:#ff8c00\"></span>contact "
-            "<span style=\"background:#1565c0\"></span>bypass (marked on the world view)</p></div>\n";
+    html +=
+        rows.empty()
+            ? std::string("<p id=\"events-none\">none</p>")
+            : "<table id=\"events\"><tr><th>step</th><th>what</th><th>cell</th></tr>\n" +
+                  rows + "</table>";
+    html +=
+        "<p class=\"legend\"><span style=\"background:#ff8c00\"></span>contact "
+        "<span style=\"background:#1565c0\"></span>bypass (marked on the world "
+        "view)</p></div>\n";
   }
   return html;
 }
@@ -124,13 +135,7 @@ std::string MetricsRows(const nlohmann::json& m, const std::string& prefix) {
     rows.push_back({"time to C", std::string("time_to_coverage.") + p, 0, t_unit});
   std::string table;
   for (const Row& r : rows) {
-    const nlohmann::json* v = &summary;
-    for (std::size_t from = 0; v && from <= r.key.size();) {
-      const std::size_t dot = std::min(r.key.find('.', from), r.key.size());
-      const std::string part = r.key.substr(from, dot - from);
-      v = v->is_object() && v->contains(part) ? &(*v)[part] : nullptr;
-      from = dot + 1;
-    }
+    const nlohmann::json* v = report::JsonAt(summary, r.key);
     if (!v) continue;
     std::string label = r.label;
     if (r.key.rfind("time_to_coverage.", 0) == 0)
@@ -152,14 +157,16 @@ std::string RunMetricsHtml(const nlohmann::json& summary) {
   const std::string table = MetricsRows(summary, "");
   std::string html;
   if (!table.empty()) {
-    html = fmt::format("<div><h2>Run metrics{}</h2><table id=\"metrics\">\n{}</table></div>\n",
-                       summary.value("metrics_source", "") == "odometry" ? " (odometry)" : "",
-                       table);
+    html = fmt::format(
+        "<div><h2>Run metrics{}</h2><table id=\"metrics\">\n{}</table></div>\n",
+        summary.value("metrics_source", "") == "odometry" ? " (odometry)" : "", table);
   }
   // An emulated trial's truth beside it (topocover view --truth).
-  if (const auto truth = summary.find("truth"); truth != summary.end() && truth->is_object()) {
-    html += "<div><h2>Run metrics (the emulator's truth)</h2><table id=\"truth-metrics\">\n" +
-            MetricsRows(*truth, "truth.") + "</table></div>\n";
+  if (const auto truth = summary.find("truth");
+      truth != summary.end() && truth->is_object()) {
+    html +=
+        "<div><h2>Run metrics (the emulator's truth)</h2><table id=\"truth-metrics\">\n" +
+        MetricsRows(*truth, "truth.") + "</table></div>\n";
   }
   const auto curve = summary.find("coverage_curve");
   if (curve != summary.end() && curve->is_array() && !curve->empty()) {
@@ -226,10 +233,12 @@ Result<std::string> BuildRunReport(const RunRecord& run,
   data["names"] = {{"state", states}, {"behaviour", behaviours}};
   // A Khepera trial's contacts and bypasses: [step, kind, x, y], marked on the world.
   data["events"] = nlohmann::json::array();
-  if (const auto e = run.summary.find("events"); e != run.summary.end() && e->is_array()) {
+  if (const auto e = run.summary.find("events");
+      e != run.summary.end() && e->is_array()) {
     for (const nlohmann::json& ev : *e) {
       if (ev.is_object() && ev.contains("step") && ev.contains("kind"))
-        data["events"].push_back({ev["step"], ev["kind"], ev.value("x", 0), ev.value("y", 0)});
+        data["events"].push_back(
+            {ev["step"], ev["kind"], ev.value("x", 0), ev.value("y", 0)});
     }
   }
   data["map"] = nullptr;
@@ -246,7 +255,8 @@ Result<std::string> BuildRunReport(const RunRecord& run,
   static constexpr std::string_view kMetricsMark = "<!--TOPOCOVER_METRICS-->";
   const std::size_t at = page.find(kMetricsMark);
   std::string extra = RunMetricsHtml(run.summary);
-  for (const report::ImageFigure& f : figures) extra += "<div>" + report::FigureHtml(f) + "</div>\n";
+  for (const report::ImageFigure& f : figures)
+    extra += "<div>" + report::FigureHtml(f) + "</div>\n";
   page.replace(at, kMetricsMark.size(), extra);
   return page;
 }

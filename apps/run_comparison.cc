@@ -2,6 +2,7 @@
 
 #include "topocover/core/text_file.h"
 #include "topocover/report/html.h"
+#include "topocover/report/json_path.h"
 #include "topocover/report/line_chart.h"
 
 #include "gnuplot_figure.h"
@@ -18,29 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The field at a dotted path ("time_to_coverage.90"), or nullptr.
-const nlohmann::json* Field(const nlohmann::json& doc, const std::string& path) {
-  const nlohmann::json* at = &doc;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot - start);
-    if (!at->is_object()) return nullptr;
-    const auto it = at->find(key);
-    if (it == at->end()) return nullptr;
-    at = &*it;
-    if (dot == std::string::npos) return at;
-    start = dot + 1;
-  }
-}
-
 double NumberAt(const nlohmann::json& doc, const std::string& path) {
-  const nlohmann::json* v = Field(doc, path);
+  const nlohmann::json* v = report::JsonAt(doc, path);
   return v && v->is_number() ? v->get<double>() : NAN;
 }
 
 std::string GroupOf(const nlohmann::json& doc, const std::string& path) {
-  const nlohmann::json* v = Field(doc, path);
+  const nlohmann::json* v = report::JsonAt(doc, path);
   if (!v || v->is_null()) return "(none)";
   return v->is_string() ? v->get<std::string>() : v->dump();
 }
@@ -158,7 +143,8 @@ RunComparison CompareRuns(const std::vector<RunDocument>& runs,
     if (std::find(c.groups.begin(), c.groups.end(), c.run_group.back()) == c.groups.end())
       c.groups.push_back(c.run_group.back());
     std::vector<std::pair<double, double>> curve;
-    if (const nlohmann::json* cc = Field(r.doc, "coverage_curve"); cc && cc->is_array()) {
+    if (const nlohmann::json* cc = report::JsonAt(r.doc, "coverage_curve");
+        cc && cc->is_array()) {
       for (const nlohmann::json& p : *cc) {
         if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number())
           curve.emplace_back(p[0].get<double>(), p[1].get<double>());

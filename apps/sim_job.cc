@@ -110,13 +110,11 @@ Result<RunRecord> SimulateEnvironmentText(const std::string& text,
   return SimRunRecord(job->info, job->world, job->result, job->controller());
 }
 
-Status WriteSimFolder(const std::string& dir, const SimJob& job) {
+Status WriteSimFolder(const std::string& dir, const SimJob& job, RunRecord* record) {
   const TopologicalCoverage* controller = job.controller();
-  if (Status s =
-          WriteRunFolder(dir, SimRunRecord(job.info, job.world, job.result, controller));
-      !s) {
-    return s;
-  }
+  RunRecord run = SimRunRecord(job.info, job.world, job.result, controller);
+  if (Status s = WriteRunFolder(dir, run); !s) return s;
+  if (record) *record = std::move(run);
   const std::filesystem::path folder(dir);
   if (Status s = WriteWorldImage((folder / "world.png").string(), job.world, job.visits,
                                  job.result.path);

@@ -54,7 +54,9 @@ Result<std::unique_ptr<CoveragePlanner>> MakePlannerOn(const GridWorld& world,
 Result<RunRecord> SimulateEnvironmentText(const std::string& text,
                                           const std::string& name);
 
-// DIR/run.json, report.html, world.png and, for the topological controller, map.png.
-Status WriteSimFolder(const std::string& dir, const SimJob& job);
+// DIR/run.json, report.html, world.png and, for the topological controller, map.png;
+// `record`, when given, gets the run's record as written.
+Status WriteSimFolder(const std::string& dir, const SimJob& job,
+                      RunRecord* record = nullptr);
 
 }  // namespace topocover::cli

@@ -1,8 +1,6 @@
 // topocover view: the run viewer in a browser.
 #include "topocover/core/text_file.h"
-
 #include "topocover/evaluation/evaluate_path.h"
-#include "topocover/vision/renderer.h"
 
 #include "arena_flags.h"
 #include "cli.h"
@@ -11,7 +9,6 @@
 #include "report_html.h"
 #include "run_json.h"
 #include <fmt/core.h>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
@@ -38,7 +35,8 @@ int RunView(const ViewArgs& v) {
   const PageArgs& a = v.page;
   if (!a.IsValid()) return Fail("view", kExitBadInput, "give --out FILE or --serve");
   if (!v.truth.empty() && v.arena.file.empty())
-    return Fail("view", kExitBadInput, "--truth needs --arena, the arena the trial ran in");
+    return Fail("view", kExitBadInput,
+                "--truth needs --arena, the arena the trial ran in");
   Result<RunRecord> run = ReadRunRecord(a.input);
   if (!run) return Fail("view", kExitBadInput, run.error().ToString());
   std::vector<report::ImageFigure> figures;
@@ -49,8 +47,10 @@ int RunView(const ViewArgs& v) {
       std::filesystem::exists(odometry_heat)) {
     const cv::Mat image = cv::imread(odometry_heat.string(), cv::IMREAD_COLOR);
     if (image.empty())
-      return Fail("view", kExitBadInput, odometry_heat.string() + ": cannot read the image");
-    figures.push_back({"heat-map", report::DataUri("image/png", Png(image)),
+      return Fail("view", kExitBadInput,
+                  odometry_heat.string() + ": cannot read the image");
+    figures.push_back({"heat-map",
+                       report::DataUri("image/png", Png(image)),
                        "the floor covered, from the odometry",
                        "The arena's floor as the robot's odometry says it was covered "
                        "(passes on viridis, the coverable floor never covered red)",
@@ -59,29 +59,27 @@ int RunView(const ViewArgs& v) {
   }
   if (!v.truth.empty()) {
     Result<ArenaFloor> arena = ArenaFloorFrom(v.arena, v.robot_diameter_mm);
-    if (!arena) return Fail("view", kExitBadInput, "--arena: " + arena.error().ToString());
-    Result<std::vector<TruthPose>> truth = LoadTruthCsv(v.truth);
-    if (!truth) return Fail("view", kExitBadInput, "--truth: " + truth.error().ToString());
-    PathRunInputs in;
-    in.path_source = v.truth;
-    in.path_kind = "truth";
-    for (const TruthPose& p : *truth) {
-      in.path_mm.push_back(Point2d{p.x_mm, p.y_mm});
-      in.times_s.push_back(p.t_s);
-    }
+    if (!arena)
+      return Fail("view", kExitBadInput, "--arena: " + arena.error().ToString());
+    Result<PathRunInputs> truth = TruthRunInputs(v.truth);
+    if (!truth)
+      return Fail("view", kExitBadInput, "--truth: " + truth.error().ToString());
+    const PathRunInputs& in = *truth;
     PathRunOptions o;
     o.footprint.diameter_mm = v.robot_diameter_mm;
     o.dx_mm = v.robot_diameter_mm;
     Result<PathRunEvaluation> e = EvaluatePathRun(*arena, v.arena.file, in, o);
     if (!e) return Fail("view", kExitBadInput, "--truth: " + e.error().ToString());
     run->summary["truth"] = e->ToJson();
-    figures.push_back({"truth-heat-map", report::DataUri("image/png", Png(e->heat_map)),
-                       "the floor covered, from the emulator's truth",
-                       "The arena's floor as the emulated robot truly covered it: passes "
-                       "1 to 8 and more on viridis, the coverable floor it left uncovered "
-                       "red, floor the body cannot reach light grey",
-                       {},
-                       ""});
+    figures.push_back(
+        {"truth-heat-map",
+         report::DataUri("image/png", Png(e->heat_map)),
+         "the floor covered, from the emulator's truth",
+         "The arena's floor as the emulated robot truly covered it: passes "
+         "1 to 8 and more on viridis, the coverable floor it left uncovered "
+         "red, floor the body cannot reach light grey",
+         {},
+         ""});
   }
   Result<std::string> page = BuildRunReport(*run, figures);
   if (!page) return Fail("view", kExitBadInput, page.error().ToString());
@@ -123,8 +121,9 @@ Runner AddViewCommand(CLI::App& app) {
                 "the floor it covered beside the robot's belief");
   AddArenaFlags(v, &args->arena, /*required=*/false,
                 "With --truth: the arena the trial ran in (units mm)");
-  v->add_option("--robot-diameter-mm", args->robot_diameter_mm,
-                "With --truth: the robot's diameter (its footprint and the strips' spacing)")
+  v->add_option(
+       "--robot-diameter-mm", args->robot_diameter_mm,
+       "With --truth: the robot's diameter (its footprint and the strips' spacing)")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 10000.0));
 

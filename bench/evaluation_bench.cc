@@ -64,7 +64,7 @@ void BM_SweptRegion(benchmark::State& state) {
   state.counters["C"] = c;
 }
 // The arc tolerance in micrometres.
-BENCHMARK(BM_SweptRegion)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweptRegion)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
 // Coverage over the course of the trial on the composites' raster (2 mm a pixel):
 // the same path, a time a position.

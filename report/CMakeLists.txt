@@ -22,7 +22,8 @@ topocover_embed_text(
 topocover_add_library(topocover_report SOURCES
   src/html.cc
   src/line_chart.cc
+  src/json_path.cc
   ${CMAKE_CURRENT_BINARY_DIR}/chart_assets.cc
 )
-target_link_libraries(topocover_report PUBLIC topocover_core
-                      PRIVATE nlohmann_json::nlohmann_json Boost::headers fmt::fmt)
+target_link_libraries(topocover_report PUBLIC topocover_core nlohmann_json::nlohmann_json
+                      PRIVATE Boost::headers fmt::fmt)

@@ -1,11 +1,11 @@
 #include "topocover/evaluation/evaluate_path.h"
 
-#include "evaluation_report.h"
-
 #include "topocover/evaluation/floor_timeline.h"
 #include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
+#include "topocover/vision/renderer.h"
 
+#include "evaluation_report.h"
 #include <fmt/core.h>
 
 #include <cmath>
@@ -18,6 +18,19 @@ nlohmann::json Optional(const std::optional<double>& v) {
 }
 
 }  // namespace
+
+Result<PathRunInputs> TruthRunInputs(const std::string& truth_csv) {
+  Result<std::vector<TruthPose>> truth = LoadTruthCsv(truth_csv);
+  if (!truth) return truth.error();
+  PathRunInputs in;
+  in.path_source = truth_csv;
+  in.path_kind = "truth";
+  for (const TruthPose& p : *truth) {
+    in.path_mm.push_back(Point2d{p.x_mm, p.y_mm});
+    in.times_s.push_back(p.t_s);
+  }
+  return in;
+}
 
 bool PathRunOptions::IsValid(std::string* error) const {
   if (!footprint.IsValid(error)) return false;

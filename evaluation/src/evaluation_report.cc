@@ -2,6 +2,7 @@
 
 #include "topocover/core/version.h"
 #include "topocover/report/html.h"
+#include "topocover/report/json_path.h"
 #include "topocover/report/line_chart.h"
 
 #include <fmt/core.h>
@@ -38,36 +39,14 @@ cv::Vec3b Viridis(int passes) {
   return c.at<cv::Vec3b>(0, 0);
 }
 
-// The value at `key` ("a.b", "a.0") of `j`, or null.
-const nlohmann::json& At(const nlohmann::json& j, const std::string& key) {
-  static const nlohmann::json kNull;
-  const nlohmann::json* at = &j;
-  std::size_t from = 0;
-  while (from <= key.size()) {
-    const std::size_t dot = std::min(key.find('.', from), key.size());
-    const std::string part = key.substr(from, dot - from);
-    if (at->is_object() && at->contains(part)) {
-      at = &(*at)[part];
-    } else if (at->is_array() && !part.empty() &&
-               part.find_first_not_of("0123456789") == std::string::npos &&
-               std::stoul(part) < at->size()) {
-      at = &(*at)[std::stoul(part)];
-    } else {
-      return kNull;
-    }
-    from = dot + 1;
-  }
-  return *at;
-}
-
 // The number at `key` shown by `format` (of the value times `scale`), or `absent`
 // where the JSON holds null.
 std::string Num(const nlohmann::json& j, const std::string& key,
                 const std::function<std::string(double)>& format,
                 const std::string& absent = "n/a") {
-  const nlohmann::json& v = At(j, key);
-  if (!v.is_number()) return NumberHtml(key, std::nullopt, absent);
-  const double x = v.get<double>();
+  const nlohmann::json* v = report::JsonAt(j, key);
+  if (!v || !v->is_number()) return NumberHtml(key, std::nullopt, absent);
+  const double x = v->get<double>();
   return NumberHtml(key, x, format(x));
 }
 

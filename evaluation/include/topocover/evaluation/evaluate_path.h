@@ -42,6 +42,10 @@ struct PathRunInputs {
   std::string composite_source;
 };
 
+// A truth CSV (`topocover emulate --truth`, `render`'s: t_s, x_mm, y_mm, theta_rad,
+// by column name) as a run's path: kind "truth". Errors name the file.
+Result<PathRunInputs> TruthRunInputs(const std::string& truth_csv);
+
 struct PathRunOptions {
   Footprint footprint;     // what the robot sweeps
   double dx_mm = 55.0;     // the strips' spacing in ||Pm||
