@@ -125,6 +125,12 @@ Runner AddEvaluateCommand(CLI::App& app) {
       "--log", a->log,
       "The trial's topocover khepera log: its encoder path is reported beside "
       "the video's");
+  cmd->add_option("--appearance-chroma-threshold", a->options.appearance.chroma_threshold,
+                  "The appearance composite: a chroma difference (|dCb| + |dCr|) above "
+                  "this is the robot's, and a shadow is darker with the floor's chroma "
+                  "(0: segment by grey alone)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 510));
   cmd->add_option("--out", a->out, "Folder for the report")->required();
   cmd->add_flag("--json", a->json, "Print metrics.json");
   return [a]() { return RunEvaluate(*a); };

@@ -24,6 +24,7 @@ int Fail(const char* cmd, int code, const std::string& m) {
 struct RenderArgs {
   std::string truth, floor, background, out, arena, camera;
   int distractors = 0;
+  std::vector<int> distractor_rgb{110, 110, 110};
   std::vector<double> shadow_offset_mm{0.0, 0.0};
   RenderOptions render;
 };
@@ -50,7 +51,7 @@ int RunRender(RenderArgs a) {
   if (a.distractors > 0) {
     DrawFloorShapes(&background, *floor,
                     RandomDistractors(a.distractors, 55.0, 350.0, a.render.seed + 1), {},
-                    110);
+                    cv::Scalar(a.distractor_rgb[2], a.distractor_rgb[1], a.distractor_rgb[0]));
   }
   a.render.shadow_offset_mm = {a.shadow_offset_mm[0], a.shadow_offset_mm[1]};
   Result<RenderSummary> s = RenderVideo(*truth, *floor, background, a.render, a.out);
@@ -80,9 +81,16 @@ Runner AddRenderCommand(CLI::App& app) {
                   "Intrinsics (OpenCV YAML) replacing the floor file's");
   ren->add_option(
          "--distractors", r->distractors,
-         "Static robot-sized grey discs on the floor (within 350 mm of the origin)")
+         "Static robot-sized discs on the floor (within 350 mm of the origin)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
+  ren->add_option("--distractor-colour", r->distractor_rgb,
+                  "The discs' colour, R,G,B (0 to 255 each; 150,0,0 is a red of the "
+                  "robot's grey)")
+      ->expected(3)
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0, 255));
   ren->add_option("--fps", r->render.fps, "Frame rate")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 1000.0));

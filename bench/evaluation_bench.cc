@@ -121,28 +121,37 @@ void BM_DecodeFile(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The appearance composite's cost per frame: one 640 x 480 grey frame, the robot a
-// disc of 12 px radius (a Khepera's top through the overhead-arena camera) moving by
-// a pixel a frame, gated by the track. Beside BM_DecodeFile's time per frame.
+// The appearance composite's cost per frame: one 640 x 480 frame with 4:2:0 chroma
+// (as MJPEG video decodes), the robot a disc of 12 px radius (a Khepera's top through
+// the overhead-arena camera) moving by 4 pixels a frame, gated by the track. Beside
+// BM_DecodeFile's time per frame. Argument: 1 in colour, 0 by grey alone.
 void BM_AppearanceAddTracked(benchmark::State& state) {
-  const cv::Mat background(480, 640, CV_8U, cv::Scalar(120));
-  std::vector<cv::Mat> frames;
+  const cv::Mat background(480, 640, CV_8U, cv::Scalar(120)),
+      chroma_background(240, 320, CV_8U, cv::Scalar(128));
+  std::vector<TrackFrame> frames;
   for (int k = 0; k < 64; ++k) {
-    cv::Mat f = background.clone();
-    cv::circle(f, cv::Point(200 + 4 * k, 240), 12, cv::Scalar(60), cv::FILLED,
+    TrackFrame f;
+    f.grey = background.clone();
+    cv::circle(f.grey, cv::Point(200 + 4 * k, 240), 12, cv::Scalar(60), cv::FILLED,
                cv::LINE_AA);
+    f.background = background;
+    f.cb = chroma_background.clone();
+    f.cr = chroma_background.clone();
+    cv::circle(f.cr, cv::Point(100 + 2 * k, 120), 6, cv::Scalar(150), cv::FILLED);
+    f.background_cb = f.background_cr = chroma_background;
     frames.push_back(f);
   }
-  AppearanceAccumulator acc;
+  AppearanceOptions o;
+  if (state.range(0) == 0) o.chroma_threshold = 0;
+  AppearanceAccumulator acc(o);
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ % frames.size();
-    benchmark::DoNotOptimize(
-        acc.AddTracked(frames[i], background, {200.0 + 4.0 * i, 240.0}, 12.0));
+    benchmark::DoNotOptimize(acc.AddTracked(frames[i], {200.0 + 4.0 * i, 240.0}, 12.0));
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_AppearanceAddTracked)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AppearanceAddTracked)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace topocover

@@ -1,5 +1,7 @@
 #include "topocover/evaluation/appearance_composite.h"
 
+#include "topocover/vision/tracker.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -13,6 +15,11 @@ bool AppearanceOptions::IsValid(std::string* error) const {
       *error = "appearance threshold 1..254, opening 0..20 px, shape margin 0..20 px";
     return false;
   }
+  if (chroma_threshold < 0 || chroma_threshold > 510 ||
+      !(shadow_min_ratio > 0 && shadow_min_ratio <= 1)) {
+    if (error) *error = "appearance chroma threshold 0..510, shadow ratio above 0 to 1";
+    return false;
+  }
   return true;
 }
 
@@ -21,29 +28,88 @@ AppearanceAccumulator::AppearanceAccumulator(const AppearanceOptions& o)
       kernel_(cv::getStructuringElement(
           cv::MORPH_ELLIPSE, cv::Size(2 * o.open_px + 1, 2 * o.open_px + 1))) {}
 
-Status AppearanceAccumulator::Check(const cv::Mat& grey, const cv::Mat& background) {
-  if (grey.size() != background.size() ||
+Status AppearanceAccumulator::Check(const TrackFrame& f) {
+  const cv::Mat& grey = f.grey;
+  auto size = [](const cv::Mat& m) {
+    return std::to_string(m.cols) + " x " + std::to_string(m.rows);
+  };
+  if (grey.type() != CV_8UC1 || f.background.type() != CV_8UC1 ||
+      grey.size() != f.background.size() ||
       (!united_.empty() && grey.size() != united_.size())) {
-    return Error{"a frame is " + std::to_string(grey.cols) + " x " +
-                     std::to_string(grey.rows) + " but the background is " +
-                     std::to_string(background.cols) + " x " +
-                     std::to_string(background.rows),
+    return Error{"a frame is " + size(grey) + " but the background is " +
+                     size(f.background),
+                 "appearance"};
+  }
+  if (!f.cb.empty() &&
+      (f.cb.type() != CV_8UC1 || f.cr.size() != f.cb.size() ||
+       f.background_cb.size() != f.cb.size() || f.background_cr.size() != f.cb.size() ||
+       f.cb.cols > grey.cols || f.cb.rows > grey.rows)) {
+    return Error{"a frame's chroma is " + size(f.cb) + " but the background's is " +
+                     size(f.background_cb) + " (the frame " + size(grey) + ")",
                  "appearance"};
   }
   if (united_.empty()) united_ = cv::Mat::zeros(grey.size(), CV_8U);
   return OkStatus();
 }
 
-Status AppearanceAccumulator::AddTracked(const cv::Mat& grey, const cv::Mat& background,
-                                         const Point2d& c, double radius_px) {
-  if (Status s = Check(grey, background); !s) return s;
+void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& window) {
+  const cv::Mat grey = f.grey(window), background = f.background(window);
+  // The background at the frame's light here (most of the window is floor).
+  const float gain = static_cast<float>(RelativeGain(grey, background, 2, &ratios_));
+  const bool colour = !f.cb.empty() && options_.chroma_threshold > 0;
+  const float t = static_cast<float>(options_.threshold),
+              shadow = static_cast<float>(options_.shadow_min_ratio);
+  const int tc = options_.chroma_threshold;
+  // Each pixel's chroma sample: the plane's nearest (subsampled planes cover 2 x 1 or
+  // 2 x 2 pixels each).
+  std::vector<int>& column = chroma_column_;
+  column.resize(static_cast<std::size_t>(window.width));
+  if (colour) {
+    for (int x = 0; x < window.width; ++x)
+      column[x] = std::min(f.cb.cols - 1, (window.x + x) * f.cb.cols / f.grey.cols);
+  }
+  mask_.create(window.size(), CV_8U);
+  for (int y = 0; y < window.height; ++y) {
+    const uchar* g = grey.ptr<uchar>(y);
+    const uchar* b = background.ptr<uchar>(y);
+    uchar* m = mask_.ptr<uchar>(y);
+    const int cy = colour ? std::min(f.cb.rows - 1, (window.y + y) * f.cb.rows / f.grey.rows)
+                          : 0;
+    const uchar* cb = colour ? f.cb.ptr<uchar>(cy) : nullptr;
+    const uchar* cr = colour ? f.cr.ptr<uchar>(cy) : nullptr;
+    const uchar* bcb = colour ? f.background_cb.ptr<uchar>(cy) : nullptr;
+    const uchar* bcr = colour ? f.background_cr.ptr<uchar>(cy) : nullptr;
+    for (int x = 0; x < window.width; ++x) {
+      const float lit = gain * b[x];  // the background's grey at the frame's light
+      const float dy = g[x] - lit;
+      bool robot = std::abs(dy) > t;
+      if (colour) {
+        // The chroma against the background's scaled to this pixel's light by g / b
+        // (what a shadow or the light's change leaves), multiplied through by b.
+        const int c = column[x], gi = g[x], bi = b[x];
+        const int dc = std::abs(bi * (cb[c] - 128) - gi * (bcb[c] - 128)) +
+                       std::abs(bi * (cr[c] - 128) - gi * (bcr[c] - 128));
+        if (dc > tc * bi) {
+          robot = true;
+        } else if (robot && dy < 0 && g[x] >= shadow * lit) {
+          robot = false;  // darker with the floor's chroma: its shadow
+        }
+      }
+      m[x] = robot ? 255 : 0;
+    }
+  }
+}
+
+Status AppearanceAccumulator::AddTracked(const TrackFrame& frame, const Point2d& c,
+                                         double radius_px) {
+  if (Status s = Check(frame); !s) return s;
+  const cv::Mat& grey = frame.grey;
   const int half = static_cast<int>(std::ceil(2.5 * radius_px)) + options_.open_px + 1;
   const cv::Rect window =
       cv::Rect(cvRound(c.x) - half, cvRound(c.y) - half, 2 * half + 1, 2 * half + 1) &
       cv::Rect(0, 0, grey.cols, grey.rows);
   if (window.area() == 0) return OkStatus();
-  cv::absdiff(grey(window), background(window), diff_);
-  cv::threshold(diff_, mask_, options_.threshold, 255, cv::THRESH_BINARY);
+  Foreground(frame, window);
   if (options_.open_px > 0) cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, kernel_);
   // The foreground pixel nearest the centre, within half a radius.
   const cv::Point at(cvRound(c.x) - window.x, cvRound(c.y) - window.y);
@@ -71,12 +137,14 @@ Status AppearanceAccumulator::AddTracked(const cv::Mat& grey, const cv::Mat& bac
   // Pixels whose centre lies within the disc (cv::circle's fill also takes the pixels
   // its outline passes through: half a pixel more all round).
   for (int y = 0; y < disc_.rows; ++y) {
-    auto* row = disc_.ptr<uchar>(y);
     const double dy = window.y + y - c.y;
-    for (int x = 0; x < disc_.cols; ++x) {
-      const double dx = window.x + x - c.x;
-      if (dx * dx + dy * dy <= r * r) row[x] = 255;
-    }
+    if (dy * dy > r * r) continue;
+    // The row's pixels x with (x - c.x)^2 <= r^2 - dy^2.
+    const double half_width = std::sqrt(r * r - dy * dy);
+    const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - half_width)) - window.x),
+              x1 = std::min(disc_.cols - 1,
+                            static_cast<int>(std::floor(c.x + half_width)) - window.x);
+    if (x1 >= x0) disc_.row(y).colRange(x0, x1 + 1).setTo(255);
   }
   cv::bitwise_and(robot, disc_, robot);
   // Its holes and notches filled (a floor feature of the robot's grey under it): the

@@ -107,6 +107,7 @@ bool TrialEvaluationOptions::IsValid(std::string* error) const {
     return fail("mm_per_px must be a positive length");
   if (!(max_gap_s >= 0) || !std::isfinite(max_gap_s))
     return fail("max_gap_s must not be negative");
+  if (!appearance.IsValid(error)) return false;
   return intervals.IsValid(error);
 }
 
@@ -187,15 +188,14 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
   // The appearance composite from the tracking pass's frames (one decode), gated by
   // the track: the foreground region at the tracked robot, nothing where it was lost
   // (an occluder, a shadow or a person's arm elsewhere is not counted).
-  AppearanceAccumulator appearance_acc;
+  AppearanceAccumulator appearance_acc(options.appearance);
   std::optional<Error> appearance_error;
   cv::Mat shown_frame;  // a frame with the robot in view, for the report
-  o.on_frame = [&](const cv::Mat& grey, const cv::Mat& background, const TrackPoint& p) {
+  o.on_frame = [&](const TrackFrame& frame, const TrackPoint& p) {
     if (appearance_error || p.lost || !p.floor_mm) return;
-    if (shown_frame.empty() || p.frame % 30 == 0) grey.copyTo(shown_frame);
+    if (shown_frame.empty() || p.frame % 30 == 0) frame.grey.copyTo(shown_frame);
     const double radius = ImageRadius(floor, *p.floor_mm, diameter, height);
-    if (Status s = appearance_acc.AddTracked(grey, background, {p.u_px, p.v_px}, radius);
-        !s) {
+    if (Status s = appearance_acc.AddTracked(frame, {p.u_px, p.v_px}, radius); !s) {
       appearance_error = Error{s.error().message, video};
     }
   };
@@ -232,6 +232,7 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
               {"mm_per_px", options.mm_per_px},
               {"max_gap_s", options.max_gap_s},
               {"resamples", options.intervals.resamples},
+              {"appearance_chroma_threshold", options.appearance.chroma_threshold},
               {"visible_only", options.visible_only}};
   if (!inputs.camera_file.empty()) e.inputs["camera"] = inputs.camera_file;
   if (!options.background.empty()) e.inputs["background"] = options.background;

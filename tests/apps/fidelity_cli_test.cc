@@ -6,8 +6,9 @@
 // 30 frames a second: at 15 the chords between frames cut each turn's corner, which alone
 // takes about 0.1 points of C (docs/evaluation.md, "Fidelity"). The appearance
 // composite within 1 point of the truth, and its IoU with the path composite at least
-// 0.97, on a cluttered floor (floor features, an occluder, a shadow, light drift) and
-// for a 30 mm tall robot over floor features.
+// 0.97, on a cluttered floor (floor features, an occluder, a shadow, light drift), over
+// red floor features of the robot's own grey, and for a 30 mm tall robot over floor
+// features.
 #include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -27,9 +28,11 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kR = 27.5;  // the robot's radius, mm
 const std::string kOverhead = std::string(TOPOCOVER_DATASETS_DIR) + "/overhead-arena";
 
-// A boustrophedon of `n` strips 2r apart from y0 to y1 starting at x0, joined at
-// alternate ends, written as a truth at 40 mm/s; returns the path's length.
-double WriteZigzag(const fs::path& file, double x0, double y0, double y1, int n) {
+// A boustrophedon of `n` strips `spacing` apart (2r unless given) from y0 to y1
+// starting at x0, joined at alternate ends, written as a truth at 40 mm/s; returns the
+// path's length.
+double WriteZigzag(const fs::path& file, double x0, double y0, double y1, int n,
+                   double spacing = 2 * kR) {
   std::ofstream out(file);
   out << "t_s,x_mm,y_mm,theta_rad\n";
   double t = 0, length = 0;
@@ -50,17 +53,20 @@ double WriteZigzag(const fs::path& file, double x0, double y0, double y1, int n)
     length += d;
   };
   for (int s = 0; s < n; ++s) {
-    go(x0 + s * 2 * kR, s % 2 == 0 ? y1 : y0);
-    if (s + 1 < n) go(x0 + (s + 1) * 2 * kR, s % 2 == 0 ? y1 : y0);
+    go(x0 + s * spacing, s % 2 == 0 ? y1 : y0);
+    if (s + 1 < n) go(x0 + (s + 1) * spacing, s % 2 == 0 ? y1 : y0);
   }
   return length;
 }
 
-// The area a disc of radius r sweeps along that zigzag: the bands, each join's cap
-// (2 r^2 + pi r^2 / 2) and the two free ends' half discs.
-double ZigzagSweptArea(double y0, double y1, int n) {
-  return n * 2 * kR * (y1 - y0) + (n - 1) * (2 * kR * kR + kPi * kR * kR / 2) +
-         kPi * kR * kR;
+// The area a disc of radius r sweeps along that zigzag (strips at least 2r apart): 2r
+// times the path's length, the two free ends' half discs, and at each of the 2 (n - 1)
+// right-angle corners the outer quarter disc less the inner square counted twice
+// (pi r^2 / 4 - r^2). For strips 2r apart: the bands, and each join's cap
+// 2 r^2 + pi r^2 / 2.
+double ZigzagSweptArea(double y0, double y1, int n, double spacing = 2 * kR) {
+  const double length = n * (y1 - y0) + (n - 1) * spacing;
+  return 2 * kR * length + kPi * kR * kR + 2 * (n - 1) * (kPi * kR * kR / 4 - kR * kR);
 }
 
 struct Truth {
@@ -189,26 +195,28 @@ TEST_F(Fidelity, ARoundArenaWhoseGridIsLargerThanTheView) {
               TruthOf(ZigzagSweptArea(-250, 250, 8), coverable, length));
 }
 
-// The appearance composite counts the robot and nothing else: the robot crosses four
-// static discs of its own size (floor features in the background), a shadow moves with
-// it (35% darker, 12 mm and 8 mm off its base), an object hides it for a second, and
-// the light falls by 20% over the video.
+// The appearance composite counts the robot and nothing else, on a cluttered floor:
+// the robot's rims cross two red discs whose grey is its own (in grey alone its
+// silhouette has notches there; in colour it is whole), a shadow moves with it (35%
+// darker, 12 mm and 8 mm off its base), an object hides it for a second, and the light
+// falls by 20% over the video. Strips 80 mm apart, so that each disc is crossed by a
+// rim only.
 const std::string kCluttered =
-    "--distractors 4 --occlusion-start 20 --occlusion 1 --shadow-darkness 0.35 "
-    "--shadow-offset-mm 12,8 --drift 0.2";
+    "--distractors 4 --distractor-colour 150,0,0 --occlusion-start 20 --occlusion 1 "
+    "--shadow-darkness 0.35 --shadow-offset-mm 12,8 --drift 0.2";
 
 TEST_F(Fidelity, TheAppearanceCompositeOnAClutteredFloor) {
   {
     std::ofstream env(dir_ / "arena.env");
-    env << "units mm\nsize 440 440\norigin -220 -220\n";
+    env << "units mm\nsize 560 560\norigin -280 -280\n";
   }
-  const double length = WriteZigzag(dir_ / "truth.csv", -220 + kR, -190, 190, 6);
-  const double coverable = 440.0 * 440.0 - (4 - kPi) * kR * kR;
-  const Truth truth = TruthOf(ZigzagSweptArea(-190, 190, 6), coverable, length);
+  const double length = WriteZigzag(dir_ / "truth.csv", -240, -240, 240, 7, 80);
+  const double coverable = 560.0 * 560.0 - (4 - kPi) * kR * kR;
+  const Truth truth = TruthOf(ZigzagSweptArea(-240, 240, 7, 80), coverable, length);
   const nlohmann::json j = RenderAndEvaluate(dir_ / "arena.env", 0, kCluttered);
   ExpectAppearance(j, truth);
-  // The path composite within the suite's goal of 0.5 points: the second hidden here
-  // spans a turn, which the straight bridge over the gap cuts (0.4 points).
+  // The path composite within the suite's goal of 0.5 points (the second hidden here
+  // may span a turn, which the straight bridge over the gap cuts).
   ASSERT_TRUE(j.contains("C"));
   EXPECT_NEAR(j["C"].get<double>(), truth.c, 0.005);
 }

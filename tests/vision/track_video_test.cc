@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
@@ -195,6 +196,57 @@ TEST_F(RenderedArena, TheOverlayVideoHasEveryFrame) {
   Result<TrackVideoResult> bad = TrackVideo(video_, floor_, o);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().ToString().find("overlay"), std::string::npos);
+}
+
+TEST_F(RenderedArena, EachFrameComesWithItsChromaAndTheBackgroundsInColour) {
+  // The video is MJPEG (chroma subsampled); the background's red discs are red in the
+  // background's chroma and the grey robot is neutral in the frame's.
+  long long seen = 0, neutral = 0;
+  double background_cr_max = 0;
+  TrackVideoOptions o;
+  o.on_frame = [&](const TrackFrame& f, const TrackPoint& p) {
+    ASSERT_FALSE(f.cb.empty());
+    ASSERT_EQ(f.cb.size(), f.cr.size());
+    ASSERT_EQ(f.background_cb.size(), f.cb.size());
+    ASSERT_EQ(f.background_cr.size(), f.cb.size());
+    EXPECT_EQ(f.grey.size(), f.background.size());
+    EXPECT_EQ(f.grey.cols % f.cb.cols, 0);
+    EXPECT_EQ(f.grey.rows % f.cb.rows, 0);
+    cv::minMaxLoc(f.background_cr, nullptr, &background_cr_max);
+    if (p.lost) return;
+    ++seen;
+    const int x = static_cast<int>(p.u_px * f.cb.cols / f.grey.cols),
+              y = static_cast<int>(p.v_px * f.cb.rows / f.grey.rows);
+    if (std::abs(f.cb.at<uchar>(y, x) - 128) <= 6 && std::abs(f.cr.at<uchar>(y, x) - 128) <= 6)
+      ++neutral;
+  };
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, o);
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(seen, r->tracked);
+  EXPECT_GE(neutral, 0.99 * seen);
+  EXPECT_GT(background_cr_max, 160);
+}
+
+TEST(TrackVideo, AnImageSequenceWithAFrameOfAnotherSizeEndsThereAndSaysSo) {
+  const fs::path dir = fs::temp_directory_path() / "topocover_track_sizes";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (int k = 0; k < 12; ++k) {
+    cv::Mat f(k == 7 ? 100 : 120, 160, CV_8UC3, cv::Scalar::all(150));
+    cv::circle(f, {30 + 5 * k, 60}, 12, cv::Scalar::all(40), cv::FILLED);
+    char name[32];
+    std::snprintf(name, sizeof name, "%03d.png", k);
+    ASSERT_TRUE(cv::imwrite((dir / name).string(), f));
+  }
+  TrackVideoOptions o;
+  o.tracker.radius_px = 12;
+  o.background_samples = 12;
+  o.on_frame = [](const TrackFrame&, const TrackPoint&) {};
+  Result<TrackVideoResult> r = TrackVideo((dir / "*.png").string(), nullptr, o);
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(r->frames, 7);
+  ASSERT_TRUE(r->damage.has_value());
+  EXPECT_NE(r->damage->find("frame 7 is 160 x 100"), std::string::npos) << *r->damage;
 }
 
 TEST(TrackVideo, FootageWithoutARobotFindsNone) {

@@ -1,4 +1,5 @@
-// Reading video as luma: the frames equal OpenCV's colour decode turned grey, for
+// Reading video as luma: the frames equal OpenCV's colour decode turned grey, and
+// their chroma planes the chroma of what was encoded, for
 // the codecs cameras and capture cards write (and a colour-only one, PNG), with the
 // container's frame rate, frame count and times; missing, foreign and truncated files are
 // told apart.
@@ -9,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -99,6 +101,30 @@ TEST_P(VideoReaderCodecs, FramesEqualOpenCvsDecodeTurnedGrey) {
     EXPECT_LE(ours.largest, opencv.largest + 2) << "frame " << n;
     // And the two agree to about a grey level.
     EXPECT_LE(Compare(grey, opencv_grey).mean_abs, 1.5) << "frame " << n;
+    // The chroma planes, brought to full range and the frame's size, equal the
+    // chroma of what was encoded to within what compression and subsampling lose.
+    cv::Mat cb, cr, source_ycrcb, source[3];
+    ASSERT_TRUE(reader->Chroma(&cb, &cr)) << "frame " << n;
+    ASSERT_EQ(cb.type(), CV_8UC1);
+    ASSERT_EQ(cb.size(), cr.size());
+    if (reader->range() == LumaRange::kLimited) {
+      StretchChromaToFullRange(cb, &cb);
+      StretchChromaToFullRange(cr, &cr);
+    }
+    cv::resize(cb, cb, {320, 240}, 0, 0, cv::INTER_LINEAR);
+    cv::resize(cr, cr, {320, 240}, 0, 0, cv::INTER_LINEAR);
+    cv::cvtColor(Pattern(n), source_ycrcb, cv::COLOR_BGR2YCrCb);
+    cv::split(source_ycrcb, source);
+    const Errors cr_error = Compare(cr, source[1]), cb_error = Compare(cb, source[2]);
+    if (n == 0) {
+      std::printf("%s chroma %dx%d: Cr bias %.2f mean %.2f, Cb bias %.2f mean %.2f\n",
+                  GetParam().file, cb.cols, cb.rows, cr_error.bias, cr_error.mean_abs,
+                  cb_error.bias, cb_error.mean_abs);
+    }
+    EXPECT_LE(std::abs(cr_error.bias), 1.0) << "frame " << n;
+    EXPECT_LE(std::abs(cb_error.bias), 1.0) << "frame " << n;
+    EXPECT_LE(cr_error.mean_abs, 2.0) << "frame " << n;
+    EXPECT_LE(cb_error.mean_abs, 2.0) << "frame " << n;
     EXPECT_NEAR(reader->time_s(), n / 25.0, 1e-6);
     ++n;
   }

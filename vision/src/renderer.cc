@@ -77,6 +77,13 @@ Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& trut
 void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
                      const std::vector<FloorDisc>& discs,
                      const std::vector<FloorWall>& walls, int grey, double wall_mm) {
+  DrawFloorShapes(background, floor, discs, walls, cv::Scalar::all(grey), wall_mm);
+}
+
+void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
+                     const std::vector<FloorDisc>& discs,
+                     const std::vector<FloorWall>& walls, const cv::Scalar& bgr,
+                     double wall_mm) {
   auto project = [&](const std::vector<Point2d>& pts) {
     std::vector<cv::Point> out;
     for (const Point2d& p : pts) {
@@ -113,7 +120,7 @@ void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
     polys.push_back(project(quad));
   }
   if (!polys.empty())
-    cv::fillPoly(*background, polys, cv::Scalar::all(grey), cv::LINE_AA);
+    cv::fillPoly(*background, polys, bgr, cv::LINE_AA);
 }
 
 void DrawArenaShapes(cv::Mat* background, const FloorCalibration& floor,

@@ -18,6 +18,22 @@
 namespace topocover {
 namespace {
 
+// The chroma planes (Cb, Cr) of a BGR image; false for an empty one.
+bool ChromaOfImage(const cv::Mat& bgr, cv::Mat* cb, cv::Mat* cr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) return false;
+  cv::Mat ycrcb, planes[3];
+  cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
+  cv::split(ycrcb, planes);
+  *cr = planes[1];
+  *cb = planes[2];
+  return true;
+}
+
+// "W x H" of an image.
+std::string SizeText(const cv::Mat& m) {
+  return std::to_string(m.cols) + " x " + std::to_string(m.rows);
+}
+
 // Frames, as 8-bit grey, from a video file or an image sequence.
 class FrameSource {
  public:
@@ -57,6 +73,27 @@ class FrameSource {
     *frame = cv::imread(files_[next_++], cv::IMREAD_GRAYSCALE);
     return !frame->empty();
   }
+  // The chroma planes (Cb, Cr) of the frame last read in full range (valid until the
+  // next read); false when it has none. An image sequence's frame is read again in
+  // colour for them.
+  bool Chroma(cv::Mat* cb, cv::Mat* cr) {
+    if (video_) {
+      if (!video_->Chroma(cb, cr)) return false;
+      if (range() == LumaRange::kLimited) {
+        StretchChromaToFullRange(*cb, &cb_);
+        StretchChromaToFullRange(*cr, &cr_);
+        *cb = cb_;
+        *cr = cr_;
+      }
+      return true;
+    }
+    if (next_ == 0) return false;
+    if (!ChromaOfImage(cv::imread(files_[next_ - 1], cv::IMREAD_COLOR), &cb_, &cr_))
+      return false;
+    *cb = cb_;
+    *cr = cr_;
+    return true;
+  }
   LumaRange range() const { return video_ ? video_->range() : LumaRange::kFull; }
   // The frame last read in full range: stretched, or the frame itself (valid until
   // the next read).
@@ -80,6 +117,7 @@ class FrameSource {
   std::vector<std::string> files_;
   std::size_t next_ = 0;
   std::optional<VideoReader> video_;
+  cv::Mat cb_, cr_;
   double fps_ = 0;
   long long total_ = 0;
 };
@@ -162,22 +200,35 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       return s.error();
     }
   }
-  // Background: given, or the median of frames spread over the video.
-  cv::Mat background;
+  // Background: given, or the median of frames spread over the video; its chroma
+  // too when on_frame wants the frames' colour.
+  const bool colour = static_cast<bool>(o.on_frame);
+  cv::Mat background, background_cb, background_cr, cb, cr;
+  const bool video_has_chroma = colour && first->Chroma(&cb, &cr);
+  const cv::Size chroma_size = video_has_chroma ? cb.size() : cv::Size();
   if (!o.background_path.empty()) {
     background = cv::imread(o.background_path, cv::IMREAD_GRAYSCALE);
     if (background.empty())
       return Error{"cannot read the background image", o.background_path};
     if (background.size() != frame.size()) {
-      return Error{"the background is " + std::to_string(background.cols) + " x " +
-                       std::to_string(background.rows) + " but the video is " +
-                       std::to_string(frame.cols) + " x " + std::to_string(frame.rows),
+      return Error{"the background is " + SizeText(background) + " but the video is " +
+                       SizeText(frame),
                    o.background_path};
+    }
+    if (video_has_chroma &&
+        ChromaOfImage(cv::imread(o.background_path, cv::IMREAD_COLOR), &background_cb,
+                      &background_cr)) {
+      cv::resize(background_cb, background_cb, chroma_size, 0, 0, cv::INTER_AREA);
+      cv::resize(background_cr, background_cr, chroma_size, 0, 0, cv::INTER_AREA);
     }
   } else {
     const long long total = first->total();
     const long long step = std::max<long long>(1, total / o.background_samples);
-    std::vector<cv::Mat> samples{first->FullRange(frame).clone()};
+    std::vector<cv::Mat> samples{first->FullRange(frame).clone()}, samples_cb, samples_cr;
+    if (video_has_chroma) {
+      samples_cb.push_back(cb.clone());
+      samples_cr.push_back(cr.clone());
+    }
     // Frames between the samples are skipped, undecoded where the codec allows.
     for (long long index = 1; static_cast<int>(samples.size()) < o.background_samples;
          ++index) {
@@ -185,10 +236,19 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
         if (!first->Skip()) break;
         continue;
       }
-      if (!first->Read(&frame)) break;
+      // A frame of another size ends the samples; the tracking pass stops there too.
+      if (!first->Read(&frame) || frame.size() != samples.front().size()) break;
       samples.push_back(first->FullRange(frame).clone());
+      if (video_has_chroma && first->Chroma(&cb, &cr) && cb.size() == chroma_size) {
+        samples_cb.push_back(cb.clone());
+        samples_cr.push_back(cr.clone());
+      }
     }
     background = MedianBackground(samples);
+    if (video_has_chroma && samples_cb.size() == samples.size()) {
+      background_cb = MedianBackground(samples_cb);
+      background_cr = MedianBackground(samples_cr);
+    }
   }
   // With a given background the first pass is not needed: go on from the frame
   // already read (one decoding pass in all).
@@ -225,8 +285,16 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       return Error{"cannot write the overlay video", o.overlay_video_path};
     }
   }
+  TrackFrame shown;
+  shown.background = background;
+  std::string size_damage;
   for (long long k = 0; have_frame || source->Read(&frame); ++k) {
     have_frame = false;
+    if (frame.size() != background.size()) {  // the path up to it is kept
+      size_damage = fmt::format("frame {} is {} but the video's frames are {}", k,
+                                SizeText(frame), SizeText(background));
+      break;
+    }
     const double t = source->TimeOf(k);
     TrackPoint p;
     if (o.detector == Detector::kTopocover) {
@@ -245,7 +313,22 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       }
     }
     r.points.push_back(p);
-    if (o.on_frame) o.on_frame(source->FullRange(frame), background, p);
+    if (o.on_frame) {
+      shown.grey = source->FullRange(frame);
+      shown.cb.release();
+      shown.cr.release();
+      shown.background_cb.release();
+      shown.background_cr.release();
+      if (!background_cb.empty() && source->Chroma(&shown.cb, &shown.cr) &&
+          shown.cb.size() == background_cb.size()) {
+        shown.background_cb = background_cb;
+        shown.background_cr = background_cr;
+      } else {
+        shown.cb.release();
+        shown.cr.release();
+      }
+      o.on_frame(shown, p);
+    }
     if (overlay.isOpened())
       DrawOverlayFrame(source->FullRange(frame), p, radius, floor,
                        o.tracker.robot_height_mm, o.tracker.min_confidence, &overlay);
@@ -260,7 +343,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   r.frames = static_cast<long long>(r.points.size());
   r.processing_fps = seconds > 0 ? r.frames / seconds : 0.0;
   // Damage: the reader says why it stopped, or the video is shorter than it says.
-  const std::string stopped = source->damage();
+  const std::string stopped = size_damage.empty() ? source->damage() : size_damage;
   if (!stopped.empty() || (source->total() > 0 && r.frames + 1 < source->total())) {
     r.damage = path + ": the video ended at frame " + std::to_string(r.frames) +
                (source->total() > 0 ? " of " + std::to_string(source->total()) : "") +

@@ -53,11 +53,27 @@ bool HasLumaPlane(AVPixelFormat format) {
   return y.plane == 0 && y.step == 1 && y.depth == 8 && y.shift == 0 && y.offset == 0;
 }
 
+// Cb and Cr in planes 1 and 2 of their own, one byte per sample (planar YUV).
+bool HasChromaPlanes(AVPixelFormat format) {
+  const AVPixFmtDescriptor* d = av_pix_fmt_desc_get(format);
+  if (!d || d->nb_components < 3 || !HasLumaPlane(format)) return false;
+  for (int c = 1; c <= 2; ++c) {
+    const AVComponentDescriptor& p = d->comp[c];
+    if (p.plane != c || p.step != 1 || p.depth != 8 || p.shift != 0 || p.offset != 0)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void StretchToFullRange(const cv::Mat& limited, cv::Mat* full) {
   // convertTo is vectorised and rounds and saturates as asked.
   limited.convertTo(*full, CV_8U, 255.0 / 219.0, -16.0 * 255.0 / 219.0);
+}
+
+void StretchChromaToFullRange(const cv::Mat& limited, cv::Mat* full) {
+  limited.convertTo(*full, CV_8U, 255.0 / 224.0, 128.0 - 128.0 * 255.0 / 224.0);
 }
 
 struct VideoReader::State {
@@ -79,7 +95,8 @@ struct VideoReader::State {
   int bad_packets = 0;      // consecutive packets the decoder refused
   std::string damage;
   LumaRange range = LumaRange::kFull;  // of the frame last read
-  cv::Mat converted;                   // swscale's grey
+  cv::Mat converted, converted_cb, converted_cr;  // swscale's YUV 4:4:4
+  cv::Mat cb, cr;  // the chroma planes of the frame last read (empty: none)
 
   ~State() {
     sws_freeContext(sws);
@@ -213,20 +230,29 @@ bool VideoReader::Read(cv::Mat* luma) {
     *luma = cv::Mat(f.height, f.width, CV_8UC1, f.data[0],
                     static_cast<std::size_t>(f.linesize[0]));
     s.range = IsFullRange(f) ? LumaRange::kFull : LumaRange::kLimited;
+    s.cb.release();
+    s.cr.release();
+    if (HasChromaPlanes(format)) {
+      const AVPixFmtDescriptor* d = av_pix_fmt_desc_get(format);
+      const int cw = AV_CEIL_RSHIFT(f.width, d->log2_chroma_w),
+                ch = AV_CEIL_RSHIFT(f.height, d->log2_chroma_h);
+      s.cb = cv::Mat(ch, cw, CV_8UC1, f.data[1], static_cast<std::size_t>(f.linesize[1]));
+      s.cr = cv::Mat(ch, cw, CV_8UC1, f.data[2], static_cast<std::size_t>(f.linesize[2]));
+    }
     return true;
   }
   if (!s.sws || s.sws_format != f.format) {
     sws_freeContext(s.sws);
-    s.sws = sws_getContext(f.width, f.height, format, f.width, f.height, AV_PIX_FMT_GRAY8,
-                           SWS_POINT, nullptr, nullptr, nullptr);
+    s.sws = sws_getContext(f.width, f.height, format, f.width, f.height,
+                           AV_PIX_FMT_YUV444P, SWS_POINT, nullptr, nullptr, nullptr);
     if (!s.sws) {
       s.damage = std::string("cannot convert frames of pixel format ") +
                  (av_get_pix_fmt_name(format) ? av_get_pix_fmt_name(format) : "?") +
-                 " to grey";
+                 " to YUV";
       return false;
     }
     s.sws_format = f.format;
-    // Full-range grey out, whatever the source's range.
+    // Full-range YUV out, whatever the source's range.
     int* inv_table = nullptr;
     int* table = nullptr;
     int src_range = 0, dst_range = 0, brightness = 0, contrast = 0, saturation = 0;
@@ -236,11 +262,24 @@ bool VideoReader::Read(cv::Mat* luma) {
                              brightness, contrast, saturation);
   }
   s.converted.create(f.height, f.width, CV_8UC1);
-  uint8_t* dst[] = {s.converted.data};
-  const int dst_stride[] = {static_cast<int>(s.converted.step)};
+  s.converted_cb.create(f.height, f.width, CV_8UC1);
+  s.converted_cr.create(f.height, f.width, CV_8UC1);
+  uint8_t* dst[] = {s.converted.data, s.converted_cb.data, s.converted_cr.data};
+  const int dst_stride[] = {static_cast<int>(s.converted.step),
+                            static_cast<int>(s.converted_cb.step),
+                            static_cast<int>(s.converted_cr.step)};
   sws_scale(s.sws, f.data, f.linesize, 0, f.height, dst, dst_stride);
   *luma = s.converted;
+  s.cb = s.converted_cb;
+  s.cr = s.converted_cr;
   s.range = LumaRange::kFull;
+  return true;
+}
+
+bool VideoReader::Chroma(cv::Mat* cb, cv::Mat* cr) const {
+  if (s_->cb.empty()) return false;
+  *cb = s_->cb;
+  *cr = s_->cr;
   return true;
 }
 

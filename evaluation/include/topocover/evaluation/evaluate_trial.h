@@ -12,6 +12,7 @@
 #include "topocover/calibration/floor.h"
 #include "topocover/core/coverage_timeline.h"
 #include "topocover/core/error.h"
+#include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/intervals.h"
 #include "topocover/evaluation/path_turns.h"
@@ -36,6 +37,7 @@ struct TrialEvaluationOptions {
   bool visible_only = false;
   IntervalOptions intervals;  // its arc tolerance at least 0.01 mm
   PathTurnsOptions turns;     // how the path's turns are counted
+  AppearanceOptions appearance;  // the robot's segmentation for that composite
 
   bool IsValid(std::string* error) const;
 };

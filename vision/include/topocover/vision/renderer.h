@@ -79,6 +79,11 @@ struct FloorWall {
 };
 void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
                      const std::vector<FloorDisc>& discs,
+                     const std::vector<FloorWall>& walls, const cv::Scalar& bgr,
+                     double wall_mm = 10.0);
+// The same in grey `grey`.
+void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
+                     const std::vector<FloorDisc>& discs,
                      const std::vector<FloorWall>& walls, int grey,
                      double wall_mm = 10.0);
 

@@ -17,11 +17,24 @@ namespace topocover {
 
 enum class Detector { kTopocover, kOpenCv };
 
+// One frame of the tracking pass as TrackVideoOptions::on_frame sees it (valid during
+// the call).
+struct TrackFrame {
+  cv::Mat grey;        // the frame's full-range luma
+  cv::Mat background;  // the background model's (8-bit grey)
+  // The frame's chroma planes (Cb, Cr) in full range at the video's own chroma
+  // resolution (subsampled for 4:2:0 and 4:2:2 video, the frame's size for image
+  // sequences), and the background model's at the same resolution; empty where the
+  // video has no colour.
+  cv::Mat cb, cr, background_cb, background_cr;
+};
+
 struct TrackVideoOptions {
   TrackerOptions tracker;
   Detector detector = Detector::kTopocover;
-  // A background image (8-bit, the video's size); empty = the median of
-  // `background_samples` frames spread over the video (a first pass).
+  // A background image (the video's size; its grey, and its colour for on_frame's
+  // chroma); empty = the median of `background_samples` frames spread over the video
+  // (a first pass).
   std::string background_path;
   int background_samples = 25;
   // Frame rate of an image sequence (a path with '*'); video files give their own.
@@ -36,11 +49,11 @@ struct TrackVideoOptions {
   std::string overlay_video_path;
   // Called about every 0.25 s with (frames done, frames in total or 0, seconds).
   std::function<void(long long, long long, double)> progress;
-  // Called for every frame of the tracking pass with its full-range luma (valid
-  // during the call), the background model and the frame's track point: work that
-  // needs every frame (an appearance composite) without decoding the video again.
-  std::function<void(const cv::Mat& grey, const cv::Mat& background, const TrackPoint&)>
-      on_frame;
+  // Called for every frame of the tracking pass with the frame (its luma and chroma,
+  // the background model's) and its track point: work that needs every frame (an
+  // appearance composite) without decoding the video again. With it set, the
+  // background model is built in colour too.
+  std::function<void(const TrackFrame&, const TrackPoint&)> on_frame;
 
   bool IsValid(std::string* error) const;
 };

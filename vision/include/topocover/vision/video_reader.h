@@ -6,7 +6,9 @@
 // user, who may need only a part of the frame (StretchToFullRange); stretched, the
 // frames equal the grey of what was encoded to within rounding, and so match a
 // background image taken from the same camera. Pixel formats without a luma plane
-// (RGB, palettes, packed YUV) go through swscale to full-range grey.
+// (RGB, palettes, packed YUV) go through swscale to full-range YUV 4:4:4.
+// The chroma planes (Cb, Cr) come the same way, as the decoder gives them: for the
+// segmentation of the robot by colour (the appearance composite).
 // Streaming: one decoded frame is kept at a time.
 #pragma once
 
@@ -25,6 +27,9 @@ enum class LumaRange { kFull, kLimited };
 
 // Limited-range luma to full range (y - 16) * 255 / 219, rounded and saturated.
 void StretchToFullRange(const cv::Mat& limited, cv::Mat* full);
+// Limited-range chroma (16 to 240 about 128) to full range:
+// (c - 128) * 255 / 224 + 128, rounded and saturated.
+void StretchChromaToFullRange(const cv::Mat& limited, cv::Mat* full);
 
 class VideoReader {
  public:
@@ -43,8 +48,13 @@ class VideoReader {
   // (an intra-only codec, as MJPEG: its packet is read and dropped), else decodes
   // it. False at the end of the stream. For sampling frames spread over a video.
   bool Skip();
-  // The range of the frame last read.
+  // The range of the frame last read (its chroma's too).
   LumaRange range() const;
+  // The chroma planes (Cb, Cr) of the frame last read, CV_8UC1 each at their own
+  // resolution (half the width for 4:2:2, half each way for 4:2:0), in range()
+  // (valid until the next read); false when the video has none (grey, or chroma
+  // not stored as planes of its own, as NV12).
+  bool Chroma(cv::Mat* cb, cv::Mat* cr) const;
   // Seconds from the stream's start of the frame last read (its presentation time),
   // or the frame's index over the frame rate when the container has no time.
   double time_s() const;
