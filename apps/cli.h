@@ -41,6 +41,21 @@ CLI::Validator Choice(std::vector<std::pair<std::string, T>> choices) {
       names);
 }
 
+// A seed (an unsigned 64-bit integer): `->check(Seed())`. A sign, a fraction or a
+// value past 2^64 - 1 is refused with "a seed is a whole number from 0 to
+// 18446744073709551615, got 'x'" (CLI11 alone would wrap -1 round to 2^64 - 1).
+inline CLI::Validator Seed() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const bool digits = !value.empty() && value.size() <= 20 &&
+                            value.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && (value.size() < 20 || value <= "18446744073709551615")) return {};
+        return "a seed is a whole number from 0 to 18446744073709551615, got '" + value +
+               "'";
+      },
+      "SEED");
+}
+
 // Each subcommand registers itself on `app` and returns a runner, called after
 // parsing when the subcommand was chosen; the runner returns the exit code.
 using Runner = std::function<int()>;

@@ -94,7 +94,8 @@ Runner AddCompareCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--random-seed", o.random_seed, "Seed of the first random environment")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(Seed());
   cmd->add_option("--floorplan-cell", o.floorplan_cell_m,
                   "Metres per cell for floor plans")
       ->capture_default_str()

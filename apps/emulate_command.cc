@@ -87,7 +87,9 @@ Runner AddEmulateCommand(CLI::App& app) {
   cmd->add_option("--truth", a->emulator.truth_path,
                   "Write the true pose every 10 ms (CSV t_s,x_mm,y_mm,theta_rad; on the "
                   "floor, shifted by the arena's origin)");
-  cmd->add_option("--seed", a->seed, "Sensor noise seed")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Sensor noise seed")
+      ->capture_default_str()
+      ->check(Seed());
   cmd->add_flag("--lockstep", a->emulator.lockstep,
                 "Virtual time: the world advances only by what the exchanges cost in "
                 "the robot's time (the same trial gives the same numbers on any host; "

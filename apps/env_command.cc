@@ -75,6 +75,7 @@ Runner AddEnvCommand(CLI::App& app) {
   auto* random = n->add_option("--random", env->random_seed,
                                "Print a seeded random environment of lines and circles "
                                "instead (the generator of docs/results.md)");
+  random->check(Seed());
   random->excludes(file);
   n->add_option("--side", env->side,
                 "Grid side for --random, cells (obstacles scale with the area)")

@@ -137,7 +137,9 @@ Runner AddRenderCommand(CLI::App& app) {
   ren->add_option("--arm", r->render.arm_s, "How long the arm is in view, s (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));
-  ren->add_option("--seed", r->render.seed, "Noise seed")->capture_default_str();
+  ren->add_option("--seed", r->render.seed, "Noise seed")
+      ->capture_default_str()
+      ->check(Seed());
   ren->add_option("--out", r->out, "Video to write (.avi, MJPG) or frames/%05d.png")
       ->required();
   return [r]() { return RunRender(*r); };

@@ -64,7 +64,9 @@ Runner AddSimCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember(
           std::vector<std::string>(kPlannerNames.begin(), kPlannerNames.end())));
-  sim->add_option("--seed", o.seed, "Seed of randomised planners")->capture_default_str();
+  sim->add_option("--seed", o.seed, "Seed of randomised planners")
+      ->capture_default_str()
+      ->check(Seed());
   sim->add_option("--sensor-range", o.robot.sensor_range_cells,
                   "Range of the 8 sensors, in cells")
       ->capture_default_str()
@@ -72,7 +74,7 @@ Runner AddSimCommand(CLI::App& app) {
   sim->add_option("--max-steps", o.simulation.max_steps,
                   "Budget of motion commands; 0 = 20 x reachable cells + 1000")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0LL, kMaxSimulationSteps));
   sim->add_option("--out", args->out_dir,
                   "Folder to write world.png, map.png, run.json and report.html (the "
                   "browser viewer) into");

@@ -2,8 +2,9 @@
 # The two composite methods on rendered trials with a known truth (docs/evaluation.md,
 # "Measured: which composite to trust when"): an 87 s zigzag at 15 frames/s over the
 # overhead arena's real background, on a 560 x 560 mm square arena (dx 80 mm),
-# rendered plain and on cluttered floors (an occluder, floor features, a shadow, an
-# arm, light drift, all at once; a 30 mm tall robot, also in a shadow); each
+# rendered plain and on cluttered floors (an occluder, floor features grey and red of
+# the robot's grey, a shadow, an arm, light drift, all at once; a 30 mm tall robot,
+# also in a shadow); each
 # evaluated, and the truth's own C and L beside them; then the regression trials of
 # datasets/trials, against their truths.
 #   scripts/compare-composites.sh
@@ -36,21 +37,26 @@ PY
 "$bin" metrics --truth "$work/truth.csv" --arena "$work/square.env" --dx-mm 80 --json \
   > "$work/truth.json"
 shadow="--shadow-darkness 0.35 --shadow-offset-mm 12,8"
+red="--distractor-colour 150,0,0"  # a red of the robot's grey (45)
 declare -A extra=([plain]="" [occluded]="--occlusion-start 20 --occlusion 2"
                   [occluded1]="--occlusion-start 20 --occlusion 1"
-                  [discs]="--distractors 4" [shadow]="$shadow"
+                  [discs]="--distractors 4" [red_discs]="--distractors 4 $red"
+                  [red_discs_grey]="--distractors 4 $red" [shadow]="$shadow"
                   [arm]="--arm-start 40 --arm 2" [drift]="--drift 0.2"
                   [cluttered]="--distractors 4 --occlusion-start 20 --occlusion 1 $shadow --drift 0.2"
                   [tall]="--robot-height-mm 30" [tall_shadow]="--robot-height-mm 30 $shadow")
-variants=(plain occluded occluded1 discs shadow arm drift cluttered tall tall_shadow)
+variants=(plain occluded occluded1 discs red_discs red_discs_grey shadow arm drift cluttered
+          tall tall_shadow)
 for v in "${variants[@]}"; do
-  height=""
-  [[ $v == tall* ]] && height="--robot-height-mm 30"
+  evaluate_flags=""
+  [[ $v == tall* ]] && evaluate_flags="--robot-height-mm 30"
+  # The same video as red_discs, segmented by grey alone.
+  [[ $v == red_discs_grey ]] && evaluate_flags="--appearance-chroma-threshold 0"
   "$bin" render --truth "$work/truth.csv" --floor "$work/floor.yml" \
     --background "$root/datasets/overhead-arena/background.png" ${extra[$v]} \
     --out "$work/$v.avi" >/dev/null
   "$bin" evaluate "$work/$v.avi" --floor "$work/floor.yml" --arena "$work/square.env" \
-    --dx-mm 80 $height --out "$work/$v" --json > "$work/$v.json"
+    --dx-mm 80 $evaluate_flags --out "$work/$v" --json > "$work/$v.json"
   echo "compare-composites: $v done" >&2
 done
 # The regression trials: rendered from their truths, evaluated with their logs.
@@ -77,6 +83,8 @@ print("| --- | --- | --- | --- | --- | --- | --- |")
 print("| truth | | %.2f%% | | | | |" % (100 * t["C"]))
 names = {"plain": "noise, blur, flicker", "occluded": "a 2 s occlusion",
          "occluded1": "a 1 s occlusion", "discs": "4 static robot-sized discs (floor features)",
+         "red_discs": "the discs red, of the robot's grey (two crossed by its rims)",
+         "red_discs_grey": "the same, segmented by grey alone",
          "shadow": "a shadow moving with the robot (35%, 12 and 8 mm off)",
          "arm": "an arm reaching in for 2 s", "drift": "the light falling by 20%",
          "cluttered": "floor features, a 1 s occlusion, the shadow and the drift",

@@ -13,6 +13,29 @@ Status CheckImageSize(const CameraIntrinsics& c, int cols, int rows,
                source};
 }
 
+Status CheckIntrinsics(const CameraIntrinsics& c, const std::string& source) {
+  auto fail = [&](const std::string& why) { return Status(Error{why, source}); };
+  if (c.width < 1 || c.width > 65536 || c.height < 1 || c.height > 65536) {
+    return fail("image_width and image_height must be 1 to 65536 pixels (found " +
+                std::to_string(c.width) + " x " + std::to_string(c.height) + ")");
+  }
+  for (double v : {c.fx, c.fy, c.cx, c.cy}) {
+    if (!std::isfinite(v)) return fail("camera_matrix has a value that is not finite");
+  }
+  if (!(c.fx >= 1 && c.fx <= 1e6 && c.fy >= 1 && c.fy <= 1e6))
+    return fail("camera_matrix: the focal lengths must be 1 to 1e6 pixels");
+  if (!(c.cx >= -c.width && c.cx <= 2.0 * c.width && c.cy >= -c.height &&
+        c.cy <= 2.0 * c.height)) {
+    return fail("camera_matrix: the principal point must lie within the image or at most "
+                "one image size beyond it");
+  }
+  for (double k : c.distortion) {
+    if (!std::isfinite(k) || std::abs(k) > 1e4)
+      return fail("distortion_coefficients must be finite, at most 1e4");
+  }
+  return OkStatus();
+}
+
 Point2d Project(const CameraIntrinsics& c, const Point3d& p) {
   Point2d out;
   DistortAndProject(c.fx, c.fy, c.cx, c.cy, c.distortion.data(), p.x / p.z, p.y / p.z,

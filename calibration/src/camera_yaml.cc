@@ -22,8 +22,12 @@ Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
   try {
     fs["camera_matrix"] >> k;
     fs["distortion_coefficients"] >> d;
-    if (fs["image_width"].empty() || fs["image_height"].empty()) {
-      return Error{"missing key image_width or image_height", path};
+    for (const char* key : {"image_width", "image_height"}) {
+      if (!fs[key].isInt()) {
+        return Error{std::string(fs[key].empty() ? "missing key " : "not a whole number: ") +
+                         key,
+                     path};
+      }
     }
     c.width = static_cast<int>(fs["image_width"]);
     c.height = static_cast<int>(fs["image_height"]);
@@ -46,10 +50,7 @@ Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
   c.cy = k.at<double>(1, 2);
   for (std::size_t i = 0; i < 5 && i < d.total(); ++i)
     c.distortion[i] = d.at<double>(static_cast<int>(i));
-  if (!(c.fx > 0) || !(c.fy > 0) || c.width <= 0 || c.height <= 0) {
-    return Error{"camera_matrix needs positive focal lengths and the image size positive",
-                 path};
-  }
+  if (Status s = CheckIntrinsics(c, path); !s) return s.error();
   return c;
 }
 

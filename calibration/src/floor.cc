@@ -435,6 +435,34 @@ Status WriteFloorYaml(const std::string& path, const FloorSummary& s) {
   return OkStatus();
 }
 
+namespace {
+
+// The matrix at `key` as doubles (stored as any numeric type), with `count` values,
+// every one finite.
+Result<cv::Mat> ReadDoubles(const cv::FileStorage& fs, const char* key,
+                            std::size_t count, const std::string& what,
+                            const std::string& path) {
+  cv::Mat m;
+  try {
+    fs[key] >> m;
+  } catch (const cv::Exception&) {
+    return Error{std::string("key ") + key + ": not a matrix as stored (expected " +
+                     what + ")",
+                 path};
+  }
+  if (m.empty() || m.total() != count || m.channels() != 1) {
+    return Error{std::string("key ") + key + ": expected " + what, path};
+  }
+  m.convertTo(m, CV_64F);
+  for (auto it = m.begin<double>(); it != m.end<double>(); ++it) {
+    if (!std::isfinite(*it))
+      return Error{std::string("key ") + key + ": a value is not finite", path};
+  }
+  return m;
+}
+
+}  // namespace
+
 Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -448,33 +476,50 @@ Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
           "translation_vector_mm", "image_width", "image_height"}) {
       if (fs[key].empty()) return Error{std::string("missing key ") + key, path};
     }
-    f.model = static_cast<std::string>(fs["model"]) == "pose" ? FloorModel::kPose
-                                                              : FloorModel::kPlanar;
-    cv::Mat k, d, r, t, c;
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> d;
-    fs["rotation_vector"] >> r;
-    fs["translation_vector_mm"] >> t;
-    if (k.rows != 3 || k.cols != 3 || d.total() < 5 || r.total() != 3 || t.total() != 3) {
-      return Error{
-          "malformed matrices (camera_matrix 3 x 3, 5 distortion coefficients, "
-          "3-vectors)",
-          path};
-    }
-    f.camera.fx = k.at<double>(0, 0);
-    f.camera.fy = k.at<double>(1, 1);
-    f.camera.cx = k.at<double>(0, 2);
-    f.camera.cy = k.at<double>(1, 2);
-    for (int i = 0; i < 5; ++i) f.camera.distortion[i] = d.at<double>(i);
+    const std::string model =
+        fs["model"].isString() ? static_cast<std::string>(fs["model"]) : "";
+    if (model != "planar" && model != "pose")
+      return Error{"key model: expected planar or pose", path};
+    f.model = model == "pose" ? FloorModel::kPose : FloorModel::kPlanar;
+    Result<cv::Mat> k = ReadDoubles(fs, "camera_matrix", 9, "a 3 x 3 matrix", path);
+    if (!k) return k.error();
+    Result<cv::Mat> d =
+        ReadDoubles(fs, "distortion_coefficients", 5, "5 coefficients", path);
+    if (!d) return d.error();
+    Result<cv::Mat> r = ReadDoubles(fs, "rotation_vector", 3, "a 3-vector", path);
+    if (!r) return r.error();
+    Result<cv::Mat> t = ReadDoubles(fs, "translation_vector_mm", 3, "a 3-vector", path);
+    if (!t) return t.error();
+    if (k->rows != 3) return Error{"key camera_matrix: expected a 3 x 3 matrix", path};
+    f.camera.fx = k->at<double>(0, 0);
+    f.camera.fy = k->at<double>(1, 1);
+    f.camera.cx = k->at<double>(0, 2);
+    f.camera.cy = k->at<double>(1, 2);
+    for (int i = 0; i < 5; ++i) f.camera.distortion[i] = d->at<double>(i);
     for (int i = 0; i < 3; ++i) {
-      f.rotation[i] = r.at<double>(i);
-      f.translation[i] = t.at<double>(i);
+      f.rotation[i] = r->at<double>(i);
+      f.translation[i] = t->at<double>(i);
+    }
+    if (cv::norm(*r) > 100)
+      return Error{"key rotation_vector: an angle of at most 100 rad expected", path};
+    if (cv::norm(*t) > 1e9)
+      return Error{"key translation_vector_mm: at most 1e9 mm expected", path};
+    for (const char* key : {"image_width", "image_height"}) {
+      if (!fs[key].isInt())
+        return Error{std::string("key ") + key + ": expected a whole number", path};
     }
     f.camera.width = static_cast<int>(fs["image_width"]);
     f.camera.height = static_cast<int>(fs["image_height"]);
+    if (Status s = CheckIntrinsics(f.camera, path); !s) return s.error();
     fs["parameter_names"] >> f.parameter_names;
-    fs["parameter_covariance"] >> c;
-    if (!c.empty()) f.covariance.assign(c.begin<double>(), c.end<double>());
+    if (!fs["parameter_covariance"].empty()) {
+      const std::size_t n = f.parameter_names.size();
+      Result<cv::Mat> c = ReadDoubles(fs, "parameter_covariance", n * n,
+                                      "a square matrix, a row per parameter_names entry",
+                                      path);
+      if (!c) return c.error();
+      f.covariance.assign(c->begin<double>(), c->end<double>());
+    }
   } catch (const cv::Exception& e) {
     return Error{std::string("malformed floor file: ") + e.what(), path};
   }

@@ -39,9 +39,12 @@ class Parser {
   Result<Environment> Parse(std::string_view text) {
     int line_number = 0;
     std::size_t pos = 0;
+    // Lines end in LF, CR LF or a lone CR (old Mac files).
     while (pos <= text.size()) {
-      std::size_t end = text.find('\n', pos);
+      std::size_t end = text.find_first_of("\r\n", pos);
       if (end == std::string_view::npos) end = text.size();
+      const std::size_t next =
+          end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
       std::string_view line = text.substr(pos, end - pos);
       ++line_number;
       if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
@@ -49,7 +52,7 @@ class Parser {
       }
       if (auto error = ParseLine(line_number, line)) return *error;
       if (end == text.size()) break;
-      pos = end + 1;
+      pos = next;
     }
     if (env_.unit == LengthUnit::kMillimetres && env_.size_line == 0) {
       return Error{

@@ -271,7 +271,8 @@ std::string EvaluationReportHtml(const TrialEvaluation& e, const nlohmann::json&
   html += Figure("appearance-composite", images.appearance_composite,
                  "appearance_composite.png",
                  "Appearance composite: the robot segmented in every frame where it was "
-                 "tracked, placed on the floor, united",
+                 "tracked (by colour and grey against the background, shadows left "
+                 "out), placed on the floor, united",
                  std::move(appearance_legend));
   html += Figure("disagreement", images.disagreement, "disagreement.png",
                  "Where the composites disagree",

@@ -128,6 +128,14 @@ TEST(SimCli, BadInputExitsTwoWithTheProblemNamed) {
   EXPECT_EQ(r.exit_code, 2);
   r = Topocover("sim --max-steps -5");
   EXPECT_EQ(r.exit_code, 2);
+  // A budget near 2^62 would overflow the planner-call budget; -1 is not a seed (it
+  // would wrap round to 2^64 - 1).
+  r = Topocover("sim --max-steps 4611686018427387904");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--max-steps"), std::string::npos) << r.out;
+  r = Topocover("sim --seed -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("a seed is a whole number"), std::string::npos) << r.out;
   r = Topocover("sim --env a.env --map b.png");
   EXPECT_EQ(r.exit_code, 2);
   r = Topocover("sim --map /nonexistent.png");

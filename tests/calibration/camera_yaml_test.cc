@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace topocover {
 namespace {
@@ -59,6 +60,39 @@ TEST(CameraYaml, MissingKeysAreNamed) {
     out << "this is: [not: opencv yaml\n";
   }
   EXPECT_FALSE(ReadCameraYaml(file.string()).ok());
+}
+
+TEST(CameraYaml, ValuesThatCannotBeACameraAreErrorsNamingTheKey) {
+  const fs::path file = fs::temp_directory_path() / "topocover_camera_hostile.yml";
+  auto read = [&](const std::string& width, const std::string& k, const std::string& d) {
+    {
+      std::ofstream out(file);
+      out << "%YAML:1.0\n---\nimage_width: " << width
+          << "\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: "
+             "3\n   dt: d\n   data: [ "
+          << k
+          << " ]\ndistortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   "
+             "dt: f\n   data: [ "
+          << d << " ]\n";
+    }
+    return ReadCameraYaml(file.string());
+  };
+  const std::string k = "800., 0., 320., 0., 800., 240., 0., 0., 1.", d = "0., 0., 0., 0., 0.";
+  ASSERT_TRUE(read("640", k, d).ok());
+  struct Case {
+    std::string width, k, d, key;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"-1", k, d, "image_width"},
+           {"1e12", k, d, "image_width"},
+           {"640", ".nan, 0., 320., 0., 800., 240., 0., 0., 1.", d, "camera_matrix"},
+           {"640", "0., 0., 320., 0., 800., 240., 0., 0., 1.", d, "camera_matrix"},
+           {"640", k, "0., .inf, 0., 0., 0.", "distortion_coefficients"}}) {
+    Result<CameraIntrinsics> r = read(c.width, c.k, c.d);
+    ASSERT_FALSE(r.ok()) << c.key;
+    EXPECT_NE(r.error().message.find(c.key), std::string::npos) << r.error().message;
+    EXPECT_EQ(r.error().source, file.string());
+  }
 }
 
 TEST(CameraModel, UndistortInvertsProjectUnderStrongBarrelDistortion) {

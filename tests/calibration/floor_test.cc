@@ -241,5 +241,91 @@ TEST(FloorCalibration, YamlRoundTrip) {
   EXPECT_EQ(back->covariance.size(), s->calibration.covariance.size());
 }
 
+// A floor file as a user or another tool might write it: the keys' texts given.
+struct FloorText {
+  std::string model = "planar", width = "640", height = "480";
+  std::string k_type = "d", k = "800., 0., 320., 0., 800., 240., 0., 0., 1.";
+  std::string d = "-0.1, 0.01, 0., 0., 0.";
+  std::string r_type = "d", r = "3.1, 0.05, 0.02";
+  std::string t = "10., -20., 2400.";
+};
+std::string Write(const FloorText& f) {
+  const fs::path file = fs::temp_directory_path() / "topocover_floor_hostile.yml";
+  std::ofstream out(file);
+  out << "%YAML:1.0\n---\nmodel: " << f.model << "\nimage_width: " << f.width
+      << "\nimage_height: " << f.height
+      << "\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: " << f.k_type
+      << "\n   data: [ " << f.k
+      << " ]\ndistortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   dt: d"
+      << "\n   data: [ " << f.d
+      << " ]\nrotation_vector: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: " << f.r_type
+      << "\n   data: [ " << f.r
+      << " ]\ntranslation_vector_mm: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d"
+      << "\n   data: [ " << f.t << " ]\n";
+  return file.string();
+}
+
+TEST(FloorYaml, MatricesStoredAsFloatOrIntegerAreReadAsTheirValues) {
+  FloorText f;
+  Result<FloorCalibration> as_double = ReadFloorYaml(Write(f));
+  ASSERT_TRUE(as_double.ok()) << as_double.error().ToString();
+  f.k_type = "f";
+  f.r_type = "f";
+  Result<FloorCalibration> as_float = ReadFloorYaml(Write(f));
+  ASSERT_TRUE(as_float.ok()) << as_float.error().ToString();
+  EXPECT_DOUBLE_EQ(as_float->camera.fx, 800.0);
+  EXPECT_DOUBLE_EQ(as_float->camera.cy, 240.0);
+  EXPECT_NEAR(as_float->rotation[0], 3.1, 1e-6);
+  EXPECT_NEAR(as_float->rotation[1], 0.05, 1e-7);
+  f.k_type = "i";
+  f.k = "800, 0, 320, 0, 800, 240, 0, 0, 1";
+  Result<FloorCalibration> as_int = ReadFloorYaml(Write(f));
+  ASSERT_TRUE(as_int.ok()) << as_int.error().ToString();
+  EXPECT_DOUBLE_EQ(as_int->camera.cx, 320.0);
+}
+
+TEST(FloorYaml, ValuesThatCannotBeACameraAreErrorsNamingTheKey) {
+  struct Case {
+    const char* what;
+    FloorText text;
+    const char* key;
+  };
+  std::vector<Case> cases;
+  auto add = [&](const char* what, const char* key, auto change) {
+    FloorText f;
+    change(f);
+    cases.push_back({what, f, key});
+  };
+  add("an unknown model", "model", [](FloorText& f) { f.model = "banana"; });
+  add("a NaN focal length", "camera_matrix",
+      [](FloorText& f) { f.k = ".nan, 0., 320., 0., 800., 240., 0., 0., 1."; });
+  add("an infinite principal point", "camera_matrix",
+      [](FloorText& f) { f.k = "800., 0., .inf, 0., 800., 240., 0., 0., 1."; });
+  add("a zero focal length", "camera_matrix",
+      [](FloorText& f) { f.k = "0., 0., 320., 0., 800., 240., 0., 0., 1."; });
+  add("a huge focal length", "camera_matrix",
+      [](FloorText& f) { f.k = "1e300, 0., 320., 0., 800., 240., 0., 0., 1."; });
+  add("a negative width", "image_width", [](FloorText& f) { f.width = "-640"; });
+  add("a huge width", "image_width", [](FloorText& f) { f.width = "2000000000"; });
+  add("a fractional height", "image_height", [](FloorText& f) { f.height = "480.5"; });
+  add("a NaN distortion", "distortion_coefficients",
+      [](FloorText& f) { f.d = "-0.1, .nan, 0., 0., 0."; });
+  add("four distortion coefficients", "distortion_coefficients",
+      [](FloorText& f) { f.d = "-0.1, 0.01, 0., 0."; });
+  add("an infinite rotation", "rotation_vector", [](FloorText& f) { f.r = ".inf, 0., 0."; });
+  add("a translation of 1e300 mm", "translation_vector_mm",
+      [](FloorText& f) { f.t = "0., 0., 1e300"; });
+  add("a principal point far outside the image", "camera_matrix",
+      [](FloorText& f) { f.k = "800., 0., 1e5, 0., 800., 240., 0., 0., 1."; });
+  for (const Case& c : cases) {
+    const std::string file = Write(c.text);
+    Result<FloorCalibration> r = ReadFloorYaml(file);
+    ASSERT_FALSE(r.ok()) << c.what;
+    EXPECT_NE(r.error().message.find(c.key), std::string::npos)
+        << c.what << ": " << r.error().message;
+    EXPECT_EQ(r.error().source, file) << c.what;
+  }
+}
+
 }  // namespace
 }  // namespace topocover

@@ -58,6 +58,19 @@ TEST(EnvironmentParser, CrLfLineEndingsAreAccepted) {
   EXPECT_EQ(env->shapes.size(), 1u);
 }
 
+TEST(EnvironmentParser, LoneCrLineEndingsAreLinesToo) {
+  // Old Mac files: each CR ends a line; a comment ends at its line's CR.
+  Result<Environment> env =
+      ParseEnvironment("# a room\rsize 12 10\rline 0 0 9 9\r\rcircle 5 5 1\r", "mac.env");
+  ASSERT_TRUE(env.ok()) << env.error().ToString();
+  EXPECT_EQ(env->width, 12);
+  EXPECT_EQ(env->shapes.size(), 2u);
+  // Errors count those lines.
+  Result<Environment> bad = ParseEnvironment("size 12 10\rline 0 0 9\r", "mac.env");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().line, 2);
+}
+
 struct ErrorCase {
   const char* text;
   int line;

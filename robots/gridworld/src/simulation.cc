@@ -23,8 +23,8 @@ class NameTable {
 }  // namespace
 
 bool SimulationOptions::IsValid(std::string* error) const {
-  if (max_steps < 0) {
-    if (error) *error = "the step budget must not be negative";
+  if (max_steps < 0 || max_steps > kMaxSimulationSteps) {
+    if (error) *error = "the step budget must be 0 to 1e12 steps";
     return false;
   }
   return true;

@@ -42,6 +42,13 @@ void DistortAndProject(const T& fx, const T& fy, const T& cx, const T& cy, const
 Status CheckImageSize(const CameraIntrinsics& camera, int cols, int rows,
                       const std::string& what, const std::string& source);
 
+// OK when the intrinsics can be a camera's: every value finite, focal lengths from
+// 1 to 10^6 pixels, the image 1 to 65,536 pixels each way, the principal point within
+// the image or at most one image size beyond it, distortion coefficients at most
+// 10^4; otherwise an Error naming the key (camera_matrix, image_width, ...) and
+// `source`.
+Status CheckIntrinsics(const CameraIntrinsics& camera, const std::string& source);
+
 // Pixel of a point in the camera frame (z > 0 in front of the camera).
 Point2d Project(const CameraIntrinsics& camera, const Point3d& point_in_camera);
 

@@ -14,10 +14,14 @@
 
 namespace topocover {
 
+// The largest step budget (the planner-call budget, 4 steps a call and 1000 more,
+// stays far from overflow).
+inline constexpr long long kMaxSimulationSteps = 1'000'000'000'000;
+
 struct SimulationOptions {
-  // Budget of motion commands (steps). 0 picks 20 x reachable cells + 1000, far
-  // above what any complete planner needs, so reaching it means a planner bug (or,
-  // for random bounce, the end of its run).
+  // Budget of motion commands (steps), at most kMaxSimulationSteps. 0 picks 20 x
+  // reachable cells + 1000, far above what any complete planner needs, so reaching it
+  // means a planner bug (or, for random bounce, the end of its run).
   long long max_steps = 0;
   // Record one TraceStep per planner step (pose, state, behaviour).
   bool record_trace = true;
