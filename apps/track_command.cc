@@ -97,7 +97,8 @@ Runner AddTrackCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--radius-px", o.tracker.radius_px,
-                  "Robot radius in pixels (without --floor)");
+                  "Robot radius in pixels (without --floor)")
+      ->check(CLI::Range(0.0, 1e5));
   cmd->add_option("--background", o.background_path,
                   "Background image (default: median of frames)");
   cmd->add_option("--detector", o.detector,

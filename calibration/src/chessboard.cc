@@ -1,5 +1,6 @@
 #include "topocover/calibration/chessboard.h"
 
+#include <fmt/core.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,8 +15,8 @@ bool BoardSpec::IsValid(std::string* error) const {
     if (error) *error = "a board needs 2 to 100 inner corners each way (e.g. 9x6)";
     return false;
   }
-  if (!(square_mm > 0)) {
-    if (error) *error = "the square size must be positive";
+  if (!(square_mm >= 0.01 && square_mm <= 10000)) {
+    if (error) *error = "the square size must be 0.01 to 10000 mm";
     return false;
   }
   return true;
@@ -41,10 +42,23 @@ Result<ChessboardView> FindChessboard(const std::string& path, const BoardSpec& 
     return Error{std::string("cannot decode image: ") + e.what(), path};
   }
   if (grey.empty()) return Error{"cannot decode image", path};
-  std::vector<cv::Point2f> corners;
+  // A board's corners need pixels between them: a square of 4 pixels at the least.
   const cv::Size size(board.cols, board.rows);
-  const bool found = cv::findChessboardCorners(
-      grey, size, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+  if (grey.cols < 4 * (board.cols + 1) || grey.rows < 4 * (board.rows + 1)) {
+    return Error{fmt::format("the image is {} x {} pixels, too small for a {}x{} board "
+                             "(at least {} x {})",
+                             grey.cols, grey.rows, board.cols, board.rows,
+                             4 * (board.cols + 1), 4 * (board.rows + 1)),
+                 path};
+  }
+  std::vector<cv::Point2f> corners;
+  bool found = false;
+  try {
+    found = cv::findChessboardCorners(
+        grey, size, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+  } catch (const cv::Exception& e) {
+    return Error{std::string("cannot search the image for the board: ") + e.what(), path};
+  }
   if (!found) {
     return Error{"no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) +
                      " board found",

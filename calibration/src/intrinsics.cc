@@ -123,8 +123,18 @@ Result<IntrinsicsSummary> CalibrateIntrinsics(const std::vector<ChessboardView>&
     for (const Point3d& p : board_points) object[k].emplace_back(p.x, p.y, p.z);
     for (const Point2d& p : views[k].corners) image[k].emplace_back(p.x, p.y);
   }
-  cv::Mat k0 = cv::initCameraMatrix2D(object, image, cv::Size(width, height),
-                                      options.fix_aspect_ratio ? 1.0 : 0.0);
+  // OpenCV's initialisation asserts on degenerate views (all corners on a line, a
+  // board seen edge on): an error, not an abort.
+  cv::Mat k0;
+  try {
+    k0 = cv::initCameraMatrix2D(object, image, cv::Size(width, height),
+                                options.fix_aspect_ratio ? 1.0 : 0.0);
+  } catch (const cv::Exception& e) {
+    return Error{std::string("the views cannot start a calibration (degenerate "
+                             "corners): ") +
+                     e.what(),
+                 views.front().source};
+  }
   double focal[2] = {k0.at<double>(0, 0), k0.at<double>(1, 1)};
   if (options.fix_aspect_ratio) focal[1] = focal[0];
   double pp[2] = {k0.at<double>(0, 2), k0.at<double>(1, 2)};
@@ -139,9 +149,13 @@ Result<IntrinsicsSummary> CalibrateIntrinsics(const std::vector<ChessboardView>&
     cv::Mat rvec, tvec;
     const cv::Mat km =
         (cv::Mat_<double>(3, 3) << focal[0], 0, pp[0], 0, focal[1], pp[1], 0, 0, 1);
-    if (!cv::solvePnP(object[k], image[k], km, cv::noArray(), rvec, tvec)) {
-      return Error{"cannot estimate the board's pose", views[k].source};
+    bool posed = false;
+    try {
+      posed = cv::solvePnP(object[k], image[k], km, cv::noArray(), rvec, tvec);
+    } catch (const cv::Exception&) {
+      posed = false;
     }
+    if (!posed) return Error{"cannot estimate the board's pose", views[k].source};
     const double aa[3] = {rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2)};
     ceres::AngleAxisToQuaternion(aa, quats[k].data());
     trans[k] = {tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)};

@@ -52,7 +52,8 @@ Status AppearanceAccumulator::Check(const TrackFrame& f) {
   return OkStatus();
 }
 
-void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& window) {
+void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& window,
+                                       const Point2d& c, double radius_px) {
   const cv::Mat grey = f.grey(window), background = f.background(window);
   // The background at the frame's light here (most of the window is floor).
   const float gain = static_cast<float>(RelativeGain(grey, background, 2, &ratios_));
@@ -60,6 +61,9 @@ void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& wind
   const float t = static_cast<float>(options_.threshold),
               shadow = static_cast<float>(options_.shadow_min_ratio);
   const int tc = options_.chroma_threshold;
+  // Within the top's image radius a pixel darker than the floor is the robot (its
+  // blurred rim among them); beyond it, in the margin, it may be its shadow.
+  const double r2 = radius_px * radius_px;
   // Each pixel's chroma sample: the plane's nearest (subsampled planes cover 2 x 1 or
   // 2 x 2 pixels each).
   std::vector<int>& column = chroma_column_;
@@ -79,6 +83,7 @@ void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& wind
     const uchar* cr = colour ? f.cr.ptr<uchar>(cy) : nullptr;
     const uchar* bcb = colour ? f.background_cb.ptr<uchar>(cy) : nullptr;
     const uchar* bcr = colour ? f.background_cr.ptr<uchar>(cy) : nullptr;
+    const double dy2 = (window.y + y - c.y) * (window.y + y - c.y);
     for (int x = 0; x < window.width; ++x) {
       const float lit = gain * b[x];  // the background's grey at the frame's light
       const float dy = g[x] - lit;
@@ -86,13 +91,14 @@ void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& wind
       if (colour) {
         // The chroma against the background's scaled to this pixel's light by g / b
         // (what a shadow or the light's change leaves), multiplied through by b.
-        const int c = column[x], gi = g[x], bi = b[x];
-        const int dc = std::abs(bi * (cb[c] - 128) - gi * (bcb[c] - 128)) +
-                       std::abs(bi * (cr[c] - 128) - gi * (bcr[c] - 128));
+        const int k = column[x], gi = g[x], bi = b[x];
+        const int dc = std::abs(bi * (cb[k] - 128) - gi * (bcb[k] - 128)) +
+                       std::abs(bi * (cr[k] - 128) - gi * (bcr[k] - 128));
         if (dc > tc * bi) {
           robot = true;
-        } else if (robot && dy < 0 && g[x] >= shadow * lit) {
-          robot = false;  // darker with the floor's chroma: its shadow
+        } else if (robot && dy < 0 && g[x] >= shadow * lit &&
+                   (window.x + x - c.x) * (window.x + x - c.x) + dy2 > r2) {
+          robot = false;  // beyond the top, darker with the floor's chroma: a shadow
         }
       }
       m[x] = robot ? 255 : 0;
@@ -109,7 +115,7 @@ Status AppearanceAccumulator::AddTracked(const TrackFrame& frame, const Point2d&
       cv::Rect(cvRound(c.x) - half, cvRound(c.y) - half, 2 * half + 1, 2 * half + 1) &
       cv::Rect(0, 0, grey.cols, grey.rows);
   if (window.area() == 0) return OkStatus();
-  Foreground(frame, window);
+  Foreground(frame, window, c, radius_px);
   if (options_.open_px > 0) cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, kernel_);
   // The foreground pixel nearest the centre, within half a radius.
   const cv::Point at(cvRound(c.x) - window.x, cvRound(c.y) - window.y);

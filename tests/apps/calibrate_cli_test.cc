@@ -86,6 +86,26 @@ TEST(CalibrateCli, BadInputIsAClearErrorAndANonZeroExit) {
   r = Topocover("calibrate floor --points /nonexistent.xml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("/nonexistent.xml"), std::string::npos);
+  // Images of one pixel, and squares of 1e300 mm: errors, not aborts.
+  const fs::path tiny = fs::temp_directory_path() / "topocover_cli_tiny";
+  fs::create_directories(tiny);
+  // A 1 x 1 grey PNG.
+  const unsigned char png[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x00, 0x00, 0x00,
+      0x00, 0x3a, 0x7e, 0x9b, 0x55, 0x00, 0x00, 0x00, 0x0a, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0x9c, 0x63, 0x68, 0x00, 0x00, 0x00, 0x82, 0x00, 0x81, 0x77, 0xcd, 0x72, 0xb6, 0x00,
+      0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  for (const char* name : {"a.png", "b.png", "c.png"}) {
+    std::ofstream out(tiny / name, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(png), sizeof png);
+  }
+  r = Topocover("calibrate intrinsics --images '" + (tiny / "*.png").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("too small for a 9x6 board"), std::string::npos) << r.out;
+  r = Topocover("calibrate intrinsics --images " + kLeft + " --square-mm 1e300");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("square size"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -91,6 +91,13 @@ TEST_F(TrackCli, BadFlagsAreNamed) {
   r = Topocover(Track("--overlay-video /nonexistent/dir/o.avi"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("overlay video"), std::string::npos) << r.out;
+  // A robot larger than the frame: refused before any work, not an abort.
+  r = Topocover(Track("--robot-diameter-mm 20000"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("image radius"), std::string::npos) << r.out;
+  r = Topocover(Track("--radius-px 1e9"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--radius-px"), std::string::npos) << r.out;
 }
 
 }  // namespace

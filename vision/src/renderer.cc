@@ -1,5 +1,7 @@
 #include "topocover/vision/renderer.h"
 
+#include <fmt/core.h>
+
 #include "topocover/core/csv_table.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -362,8 +364,9 @@ Result<RenderSummary> RenderVideo(const std::vector<TruthPose>& truth,
   RenderSummary s;
   const double duration = truth.back().t_s - truth.front().t_s;
   if (!(duration * o.fps < 1e7)) {
-    return Error{"the truth spans " + std::to_string(duration) +
-                     " s: more than 10 million frames at this frame rate",
+    return Error{fmt::format("the truth spans {:g} s: more than 10 million frames at "
+                             "this frame rate",
+                             duration),
                  ""};
   }
   const long long frames = static_cast<long long>(std::floor(duration * o.fps)) + 1;

@@ -200,6 +200,24 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
       return s.error();
     }
   }
+  // The robot's image radius (at the image centre, from the calibration, unless
+  // given): the robot, with the detector's tolerance, must fit in the frame.
+  double radius = o.tracker.radius_px;
+  if (radius <= 0) {
+    const double h = o.tracker.robot_height_mm;
+    const auto c = ImageToFloor(*floor, {floor->camera.cx, floor->camera.cy}, h);
+    radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm, h) : 10.0;
+  }
+  if (!(radius >= 1 && 2.4 * radius < std::min(frame.cols, frame.rows))) {
+    return Error{fmt::format("the robot's image radius is {:g} px (from {}); in a {} "
+                             "video it must be from 1 px to {:g} px",
+                             radius,
+                             o.tracker.radius_px > 0
+                                 ? "the radius given"
+                                 : "its diameter and height through the calibration",
+                             SizeText(frame), std::min(frame.cols, frame.rows) / 2.4),
+                 path, 0, 0, o.tracker.radius_px > 0 ? "radius_px" : "robot_diameter_mm"};
+  }
   // Background: given, or the median of frames spread over the video; its chroma
   // too when on_frame wants the frames' colour.
   const bool colour = static_cast<bool>(o.on_frame);
@@ -263,12 +281,6 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   Tracker tracker(o.tracker, background, floor);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
-  double radius = o.tracker.radius_px;
-  if (radius <= 0) {
-    const double h = o.tracker.robot_height_mm;
-    const auto c = ImageToFloor(*floor, {floor->camera.cx, floor->camera.cy}, h);
-    radius = c ? ImageRadius(*floor, *c, o.tracker.robot_diameter_mm, h) : 10.0;
-  }
   cv::VideoWriter overlay;
   if (!o.overlay_video_path.empty()) {
     const std::filesystem::path dir =

@@ -9,9 +9,9 @@
 // The foreground is the robot's where it differs from the background in colour, or in
 // grey beyond what a shadow does: the background is first brought to the frame's
 // light (the median ratio of frame to background around the robot: a drift, a
-// flicker); a pixel darker than that, down to shadow_min_ratio of it, whose chroma is
-// the background's scaled to its light (a shadow darkens, it does not colour) is floor
-// in shadow. A robot over a floor feature of its own brightness but another colour
+// flicker); beyond the top's image radius (in the margin the blur asks for), a pixel
+// darker than that, down to shadow_min_ratio of it, whose chroma is the background's
+// scaled to its light (a shadow darkens, it does not colour) is floor in shadow. A robot over a floor feature of its own brightness but another colour
 // stays whole; a grey robot over a grey feature of its own grey is seen only where it
 // differs (the hull fills the holes, not the notches at its rim).
 #pragma once
@@ -34,9 +34,9 @@ struct AppearanceOptions {
   // background's chroma scaled to the pixel's light) above this is the robot's,
   // whatever the grey. 0: grey alone.
   int chroma_threshold = 16;
-  // A pixel darker than the background's light but at least this fraction of it
-  // with the background's chroma (within chroma_threshold), is floor in shadow. 1: no
-  // pixel is taken for a shadow.
+  // Beyond the top's image radius (within shape_margin_px), a pixel darker than the
+  // background's light but at least this fraction of it, with the background's chroma
+  // (within chroma_threshold), is floor in shadow. 1: no pixel is taken for a shadow.
   double shadow_min_ratio = 0.55;
   int open_px = 2;  // radius of the opening that removes noise
   // AddTracked: the robot's top is taken as a disc this much wider than its image
@@ -69,8 +69,10 @@ class AppearanceAccumulator {
 
  private:
   Status Check(const TrackFrame& frame);
-  // The foreground of `window` (255: the robot's, by grey or colour; not a shadow).
-  void Foreground(const TrackFrame& frame, const cv::Rect& window);
+  // The foreground of `window` (255: the robot's, by grey or colour; not a shadow
+  // beyond the top's image radius `radius_px` about `centre_px`).
+  void Foreground(const TrackFrame& frame, const cv::Rect& window,
+                  const Point2d& centre_px, double radius_px);
   AppearanceOptions options_;
   cv::Mat kernel_, united_, mask_, fill_, disc_;
   std::vector<cv::Point> points_, hull_;
