@@ -2,6 +2,9 @@
 
 #include "topocover/core/text_file.h"
 
+#include <cctype>
+#include <string_view>
+
 namespace topocover::cli {
 namespace {
 
@@ -150,6 +153,31 @@ Result<RunRecord> RunRecordFromJson(const nlohmann::json& doc,
   if (w < 1 || h < 1 || w > 65535 || h > 65535) {
     return Error{"run.json: world size " + std::to_string(w) + " x " + std::to_string(h) +
                      " is out of range",
+                 source};
+  }
+  // The cells run-length coded: a class letter and its count, in turn, w x h in all.
+  long long coded = 0;
+  for (std::size_t k = 0; k < run.world.cells.size();) {
+    const char c = run.world.cells[k];
+    std::size_t e = k + 1;
+    while (e < run.world.cells.size() && e - k <= 12 &&
+           std::isdigit(static_cast<unsigned char>(run.world.cells[e])))
+      ++e;
+    if (std::string_view("ofsru").find(c) == std::string_view::npos || e == k + 1 ||
+        (e < run.world.cells.size() &&
+         std::isdigit(static_cast<unsigned char>(run.world.cells[e])))) {
+      return Error{"run.json: 'world.cells' is not run-length coded classes (o, f, s, "
+                   "r, u each with its count) at character " +
+                       std::to_string(k + 1),
+                   source};
+    }
+    coded += std::stoll(run.world.cells.substr(k + 1, e - k - 1));
+    if (coded > w * h) break;
+    k = e;
+  }
+  if (coded != w * h) {
+    return Error{"run.json: 'world.cells' codes " + std::to_string(coded) +
+                     " cells, not width x height = " + std::to_string(w * h),
                  source};
   }
   run.world.width = static_cast<int>(w);

@@ -97,6 +97,16 @@ TEST(RunRecord, TheTraceMustBeNonEmptyAndInsideTheWorld) {
   doc = ToJson(TwoStepRun());
   doc["world"]["width"] = 4294967299LL;  // 2^32 + 3: an int would read 3
   EXPECT_NE(ErrorOf(doc).find("is out of range"), std::string::npos);
+  // The cells: 3 x 2 of them, run-length coded.
+  doc = ToJson(TwoStepRun());
+  doc["world"]["cells"] = "o1r4";
+  EXPECT_NE(ErrorOf(doc).find("codes 5 cells, not width x height = 6"), std::string::npos);
+  doc["world"]["cells"] = "o1r4o9";
+  EXPECT_NE(ErrorOf(doc).find("codes 14 cells"), std::string::npos);
+  doc["world"]["cells"] = "o1x4o1";
+  EXPECT_NE(ErrorOf(doc).find("at character 3"), std::string::npos);
+  doc["world"]["cells"] = "o1r99999999999999999999";
+  EXPECT_NE(ErrorOf(doc).find("not run-length coded"), std::string::npos);
   doc = ToJson(TwoStepRun());
   doc["trace"][1]["x"] = 4294967297LL;  // 2^32 + 1
   EXPECT_NE(ErrorOf(doc).find("trace[1] is outside the world"), std::string::npos);

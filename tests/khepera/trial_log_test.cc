@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace topocover::khepera {
 namespace {
@@ -84,6 +85,31 @@ TEST(TrialLog, ErrorsNameTheFileAndTheLine) {
   EXPECT_FALSE(ReadTrialLog("/nonexistent/trial.jsonl").ok());
   TrialLogWriter w;
   EXPECT_FALSE(w.Open("/nonexistent/dir/trial.jsonl").ok());
+}
+
+TEST(TrialLog, FieldsOfTheWrongTypeOrOutOfRangeAreErrorsNamingTheLine) {
+  const fs::path p = Temp("topocover_trial_log_types.jsonl");
+  const std::string start = "{\"type\": \"start\"}\n";
+  struct Case {
+    std::string line, says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {R"({"type": "sample", "odometry": 5})", "odometry"},
+           {R"({"type": "sample", "odometry": {"x_mm": "1", "y_mm": 2}})", "odometry"},
+           {R"({"type": "sample", "odometry": {"x_mm": 1e300, "y_mm": 2}})", "1e7 mm"},
+           {R"({"type": "end", "encoder_path_mm": -50})", "encoder_path_mm"},
+           {R"({"type": "end", "encoder_path_mm": 1e300})", "encoder_path_mm"},
+           {R"({"type": "end", "encoder_path_mm": 100, "duration_s": "long"})", "duration_s"},
+           {R"({"type": "end", "encoder_path_mm": 100, "reason": 7})", "reason"},
+           {R"({"type": "end", "encoder_path_mm": 100, "finished": "yes"})", "finished"},
+           {R"({"type": 12})", "type"}}) {
+    std::ofstream(p) << start << c.line << "\n";
+    Result<TrialLogSummary> s = ReadTrialLog(p.string());
+    ASSERT_FALSE(s.ok()) << c.line;
+    EXPECT_EQ(s.error().line, 2) << c.line;
+    EXPECT_NE(s.error().message.find(c.says), std::string::npos)
+        << c.line << ": " << s.error().message;
+  }
 }
 
 }  // namespace

@@ -82,6 +82,11 @@ nlohmann::json TrialLogWriter::State(double t_s, long long step, std::string_vie
           {"note", note}};
 }
 
+namespace {
+// No trial's lengths come near this (mm): a log's larger values are damage.
+constexpr double kMaxLogMm = 1e7;
+}  // namespace
+
 Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
   std::ifstream in(path);
   if (!in) return Error{"cannot open the trial log", path};
@@ -105,11 +110,15 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
       started = true;
     } else if (type == "sample" && j.contains("odometry")) {
       const auto& o = j["odometry"];
-      if (!o.contains("x_mm") || !o.contains("y_mm") || !o["x_mm"].is_number() ||
-          !o["y_mm"].is_number()) {
-        return Error{"a sample without odometry x_mm, y_mm", path, number};
+      if (!o.is_object() || !o.contains("x_mm") || !o.contains("y_mm") ||
+          !o["x_mm"].is_number() || !o["y_mm"].is_number()) {
+        return Error{"a sample without odometry x_mm, y_mm (numbers)", path, number};
       }
       const std::pair<double, double> p{o["x_mm"], o["y_mm"]};
+      if (!(std::abs(p.first) <= kMaxLogMm && std::abs(p.second) <= kMaxLogMm)) {
+        return Error{"a sample's odometry lies more than 1e7 mm from the start", path,
+                     number};
+      }
       if (last) odometry_mm += std::hypot(p.first - last->first, p.second - last->second);
       last = p;
       s.odometry_mm.push_back({p.first, p.second});
@@ -118,6 +127,21 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
         return Error{"the \"end\" record has no encoder_path_mm", path, number};
       }
       s.encoder_path_mm = j["encoder_path_mm"];
+      if (!(s.encoder_path_mm >= 0 && s.encoder_path_mm <= kMaxLogMm)) {
+        return Error{"the \"end\" record's encoder_path_mm must be 0 to 1e7 mm", path,
+                     number};
+      }
+      // The optional fields, of their types when present.
+      auto wrong = [&](const char* key, bool right) -> std::optional<Error> {
+        if (!j.contains(key) || right) return std::nullopt;
+        return Error{std::string("the \"end\" record's ") + key + " is of the wrong type",
+                     path, number};
+      };
+      if (auto e = wrong("duration_s", j.contains("duration_s") && j["duration_s"].is_number()))
+        return *e;
+      if (auto e = wrong("reason", j.contains("reason") && j["reason"].is_string())) return *e;
+      if (auto e = wrong("finished", j.contains("finished") && j["finished"].is_boolean()))
+        return *e;
       s.duration_s = j.value("duration_s", 0.0);
       s.reason = j.value("reason", "");
       s.finished = j.value("finished", false);
