@@ -49,9 +49,10 @@ int RunRender(RenderArgs a) {
     DrawArenaShapes(&background, *floor, *arena);
   }
   if (a.distractors > 0) {
-    DrawFloorShapes(&background, *floor,
-                    RandomDistractors(a.distractors, 55.0, 350.0, a.render.seed + 1), {},
-                    cv::Scalar(a.distractor_rgb[2], a.distractor_rgb[1], a.distractor_rgb[0]));
+    DrawFloorShapes(
+        &background, *floor,
+        RandomDistractors(a.distractors, 55.0, 350.0, a.render.seed + 1), {},
+        cv::Scalar(a.distractor_rgb[2], a.distractor_rgb[1], a.distractor_rgb[0]));
   }
   a.render.shadow_offset_mm = {a.shadow_offset_mm[0], a.shadow_offset_mm[1]};
   Result<RenderSummary> s = RenderVideo(*truth, *floor, background, a.render, a.out);
@@ -79,9 +80,8 @@ Runner AddRenderCommand(CLI::App& app) {
                   "Arena environment (units mm, origin X Y): obstacles drawn");
   ren->add_option("--camera", r->camera,
                   "Intrinsics (OpenCV YAML) replacing the floor file's");
-  ren->add_option(
-         "--distractors", r->distractors,
-         "Static robot-sized discs on the floor (within 350 mm of the origin)")
+  ren->add_option("--distractors", r->distractors,
+                  "Static robot-sized discs on the floor (within 350 mm of the origin)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
   ren->add_option("--distractor-colour", r->distractor_rgb,

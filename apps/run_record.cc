@@ -166,10 +166,11 @@ Result<RunRecord> RunRecordFromJson(const nlohmann::json& doc,
     if (std::string_view("ofsru").find(c) == std::string_view::npos || e == k + 1 ||
         (e < run.world.cells.size() &&
          std::isdigit(static_cast<unsigned char>(run.world.cells[e])))) {
-      return Error{"run.json: 'world.cells' is not run-length coded classes (o, f, s, "
-                   "r, u each with its count) at character " +
-                       std::to_string(k + 1),
-                   source};
+      return Error{
+          "run.json: 'world.cells' is not run-length coded classes (o, f, s, "
+          "r, u each with its count) at character " +
+              std::to_string(k + 1),
+          source};
     }
     coded += std::stoll(run.world.cells.substr(k + 1, e - k - 1));
     if (coded > w * h) break;

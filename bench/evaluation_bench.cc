@@ -73,7 +73,8 @@ void BM_FloorCoverage(benchmark::State& state) {
   std::vector<double> t(TrialPath().size());
   for (std::size_t k = 0; k < t.size(); ++k) t[k] = 0.1 * static_cast<double>(k);
   double c = 0;
-  for (auto _ : state) c = FloorCoverage(TrialPath(), t, 55.0, *raster)->curve.back().second;
+  for (auto _ : state)
+    c = FloorCoverage(TrialPath(), t, 55.0, *raster)->curve.back().second;
   state.counters["positions"] = static_cast<double>(TrialPath().size());
   state.counters["C_raster"] = c;
 }

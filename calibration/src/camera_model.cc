@@ -26,8 +26,9 @@ Status CheckIntrinsics(const CameraIntrinsics& c, const std::string& source) {
     return fail("camera_matrix: the focal lengths must be 1 to 1e6 pixels");
   if (!(c.cx >= -c.width && c.cx <= 2.0 * c.width && c.cy >= -c.height &&
         c.cy <= 2.0 * c.height)) {
-    return fail("camera_matrix: the principal point must lie within the image or at most "
-                "one image size beyond it");
+    return fail(
+        "camera_matrix: the principal point must lie within the image or at most "
+        "one image size beyond it");
   }
   for (double k : c.distortion) {
     if (!std::isfinite(k) || std::abs(k) > 1e4)

@@ -24,9 +24,9 @@ Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
     fs["distortion_coefficients"] >> d;
     for (const char* key : {"image_width", "image_height"}) {
       if (!fs[key].isInt()) {
-        return Error{std::string(fs[key].empty() ? "missing key " : "not a whole number: ") +
-                         key,
-                     path};
+        return Error{
+            std::string(fs[key].empty() ? "missing key " : "not a whole number: ") + key,
+            path};
       }
     }
     c.width = static_cast<int>(fs["image_width"]);

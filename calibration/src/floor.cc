@@ -439,16 +439,15 @@ namespace {
 
 // The matrix at `key` as doubles (stored as any numeric type), with `count` values,
 // every one finite.
-Result<cv::Mat> ReadDoubles(const cv::FileStorage& fs, const char* key,
-                            std::size_t count, const std::string& what,
-                            const std::string& path) {
+Result<cv::Mat> ReadDoubles(const cv::FileStorage& fs, const char* key, std::size_t count,
+                            const std::string& what, const std::string& path) {
   cv::Mat m;
   try {
     fs[key] >> m;
   } catch (const cv::Exception&) {
-    return Error{std::string("key ") + key + ": not a matrix as stored (expected " +
-                     what + ")",
-                 path};
+    return Error{
+        std::string("key ") + key + ": not a matrix as stored (expected " + what + ")",
+        path};
   }
   if (m.empty() || m.total() != count || m.channels() != 1) {
     return Error{std::string("key ") + key + ": expected " + what, path};
@@ -514,9 +513,9 @@ Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
     fs["parameter_names"] >> f.parameter_names;
     if (!fs["parameter_covariance"].empty()) {
       const std::size_t n = f.parameter_names.size();
-      Result<cv::Mat> c = ReadDoubles(fs, "parameter_covariance", n * n,
-                                      "a square matrix, a row per parameter_names entry",
-                                      path);
+      Result<cv::Mat> c =
+          ReadDoubles(fs, "parameter_covariance", n * n,
+                      "a square matrix, a row per parameter_names entry", path);
       if (!c) return c.error();
       f.covariance.assign(c->begin<double>(), c->end<double>());
     }

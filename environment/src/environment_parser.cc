@@ -44,7 +44,8 @@ class Parser {
       std::size_t end = text.find_first_of("\r\n", pos);
       if (end == std::string_view::npos) end = text.size();
       const std::size_t next =
-          end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
+          end +
+          (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
       std::string_view line = text.substr(pos, end - pos);
       ++line_number;
       if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {

@@ -36,9 +36,9 @@ Status AppearanceAccumulator::Check(const TrackFrame& f) {
   if (grey.type() != CV_8UC1 || f.background.type() != CV_8UC1 ||
       grey.size() != f.background.size() ||
       (!united_.empty() && grey.size() != united_.size())) {
-    return Error{"a frame is " + size(grey) + " but the background is " +
-                     size(f.background),
-                 "appearance"};
+    return Error{
+        "a frame is " + size(grey) + " but the background is " + size(f.background),
+        "appearance"};
   }
   if (!f.cb.empty() &&
       (f.cb.type() != CV_8UC1 || f.cr.size() != f.cb.size() ||
@@ -77,8 +77,8 @@ void AppearanceAccumulator::Foreground(const TrackFrame& f, const cv::Rect& wind
     const uchar* g = grey.ptr<uchar>(y);
     const uchar* b = background.ptr<uchar>(y);
     uchar* m = mask_.ptr<uchar>(y);
-    const int cy = colour ? std::min(f.cb.rows - 1, (window.y + y) * f.cb.rows / f.grey.rows)
-                          : 0;
+    const int cy =
+        colour ? std::min(f.cb.rows - 1, (window.y + y) * f.cb.rows / f.grey.rows) : 0;
     const uchar* cb = colour ? f.cb.ptr<uchar>(cy) : nullptr;
     const uchar* cr = colour ? f.cr.ptr<uchar>(cy) : nullptr;
     const uchar* bcb = colour ? f.background_cb.ptr<uchar>(cy) : nullptr;

@@ -100,7 +100,8 @@ TEST(RunRecord, TheTraceMustBeNonEmptyAndInsideTheWorld) {
   // The cells: 3 x 2 of them, run-length coded.
   doc = ToJson(TwoStepRun());
   doc["world"]["cells"] = "o1r4";
-  EXPECT_NE(ErrorOf(doc).find("codes 5 cells, not width x height = 6"), std::string::npos);
+  EXPECT_NE(ErrorOf(doc).find("codes 5 cells, not width x height = 6"),
+            std::string::npos);
   doc["world"]["cells"] = "o1r4o9";
   EXPECT_NE(ErrorOf(doc).find("codes 14 cells"), std::string::npos);
   doc["world"]["cells"] = "o1x4o1";

@@ -77,7 +77,8 @@ TEST(CameraYaml, ValuesThatCannotBeACameraAreErrorsNamingTheKey) {
     }
     return ReadCameraYaml(file.string());
   };
-  const std::string k = "800., 0., 320., 0., 800., 240., 0., 0., 1.", d = "0., 0., 0., 0., 0.";
+  const std::string k = "800., 0., 320., 0., 800., 240., 0., 0., 1.",
+                    d = "0., 0., 0., 0., 0.";
   ASSERT_TRUE(read("640", k, d).ok());
   struct Case {
     std::string width, k, d, key;

@@ -258,8 +258,8 @@ std::string Write(const FloorText& f) {
       << "\n   data: [ " << f.k
       << " ]\ndistortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   dt: d"
       << "\n   data: [ " << f.d
-      << " ]\nrotation_vector: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: " << f.r_type
-      << "\n   data: [ " << f.r
+      << " ]\nrotation_vector: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: "
+      << f.r_type << "\n   data: [ " << f.r
       << " ]\ntranslation_vector_mm: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d"
       << "\n   data: [ " << f.t << " ]\n";
   return file.string();
@@ -312,7 +312,8 @@ TEST(FloorYaml, ValuesThatCannotBeACameraAreErrorsNamingTheKey) {
       [](FloorText& f) { f.d = "-0.1, .nan, 0., 0., 0."; });
   add("four distortion coefficients", "distortion_coefficients",
       [](FloorText& f) { f.d = "-0.1, 0.01, 0., 0."; });
-  add("an infinite rotation", "rotation_vector", [](FloorText& f) { f.r = ".inf, 0., 0."; });
+  add("an infinite rotation", "rotation_vector",
+      [](FloorText& f) { f.r = ".inf, 0., 0."; });
   add("a translation of 1e300 mm", "translation_vector_mm",
       [](FloorText& f) { f.t = "0., 0., 1e300"; });
   add("a principal point far outside the image", "camera_matrix",

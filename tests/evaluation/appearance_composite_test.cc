@@ -27,9 +27,9 @@ void DrawDisc(cv::Mat& image, const Point2d& c, double r, const cv::Scalar& bgr)
   for (int y = 0; y < image.rows; ++y)
     for (int x = 0; x < image.cols; ++x)
       if (std::hypot(x - c.x, y - c.y) <= r)
-        image.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(bgr[0]),
-                                              static_cast<uchar>(bgr[1]),
-                                              static_cast<uchar>(bgr[2]));
+        image.at<cv::Vec3b>(y, x) =
+            cv::Vec3b(static_cast<uchar>(bgr[0]), static_cast<uchar>(bgr[1]),
+                      static_cast<uchar>(bgr[2]));
 }
 void DrawRobot(cv::Mat& frame, const Point2d& c = kCentre) {
   DrawDisc(frame, c, kR, cv::Scalar::all(60));

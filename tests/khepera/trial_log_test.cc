@@ -99,7 +99,8 @@ TEST(TrialLog, FieldsOfTheWrongTypeOrOutOfRangeAreErrorsNamingTheLine) {
            {R"({"type": "sample", "odometry": {"x_mm": 1e300, "y_mm": 2}})", "1e7 mm"},
            {R"({"type": "end", "encoder_path_mm": -50})", "encoder_path_mm"},
            {R"({"type": "end", "encoder_path_mm": 1e300})", "encoder_path_mm"},
-           {R"({"type": "end", "encoder_path_mm": 100, "duration_s": "long"})", "duration_s"},
+           {R"({"type": "end", "encoder_path_mm": 100, "duration_s": "long"})",
+            "duration_s"},
            {R"({"type": "end", "encoder_path_mm": 100, "reason": 7})", "reason"},
            {R"({"type": "end", "encoder_path_mm": 100, "finished": "yes"})", "finished"},
            {R"({"type": 12})", "type"}}) {

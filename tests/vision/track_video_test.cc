@@ -217,7 +217,8 @@ TEST_F(RenderedArena, EachFrameComesWithItsChromaAndTheBackgroundsInColour) {
     ++seen;
     const int x = static_cast<int>(p.u_px * f.cb.cols / f.grey.cols),
               y = static_cast<int>(p.v_px * f.cb.rows / f.grey.rows);
-    if (std::abs(f.cb.at<uchar>(y, x) - 128) <= 6 && std::abs(f.cr.at<uchar>(y, x) - 128) <= 6)
+    if (std::abs(f.cb.at<uchar>(y, x) - 128) <= 6 &&
+        std::abs(f.cr.at<uchar>(y, x) - 128) <= 6)
       ++neutral;
   };
   Result<TrackVideoResult> r = TrackVideo(video_, floor_, o);

@@ -1,9 +1,8 @@
 #include "topocover/vision/renderer.h"
 
-#include <fmt/core.h>
-
 #include "topocover/core/csv_table.h"
 
+#include <fmt/core.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -121,8 +120,7 @@ void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
     }
     polys.push_back(project(quad));
   }
-  if (!polys.empty())
-    cv::fillPoly(*background, polys, bgr, cv::LINE_AA);
+  if (!polys.empty()) cv::fillPoly(*background, polys, bgr, cv::LINE_AA);
 }
 
 void DrawArenaShapes(cv::Mat* background, const FloorCalibration& floor,

@@ -233,9 +233,8 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
                        SizeText(frame),
                    o.background_path};
     }
-    if (video_has_chroma &&
-        ChromaOfImage(cv::imread(o.background_path, cv::IMREAD_COLOR), &background_cb,
-                      &background_cr)) {
+    if (video_has_chroma && ChromaOfImage(cv::imread(o.background_path, cv::IMREAD_COLOR),
+                                          &background_cb, &background_cr)) {
       cv::resize(background_cb, background_cb, chroma_size, 0, 0, cv::INTER_AREA);
       cv::resize(background_cr, background_cr, chroma_size, 0, 0, cv::INTER_AREA);
     }

@@ -94,7 +94,7 @@ struct VideoReader::State {
   bool intra_only = false;  // every frame decodes on its own
   int bad_packets = 0;      // consecutive packets the decoder refused
   std::string damage;
-  LumaRange range = LumaRange::kFull;  // of the frame last read
+  LumaRange range = LumaRange::kFull;             // of the frame last read
   cv::Mat converted, converted_cb, converted_cr;  // swscale's YUV 4:4:4
   cv::Mat cb, cr;  // the chroma planes of the frame last read (empty: none)
 

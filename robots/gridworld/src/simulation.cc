@@ -44,8 +44,8 @@ class SimObserver final : public RunObserver {
         names_(&result->names),
         last_(robot.cell()),
         width_(world.width()),
-        timeline_(static_cast<std::size_t>(world.width()) * world.height(), reachable_cells,
-                  0.0, std::vector<std::size_t>{Index(robot.cell())}) {
+        timeline_(static_cast<std::size_t>(world.width()) * world.height(),
+                  reachable_cells, 0.0, std::vector<std::size_t>{Index(robot.cell())}) {
     result_->path.push_back(last_);
     Record();
   }
@@ -70,7 +70,7 @@ class SimObserver final : public RunObserver {
     Record();
   }
 
- RunCoverage Coverage() const { return timeline_.Summary(); }
+  RunCoverage Coverage() const { return timeline_.Summary(); }
 
  private:
   std::size_t Index(CellIndex c) const {

@@ -137,10 +137,13 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
         return Error{std::string("the \"end\" record's ") + key + " is of the wrong type",
                      path, number};
       };
-      if (auto e = wrong("duration_s", j.contains("duration_s") && j["duration_s"].is_number()))
+      if (auto e = wrong("duration_s",
+                         j.contains("duration_s") && j["duration_s"].is_number()))
         return *e;
-      if (auto e = wrong("reason", j.contains("reason") && j["reason"].is_string())) return *e;
-      if (auto e = wrong("finished", j.contains("finished") && j["finished"].is_boolean()))
+      if (auto e = wrong("reason", j.contains("reason") && j["reason"].is_string()))
+        return *e;
+      if (auto e =
+              wrong("finished", j.contains("finished") && j["finished"].is_boolean()))
         return *e;
       s.duration_s = j.value("duration_s", 0.0);
       s.reason = j.value("reason", "");

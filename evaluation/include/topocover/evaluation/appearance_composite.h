@@ -11,9 +11,10 @@
 // light (the median ratio of frame to background around the robot: a drift, a
 // flicker); beyond the top's image radius (in the margin the blur asks for), a pixel
 // darker than that, down to shadow_min_ratio of it, whose chroma is the background's
-// scaled to its light (a shadow darkens, it does not colour) is floor in shadow. A robot over a floor feature of its own brightness but another colour
-// stays whole; a grey robot over a grey feature of its own grey is seen only where it
-// differs (the hull fills the holes, not the notches at its rim).
+// scaled to its light (a shadow darkens, it does not colour) is floor in shadow. A robot
+// over a floor feature of its own brightness but another colour stays whole; a grey robot
+// over a grey feature of its own grey is seen only where it differs (the hull fills the
+// holes, not the notches at its rim).
 #pragma once
 
 #include "topocover/calibration/floor.h"

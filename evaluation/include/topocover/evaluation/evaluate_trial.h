@@ -35,8 +35,8 @@ struct TrialEvaluationOptions {
   double max_gap_s = 3.0;        // tracking losses up to this long are bridged
   // Measure only the coverable floor in the camera's view instead of refusing.
   bool visible_only = false;
-  IntervalOptions intervals;  // its arc tolerance at least 0.01 mm
-  PathTurnsOptions turns;     // how the path's turns are counted
+  IntervalOptions intervals;     // its arc tolerance at least 0.01 mm
+  PathTurnsOptions turns;        // how the path's turns are counted
   AppearanceOptions appearance;  // the robot's segmentation for that composite
 
   bool IsValid(std::string* error) const;
