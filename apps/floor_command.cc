@@ -3,9 +3,12 @@
 #include "topocover/calibration/floor.h"
 
 #include "cli.h"
+#include "progress.h"
 #include <fmt/core.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <chrono>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -21,6 +24,7 @@ struct FloorArgs {
   int radial_terms = 2;
   bool fix_principal_point = false;
   int width = 640, height = 480;
+  double max_rms_px = FloorOptions{}.max_rms_px;
   bool json = false;
 };
 
@@ -56,8 +60,27 @@ int RunFloor(const FloorArgs& a) {
         fmt::format("{} is {} x {} but the camera {} was calibrated at {} x {}", a.image,
                     image.cols, image.rows, a.camera, camera->width, camera->height));
   }
-  Result<FloorSummary> s = CalibrateFloor(*points, o, camera ? &*camera : nullptr);
-  if (!s) return Fail(kExitBadInput, "--points: " + s.error().ToString());
+  o.max_rms_px = a.max_rms_px;
+  // The leave-one-out fits, one per point, with progress on a terminal.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::function<void(std::size_t, std::size_t)> progress;
+  if (ProgressShown()) {
+    progress = [t0](std::size_t done, std::size_t total) {
+      ShowProgress(
+          static_cast<long long>(done), static_cast<long long>(total),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+          "leave-one-out fits");
+    };
+  }
+  Result<FloorSummary> s =
+      CalibrateFloor(*points, o, camera ? &*camera : nullptr, true, progress);
+  if (progress) std::cerr << "\n";
+  if (!s) {
+    return Fail(kExitBadInput,
+                (s.error().option == "max_rms_px" ? "--points (or --max-rms-px): "
+                                                  : "--points: ") +
+                    s.error().ToString());
+  }
   if (!a.out.empty()) {
     if (Status w = WriteFloorYaml(a.out, *s); !w)
       return Fail(kExitFailure, "--out: " + w.error().ToString());
@@ -92,6 +115,11 @@ Runner AddFloorCommand(CLI::App& calibrate) {
   cmd->add_option("--radial-terms", a->radial_terms, "Planar model: 1 (Tsai) or 2")
       ->capture_default_str()
       ->check(CLI::Range(1, 2));
+  cmd->add_option("--max-rms-px", a->max_rms_px,
+                  "Refuse a fit whose reprojection RMS is above this, naming the worst "
+                  "point")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1e6));
   cmd->add_flag("--fix-principal-point", a->fix_principal_point,
                 "Planar model: keep the principal point at the image centre");
   cmd->add_option("--width", a->width, "Image width when there is no --image")

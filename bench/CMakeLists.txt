@@ -12,6 +12,8 @@ topocover_set_warnings(bench_controller)
 add_executable(bench_calibration calibration_bench.cc)
 target_link_libraries(bench_calibration PRIVATE topocover_calibration ${OpenCV_LIBS}
                                                 benchmark::benchmark)
+target_compile_definitions(bench_calibration PRIVATE
+                           TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}")
 topocover_set_warnings(bench_calibration)
 
 add_executable(bench_vision vision_bench.cc)

@@ -1,10 +1,14 @@
 // The 13-view intrinsic calibration (opencv-doc's left*.jpg) by Ceres against
-// cv::calibrateCamera on the same corners, in one run. Run:
+// cv::calibrateCamera on the same corners, in one run; the floor calibration with
+// its leave-one-out fits on N points. Run:
 //   build/bench/bench_calibration
+#include "topocover/calibration/floor.h"
 #include "topocover/calibration/intrinsics.h"
 
 #include <benchmark/benchmark.h>
 #include <opencv2/calib3d.hpp>
+
+#include <random>
 
 namespace topocover {
 namespace {
@@ -62,6 +66,44 @@ void BM_OpenCvCalibrateCamera(benchmark::State& state) {
   state.counters["rms_px"] = rms;
 }
 BENCHMARK(BM_OpenCvCalibrateCamera)->Unit(benchmark::kMillisecond);
+
+// `topocover calibrate floor` on N points: floor points spread over the overhead
+// arena's view, their pixels through its calibration (fitted from its 69 points,
+// strong barrel distortion) with 0.3 px of noise; the fit, its covariance and the N
+// leave-one-out fits.
+void BM_CalibrateFloor(benchmark::State& state) {
+  Result<std::vector<FloorCorrespondence>> arena =
+      LoadFloorPoints(TOPOCOVER_DATASETS_DIR "/overhead-arena/calibrationPoints.xml");
+  if (!arena) {
+    state.SkipWithError("datasets/overhead-arena not found");
+    return;
+  }
+  const FloorCalibration truth = CalibrateFloor(*arena, {}, nullptr, false)->calibration;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> at(-450.0, 450.0);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::vector<FloorCorrespondence> points;
+  while (points.size() < static_cast<std::size_t>(state.range(0))) {
+    const Point2d floor{at(rng), at(rng)};
+    if (std::hypot(floor.x, floor.y) > 450) continue;
+    const Point2d px = FloorToImage(truth, floor);
+    points.push_back({floor, {px.x + noise(rng), px.y + noise(rng)}});
+  }
+  for (auto _ : state) {
+    Result<FloorSummary> s = CalibrateFloor(points, {});
+    if (!s) {
+      state.SkipWithError(s.error().message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(s->loo_mean_error_mm);
+  }
+}
+BENCHMARK(BM_CalibrateFloor)
+    ->Arg(69)
+    ->Arg(300)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace topocover

@@ -12,10 +12,14 @@
 #include <opencv2/imgproc.hpp>
 #include <pugixml.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 namespace topocover {
 namespace {
@@ -100,50 +104,16 @@ struct Fit {
   double rms_px = 0;
 };
 
-Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOptions& o,
-                  const CameraIntrinsics& camera, bool covariance) {
-  // Initial estimate: the camera matrix from the plane's homography (planar
-  // model) or the given one, then the pose by PnP.
-  std::vector<cv::Point3f> object;
-  std::vector<cv::Point2f> image;
-  for (const auto& p : points) {
-    object.emplace_back(p.floor_mm.x, p.floor_mm.y, 0.f);
-    image.emplace_back(p.pixel.x, p.pixel.y);
-  }
-  cv::Mat k, d = cv::Mat::zeros(5, 1, CV_64F);
-  if (o.model == FloorModel::kPlanar) {
-    k = cv::initCameraMatrix2D(std::vector<std::vector<cv::Point3f>>{object},
-                               std::vector<std::vector<cv::Point2f>>{image},
-                               cv::Size(o.image_width, o.image_height), 1.0);
-    k.at<double>(0, 2) = (o.image_width - 1) / 2.0;
-    k.at<double>(1, 2) = (o.image_height - 1) / 2.0;
-  } else {
-    k = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0,
-         1);
-    for (int i = 0; i < 5; ++i) d.at<double>(i) = camera.distortion[i];
-  }
-  cv::Mat rvec, tvec;
-  try {
-    if (!cv::solvePnP(object, image, k, d, rvec, tvec)) {
-      return Error{"cannot estimate the camera's pose from the points", ""};
-    }
-  } catch (const cv::Exception& e) {
-    return Error{std::string("cannot estimate the camera's pose: ") + e.what(), ""};
-  }
+// Levenberg-Marquardt from `params`: first with k1 alone (a stable start under strong
+// distortion) when `staged`, then every free parameter.
+Result<Fit> Refine(const std::vector<FloorCorrespondence>& points, const FloorOptions& o,
+                   const CameraIntrinsics& camera, bool covariance,
+                   std::vector<double> params, bool staged,
+                   const std::function<bool(const double*)>* done = nullptr) {
   Fit fit;
+  fit.params = std::move(params);
   ceres::Problem problem;
   if (o.model == FloorModel::kPlanar) {
-    fit.params = {k.at<double>(0, 0),
-                  k.at<double>(0, 2),
-                  k.at<double>(1, 2),
-                  0,
-                  0,
-                  rvec.at<double>(0),
-                  rvec.at<double>(1),
-                  rvec.at<double>(2),
-                  tvec.at<double>(0),
-                  tvec.at<double>(1),
-                  tvec.at<double>(2)};
     for (const auto& p : points) {
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<PlanarCost, 2, kPlanarParams>(
@@ -151,8 +121,6 @@ Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOpt
           nullptr, fit.params.data());
     }
   } else {
-    fit.params = {rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2),
-                  tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)};
     for (const auto& p : points) {
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PoseCost, 2, kPoseParams>(
                                    new PoseCost(p, camera)),
@@ -165,6 +133,30 @@ Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOpt
   solver.function_tolerance = 1e-14;
   solver.gradient_tolerance = 1e-14;
   solver.parameter_tolerance = 1e-14;
+  if (!staged) {
+    // From a fit of all but one of these points: the minimum is a small step away;
+    // a relative change of the parameters of 1e-10 moves no position by a micron.
+    solver.function_tolerance = 1e-12;
+    solver.parameter_tolerance = 1e-10;
+    solver.gradient_tolerance = 1e-12;
+  }
+  // Done when what the fit is for has settled (the leave-one-out fits: the left-out
+  // point's floor position), whatever the parameters still do along the planar
+  // model's valley (focal length against camera distance).
+  struct Settled : ceres::IterationCallback {
+    const std::function<bool(const double*)>* done;
+    const double* params;
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+      return (*done)(params) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                             : ceres::SOLVER_CONTINUE;
+    }
+  } settled;
+  if (done) {
+    settled.done = done;
+    settled.params = fit.params.data();
+    solver.update_state_every_iteration = true;
+    solver.callbacks.push_back(&settled);
+  }
   ceres::Solver::Summary summary;
   std::vector<int> fixed;
   if (o.model == FloorModel::kPlanar) {
@@ -173,12 +165,13 @@ Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOpt
       fixed.push_back(1);
       fixed.push_back(2);
     }
-    // Stage 1 with k1 alone (a stable start under strong distortion), then k2.
-    std::vector<int> stage1 = fixed;
-    stage1.push_back(4);
-    problem.SetManifold(fit.params.data(),
-                        new ceres::SubsetManifold(kPlanarParams, stage1));
-    ceres::Solve(solver, &problem, &summary);
+    if (staged) {
+      std::vector<int> stage1 = fixed;
+      stage1.push_back(4);
+      problem.SetManifold(fit.params.data(),
+                          new ceres::SubsetManifold(kPlanarParams, stage1));
+      ceres::Solve(solver, &problem, &summary);
+    }
     if (o.radial_terms == 1) fixed.push_back(4);
     if (fixed.empty()) {
       problem.SetManifold(fit.params.data(), nullptr);
@@ -209,6 +202,57 @@ Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOpt
     }
   }
   return fit;
+}
+
+// The fit of `points` from OpenCV's estimate.
+Result<Fit> Solve(const std::vector<FloorCorrespondence>& points, const FloorOptions& o,
+                  const CameraIntrinsics& camera, bool covariance) {
+  // Initial estimate: the camera matrix from the plane's homography (planar
+  // model) or the given one, then the pose by PnP.
+  std::vector<cv::Point3f> object;
+  std::vector<cv::Point2f> image;
+  for (const auto& p : points) {
+    object.emplace_back(p.floor_mm.x, p.floor_mm.y, 0.f);
+    image.emplace_back(p.pixel.x, p.pixel.y);
+  }
+  cv::Mat k, d = cv::Mat::zeros(5, 1, CV_64F);
+  if (o.model == FloorModel::kPlanar) {
+    k = cv::initCameraMatrix2D(std::vector<std::vector<cv::Point3f>>{object},
+                               std::vector<std::vector<cv::Point2f>>{image},
+                               cv::Size(o.image_width, o.image_height), 1.0);
+    k.at<double>(0, 2) = (o.image_width - 1) / 2.0;
+    k.at<double>(1, 2) = (o.image_height - 1) / 2.0;
+  } else {
+    k = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0,
+         1);
+    for (int i = 0; i < 5; ++i) d.at<double>(i) = camera.distortion[i];
+  }
+  cv::Mat rvec, tvec;
+  try {
+    if (!cv::solvePnP(object, image, k, d, rvec, tvec)) {
+      return Error{"cannot estimate the camera's pose from the points", ""};
+    }
+  } catch (const cv::Exception& e) {
+    return Error{std::string("cannot estimate the camera's pose: ") + e.what(), ""};
+  }
+  std::vector<double> params;
+  if (o.model == FloorModel::kPlanar) {
+    params = {k.at<double>(0, 0),
+              k.at<double>(0, 2),
+              k.at<double>(1, 2),
+              0,
+              0,
+              rvec.at<double>(0),
+              rvec.at<double>(1),
+              rvec.at<double>(2),
+              tvec.at<double>(0),
+              tvec.at<double>(1),
+              tvec.at<double>(2)};
+  } else {
+    params = {rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2),
+              tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)};
+  }
+  return Refine(points, o, camera, covariance, params, true);
 }
 
 std::optional<double> ParseNumber(const std::string& s) {
@@ -315,11 +359,21 @@ bool FloorOptions::IsValid(std::string* error) const {
     if (error) *error = "radial terms must be 1 or 2";
     return false;
   }
-  if (image_width <= 0 || image_height <= 0) {
-    if (error) *error = "the image size must be positive";
+  if (image_width <= 0 || image_height <= 0 || image_width > 65536 ||
+      image_height > 65536) {
+    if (error) *error = "the image size must be 1 to 65536 pixels each way";
+    return false;
+  }
+  if (!(max_rms_px > 0)) {
+    if (error) *error = "the largest reprojection RMS must be positive";
     return false;
   }
   return true;
+}
+
+int FloorFreeParameters(const FloorOptions& o) {
+  if (o.model == FloorModel::kPose) return kPoseParams;
+  return kPlanarParams - (o.fix_principal_point ? 2 : 0) - (o.radial_terms == 1 ? 1 : 0);
 }
 
 Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path) {
@@ -355,12 +409,24 @@ std::optional<Point2d> ImageToFloor(const FloorCalibration& f, const Point2d& pi
   return Point2d{lambda * rd[0] - rt[0], lambda * rd[1] - rt[1]};
 }
 
-Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& points,
-                                    const FloorOptions& options,
-                                    const CameraIntrinsics* camera, bool leave_one_out) {
+Result<FloorSummary> CalibrateFloor(
+    const std::vector<FloorCorrespondence>& points, const FloorOptions& options,
+    const CameraIntrinsics* camera, bool leave_one_out,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
   std::string why;
   if (!options.IsValid(&why)) return Error{why, "floor options"};
   if (Status s = CheckGeometry(points); !s) return s.error();
+  const int free_params = FloorFreeParameters(options);
+  const std::size_t needed = static_cast<std::size_t>(free_params + 2 + 1) / 2;
+  if (points.size() < needed) {
+    return Error{fmt::format("{} points fit the {} model's {} parameters exactly, or "
+                             "nearly: at least {} are needed for a calibration that "
+                             "can be checked",
+                             points.size(),
+                             options.model == FloorModel::kPlanar ? "planar" : "pose",
+                             free_params, needed),
+                 ""};
+  }
   if (options.model == FloorModel::kPose && !camera) {
     return Error{"the pose model needs the camera's intrinsics", ""};
   }
@@ -387,17 +453,74 @@ Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& poin
     s.mean_error_mm += e / points.size();
     s.max_error_mm = std::max(s.max_error_mm, e);
   }
-  if (leave_one_out && points.size() > 4) {
+  if (!(s.rms_px <= options.max_rms_px)) {
+    // The point the fit reprojects worst.
+    std::size_t worst = 0;
+    double worst_px = -1;
     for (std::size_t k = 0; k < points.size(); ++k) {
-      std::vector<FloorCorrespondence> rest = points;
-      rest.erase(rest.begin() + static_cast<long>(k));
-      Result<Fit> f = Solve(rest, options, base, false);
-      if (!f) return f.error();
-      const auto back = ImageToFloor(FromParams(options.model, base, f->params.data()),
-                                     points[k].pixel);
-      s.loo_mean_error_mm += (back ? Distance(*back, points[k].floor_mm)
-                                   : std::numeric_limits<double>::infinity()) /
-                             points.size();
+      const Point2d px = FloorToImage(s.calibration, points[k].floor_mm);
+      const double e = Distance(px, points[k].pixel);
+      if (!(e <= worst_px)) {
+        worst_px = e;
+        worst = k;
+      }
+    }
+    return Error{fmt::format("the fit's reprojection RMS is {:.1f} px, above {:g} px: "
+                             "not a calibration. The worst is point {} (floor {:g}, "
+                             "{:g} mm, pixel {:g}, {:g}), {:.1f} px off",
+                             s.rms_px, options.max_rms_px, worst + 1,
+                             points[worst].floor_mm.x, points[worst].floor_mm.y,
+                             points[worst].pixel.x, points[worst].pixel.y, worst_px),
+                 "", 0, 0, "max_rms_px"};
+  }
+  if (leave_one_out && points.size() > needed) {
+    // Each point left out of a fit that starts from the full one, across the cores.
+    const std::size_t n = points.size();
+    std::vector<double> error(n, 0.0);
+    std::vector<std::optional<Error>> failure(n);
+    std::atomic<std::size_t> next{0}, done{0};
+    std::mutex report;
+    auto work = [&]() {
+      std::vector<FloorCorrespondence> rest;
+      for (std::size_t k = next++; k < n; k = next++) {
+        rest.assign(points.begin(), points.end());
+        rest.erase(rest.begin() + static_cast<long>(k));
+        // Settled when the left-out point's floor position moves by less than a
+        // micron from one iteration to the next.
+        std::optional<Point2d> last;
+        const std::function<bool(const double*)> settled = [&](const double* p) {
+          const auto at =
+              ImageToFloor(FromParams(options.model, base, p), points[k].pixel);
+          const bool still = at && last && Distance(*at, *last) < 1e-3;
+          last = at;
+          return still;
+        };
+        Result<Fit> f = Refine(rest, options, base, false, fit->params, false, &settled);
+        if (!f) {
+          failure[k] = f.error();
+        } else {
+          const auto back = ImageToFloor(
+              FromParams(options.model, base, f->params.data()), points[k].pixel);
+          error[k] = back ? Distance(*back, points[k].floor_mm)
+                          : std::numeric_limits<double>::infinity();
+        }
+        const std::size_t finished = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(report);
+          progress(finished, n);
+        }
+      }
+    };
+    const unsigned threads =
+        std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),
+                                        static_cast<unsigned>(n / 8 + 1)));
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (failure[k]) return *failure[k];
+      s.loo_mean_error_mm += error[k] / n;
     }
   }
   return s;

@@ -7,6 +7,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -204,6 +205,57 @@ TEST(FloorCalibration, BadPointSetsAreErrors) {
   FloorOptions pose;
   pose.model = FloorModel::kPose;
   EXPECT_FALSE(CalibrateFloor(ArenaPoints(), pose).ok());  // no intrinsics given
+}
+
+TEST(FloorCalibration, TooFewPointsForTheModelsParametersAreAnError) {
+  // Each point gives two equations; a fit needs two more than it has parameters.
+  const std::vector<FloorCorrespondence> all = ArenaPoints();
+  const std::vector<FloorCorrespondence> six(all.begin(), all.begin() + 6);
+  Result<FloorSummary> full = CalibrateFloor(six, FloorOptions{});
+  ASSERT_FALSE(full.ok());
+  EXPECT_NE(full.error().message.find("11 parameters"), std::string::npos)
+      << full.error().message;
+  EXPECT_NE(full.error().message.find("at least 7"), std::string::npos);
+  const std::vector<FloorCorrespondence> seven(all.begin(), all.begin() + 7);
+  EXPECT_TRUE(CalibrateFloor(seven, FloorOptions{}).ok());
+  FloorOptions small;  // 8 parameters: f, k1 and the pose
+  small.radial_terms = 1;
+  small.fix_principal_point = true;
+  EXPECT_EQ(FloorFreeParameters(small), 8);
+  const std::vector<FloorCorrespondence> four(all.begin(), all.begin() + 4),
+      five(all.begin(), all.begin() + 5);
+  EXPECT_FALSE(CalibrateFloor(four, small).ok());
+  EXPECT_TRUE(CalibrateFloor(five, small).ok());
+}
+
+TEST(FloorCalibration, APointFarOffIsRefusedAndNamed) {
+  std::vector<FloorCorrespondence> pts = ArenaPoints();
+  pts[11].pixel.x += 99999;
+  Result<FloorSummary> s = CalibrateFloor(pts, FloorOptions{});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().option, "max_rms_px");
+  EXPECT_NE(s.error().message.find("point 12 "), std::string::npos) << s.error().message;
+}
+
+TEST(FloorCalibration, LeaveOneOutEqualsAFitWithoutEachPoint) {
+  // The definition, computed here fit by fit from OpenCV's start, against the
+  // calibration's warm-started leave-one-out fits.
+  const std::vector<FloorCorrespondence> all = ArenaPoints();
+  const std::vector<FloorCorrespondence> pts(all.begin(), all.begin() + 30);
+  Result<FloorSummary> s = CalibrateFloor(pts, FloorOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  double truth = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    std::vector<FloorCorrespondence> rest = pts;
+    rest.erase(rest.begin() + static_cast<long>(k));
+    Result<FloorSummary> f = CalibrateFloor(rest, FloorOptions{}, nullptr, false);
+    ASSERT_TRUE(f.ok());
+    truth += Distance(*ImageToFloor(f->calibration, pts[k].pixel), pts[k].floor_mm) /
+             pts.size();
+  }
+  std::printf("leave-one-out mean error %.5f mm, fit by fit %.5f mm\n",
+              s->loo_mean_error_mm, truth);
+  EXPECT_NEAR(s->loo_mean_error_mm, truth, 0.01 * truth);
 }
 
 TEST(FloorCalibration, FileErrorsNameTheFileAndLine) {

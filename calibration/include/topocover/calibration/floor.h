@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ struct FloorOptions {
   // kPlanar: keep the principal point at the image centre.
   bool fix_principal_point = false;
   int image_width = 640, image_height = 480;  // kPlanar: the image size
+  // A fit whose reprojection RMS exceeds this is refused, the worst point named: a
+  // point far off, or points of another camera (a real floor calibration has a few
+  // pixels at most).
+  double max_rms_px = 25.0;
   bool IsValid(std::string* error) const;
 };
 
@@ -81,12 +86,20 @@ cv::Mat DrawFloorCheck(const cv::Mat& image,
                        const std::vector<FloorCorrespondence>& points,
                        const FloorCalibration& calibration);
 
-// Needs 4 or more points, not all on one line. `camera` is used (and kept fixed)
-// by FloorModel::kPose.
-Result<FloorSummary> CalibrateFloor(const std::vector<FloorCorrespondence>& points,
-                                    const FloorOptions& options,
-                                    const CameraIntrinsics* camera = nullptr,
-                                    bool leave_one_out = true);
+// The model's free parameters (11 for kPlanar with both radial terms and a free
+// principal point, 6 for kPose).
+int FloorFreeParameters(const FloorOptions& options);
+
+// Needs points not all on one line, at least two equations (a point gives two) more
+// than the model has free parameters (FloorFreeParameters: 7 points for the full
+// planar model, 4 for kPose): fewer would fit exactly, with nothing to tell a right
+// calibration from a wrong one. `camera` is used (and kept fixed) by FloorModel::kPose.
+// The leave-one-out fits start from the full fit and run on every core; `progress`,
+// when set, is called with (fits done, fits in all) as they finish.
+Result<FloorSummary> CalibrateFloor(
+    const std::vector<FloorCorrespondence>& points, const FloorOptions& options,
+    const CameraIntrinsics* camera = nullptr, bool leave_one_out = true,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 // The pixel of the point `height_mm` above the floor point (z up: a robot's top is
 // seen there, not where its centre stands).
