@@ -286,6 +286,20 @@ TEST(KheperaTrial, ADisconnectStopsTheTrialWithItsLogIntact) {
   EXPECT_EQ((*last)["command"], "D,0,0");
 }
 
+TEST(KheperaTrial, SensorsStuckAtSaturationStopTheTrialWithAnError) {
+  // From 3 s of robot time on, all eight proximity sensors read 1023: not "coverage
+  // complete" but a fault, named, with the motors stopped.
+  const Trial t =
+      RunTrial("saturated", kArenas / "khepera_box_cylinder.env", "saturate=3");
+  EXPECT_EQ(t.exit_code, 1);
+  EXPECT_EQ(t.summary["type"], "end");
+  EXPECT_NE(t.summary["reason"].get<std::string>().find("all eight proximity sensors"),
+            std::string::npos)
+      << t.summary.dump();
+  EXPECT_EQ(t.summary["finished"], false);
+  EXPECT_EQ(t.summary["motors_stopped"], true);
+}
+
 TEST(KheperaTrial, SigintStopsTheMotors) {
   const fs::path dir = Fresh("sigint");
   Child emulator("emulate --speedup 10 --baud 115200 --link " + (dir / "kh").string());
@@ -327,6 +341,14 @@ TEST(KheperaTrial, ABadPortIsNamed) {
   const auto approach = Topocover("khepera --port /dev/null --approach-gap 25");
   EXPECT_EQ(approach.exit_code, 2);
   EXPECT_NE(approach.out.find("--approach-gap"), std::string::npos) << approach.out;
+  // The emulator's truth must be writable before the world starts.
+  const auto truth =
+      Topocover("emulate --arena " + (kArenas / "khepera_box_cylinder.env").string() +
+                " --lockstep --truth /nonexistent/dir/truth.csv");
+  EXPECT_EQ(truth.exit_code, 2);
+  EXPECT_NE(truth.out.find("/nonexistent/dir/truth.csv: cannot write the truth file"),
+            std::string::npos)
+      << truth.out;
 }
 
 }  // namespace

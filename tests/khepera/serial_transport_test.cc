@@ -2,6 +2,7 @@
 #include "topocover/khepera/serial_transport.h"
 
 #include "topocover/khepera/emulator.h"
+#include "topocover/khepera/khepera_robot.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <functional>
 #include <numbers>
 #include <thread>
+#include <vector>
 
 namespace topocover::khepera {
 namespace {
@@ -135,6 +137,52 @@ TEST(SerialTransport, GivesUpAfterBoundedRetries) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("after 3 attempts"), std::string::npos);
   EXPECT_LT(s, 1.5);  // 3 x 0.2 s, not a hang
+}
+
+TEST(SerialTransport, LinesThatAreNotTheReplyAreNamedAsSuch) {
+  // A garbled link is not a silent one: the error says what came.
+  ScriptedPeer peer;
+  peer.Run([](ScriptedPeer& p) {
+    for (int k = 0; k < 3; ++k) {
+      p.ReadCommand();
+      p.Write("#?!\r\n");
+    }
+  });
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok());
+  Result<std::string> r = (*t)->Exchange("B\r");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("no valid reply to 'B' after 3 attempts"),
+            std::string::npos)
+      << r.error().message;
+  EXPECT_NE(r.error().message.find("3 lines came that were not its reply"),
+            std::string::npos)
+      << r.error().message;
+  EXPECT_NE(r.error().message.find("'#?!'"), std::string::npos) << r.error().message;
+}
+
+TEST(KheperaRobot, AFailedFirstExchangeStillStopsTheMotors) {
+  // The robot answers its version query with garbage: the connection fails, and the
+  // last thing sent is D,0,0 (it may have been left moving).
+  ScriptedPeer peer;
+  std::vector<std::string> received;
+  peer.Run([&](ScriptedPeer& p) {
+    for (int k = 0; k < 12; ++k) {
+      const std::string c = p.ReadCommand();
+      if (c.empty()) break;
+      received.push_back(c);
+      p.Write(c[0] == 'D' ? "d\r\n" : "v,garbled\r\n");
+      if (c[0] == 'D') break;
+    }
+  });
+  auto t = SerialTransport::Open(peer.slave(), Fast());
+  ASSERT_TRUE(t.ok());
+  Result<std::unique_ptr<KheperaRobot>> robot = KheperaRobot::Connect(t->get(), {});
+  EXPECT_FALSE(robot.ok());
+  peer.Join();
+  ASSERT_FALSE(received.empty());
+  EXPECT_EQ(received.front()[0], 'B');  // the version query
+  EXPECT_EQ(received.back(), "D,0,0\r");
 }
 
 TEST(SerialTransport, ADisconnectIsAnError) {

@@ -24,8 +24,8 @@ bool FaultOptions::IsValid(std::string* error) const {
       return false;
     }
   }
-  if (!(stall_s >= 0) || !(disconnect_at_s >= 0)) {
-    if (error) *error = "stall and disconnect times must not be negative";
+  if (!(stall_s >= 0) || !(disconnect_at_s >= 0) || !(saturate_at_s >= 0)) {
+    if (error) *error = "stall, disconnect and saturate times must not be negative";
     return false;
   }
   return true;
@@ -58,11 +58,13 @@ Result<FaultOptions> ParseFaults(const std::string& text) {
         }
       } else if (key == "disconnect") {
         f.disconnect_at_s = std::stod(value, &used);
+      } else if (key == "saturate") {
+        f.saturate_at_s = std::stod(value, &used);
       } else if (key == "seed") {
         f.seed = std::stoull(value, &used);
       } else {
         return Error{"unknown fault '" + key +
-                         "' (expected drop, garble, stall, disconnect, seed)",
+                         "' (expected drop, garble, stall, disconnect, saturate, seed)",
                      ""};
       }
       if (used != value.size()) return Error{"bad value in '" + part + "'", ""};
@@ -106,6 +108,12 @@ Result<std::unique_ptr<Emulator>> Emulator::Open(KheperaModel model,
                                                  const EmulatorOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) return Error{why, "emulator"};
+  // The truth file is written as the world moves: it must be writable now, not found
+  // wanting at the end of a trial.
+  if (!options.truth_path.empty() && !std::ofstream(options.truth_path)) {
+    return Error{std::string("cannot write the truth file: ") + std::strerror(errno),
+                 options.truth_path};
+  }
   std::unique_ptr<Emulator> e(new Emulator(std::move(model), options));
   e->master_ = posix_openpt(O_RDWR | O_NOCTTY);
   if (e->master_ < 0 || grantpt(e->master_) != 0 || unlockpt(e->master_) != 0) {
@@ -162,6 +170,12 @@ void Emulator::Tick(std::ofstream* truth) {
     *truth << model_.time_s() << ',' << p.x + options_.truth_origin.x << ','
            << p.y + options_.truth_origin.y << ',' << p.theta << '\n';
   }
+}
+
+void Emulator::SaturateSensors(std::string* reply) const {
+  const double at = options_.faults.saturate_at_s;
+  if (at > 0 && model_.time_s() >= at && reply->rfind("n,", 0) == 0)
+    *reply = "n,1023,1023,1023,1023,1023,1023,1023,1023\r\n";
 }
 
 Emulator::FaultDraw Emulator::DrawFaults(std::string* reply, std::mt19937_64* rng) const {
@@ -239,6 +253,7 @@ void Emulator::Loop() {
         if (c == '\r' || c == '\n') {
           if (line.empty()) continue;  // the LF of a CR LF
           std::string reply = model_.Handle(line + "\r");
+          SaturateSensors(&reply);
           ++commands_;
           line.clear();
           const FaultDraw fault = DrawFaults(&reply, &fault_rng);
@@ -303,6 +318,7 @@ void Emulator::LockstepLoop() {
         advance(now_s + byte_s * static_cast<double>(line.size() + 1) +
                 options_.processing_s);
         std::string reply = model_.Handle(line + "\r");
+        SaturateSensors(&reply);
         ++commands_;
         line.clear();
         const FaultDraw fault = DrawFaults(&reply, &fault_rng);

@@ -3,6 +3,8 @@
 #include "topocover/khepera/khepera_model.h"
 #include "topocover/khepera/protocol.h"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,6 +29,9 @@ bool KheperaRobotOptions::IsValid(std::string* error) const {
        "1 to forward_speed"},
       {"approach_mm", approach_mm >= 0, ">= 0"},
       {"malformed_retries", malformed_retries >= 0, ">= 0"},
+      {"saturated_reading", saturated_reading >= 1 && saturated_reading <= 1023,
+       "1 to 1023"},
+      {"saturated_reads_to_stop", saturated_reads_to_stop >= 1, ">= 1"},
       {"max_encoder_jump", max_encoder_jump >= 1, ">= 1"},
       {"motion_timeout_s", motion_timeout_s > 0, "> 0"},
       {"follow_lateral_gain", follow_lateral_gain >= 0, ">= 0"},
@@ -78,15 +83,21 @@ Result<std::unique_ptr<KheperaRobot>> KheperaRobot::Connect(
   std::string why;
   if (!o.IsValid(&why)) return Error{why, "khepera"};
   std::unique_ptr<KheperaRobot> r(new KheperaRobot(t, o));
+  // The port is open: whatever goes wrong from here, the motors are told to stop
+  // (the robot may have been left moving by an earlier run).
+  auto fail = [&r](Error e) -> Error {
+    static_cast<void>(r->Stop());
+    return e;
+  };
   if (!r->Ask<Version>(FormatVersion(), ParseVersion)) {
-    return r->link_error_ ? *r->link_error_ : Error{"no version reply", "khepera"};
+    return fail(r->link_error_ ? *r->link_error_ : Error{"no version reply", "khepera"});
   }
   if (!r->Ask<bool>(FormatSetCounters(0, 0), [](std::string_view l) -> Result<bool> {
         if (Status s = ParseAck(l, 'g'); !s) return s.error();
         return true;
       })) {
-    return r->link_error_ ? *r->link_error_
-                          : Error{"cannot reset the encoders", "khepera"};
+    return fail(r->link_error_ ? *r->link_error_
+                               : Error{"cannot reset the encoders", "khepera"});
   }
   return r;
 }
@@ -196,11 +207,28 @@ std::optional<double> KheperaRobot::CentreDistance(int sensor, int reading) cons
 void KheperaRobot::Sense(std::vector<RangeReading>* readings) {
   readings->assign(8, RangeReading{});
   if (Cancelled()) return;
-  const std::optional<std::array<int, 8>> s =
-      Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
+  const std::optional<std::array<int, 8>> s = ReadSensors();
   if (!s) return;
   for (int k = 0; k < 8; ++k) (*readings)[k].distance = CentreDistance(k, (*s)[k]);
   if (sample_observer_) sample_observer_({*s, *readings, pose_});
+}
+
+std::optional<std::array<int, 8>> KheperaRobot::ReadSensors() {
+  std::optional<std::array<int, 8>> raw =
+      Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
+  if (!raw) return raw;
+  const bool saturated = std::all_of(
+      raw->begin(), raw->end(), [&](int v) { return v >= options_.saturated_reading; });
+  saturated_reads_ += saturated ? 1 : 0;
+  saturated_run_ = saturated ? saturated_run_ + 1 : 0;
+  if (saturated_run_ >= options_.saturated_reads_to_stop && !link_error_) {
+    link_error_ = Error{fmt::format("all eight proximity sensors read {} or more in {} "
+                                    "reads in a row: a sensor or cable fault (no arena "
+                                    "touches a robot on every side)",
+                                    options_.saturated_reading, saturated_run_),
+                        "khepera"};
+  }
+  return raw;
 }
 
 void KheperaRobot::ObserveAfterMove(const std::array<int, 8>& raw) {
@@ -234,7 +262,7 @@ MotionOutcome KheperaRobot::CloseIn(double distance_mm, double gap_mm) {
   // The gap ahead by the two forward sensors (2 and 3), their readings averaged.
   std::array<double, 2> sum{0, 0};
   for (int k = 0; k < options_.close_in_reads; ++k) {
-    const auto n = Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
+    const auto n = ReadSensors();
     if (!n) return out;
     sum[0] += (*n)[2];
     sum[1] += (*n)[3];
@@ -326,7 +354,7 @@ MotionOutcome KheperaRobot::Drive(double distance_mm, const Following* follow,
       residual = std::clamp(residual - turn, -1.0, 1.0);
     }
     if (!set_speeds(base - turn, base + turn)) break;
-    sensors = Ask<std::array<int, 8>>(FormatReadSensors(), ParseSensors);
+    sensors = ReadSensors();
     if (!sensors) break;
     // Contact: a sensor of the front half saturated. Sensors 1 to 4 face the front
     // half: 45, 0, 0 and -45 degrees.

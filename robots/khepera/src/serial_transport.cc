@@ -1,6 +1,9 @@
 #include "topocover/khepera/serial_transport.h"
 
+#include "topocover/khepera/trial_log.h"
+
 #include <boost/asio.hpp>
+#include <fmt/core.h>
 
 #include <cctype>
 #include <chrono>
@@ -97,6 +100,10 @@ Result<std::string> SerialTransport::ExchangeOnce(const std::string& command,
   const char expected =
       static_cast<char>(std::tolower(static_cast<unsigned char>(command[0])));
   Impl& im = *impl_;
+  // Lines that came but were not the reply (garbage, a stale reply): the last kept to
+  // tell a garbled link from a silent one.
+  long long wrong_lines = 0;
+  std::string last_wrong;
   for (int attempt = 0; attempt <= options_.retries; ++attempt) {
     *attempts = attempt + 1;
     if (attempt > 0) ++stats_.retries;
@@ -137,12 +144,22 @@ Result<std::string> SerialTransport::ExchangeOnce(const std::string& command,
         line.pop_back();
       if (!line.empty() && line[0] == expected) return line;
       ++stats_.dropped_lines;  // garbage or a stale reply: resynchronise
+      ++wrong_lines;
+      last_wrong = line;
     }
   }
-  return Error{"no reply to '" + command.substr(0, command.find('\r')) + "' after " +
-                   std::to_string(options_.retries + 1) + " attempts of " +
-                   std::to_string(options_.timeout_s) + " s",
-               port_};
+  const std::string asked = command.substr(0, command.find('\r'));
+  const std::string tries = std::to_string(options_.retries + 1) + " attempts of " +
+                            fmt::format("{:g}", options_.timeout_s) + " s";
+  if (wrong_lines > 0) {
+    return Error{"no valid reply to '" + asked + "' after " + tries + ": " +
+                     std::to_string(wrong_lines) +
+                     " lines came that were not its reply (garbled or another "
+                     "command's; the last: '" +
+                     Printable(last_wrong.substr(0, 60)) + "')",
+                 port_};
+  }
+  return Error{"no reply to '" + asked + "' after " + tries, port_};
 }
 
 }  // namespace topocover::khepera

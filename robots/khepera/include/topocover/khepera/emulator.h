@@ -34,12 +34,15 @@ struct FaultOptions {
   double stall_rate = 0.0;
   double stall_s = 0.5;          // world seconds a stalled reply is held
   double disconnect_at_s = 0.0;  // world time of the disconnect; 0 = never
+  // From this world time on, every proximity reply reads 1023 on all eight sensors
+  // (a sensor or cable fault); 0 = never.
+  double saturate_at_s = 0.0;
   std::uint64_t seed = 1;
   bool IsValid(std::string* error) const;
 };
 
-// Parses "drop=0.02,garble=0.01,stall=0.01:0.5,disconnect=30,seed=7"; errors name the
-// part that is wrong.
+// Parses "drop=0.02,garble=0.01,stall=0.01:0.5,disconnect=30,saturate=20,seed=7";
+// errors name the part that is wrong.
 Result<FaultOptions> ParseFaults(const std::string& text);
 
 struct EmulatorOptions {
@@ -87,6 +90,8 @@ class Emulator {
   // The faults drawn for one reply (a garbled reply is changed in place).
   enum class FaultDraw { kNone, kDrop, kStall };
   FaultDraw DrawFaults(std::string* reply, std::mt19937_64* rng) const;
+  // A proximity reply read as saturated once faults.saturate_at_s has passed.
+  void SaturateSensors(std::string* reply) const;
 
   KheperaModel model_;
   EmulatorOptions options_;

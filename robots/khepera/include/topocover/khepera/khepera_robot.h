@@ -42,6 +42,11 @@ struct KheperaRobotOptions {
   // `wheel_mismatch` pulses (equal steps going straight, opposite ones turning): a
   // garbled digit changes one wheel's count only.
   int malformed_retries = 3;
+  // Proximity readings at or above `saturated_reading` on all eight sensors in
+  // `saturated_reads_to_stop` reads in a row stop the run with an error: no arena
+  // surrounds a robot on every side at contact, a sensor or cable fault does.
+  int saturated_reading = 1020;
+  int saturated_reads_to_stop = 5;
   int max_encoder_jump = 250;
   int wheel_mismatch = 24;
   // A turn that ends farther than this from its target heading (by the encoders)
@@ -117,6 +122,8 @@ class KheperaRobot final : public Robot {
     sample_observer_ = std::move(observer);
   }
   long long malformed_replies() const { return malformed_; }
+  // Sensor reads in which all eight sensors were saturated.
+  long long saturated_reads() const { return saturated_reads_; }
   // Encoder reads that looked garbled and were read again.
   long long suspicious_counts() const { return suspicious_counts_; }
   long long contacts() const { return contacts_; }
@@ -149,6 +156,9 @@ class KheperaRobot final : public Robot {
   // Sends `command` and parses its reply, re-asking on a malformed one.
   template <class T, class Parse>
   std::optional<T> Ask(const std::string& command, Parse parse);
+  // The eight proximity readings (nullopt when the link failed), watched for sensors
+  // stuck at saturation.
+  std::optional<std::array<int, 8>> ReadSensors();
   bool Cancelled();
 
   SerialTransport* transport_;
@@ -162,6 +172,8 @@ class KheperaRobot final : public Robot {
   const std::atomic<bool>* cancel_ = nullptr;
   std::function<void(const SensorSample&)> sample_observer_;
   long long malformed_ = 0;
+  long long saturated_reads_ = 0;
+  int saturated_run_ = 0;  // consecutive saturated reads
   long long suspicious_counts_ = 0;
   long long contacts_ = 0;
 };
