@@ -1,17 +1,18 @@
 // topocover khepera: a coverage trial with the topological controller on a Khepera
 // behind a serial port (a real one, or `topocover emulate`'s pty).
+#include "topocover/vision/image_file.h"
+
 #include "arena_flags.h"
 #include "cli.h"
 #include "khepera_trial.h"
 #include "progress.h"
 #include "run_json.h"
 #include "trial_monitor.h"
-
 #include <opencv2/imgcodecs.hpp>
 
 #include <atomic>
-#include <filesystem>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -128,12 +129,14 @@ int RunKhepera(KheperaArgs a) {
       // The floor as the odometry says it was covered, beside the belief.
       std::vector<std::uint8_t> png;
       cv::imencode(".png", heat_map, png);
-      const std::string file = (std::filesystem::path(a.out_dir) / "heat_map.png").string();
+      const std::string file =
+          (std::filesystem::path(a.out_dir) / "heat_map.png").string();
       std::filesystem::create_directories(a.out_dir);
-      if (!cv::imwrite(file, heat_map))
-        std::cerr << "topocover khepera: --out: cannot write " << file << "\n";
+      if (Status w = WriteImageFile(file, heat_map); !w)
+        std::cerr << "topocover khepera: --out: " << w.error().ToString() << "\n";
       figures.push_back(
-          {"heat-map", report::DataUri("image/png", png),
+          {"heat-map",
+           report::DataUri("image/png", png),
            "the floor covered, from the odometry",
            "The arena's floor (north up) as the robot's odometry says it was covered: "
            "passes 1 to 8 and more on viridis, the coverable floor never covered red, "

@@ -1,6 +1,7 @@
 // topocover metrics: C and L of a real run from its path and its arena.
 #include "topocover/evaluation/evaluate_path.h"
 #include "topocover/khepera/trial_log.h"
+#include "topocover/vision/image_file.h"
 #include "topocover/vision/renderer.h"
 #include "topocover/vision/track_video.h"
 
@@ -85,11 +86,13 @@ int RunMetrics(const MetricsArgs& a) {
     std::filesystem::create_directories(a.out, ec);
     const std::string png =
         (std::filesystem::path(a.out) / "path_composite.png").string();
-    if (!cv::imwrite(png, e->composite))
-      return Fail(kExitFailure, png + ": cannot write");
+    if (Status w = WriteImageFile(png, e->composite); !w)
+      return Fail(kExitFailure, w.error().ToString());
     const std::string heat = (std::filesystem::path(a.out) / "heat_map.png").string();
-    if (!e->heat_map.empty() && !cv::imwrite(heat, e->heat_map))
-      return Fail(kExitFailure, heat + ": cannot write");
+    if (!e->heat_map.empty()) {
+      if (Status w = WriteImageFile(heat, e->heat_map); !w)
+        return Fail(kExitFailure, w.error().ToString());
+    }
   }
   std::cout << (a.json ? e->ToJson().dump(2) + "\n" : e->BriefReport());
   return kExitOk;

@@ -20,6 +20,7 @@ topocover_add_test(core/coverage_metrics core/coverage_metrics_test.cc LIBS topo
 topocover_add_test(core/heading core/heading_test.cc LIBS topocover_core)
 topocover_add_test(core/coverage_timeline core/coverage_timeline_test.cc LIBS topocover_core)
 topocover_add_test(core/csv_table core/csv_table_test.cc LIBS topocover_core)
+topocover_add_test(core/text_file core/text_file_test.cc LIBS topocover_core)
 topocover_add_test(controller/random_bounce controller/random_bounce_test.cc
                    LIBS topocover_gridworld topocover_controller)
 topocover_add_test(controller/topological_map controller/topological_map_test.cc
@@ -107,6 +108,8 @@ topocover_add_test(apps/fidelity apps/fidelity_cli_test.cc LIBS nlohmann_json::n
                    LABELS fidelity)
 topocover_add_test(apps/intervals apps/intervals_cli_test.cc
                    LIBS nlohmann_json::nlohmann_json topocover_calibration LABELS fidelity)
+topocover_add_test(apps/crash_safe apps/crash_safe_cli_test.cc
+                   LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 topocover_add_test(apps/view_cli apps/view_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/track_cli apps/track_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/khepera_cli apps/khepera_cli_test.cc LIBS nlohmann_json::nlohmann_json)

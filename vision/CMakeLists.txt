@@ -6,6 +6,7 @@ topocover_add_library(topocover_vision SOURCES
   src/track_video.cc
   src/track_report.cc
   src/video_reader.cc
+  src/image_file.cc
 )
 target_link_libraries(topocover_vision
   PUBLIC topocover_core topocover_calibration topocover_environment ${OpenCV_LIBS} nlohmann_json::nlohmann_json

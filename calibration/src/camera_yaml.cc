@@ -1,5 +1,7 @@
 #include "topocover/calibration/camera_yaml.h"
 
+#include "topocover/core/text_file.h"
+
 #include <opencv2/core.hpp>
 
 #include <filesystem>
@@ -57,7 +59,8 @@ Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
 Status WriteCameraYaml(const std::string& path, const CameraIntrinsics& c,
                        const CameraYamlExtras& extras) {
   try {
-    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    // Built in memory and written whole (a temporary file renamed over it).
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
     if (!fs.isOpened()) return Error{"cannot write", path};
     fs << "image_width" << c.width << "image_height" << c.height;
     const cv::Mat k = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
@@ -71,10 +74,10 @@ Status WriteCameraYaml(const std::string& path, const CameraIntrinsics& c,
          << cv::Mat(extras.per_view_reprojection_errors, true);
     }
     if (!extras.sigma.empty()) fs << "parameter_sigma" << cv::Mat(extras.sigma, true);
+    return WriteTextFile(path, fs.releaseAndGetString());
   } catch (const cv::Exception& e) {
     return Error{std::string("cannot write: ") + e.what(), path};
   }
-  return OkStatus();
 }
 
 }  // namespace topocover

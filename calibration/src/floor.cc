@@ -2,6 +2,7 @@
 
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/core/csv_table.h"
+#include "topocover/core/text_file.h"
 
 #include "floor_params.h"
 #include <ceres/ceres.h>
@@ -529,7 +530,8 @@ Result<FloorSummary> CalibrateFloor(
 Status WriteFloorYaml(const std::string& path, const FloorSummary& s) {
   const FloorCalibration& f = s.calibration;
   try {
-    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    // Built in memory and written whole (a temporary file renamed over it).
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
     if (!fs.isOpened()) return Error{"cannot write", path};
     fs << "model" << (f.model == FloorModel::kPlanar ? "planar" : "pose");
     fs << "image_width" << f.camera.width << "image_height" << f.camera.height;
@@ -552,10 +554,10 @@ Status WriteFloorYaml(const std::string& path, const FloorSummary& s) {
       fs << "parameter_covariance"
          << cv::Mat(m, m, CV_64F, const_cast<double*>(f.covariance.data()));
     }
+    return WriteTextFile(path, fs.releaseAndGetString());
   } catch (const cv::Exception& e) {
     return Error{std::string("cannot write: ") + e.what(), path};
   }
-  return OkStatus();
 }
 
 namespace {

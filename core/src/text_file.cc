@@ -1,5 +1,8 @@
 #include "topocover/core/text_file.h"
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -15,11 +18,31 @@ Result<std::string> ReadTextFile(const std::string& path, const std::string& wha
 }
 
 Status WriteTextFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) return Error{"cannot write", path};
-  out << text;
-  out.close();
-  if (!out) return Error{"write failed", path};
+  const std::filesystem::path target(path);
+  std::filesystem::path temp = target;
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp-";
+  name += std::to_string(getpid());
+  temp.replace_filename(name);
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) return Error{"cannot write", path};
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+      return Error{"write failed", path};
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, target, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    return Error{"cannot write: " + ec.message(), path};
+  }
   return OkStatus();
 }
 

@@ -1,5 +1,6 @@
 #include "topocover/evaluation/evaluate_trial.h"
 
+#include "topocover/core/text_file.h"
 #include "topocover/core/version.h"
 #include "topocover/evaluation/appearance_composite.h"
 #include "topocover/evaluation/camera_view.h"
@@ -7,6 +8,7 @@
 #include "topocover/evaluation/image_path.h"
 #include "topocover/evaluation/same_run.h"
 #include "topocover/evaluation/swept_region.h"
+#include "topocover/vision/image_file.h"
 #include "topocover/vision/track_report.h"
 #include "topocover/vision/track_video.h"
 
@@ -78,16 +80,13 @@ cv::Mat FrameOverlay(const cv::Mat& grey, const FloorCalibration& floor,
   return canvas;
 }
 
+// Each output written whole (a temporary file renamed over it).
 Status WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) return Error{"cannot write", path.string()};
-  return OkStatus();
+  return WriteTextFile(path.string(), text);
 }
 
 Status WriteImage(const fs::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) return Error{"cannot write", path.string()};
-  return OkStatus();
+  return WriteImageFile(path.string(), image);
 }
 
 }  // namespace

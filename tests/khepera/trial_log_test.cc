@@ -87,6 +87,25 @@ TEST(TrialLog, ErrorsNameTheFileAndTheLine) {
   EXPECT_FALSE(w.Open("/nonexistent/dir/trial.jsonl").ok());
 }
 
+TEST(TrialLog, ALastRecordCutByAKillIsTheEndOfTheLog) {
+  // Every record ends in a newline: one without it, not JSON, was being written when
+  // the run was killed; the log before it is read as a log without its end.
+  const fs::path p = Temp("topocover_trial_log_torn.jsonl");
+  std::ofstream(p) << "{\"type\": \"start\"}\n"
+                   << R"({"type": "sample", "odometry": {"x_mm": 0, "y_mm": 0}})"
+                   << "\n"
+                   << R"({"type": "sample", "odometry": {"x_mm": 30, "y_mm": 40}})"
+                   << "\n"
+                   << R"({"type": "sample", "odometry": {"x_mm)";
+  Result<TrialLogSummary> s = ReadTrialLog(p.string());
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  EXPECT_TRUE(s->partial);
+  EXPECT_DOUBLE_EQ(s->encoder_path_mm, 50.0);
+  // A broken line with its newline is damage, not a cut.
+  std::ofstream(p) << "{\"type\": \"start\"}\n{\"type\": \"sam\n";
+  EXPECT_FALSE(ReadTrialLog(p.string()).ok());
+}
+
 TEST(TrialLog, FieldsOfTheWrongTypeOrOutOfRangeAreErrorsNamingTheLine) {
   const fs::path p = Temp("topocover_trial_log_types.jsonl");
   const std::string start = "{\"type\": \"start\"}\n";

@@ -1,6 +1,7 @@
 #include "topocover/vision/renderer.h"
 
 #include "topocover/core/csv_table.h"
+#include "topocover/core/text_file.h"
 
 #include <fmt/core.h>
 #include <opencv2/imgcodecs.hpp>
@@ -66,13 +67,12 @@ Result<std::vector<TruthPose>> LoadTruthCsv(const std::string& path) {
 }
 
 Status WriteTruthCsv(const std::string& path, const std::vector<TruthPose>& truth) {
-  std::ofstream out(path);
-  if (!out) return Error{"cannot write", path};
+  std::ostringstream out;  // written whole at the end
   out << "t_s,x_mm,y_mm,theta_rad\n";
   out.precision(10);
   for (const TruthPose& p : truth)
     out << p.t_s << ',' << p.x_mm << ',' << p.y_mm << ',' << p.theta_rad << '\n';
-  return out ? OkStatus() : Status(Error{"write failed", path});
+  return WriteTextFile(path, out.str());
 }
 
 void DrawFloorShapes(cv::Mat* background, const FloorCalibration& floor,
@@ -150,15 +150,14 @@ std::vector<FloorDisc> RandomDistractors(int count, double robot_diameter_mm,
 
 Status WriteTruthPixelsCsv(const std::string& path,
                            const std::vector<TruthPixel>& truth) {
-  std::ofstream out(path);
-  if (!out) return Error{"cannot write", path};
+  std::ostringstream out;  // written whole at the end
   out << "frame,t_s,u_px,v_px,visible,visible_fraction\n";
   out.precision(10);
   for (const TruthPixel& p : truth) {
     out << p.frame << ',' << p.t_s << ',' << p.u_px << ',' << p.v_px << ','
         << (p.visible ? 1 : 0) << ',' << p.visible_fraction << '\n';
   }
-  return out ? OkStatus() : Status(Error{"write failed", path});
+  return WriteTextFile(path, out.str());
 }
 
 TruthPose TruthAt(const std::vector<TruthPose>& truth, double t) {

@@ -1,5 +1,7 @@
 #include "topocover/vision/track_report.h"
 
+#include "topocover/vision/image_file.h"
+
 #include <fmt/core.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -98,7 +100,7 @@ Status WritePathOverlay(const std::string& png, const std::string& video,
       return Error{"cannot read a first frame to draw the path on", video};
   }
   DrawTrackedPath(&canvas, r.points, r.video_fps);
-  if (!cv::imwrite(png, canvas)) return Error{"cannot write", png};
+  if (Status w = WriteImageFile(png, canvas); !w) return w;
   return OkStatus();
 }
 

@@ -1,6 +1,7 @@
 #include "topocover/vision/track_video.h"
 
 #include "topocover/core/csv_table.h"
+#include "topocover/core/text_file.h"
 #include "topocover/vision/video_reader.h"
 
 #include <fmt/core.h>
@@ -410,8 +411,7 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
 }
 
 Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& points) {
-  std::ofstream out(path);
-  if (!out) return Error{"cannot write", path};
+  std::ostringstream out;  // written whole at the end
   out << "frame,t_s,u_px,v_px,confidence,lost,x_mm,y_mm,heading_rad,sigma_px\n";
   out.precision(10);
   for (const TrackPoint& p : points) {
@@ -429,12 +429,11 @@ Status WritePathCsv(const std::string& path, const std::vector<TrackPoint>& poin
     if (p.heading_rad) out << *p.heading_rad;
     out << ',' << p.sigma_px << '\n';
   }
-  return out ? OkStatus() : Status(Error{"write failed", path});
+  return WriteTextFile(path, out.str());
 }
 
 Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& points) {
-  std::ofstream out(path);
-  if (!out) return Error{"cannot write", path};
+  std::ostringstream out;  // written whole at the end
   out << "# t x y z qx qy qz qw (metres on the floor, or pixels without a floor "
          "calibration)\n";
   out.precision(10);
@@ -455,7 +454,7 @@ Status WritePathTum(const std::string& path, const std::vector<TrackPoint>& poin
         << std::cos(yaw / 2) << '\n';
     prev = &p;
   }
-  return out ? OkStatus() : Status(Error{"write failed", path});
+  return WriteTextFile(path, out.str());
 }
 
 Result<TruthComparison> CompareWithTruth(const std::vector<TrackPoint>& points,

@@ -73,7 +73,7 @@ Status WriteMapImage(const std::string& path, const GridWorld& world,
                   cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     }
   }
-  return WriteImageFile(path, image);
+  return WritePngFile(path, image);
 }
 
 }  // namespace topocover

@@ -1,4 +1,5 @@
-// Writing an image file, OpenCV's exceptions turned into an Error naming the path.
+// Writing a PNG file whole (encoded in memory, a temporary file renamed over it),
+// OpenCV's exceptions turned into an Error naming the path.
 #pragma once
 
 #include "topocover/core/error.h"
@@ -9,6 +10,6 @@
 
 namespace topocover {
 
-Status WriteImageFile(const std::string& path, const cv::Mat& image);
+Status WritePngFile(const std::string& path, const cv::Mat& image);
 
 }  // namespace topocover

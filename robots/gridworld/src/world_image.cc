@@ -45,7 +45,7 @@ Status WriteWorldImage(const std::string& path, const GridWorld& world,
     cv::circle(image, points.back(), std::max(1, s / 2), cv::Scalar(0, 0, 200), -1,
                cv::LINE_AA);
   }
-  return WriteImageFile(path, image);
+  return WritePngFile(path, image);
 }
 
 }  // namespace topocover

@@ -101,6 +101,9 @@ Result<TrialLogSummary> ReadTrialLog(const std::string& path) {
     const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded() || !j.is_object() || !j.contains("type") ||
         !j["type"].is_string()) {
+      // Every record ends in a newline: a last line without one is a record cut by a
+      // kill, and what came before is the log.
+      if (in.eof() && j.is_discarded()) break;
       return Error{"not a trial log line (a JSON object with a \"type\")", path, number};
     }
     const std::string type = j["type"];

@@ -57,7 +57,8 @@ struct TrialLogSummary {
   std::vector<Point2d> odometry_mm;
 };
 
-// Errors name the file and the line.
+// Errors name the file and the line. A last line cut short (no newline, not JSON: the
+// run was killed while writing it) ends the log there, as a log without its end.
 Result<TrialLogSummary> ReadTrialLog(const std::string& path);
 
 }  // namespace topocover::khepera
