@@ -251,7 +251,10 @@ Result<std::string> BuildRunReport(const RunRecord& run,
       events.push_back({e.step, e.op, e.tag, e.other.value_or(0), e.kind});
     data["map"] = {{"nodes", std::move(nodes)}, {"events", std::move(events)}};
   }
-  std::string page = Fill(kViewerHtml, data.dump());
+  // Bytes that are not UTF-8 (a file name, a comment in another encoding) are shown
+  // as U+FFFD rather than refused.
+  std::string page = Fill(
+      kViewerHtml, data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   static constexpr std::string_view kMetricsMark = "<!--TOPOCOVER_METRICS-->";
   const std::size_t at = page.find(kMetricsMark);
   std::string extra = RunMetricsHtml(run.summary);
@@ -265,7 +268,8 @@ std::string BuildEditorPage(std::string_view env_text, std::string_view name,
                             bool can_run) {
   const nlohmann::json data = {
       {"text", std::string(env_text)}, {"name", std::string(name)}, {"can_run", can_run}};
-  return Fill(kEditorHtml, data.dump());
+  return Fill(kEditorHtml,
+              data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 }  // namespace topocover::cli

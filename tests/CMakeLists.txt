@@ -165,3 +165,8 @@ endforeach()
 add_test(NAME regression/manifest COMMAND test_regression_trials
          --gtest_filter=TrialManifest.*)
 set_tests_properties(regression/manifest PROPERTIES LABELS regression)
+
+# The fuzz targets' corpora replayed (libFuzzer runs: scripts/fuzz.sh).
+if(NOT TOPOCOVER_FUZZ)
+  add_subdirectory(fuzz)
+endif()

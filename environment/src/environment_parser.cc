@@ -69,7 +69,8 @@ class Parser {
     return Error{std::move(message), env_.source, line, column};
   }
 
-  // Parses token `t` as a finite real number.
+  static constexpr double kMaxCoordinate = 1e9;
+  // Parses token `t` as a finite real number within +-kMaxCoordinate.
   std::optional<Error> Number(int line, const Token& t, const char* what,
                               double* out) const {
     const char* first = t.text.data();
@@ -80,6 +81,13 @@ class Parser {
       return Fail(line, t.column,
                   "expected a number for " + std::string(what) + ", got '" +
                       std::string(t.text) + "'");
+    }
+    // No world is a billion of its units across: such a value is a typing error, and
+    // read on it would pass unseen (a shape far outside the world).
+    if (std::abs(*out) > kMaxCoordinate) {
+      return Fail(line, t.column,
+                  "expected a number from -1e9 to 1e9 for " + std::string(what) +
+                      ", got '" + std::string(t.text) + "'");
     }
     return std::nullopt;
   }

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace topocover {
 namespace {
@@ -110,6 +111,17 @@ TEST(EditCli, WritesAnEditorAndNamesAMissingFile) {
   const auto r = Topocover("edit " + (dir / "none.env").string() + " --out e.html");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("none.env"), std::string::npos) << r.out;
+  // A comment in another encoding (a Latin-1 byte): the editor opens it, the byte
+  // shown as U+FFFD.
+  Write(dir / "latin1.env", "# caf\xe9\nsize 20 20\nline 1 1 9 9\n");
+  EXPECT_EQ(Topocover("edit " + (dir / "latin1.env").string() + " --out " +
+                      (dir / "l.html").string())
+                .exit_code,
+            0);
+  std::ifstream page(dir / "l.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), {});
+  EXPECT_NE(html.find("caf\xef\xbf\xbd"), std::string::npos);
+  EXPECT_NE(html.find("line 1 1 9 9"), std::string::npos);
 }
 
 }  // namespace

@@ -103,6 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"circle 1 2 3x\n", 1, 12, "expected a number for the radius"},
         ErrorCase{"circle 1 2 nan\n", 1, 12, "expected a number"},
         ErrorCase{"line 1 2 inf 4\n", 1, 10, "expected a number for x1"},
+        ErrorCase{"line 1e12 0 2e12 0\n", 1, 6, "from -1e9 to 1e9 for x0"},
+        ErrorCase{"circle 1 -2e9 3\n", 1, 10, "from -1e9 to 1e9"},
         ErrorCase{"size 0 10\n", 1, 6, "between 1 and 20000"},
         ErrorCase{"size 10 20001\n", 1, 9, "between 1 and 20000"},
         ErrorCase{"size 10.5 10\n", 1, 6, "whole number of cells"},
