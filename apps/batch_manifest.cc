@@ -120,8 +120,9 @@ Result<BatchRun> RunFrom(const std::map<std::string, YAML::Node>& fields,
   run.options = nlohmann::json::object();
   for (const auto& [name, node] : fields) {
     if (name == "kind") continue;
-    const auto key = std::find_if(keys.begin(), keys.end(),
-                                  [&](const Key& k) { return name == k.name; });
+    const auto key = std::find_if(keys.begin(), keys.end(), [&name = name](const Key& k) {
+      return name == k.name;
+    });
     if (key == keys.end()) {
       std::string known;
       for (const Key& k : keys) {

@@ -2,6 +2,7 @@
 
 #include "topocover/core/text_file.h"
 
+#include "yaml_matrix.h"
 #include <opencv2/core.hpp>
 
 #include <filesystem>
@@ -16,14 +17,30 @@ Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
   try {
     if (!fs.open(path, cv::FileStorage::READ))
       return Error{"cannot read as OpenCV YAML", path};
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
+    // cv::Exception, and what OpenCV's YAML parser lets through from the standard
+    // library on some malformed files (std::length_error).
     return Error{std::string("not OpenCV YAML: ") + e.what(), path};
   }
   CameraIntrinsics c;
   cv::Mat k, d;
   try {
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> d;
+    for (const char* key : {"camera_matrix", "distortion_coefficients"}) {
+      if (fs[key].empty()) {
+        return Error{
+            std::string("missing or malformed key ") + key +
+                (key[0] == 'c' ? " (expected a 3 x 3 matrix)" : " (expected 4 or more)"),
+            path};
+      }
+    }
+    Result<cv::Mat> km =
+        calibration_yaml::ReadDoubles(fs, "camera_matrix", 9, 9, "a 3 x 3 matrix", path);
+    if (!km) return km.error();
+    Result<cv::Mat> dm = calibration_yaml::ReadDoubles(fs, "distortion_coefficients", 4,
+                                                       14, "4 to 14 coefficients", path);
+    if (!dm) return dm.error();
+    k = km->reshape(1, 3);
+    d = *dm;
     for (const char* key : {"image_width", "image_height"}) {
       if (!fs[key].isInt()) {
         return Error{
@@ -33,19 +50,9 @@ Result<CameraIntrinsics> ReadCameraYaml(const std::string& path) {
     }
     c.width = static_cast<int>(fs["image_width"]);
     c.height = static_cast<int>(fs["image_height"]);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
     return Error{std::string("malformed camera file: ") + e.what(), path};
   }
-  if (k.empty() || k.rows != 3 || k.cols != 3) {
-    return Error{"missing or malformed key camera_matrix (expected a 3 x 3 matrix)",
-                 path};
-  }
-  if (d.empty() || d.total() < 4) {
-    return Error{"missing or malformed key distortion_coefficients (expected 4 or more)",
-                 path};
-  }
-  k.convertTo(k, CV_64F);
-  d.convertTo(d, CV_64F);
   c.fx = k.at<double>(0, 0);
   c.fy = k.at<double>(1, 1);
   c.cx = k.at<double>(0, 2);

@@ -5,6 +5,7 @@
 #include "topocover/core/text_file.h"
 
 #include "floor_params.h"
+#include "yaml_matrix.h"
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <fmt/core.h>
@@ -560,33 +561,6 @@ Status WriteFloorYaml(const std::string& path, const FloorSummary& s) {
   }
 }
 
-namespace {
-
-// The matrix at `key` as doubles (stored as any numeric type), with `count` values,
-// every one finite.
-Result<cv::Mat> ReadDoubles(const cv::FileStorage& fs, const char* key, std::size_t count,
-                            const std::string& what, const std::string& path) {
-  cv::Mat m;
-  try {
-    fs[key] >> m;
-  } catch (const cv::Exception&) {
-    return Error{
-        std::string("key ") + key + ": not a matrix as stored (expected " + what + ")",
-        path};
-  }
-  if (m.empty() || m.total() != count || m.channels() != 1) {
-    return Error{std::string("key ") + key + ": expected " + what, path};
-  }
-  m.convertTo(m, CV_64F);
-  for (auto it = m.begin<double>(); it != m.end<double>(); ++it) {
-    if (!std::isfinite(*it))
-      return Error{std::string("key ") + key + ": a value is not finite", path};
-  }
-  return m;
-}
-
-}  // namespace
-
 Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -605,14 +579,17 @@ Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
     if (model != "planar" && model != "pose")
       return Error{"key model: expected planar or pose", path};
     f.model = model == "pose" ? FloorModel::kPose : FloorModel::kPlanar;
-    Result<cv::Mat> k = ReadDoubles(fs, "camera_matrix", 9, "a 3 x 3 matrix", path);
+    Result<cv::Mat> k =
+        calibration_yaml::ReadDoubles(fs, "camera_matrix", 9, 9, "a 3 x 3 matrix", path);
     if (!k) return k.error();
-    Result<cv::Mat> d =
-        ReadDoubles(fs, "distortion_coefficients", 5, "5 coefficients", path);
+    Result<cv::Mat> d = calibration_yaml::ReadDoubles(fs, "distortion_coefficients", 5, 5,
+                                                      "5 coefficients", path);
     if (!d) return d.error();
-    Result<cv::Mat> r = ReadDoubles(fs, "rotation_vector", 3, "a 3-vector", path);
+    Result<cv::Mat> r =
+        calibration_yaml::ReadDoubles(fs, "rotation_vector", 3, 3, "a 3-vector", path);
     if (!r) return r.error();
-    Result<cv::Mat> t = ReadDoubles(fs, "translation_vector_mm", 3, "a 3-vector", path);
+    Result<cv::Mat> t = calibration_yaml::ReadDoubles(fs, "translation_vector_mm", 3, 3,
+                                                      "a 3-vector", path);
     if (!t) return t.error();
     if (k->rows != 3) return Error{"key camera_matrix: expected a 3 x 3 matrix", path};
     f.camera.fx = k->at<double>(0, 0);
@@ -638,13 +615,15 @@ Result<FloorCalibration> ReadFloorYaml(const std::string& path) {
     fs["parameter_names"] >> f.parameter_names;
     if (!fs["parameter_covariance"].empty()) {
       const std::size_t n = f.parameter_names.size();
-      Result<cv::Mat> c =
-          ReadDoubles(fs, "parameter_covariance", n * n,
-                      "a square matrix, a row per parameter_names entry", path);
+      Result<cv::Mat> c = calibration_yaml::ReadDoubles(
+          fs, "parameter_covariance", n * n, n * n,
+          "a square matrix, a row per parameter_names entry", path);
       if (!c) return c.error();
       f.covariance.assign(c->begin<double>(), c->end<double>());
     }
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
+    // cv::Exception, and what OpenCV's YAML parser lets through from the standard
+    // library on some malformed files (std::length_error).
     return Error{std::string("malformed floor file: ") + e.what(), path};
   }
   return f;
