@@ -7,6 +7,7 @@ topocover_add_library(topocover_calibration SOURCES
   src/chessboard.cc
   src/intrinsics.cc
   src/floor.cc
+  src/floor_yaml.cc
   src/floor_uncertainty.cc
   src/rectify.cc
 )
