@@ -16,13 +16,13 @@ topocover_set_warnings(topocover_local_server)
 # The commands' pipelines as library calls: a simulator run, a Khepera trial, the
 # planner sweep; a run's record (run.json) and its browser views; figures drawn by
 # gnuplot.
-add_library(topocover_runs run_record.cc run_json.cc sim_job.cc khepera_trial.cc
+add_library(topocover_runs run_record.cc run_json.cc sim_job.cc khepera_trial.cc floor_sim.cc
             trial_monitor.cc batch.cc batch_manifest.cc batch_kinds.cc batch_table.cc
             planner_sweep.cc run_comparison.cc gnuplot_figure.cc report_html.cc
             ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cc)
 target_include_directories(topocover_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(topocover_runs
-  PUBLIC topocover_controller topocover_gridworld topocover_khepera topocover_evaluation
+  PUBLIC topocover_controller topocover_gridworld topocover_khepera topocover_floorsim topocover_evaluation
          topocover_local_server topocover_report topocover_core nlohmann_json::nlohmann_json
   PRIVATE topocover_environment yaml-cpp CLI11::CLI11 Boost::headers
           fmt::fmt)
@@ -33,6 +33,7 @@ add_executable(topocover
   view_command.cc
   edit_command.cc
   env_command.cc
+  landmarks_command.cc
   batch_command.cc
   sim_command.cc
   compare_command.cc

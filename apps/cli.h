@@ -70,6 +70,7 @@ Runner AddViewCommand(CLI::App& app);
 Runner AddEditCommand(CLI::App& app);
 Runner AddEnvCommand(CLI::App& app);
 Runner AddBatchCommand(CLI::App& app);
+Runner AddLandmarksCommand(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);
 Runner AddRenderCommand(CLI::App& app);

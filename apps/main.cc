@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner edit = topocover::cli::AddEditCommand(app);
   const topocover::cli::Runner env = topocover::cli::AddEnvCommand(app);
   const topocover::cli::Runner batch = topocover::cli::AddBatchCommand(app);
+  const topocover::cli::Runner landmarks = topocover::cli::AddLandmarksCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,5 +49,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("edit")) return edit();
   if (app.got_subcommand("env")) return env();
   if (app.got_subcommand("batch")) return batch();
+  if (app.got_subcommand("landmarks")) return landmarks();
   return topocover::cli::kExitBadInput;
 }

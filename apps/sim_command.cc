@@ -1,6 +1,9 @@
 // topocover sim: run a coverage planner on the grid simulator.
 #include "cli.h"
+#include "floor_sim.h"
+#include "sensor_flags.h"
 #include "sim_job.h"
+#include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
@@ -10,11 +13,46 @@ namespace {
 
 struct SimArgs {
   SimJobOptions job;
+  FloorSimOptions floor;  // with --arena
   std::string out_dir;
   bool json = false;
 };
 
+// --arena: the continuous floor, with the sensor type asked for.
+int RunFloor(SimArgs a) {
+  if (a.job.planner != "topological") {
+    std::cerr << "topocover sim: --planner: only the topological controller runs on "
+                 "--arena's continuous floor\n";
+    return kExitBadInput;
+  }
+  if (a.job.simulation.max_steps > 0) a.floor.max_steps = a.job.simulation.max_steps;
+  Result<FloorSimResult> r = RunFloorSim(a.floor);
+  if (!r) {
+    std::cerr << "topocover sim: " << r.error().ToString() << "\n";
+    return kExitBadInput;
+  }
+  if (a.json) {
+    std::cout << r->json.dump(2) << "\n";
+  } else {
+    const nlohmann::json& j = r->json;
+    std::cout << fmt::format(
+        "topocover sim: {} ({} sensor)\n  C {:.2f}%  L {}  contacts {}  steps {}  "
+        "({:.2f} s)\n",
+        r->reason, a.floor.sensor.type, 100 * j["C"].get<double>(),
+        j["L"].is_number() ? fmt::format("{:.3f}", j["L"].get<double>()) : "n/a",
+        r->contacts, r->steps, r->seconds);
+  }
+  if (!a.out_dir.empty()) {
+    if (Status s = WriteFloorSimFolder(a.out_dir, *r); !s) {
+      std::cerr << "topocover sim: --out: " << s.error().ToString() << "\n";
+      return kExitFailure;
+    }
+  }
+  return r->finished ? kExitOk : kExitFailure;
+}
+
 int RunSim(SimArgs a) {
+  if (!a.floor.arena_file.empty()) return RunFloor(std::move(a));
   a.job.simulation.record_trace = !a.out_dir.empty();
   Result<SimJob> job = RunSimJob(a.job);
   if (!job) {
@@ -51,6 +89,35 @@ Runner AddSimCommand(CLI::App& app) {
       "--map", o.world.map_file,
       "Occupancy image (PNG/PGM; free when >= 250) or ROS map_server YAML");
   env->excludes(map);
+  FloorSimOptions& f = args->floor;
+  auto* arena = sim->add_option(
+      "--arena", f.arena_file,
+      "Arena in millimetres with a start (docs/environment-format.md): the topological "
+      "controller on the continuous floor, a disc robot carrying --sensor");
+  arena->excludes(env)->excludes(map);
+  auto need_arena = [&](CLI::Option* opt) { opt->needs(arena); };
+  need_arena(sim->add_option("--sensor", f.sensor.type,
+                             "With --arena, the sensor type (docs/sensors.md)")
+                 ->capture_default_str()
+                 ->check(CLI::IsMember({"laser", "sonar", "ir", "grid"})));
+  need_arena(sim->add_option("--body-mm", f.robot.body_diameter_mm,
+                             "With --arena, the body's diameter")
+                 ->capture_default_str()
+                 ->check(CLI::Range(1.0, 2000.0)));
+  AddSensorModelFlags(sim, &f.sensor, need_arena);
+  need_arena(
+      sim->add_option("--odometry-noise", f.robot.distance_noise,
+                      "Relative error of each move's length as the odometry reads it")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 0.5)));
+  need_arena(sim->add_option("--turn-noise-deg", f.robot.turn_noise_deg,
+                             "Error of each 90 degree turn, one standard deviation")
+                 ->capture_default_str()
+                 ->check(CLI::Range(0.0, 45.0)));
+  need_arena(sim->add_option("--noise-seed", f.robot.seed,
+                             "Seed of the sensor and odometry noise")
+                 ->capture_default_str()
+                 ->check(Seed()));
   sim->add_option("--resolution", o.world.resolution_m, "Metres per pixel of --map")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

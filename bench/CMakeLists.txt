@@ -27,3 +27,7 @@ target_link_libraries(bench_evaluation PRIVATE topocover_evaluation topocover_vi
 target_compile_definitions(bench_evaluation PRIVATE
                            TOPOCOVER_DATASETS_DIR="${TOPOCOVER_DATASETS_DIR}")
 topocover_set_warnings(bench_evaluation)
+
+add_executable(bench_floorsim floorsim_bench.cc)
+target_link_libraries(bench_floorsim PRIVATE topocover_floorsim benchmark::benchmark)
+topocover_set_warnings(bench_floorsim)

@@ -8,7 +8,7 @@ topocover_add_library(topocover_khepera SOURCES
   src/trial_log.cc
   src/khepera_arena.cc
 )
-target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_environment topocover_robot_interface)
+target_link_libraries(topocover_khepera PUBLIC topocover_core topocover_environment topocover_robot_interface topocover_floorsim)
 find_package(Threads REQUIRED)
 target_link_libraries(topocover_khepera PUBLIC Threads::Threads)
 target_link_libraries(topocover_khepera PUBLIC nlohmann_json::nlohmann_json PRIVATE Boost::headers fmt::fmt)

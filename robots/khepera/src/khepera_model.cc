@@ -8,14 +8,6 @@
 namespace topocover::khepera {
 namespace {
 
-double PointSegmentDistance(const Point2d& p, const Segment& s) {
-  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p.x - s.a.x) * dx + (p.y - s.a.y) * dy) / len2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (s.a.x + t * dx), p.y - (s.a.y + t * dy));
-}
-
 // A reply line: the letter, comma-separated values, CR LF.
 std::string Line(char letter, const std::vector<long>& values) {
   std::ostringstream out;
@@ -42,30 +34,16 @@ bool KheperaModelOptions::IsValid(std::string* error) const {
   return true;
 }
 
-const std::array<Pose2d, 8>& KheperaModel::SensorPoses() {
-  static const std::array<Pose2d, 8> poses = {
-      Pose2d{9.5, 23, DegToRad(90)},    Pose2d{18, 17.5, DegToRad(45)},
-      Pose2d{24.5, 5.5, DegToRad(0)},   Pose2d{24.5, -5.5, DegToRad(0)},
-      Pose2d{18, -17.5, DegToRad(-45)}, Pose2d{9.5, -23, DegToRad(-90)},
-      Pose2d{-23, -9.5, DegToRad(180)}, Pose2d{-23, 9.5, DegToRad(180)}};
-  return poses;
-}
-
-double KheperaModel::Response(double d) {
-  // The published reading-versus-distance table (Khepera II), linear between its
-  // points; closer than 8 mm saturates at 1023, beyond 100 mm the ambient 80.
-  static constexpr double kD[] = {8, 10, 20, 30, 40, 50, 60, 80, 100};
-  static constexpr double kV[] = {1023, 1000, 450, 275, 190, 150, 125, 100, 80};
-  if (d <= kD[0]) return kV[0];
-  for (int k = 1; k < 9; ++k) {
-    if (d <= kD[k])
-      return kV[k - 1] + (kV[k] - kV[k - 1]) * (d - kD[k - 1]) / (kD[k] - kD[k - 1]);
-  }
-  return 80;
-}
-
 KheperaModel::KheperaModel(KheperaWorld world, Pose2d start, const KheperaModelOptions& o)
-    : world_(std::move(world)), pose_(start), options_(o), rng_(o.seed) {}
+    : world_(std::move(world)),
+      pose_(start),
+      options_(o),
+      infrared_([&o] {
+        floorsim::InfraredOptions ir;
+        ir.noise = o.ir_noise;
+        return ir;
+      }()),
+      rng_(o.seed) {}
 
 std::int32_t KheperaModel::Wrap(double pulses) {
   const auto v = static_cast<std::int64_t>(std::llround(pulses));
@@ -74,54 +52,11 @@ std::int32_t KheperaModel::Wrap(double pulses) {
 }
 
 bool KheperaModel::Collides(const Point2d& c) const {
-  const double r = options_.body_radius_mm;
-  for (const Segment& s : world_.walls) {
-    if (PointSegmentDistance(c, s) < r) return true;
-  }
-  for (const Disc& d : world_.discs) {
-    if (Distance(c, d.centre) < r + d.radius) return true;
-  }
-  return false;
-}
-
-double KheperaModel::RayDistance(const Point2d& o, double heading) const {
-  const double dx = std::cos(heading), dy = std::sin(heading);
-  double best = 1e9;
-  for (const Segment& s : world_.walls) {
-    const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
-    const double den = dx * ey - dy * ex;
-    if (std::abs(den) < 1e-12) continue;
-    const double t = ((s.a.x - o.x) * ey - (s.a.y - o.y) * ex) / den;
-    const double u = ((s.a.x - o.x) * dy - (s.a.y - o.y) * dx) / den;
-    if (t >= 0 && u >= 0 && u <= 1) best = std::min(best, t);
-  }
-  for (const Disc& d : world_.discs) {
-    const double fx = o.x - d.centre.x, fy = o.y - d.centre.y;
-    const double b = fx * dx + fy * dy, c = fx * fx + fy * fy - d.radius * d.radius;
-    const double disc = b * b - c;
-    if (disc < 0) continue;
-    const double t = -b - std::sqrt(disc);
-    if (t >= 0) best = std::min(best, t);
-  }
-  return best;
+  return floorsim::Collides(world_, c, options_.body_radius_mm);
 }
 
 std::array<int, 8> KheperaModel::ReadSensors() {
-  std::array<int, 8> out{};
-  std::normal_distribution<double> noise(0.0, options_.ir_noise);
-  const double c = std::cos(pose_.theta), s = std::sin(pose_.theta);
-  for (int k = 0; k < 8; ++k) {
-    const Pose2d& m = SensorPoses()[k];
-    const Point2d at{pose_.x + c * m.x - s * m.y, pose_.y + s * m.x + c * m.y};
-    // The sensor's cone, +/-20 degrees (the field KheperaRobot describes): the
-    // nearest of five rays 10 degrees apart.
-    double d = 1e9;
-    for (double a : {-0.349, -0.175, 0.0, 0.175, 0.349})
-      d = std::min(d, RayDistance(at, pose_.theta + m.theta + a));
-    const double v = Response(d) * (1.0 + noise(rng_));
-    out[k] = static_cast<int>(std::clamp(std::lround(v), 0L, 1023L));
-  }
-  return out;
+  return infrared_.Raw(world_, pose_, rng_);
 }
 
 void KheperaModel::Tick() {

@@ -1,5 +1,6 @@
 #include "topocover/khepera/khepera_robot.h"
 
+#include "topocover/floorsim/infrared_model.h"
 #include "topocover/khepera/khepera_model.h"
 #include "topocover/khepera/protocol.h"
 
@@ -55,27 +56,15 @@ bool KheperaRobotOptions::IsValid(std::string* error) const {
 }
 
 std::optional<double> KheperaRobot::ReadingToDistance(int reading, int ambient) {
-  if (reading <= ambient) return std::nullopt;
-  // Invert the response curve (monotone): bisection on distance.
-  double lo = 0, hi = 100;
-  for (int k = 0; k < 40; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (KheperaModel::Response(mid) > reading ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return floorsim::InfraredModel::ReadingToDistance(reading, ambient);
 }
 
 KheperaRobot::KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o)
     : transport_(t), options_(o) {
   description_.length_unit = "mm";
   description_.body_diameter = o.body_diameter_mm;
-  for (const Pose2d& m : KheperaModel::SensorPoses()) {
-    // Distances cross the interface from the robot's centre: the sensor's offset
-    // along its heading plus its own range.
-    const double along = m.x * std::cos(m.theta) + m.y * std::sin(m.theta);
-    description_.sensors.push_back(
-        {m.theta, DegToRad(o.sensor_half_width_deg), along + o.sensor_range_mm, m.y});
-  }
+  description_.sensors =
+      floorsim::InfraredModel::KheperaSpecs(o.sensor_half_width_deg, o.sensor_range_mm);
 }
 
 Result<std::unique_ptr<KheperaRobot>> KheperaRobot::Connect(
@@ -197,11 +186,8 @@ bool KheperaRobot::UpdateOdometry(const SpeedSpan& speeds) {
 }
 
 std::optional<double> KheperaRobot::CentreDistance(int sensor, int reading) const {
-  const std::optional<double> d = ReadingToDistance(reading, options_.ambient_reading);
-  if (!d) return std::nullopt;
-  const Pose2d& m = KheperaModel::SensorPoses()[static_cast<std::size_t>(sensor)];
-  // The sensor's own offset along its heading, plus what it measures.
-  return m.x * std::cos(m.theta) + m.y * std::sin(m.theta) + *d;
+  return floorsim::InfraredModel::CentreDistance(sensor, reading,
+                                                 options_.ambient_reading);
 }
 
 void KheperaRobot::Sense(std::vector<RangeReading>* readings) {

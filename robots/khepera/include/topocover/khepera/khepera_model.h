@@ -7,6 +7,8 @@
 #pragma once
 
 #include "topocover/core/geometry.h"
+#include "topocover/floorsim/floor_world.h"
+#include "topocover/floorsim/infrared_model.h"
 #include "topocover/khepera/protocol.h"
 
 #include <array>
@@ -17,18 +19,11 @@
 
 namespace topocover::khepera {
 
-// The world in millimetres: wall segments and discs (the arena's outline included).
-struct Segment {
-  Point2d a, b;
-};
-struct Disc {
-  Point2d centre;
-  double radius = 0;
-};
-struct KheperaWorld {
-  std::vector<Segment> walls;
-  std::vector<Disc> discs;
-};
+// The world in millimetres: wall segments and discs (the arena's outline included),
+// the continuous floor's (floorsim).
+using floorsim::Disc;
+using floorsim::Segment;
+using KheperaWorld = floorsim::FloorWorld;
 
 // A rectangular arena of `width_mm` x `height_mm` with its south-west corner at the
 // origin: its four walls.
@@ -61,20 +56,22 @@ class KheperaModel {
   std::array<int, 8> ReadSensors();
   bool in_contact() const { return contact_; }
 
-  // Sensor mounting, robot frame (mm, x forward, y left) and heading (degrees), in
-  // read-out order (reference section 6).
-  static const std::array<Pose2d, 8>& SensorPoses();
-  // The response curve: reading for an obstacle at `distance_mm` from the sensor.
-  static double Response(double distance_mm);
+  // Sensor mounting and response curve: the shared infra-red model's.
+  static const std::array<Pose2d, 8>& SensorPoses() {
+    return floorsim::InfraredModel::SensorPoses();
+  }
+  static double Response(double distance_mm) {
+    return floorsim::InfraredModel::Response(distance_mm);
+  }
 
  private:
   static std::int32_t Wrap(double pulses);
-  double RayDistance(const Point2d& from, double heading) const;
   bool Collides(const Point2d& centre) const;
 
   KheperaWorld world_;
   Pose2d pose_;
   KheperaModelOptions options_;
+  floorsim::InfraredModel infrared_;
   std::mt19937_64 rng_;
   long long ticks_ = 0;
   // Per wheel: position counter (pulses, unwrapped), current speed (pulses / 10 ms).

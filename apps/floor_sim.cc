@@ -1,0 +1,220 @@
+#include "floor_sim.h"
+
+#include "topocover/core/text_file.h"
+#include "topocover/environment/arena.h"
+#include "topocover/environment/environment_format.h"
+#include "topocover/evaluation/arena_floor.h"
+#include "topocover/evaluation/evaluate_path.h"
+#include "topocover/report/html.h"
+#include "topocover/vision/image_file.h"
+
+#include "khepera_trial.h"
+#include "run_json.h"
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <numbers>
+
+namespace topocover::cli {
+namespace {
+
+// The trace for the viewer: the odometry's map cell and heading after each step.
+class FloorSimObserver final : public RunObserver {
+ public:
+  FloorSimObserver(const TopologicalCoverage& controller,
+                   const floorsim::FloorRobot& robot, double dx)
+      : controller_(controller), robot_(robot), dx_(dx) {
+    Record(0);
+  }
+  void AfterStep(PlannerStatus) override { Record(++steps_); }
+  const std::vector<TraceEntry>& trace() const { return trace_; }
+
+ private:
+  void Record(long long step) {
+    const Pose2d p = robot_.Odometry();
+    const long q = std::lround(p.theta / (std::numbers::pi / 2));
+    trace_.push_back({step,
+                      {static_cast<int>(std::lround(p.x / dx_)),
+                       static_cast<int>(std::lround(p.y / dx_))},
+                      static_cast<int>(((q % 4) + 4) % 4),
+                      std::string(controller_.State()),
+                      std::string(controller_.Behaviour())});
+  }
+  const TopologicalCoverage& controller_;
+  const floorsim::FloorRobot& robot_;
+  double dx_;
+  long long steps_ = 0;
+  std::vector<TraceEntry> trace_;
+};
+
+std::string EndReason(const RunLoopResult& end, long long max_steps) {
+  switch (end.end) {
+    case RunEnd::kFinished:
+      return "coverage complete";
+    case RunEnd::kFailed:
+      return "controller failed: " + end.reason;
+    case RunEnd::kBudget:
+    case RunEnd::kCallLimit:
+      return fmt::format("the step budget of {} ended the run", max_steps);
+    case RunEnd::kStopped:
+      break;
+  }
+  return end.reason;
+}
+
+}  // namespace
+
+bool FloorSensorOptions::IsValid(std::string* error) const {
+  if (type == "laser") return laser.IsValid(error);
+  if (type == "sonar") return sonar.IsValid(error);
+  if (type == "ir") return ir.IsValid(error);
+  if (type == "grid") return grid.IsValid(error);
+  if (error) *error = "--sensor: '" + type + "' is none of laser, sonar, ir, grid";
+  return false;
+}
+
+std::unique_ptr<floorsim::RangeSensorModel> MakeSensorModel(const FloorSensorOptions& o) {
+  if (o.type == "laser") return std::make_unique<floorsim::LaserModel>(o.laser);
+  if (o.type == "sonar") return std::make_unique<floorsim::SonarModel>(o.sonar);
+  if (o.type == "grid") return std::make_unique<floorsim::IdealSectorModel>(o.grid);
+  return std::make_unique<floorsim::InfraredModel>(o.ir);
+}
+
+FloorSimOptions::FloorSimOptions()
+    : controller(KheperaTrialOptions{}.controller),
+      motion(KheperaTrialOptions{}.motion) {}
+
+bool FloorSimOptions::IsValid(std::string* error) const {
+  if (!sensor.IsValid(error) || !robot.IsValid(error)) return false;
+  if (!controller.IsValid(error) || !motion.IsValid(error)) return false;
+  if (max_steps < 1 || max_steps > 100'000'000) {
+    if (error) *error = "--max-steps must be between 1 and 1e8";
+    return false;
+  }
+  if (!(speed_mm_s > 0 && speed_mm_s <= 10000)) {
+    if (error) *error = "the speed must be in (0, 10000] mm/s";
+    return false;
+  }
+  return true;
+}
+
+Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
+  if (std::string why; !o.IsValid(&why)) return Error{why, ""};
+  Result<Environment> env = LoadEnvironmentFile(o.arena_file);
+  if (!env) return env.error();
+  Result<Arena> arena = ArenaFromEnvironment(*env);
+  if (!arena) return Error{arena.error().message, o.arena_file};
+  if (!arena->start)
+    return Error{"the arena names no start pose ('start X Y H')", o.arena_file};
+  const floorsim::FloorWorld world = floorsim::FloorWorldFromArena(*arena);
+  const Pose2d start = *arena->start;
+  if (floorsim::Collides(world, {start.x, start.y}, 0.5 * o.robot.body_diameter_mm)) {
+    return Error{
+        fmt::format("the start ({:.1f}, {:.1f}) mm leaves no room for a body {} mm "
+                    "across",
+                    start.x, start.y, o.robot.body_diameter_mm),
+        o.arena_file};
+  }
+  Result<ArenaFloor> floor = BuildArenaFloor(*arena, o.robot.body_diameter_mm, {});
+  if (!floor) return Error{floor.error().message, o.arena_file};
+
+  const auto t0 = std::chrono::steady_clock::now();
+  floorsim::FloorRobot robot(world, start, MakeSensorModel(o.sensor), o.robot);
+  auto floor_motion = std::make_unique<FloorMotion>(o.motion);
+  const FloorMotion& motion = *floor_motion;
+  TopologicalCoverage controller(o.controller, std::move(floor_motion));
+  const double dx =
+      o.controller.strip_step > 0 ? o.controller.strip_step : o.robot.body_diameter_mm;
+  FloorSimObserver observer(controller, robot, dx);
+  RunLoopOptions loop;
+  loop.max_steps = o.max_steps;
+  const RunLoopResult end = RunPlanner(controller, robot, loop, observer);
+
+  FloorSimResult r;
+  r.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.reason = EndReason(end, o.max_steps);
+  r.finished = end.end == RunEnd::kFinished;
+  r.steps = end.calls;
+  r.contacts = robot.contacts();
+  r.senses = robot.senses();
+  r.motion = motion.summary();
+  r.controller = controller.summary();
+  r.truth = robot.trace().poses;
+
+  PathRunInputs in;
+  in.path_source = "the body's true path";
+  in.path_kind = "truth";
+  double travelled = 0;
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
+    if (k > 0)
+      travelled +=
+          std::hypot(r.truth[k].x - r.truth[k - 1].x, r.truth[k].y - r.truth[k - 1].y);
+    in.path_mm.push_back(Point2d{r.truth[k].x, r.truth[k].y});
+    in.times_s.push_back(travelled / o.speed_mm_s);
+  }
+  r.times_s = in.times_s;
+  PathRunOptions po;
+  po.footprint.diameter_mm = o.robot.body_diameter_mm;
+  po.dx_mm = dx;
+  Result<PathRunEvaluation> e = EvaluatePathRun(*floor, o.arena_file, in, po);
+  if (!e) return e.error();
+  r.json = e->ToJson();
+  r.heat_map = e->heat_map;
+  r.json["metrics_source"] = "truth";
+  r.json["sensor"] = o.sensor.type;
+  r.json["arena"] = o.arena_file;
+  r.json["finished"] = r.finished;
+  r.json["reason"] = r.reason;
+  r.json["steps"] = r.steps;
+  r.json["contacts"] = r.contacts;
+  r.json["senses"] = r.senses;
+  r.json["approaches"] = r.motion.approaches;
+  r.json["wall_follows"] = r.motion.wall_follows;
+  r.json["band_passes"] = r.motion.band_passes;
+  r.json["bypasses"] = r.motion.bypasses;
+  r.json["run_seconds"] = r.seconds;
+
+  if (controller.belief()) {
+    r.record = BeliefRunRecord(controller, observer.trace(), o.arena_file);
+    r.record.summary = r.json;
+  }
+  return r;
+}
+
+Status WriteFloorSimFolder(const std::string& dir, const FloorSimResult& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{"cannot create the folder: " + ec.message(), dir};
+  const std::filesystem::path d(dir);
+  if (Status s = WriteTextFile((d / "metrics.json").string(), r.json.dump(2) + "\n"); !s)
+    return s;
+  std::string csv = "t_s,x_mm,y_mm,theta_rad\n";
+  for (std::size_t k = 0; k < r.truth.size(); ++k)
+    csv += fmt::format("{:.3f},{:.3f},{:.3f},{:.6f}\n", r.times_s[k], r.truth[k].x,
+                       r.truth[k].y, r.truth[k].theta);
+  if (Status s = WriteTextFile((d / "truth.csv").string(), csv); !s) return s;
+  std::vector<report::ImageFigure> figures;
+  if (!r.heat_map.empty()) {
+    if (Status s = WriteImageFile((d / "heat_map.png").string(), r.heat_map); !s)
+      return s;
+    std::vector<std::uint8_t> png;
+    cv::imencode(".png", r.heat_map, png);
+    figures.push_back(
+        {"heat-map",
+         report::DataUri("image/png", png),
+         "the floor covered, from the body's true path",
+         "The arena's floor (north up) as the body swept it: passes 1 to 8 and "
+         "more on viridis, the coverable floor never covered red, floor the "
+         "body cannot reach light grey",
+         {},
+         "heat_map.png"});
+  }
+  if (!r.record.trace.empty()) return WriteRunFolder(dir, r.record, figures);
+  return OkStatus();
+}
+
+}  // namespace topocover::cli
