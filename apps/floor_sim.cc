@@ -17,6 +17,7 @@
 #include <chrono>
 #include <filesystem>
 #include <numbers>
+#include <variant>
 
 namespace topocover::cli {
 namespace {
@@ -65,6 +66,50 @@ std::string EndReason(const RunLoopResult& end, long long max_steps) {
   return end.reason;
 }
 
+// `env` in millimetres: as it is, or a cell environment scaled by `cell_mm`.
+Result<Environment> InMillimetres(Environment env, std::optional<double> cell_mm,
+                                  const std::string& source) {
+  if (env.unit == LengthUnit::kMillimetres) {
+    if (cell_mm)
+      return Error{"--cell-mm: the environment is in millimetres already", source};
+    return env;
+  }
+  if (!cell_mm)
+    return Error{
+        "the environment is in cells: give --cell-mm (55: a Khepera's body a cell)",
+        source};
+  const double k = *cell_mm;
+  env.unit = LengthUnit::kMillimetres;
+  env.width *= k;
+  env.height *= k;
+  for (Shape& shape : env.shapes) {
+    if (auto* l = std::get_if<LineShape>(&shape)) {
+      *l = {l->x0 * k, l->y0 * k, l->x1 * k, l->y1 * k};
+    } else if (auto* c = std::get_if<CircleShape>(&shape)) {
+      *c = {c->cx * k, c->cy * k, c->r * k};
+    }
+  }
+  if (env.start) {
+    env.start->x = (std::floor(env.start->x) + 0.5) * k;
+    env.start->y = (std::floor(env.start->y) + 0.5) * k;
+  }
+  if (env.origin) env.origin = Point2d{env.origin->x * k, env.origin->y * k};
+  if (env.wall) *env.wall *= k;
+  return env;
+}
+
+// The southernmost, then westernmost, centre of a `cell_mm` cell where the body fits.
+std::optional<Pose2d> FirstFreeCell(const Arena& arena, const floorsim::FloorWorld& world,
+                                    double cell_mm, double body_mm) {
+  for (double y = arena.min_mm.y + 0.5 * cell_mm; y < arena.max_mm.y; y += cell_mm) {
+    for (double x = arena.min_mm.x + 0.5 * cell_mm; x < arena.max_mm.x; x += cell_mm) {
+      if (!floorsim::Collides(world, {x, y}, 0.5 * body_mm))
+        return Pose2d{x, y, HeadingAngle(Heading::kNorth)};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 bool FloorSensorOptions::IsValid(std::string* error) const {
@@ -90,6 +135,10 @@ FloorSimOptions::FloorSimOptions()
 bool FloorSimOptions::IsValid(std::string* error) const {
   if (!sensor.IsValid(error) || !robot.IsValid(error)) return false;
   if (!controller.IsValid(error) || !motion.IsValid(error)) return false;
+  if (cell_mm && !(*cell_mm >= 1 && *cell_mm <= 10000)) {
+    if (error) *error = "--cell-mm must be in [1, 10000]";
+    return false;
+  }
   if (max_steps < 1 || max_steps > 100'000'000) {
     if (error) *error = "--max-steps must be between 1 and 1e8";
     return false;
@@ -103,13 +152,17 @@ bool FloorSimOptions::IsValid(std::string* error) const {
 
 Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   if (std::string why; !o.IsValid(&why)) return Error{why, ""};
-  Result<Environment> env = LoadEnvironmentFile(o.arena_file);
+  Result<Environment> loaded = LoadEnvironmentFile(o.arena_file);
+  if (!loaded) return loaded.error();
+  Result<Environment> env = InMillimetres(*loaded, o.cell_mm, o.arena_file);
   if (!env) return env.error();
   Result<Arena> arena = ArenaFromEnvironment(*env);
   if (!arena) return Error{arena.error().message, o.arena_file};
+  const floorsim::FloorWorld world = floorsim::FloorWorldFromArena(*arena);
+  if (!arena->start && o.cell_mm)
+    arena->start = FirstFreeCell(*arena, world, *o.cell_mm, o.robot.body_diameter_mm);
   if (!arena->start)
     return Error{"the arena names no start pose ('start X Y H')", o.arena_file};
-  const floorsim::FloorWorld world = floorsim::FloorWorldFromArena(*arena);
   const Pose2d start = *arena->start;
   if (floorsim::Collides(world, {start.x, start.y}, 0.5 * o.robot.body_diameter_mm)) {
     return Error{
@@ -171,6 +224,8 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   r.json["reason"] = r.reason;
   r.json["steps"] = r.steps;
   r.json["contacts"] = r.contacts;
+  r.json["close_in_contacts"] = robot.close_in_contacts();
+  r.json["follow_contacts"] = robot.follow_contacts();
   r.json["senses"] = r.senses;
   r.json["approaches"] = r.motion.approaches;
   r.json["wall_follows"] = r.motion.wall_follows;

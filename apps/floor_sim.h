@@ -20,6 +20,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace topocover::cli {
@@ -41,7 +42,11 @@ std::unique_ptr<floorsim::RangeSensorModel> MakeSensorModel(
     const FloorSensorOptions& options);
 
 struct FloorSimOptions {
-  std::string arena_file;  // an environment in `units mm` with a `start`
+  // An environment in `units mm` with a `start`, or one in cells with `cell_mm`
+  // (every coordinate scaled; the start at its cell's centre, else the southernmost,
+  // then westernmost, cell centre where the body fits).
+  std::string arena_file;
+  std::optional<double> cell_mm;
   FloorSensorOptions sensor;
   floorsim::FloorRobotOptions robot;
   // The Khepera trials' controller and motion settings (KheperaTrialOptions).

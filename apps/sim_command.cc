@@ -100,6 +100,10 @@ Runner AddSimCommand(CLI::App& app) {
                              "With --arena, the sensor type (docs/sensors.md)")
                  ->capture_default_str()
                  ->check(CLI::IsMember({"laser", "sonar", "ir", "grid"})));
+  need_arena(sim->add_option("--cell-mm", f.cell_mm,
+                             "With --arena in cells: millimetres per cell (55: a Khepera "
+                             "body a cell)")
+                 ->check(CLI::Range(1.0, 10000.0)));
   need_arena(sim->add_option("--body-mm", f.robot.body_diameter_mm,
                              "With --arena, the body's diameter")
                  ->capture_default_str()

@@ -85,6 +85,7 @@ topocover_add_test(vision/video_reader vision/video_reader_test.cc LIBS topocove
 topocover_add_test(floorsim/fan_caster floorsim/fan_caster_test.cc LIBS topocover_floorsim)
 topocover_add_test(floorsim/sensor_models floorsim/sensor_models_test.cc LIBS topocover_floorsim)
 topocover_add_test(floorsim/floor_robot floorsim/floor_robot_test.cc LIBS topocover_floorsim)
+topocover_add_test(floorsim/landmark_harness floorsim/landmark_harness_test.cc LIBS topocover_floorsim)
 topocover_add_test(khepera/protocol khepera/protocol_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/khepera_model khepera/khepera_model_test.cc LIBS topocover_khepera)
 topocover_add_test(khepera/emulator khepera/emulator_test.cc LIBS topocover_khepera)

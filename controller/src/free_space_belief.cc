@@ -66,7 +66,7 @@ FreeSpaceBelief::FreeSpaceBelief(const RobotDescription& robot,
   for (const RangeSensorSpec& spec : robot.sensors) {
     const SectorField field{spec.bearing_rad, spec.half_width_rad,
                             spec.max_range / options.cell_size};
-    const std::vector<StencilCell> cells = SectorCells(field);
+    const std::vector<StencilCell> cells = FieldCells(field);
     std::array<std::vector<Entry>, 4> per_dir;
     for (int d = 0; d < 4; ++d) {
       const CellIndex f = DirStep(d), l = DirStep(d + 1);

@@ -32,4 +32,27 @@ std::vector<StencilCell> SectorCells(const SectorField& field) {
   return cells;
 }
 
+std::vector<StencilCell> FieldCells(const SectorField& field) {
+  std::vector<StencilCell> cells = SectorCells(field);
+  if (field.half_width_rad >= kNarrowFieldHalfWidthRad) return cells;
+  // The centre line, sampled every 1/64 cell: the cell (f, l) spans f +/- 0.5,
+  // l +/- 0.5 round the robot's centre.
+  const double cf = std::cos(field.bearing_rad), cl = std::sin(field.bearing_rad);
+  for (double t = 0; t <= field.range_cells; t += 1.0 / 64) {
+    const int f = static_cast<int>(std::lround(t * cf)),
+              l = static_cast<int>(std::lround(t * cl));
+    if (f == 0 && l == 0) continue;
+    const double d = std::sqrt(static_cast<double>(f * f + l * l));
+    if (d > field.range_cells) continue;
+    const bool known = std::any_of(cells.begin(), cells.end(), [&](const StencilCell& c) {
+      return c.forward == f && c.left == l;
+    });
+    if (!known) cells.push_back({f, l, d});
+  }
+  std::stable_sort(
+      cells.begin(), cells.end(),
+      [](const StencilCell& a, const StencilCell& b) { return a.distance < b.distance; });
+  return cells;
+}
+
 }  // namespace topocover

@@ -135,7 +135,9 @@ MotionOutcome FloorRobot::CloseIn(double distance, double gap) {
     last_bumped_ = false;
     return {0, false};
   }
-  return Forward(go);
+  const MotionOutcome m = Forward(go);
+  close_in_contacts_ += m.bumped ? 1 : 0;
+  return m;
 }
 
 MotionOutcome FloorRobot::FollowWall(double distance, int side, double gap,
@@ -178,6 +180,7 @@ MotionOutcome FloorRobot::FollowWall(double distance, int side, double gap,
     } else {
       last_bumped_ = true;
       ++contacts_;
+      ++follow_contacts_;
       break;
     }
     done += step;

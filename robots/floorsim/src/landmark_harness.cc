@@ -190,7 +190,7 @@ std::vector<LaneEvent> LaneOccupancy::Events() const {
     for (int row = 0; row < rows_; ++row) {
       const std::size_t id = Cell(c, row);
       int& st = state[static_cast<std::size_t>(c)];
-      if (hits_[id] > 0 && hits_[id] >= free_[id])
+      if (hits_[id] > free_[id])
         st = 1;
       else if ((hits_[id] > 0 || free_[id] > 0) && st < 0)
         st = 0;

@@ -31,4 +31,13 @@ bool InSector(const SectorField& field, double forward, double left);
 // Every cell of the field, nearest first (ties in a fixed order).
 std::vector<StencilCell> SectorCells(const SectorField& field);
 
+// Fields narrower than this (a laser's beam) may pass between cell centres.
+inline constexpr double kNarrowFieldHalfWidthRad = 0.0873;  // 5 degrees
+
+// The cells a reading of the field tells about: SectorCells, and for a narrow field
+// also every cell whose square its centre line crosses within range (so a beam
+// that slips between centres still names the cells it passed through); nearest
+// first by centre distance. For fields at least 10 degrees wide, SectorCells.
+std::vector<StencilCell> FieldCells(const SectorField& field);
+
 }  // namespace topocover

@@ -60,6 +60,9 @@ class FloorRobot final : public Robot {
   const Pose2d& pose() const { return pose_; }
   const FloorTrace& trace() const { return trace_; }
   long long contacts() const { return contacts_; }
+  // Of them, those of CloseIn and FollowWall moves (the rest: Forward's).
+  long long close_in_contacts() const { return close_in_contacts_; }
+  long long follow_contacts() const { return follow_contacts_; }
   double path_mm() const { return path_mm_; }
   long long senses() const { return senses_; }
 
@@ -84,6 +87,8 @@ class FloorRobot final : public Robot {
   std::vector<RangeReading> scratch_;
   bool last_bumped_ = false;
   long long contacts_ = 0;
+  long long close_in_contacts_ = 0;
+  long long follow_contacts_ = 0;
   long long senses_ = 0;
   double path_mm_ = 0;
 };

@@ -97,7 +97,7 @@ struct LandmarkReport {
 // strip from 0 to `length_mm`, y from 0 to the lane's width): each reading's ray marks
 // the cells it crossed free (short of its end by `free_margin_mm`) and the cell it
 // ended in hit. A cell is blocked when its
-// hits are at least its free crossings; a column is blocked when any of its cells
+// hits outnumber its free crossings; a column is blocked when any of its cells
 // is; free gaps shorter than `merge_mm` between blocked stretches close. Rays are in
 // the strip's frame (origin on the strip's line, angle from +x).
 class LaneOccupancy {
