@@ -16,7 +16,8 @@
 namespace topocover::cli {
 
 // The kinds of run a manifest may hold.
-inline constexpr const char* kBatchKinds[] = {"sim", "trial", "calibrate", "evaluate"};
+inline constexpr const char* kBatchKinds[] = {"sim", "floor", "trial", "calibrate",
+                                              "evaluate"};
 
 struct BatchRun {
   std::string id;          // the run's folder: KIND-HASH of its options

@@ -7,6 +7,7 @@
 #include "topocover/evaluation/evaluate_trial.h"
 
 #include "arena_flags.h"
+#include "floor_sim.h"
 #include "sim_job.h"
 #include <fcntl.h>
 #include <fmt/core.h>
@@ -52,6 +53,27 @@ Result<nlohmann::json> RunSim(const BatchRun& run, const fs::path& dir) {
     doc.erase(bulky);
   }
   return doc;
+}
+
+// A coverage run on the continuous floor, as `topocover sim --arena --out` makes one.
+Result<nlohmann::json> RunFloor(const BatchRun& run, const fs::path& dir) {
+  const nlohmann::json& o = run.options;
+  FloorSimOptions fo;
+  fo.arena_file = o["arena"].get<std::string>();
+  fo.sensor.type = o.value("sensor", fo.sensor.type);
+  if (o.contains("cell_mm")) fo.cell_mm = o["cell_mm"].get<double>();
+  if (o.contains("body_mm")) fo.robot.body_diameter_mm = o["body_mm"].get<double>();
+  if (o.contains("noise_seed")) {
+    if (o["noise_seed"].get<long long>() < 0)
+      return Error{"'noise_seed' must not be negative", ""};
+    fo.robot.seed = o["noise_seed"].get<std::uint64_t>();
+  }
+  if (o.contains("max_steps")) fo.max_steps = o["max_steps"].get<long long>();
+  if (std::string why; !fo.IsValid(&why)) return Error{why, ""};
+  Result<FloorSimResult> r = RunFloorSim(fo);
+  if (!r) return r.error();
+  if (Status s = WriteFloorSimFolder(dir.string(), *r); !s) return s.error();
+  return r->json;
 }
 
 // A floor calibration from its points, as `topocover calibrate floor` makes one:
@@ -227,6 +249,7 @@ Result<nlohmann::json> RunTrial(const BatchRun& run, const fs::path& dir) {
 Result<nlohmann::json> RunOneOfBatch(const BatchRun& run, const fs::path& dir,
                                      const fs::path& out_dir) {
   if (run.kind == "sim") return RunSim(run, dir);
+  if (run.kind == "floor") return RunFloor(run, dir);
   if (run.kind == "trial") return RunTrial(run, dir);
   if (run.kind == "calibrate") return RunCalibrate(run, dir);
   return RunEvaluate(run, dir, out_dir);

@@ -45,6 +45,10 @@ const std::vector<Key>& KeysOf(const std::string& kind) {
                                              {"max_gap_s", Type::kNumber, false},
                                              {"resamples", Type::kInteger, false},
                                              {"visible_only", Type::kBool, false}};
+  static const std::vector<Key> kFloor = {
+      {"arena", Type::kPath, true},          {"sensor", Type::kString, false},
+      {"cell_mm", Type::kNumber, false},     {"body_mm", Type::kNumber, false},
+      {"noise_seed", Type::kInteger, false}, {"max_steps", Type::kInteger, false}};
   static const std::vector<Key> kTrial = {{"arena", Type::kPath, true},
                                           {"seed", Type::kInteger, false},
                                           {"faults", Type::kString, false},
@@ -55,6 +59,7 @@ const std::vector<Key>& KeysOf(const std::string& kind) {
       {"camera", Type::kPath, false},    {"width", Type::kInteger, false},
       {"height", Type::kInteger, false}, {"radial_terms", Type::kInteger, false}};
   return kind == "sim"         ? kSim
+         : kind == "floor"     ? kFloor
          : kind == "trial"     ? kTrial
          : kind == "calibrate" ? kCalibrate
                                : kEvaluate;
@@ -106,14 +111,15 @@ Result<BatchRun> RunFrom(const std::map<std::string, YAML::Node>& fields,
                          const std::string& where, const fs::path& base) {
   const auto kind_it = fields.find("kind");
   if (kind_it == fields.end() || !kind_it->second.IsScalar())
-    return Error{where + ": no 'kind' (sim, trial or evaluate)", ""};
+    return Error{where + ": no 'kind' (sim, floor, trial, calibrate or evaluate)", ""};
   BatchRun run;
   run.kind = kind_it->second.Scalar();
   if (std::find(std::begin(kBatchKinds), std::end(kBatchKinds), run.kind) ==
       std::end(kBatchKinds)) {
     return Error{
-        fmt::format("{}: kind '{}' is not a kind of run (sim, trial or evaluate)", where,
-                    run.kind),
+        fmt::format("{}: kind '{}' is not a kind of run (sim, floor, trial, calibrate or "
+                    "evaluate)",
+                    where, run.kind),
         ""};
   }
   const std::vector<Key>& keys = KeysOf(run.kind);

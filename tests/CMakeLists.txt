@@ -21,6 +21,7 @@ topocover_add_test(core/heading core/heading_test.cc LIBS topocover_core)
 topocover_add_test(core/coverage_timeline core/coverage_timeline_test.cc LIBS topocover_core)
 topocover_add_test(core/csv_table core/csv_table_test.cc LIBS topocover_core)
 topocover_add_test(core/text_file core/text_file_test.cc LIBS topocover_core)
+topocover_add_test(core/sensor_stencil core/sensor_stencil_test.cc LIBS topocover_core)
 topocover_add_test(controller/random_bounce controller/random_bounce_test.cc
                    LIBS topocover_gridworld topocover_controller)
 topocover_add_test(controller/topological_map controller/topological_map_test.cc
@@ -60,6 +61,7 @@ topocover_add_test(gridworld/datasets gridworld/datasets_test.cc LIBS topocover_
 topocover_add_test(apps/local_server apps/local_server_test.cc
                    LIBS topocover_local_server Boost::headers)
 topocover_add_test(apps/sim_cli apps/sim_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+topocover_add_test(apps/floor_sim_cli apps/floor_sim_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 topocover_add_test(apps/run_record apps/run_record_test.cc LIBS topocover_runs)
 topocover_add_test(apps/run_comparison apps/run_comparison_test.cc LIBS topocover_runs)
 topocover_add_test(apps/batch_cli apps/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json

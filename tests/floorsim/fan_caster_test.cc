@@ -63,6 +63,23 @@ TEST(FanCaster, APartialFanSeesOnlyWithinItsArc) {
     EXPECT_NEAR(d[k], 1000 / std::cos((k - 45) * std::numbers::pi / 180), 1e-9) << k;
 }
 
+TEST(FanCaster, AWallThroughTheOriginStopsEveryRayAtOnceAsOneRayFindsIt) {
+  // A ring transducer pressed against a wall stands on it.
+  FloorWorld w;
+  w.walls.push_back({{-100, 0}, {100, 0}});
+  w.walls.push_back({{-100, 500}, {100, 500}});
+  const FanCaster fan(std::numbers::pi / 8, 16);
+  std::vector<double> d;
+  std::vector<int> surface;
+  fan.Cast(w, {0, 0}, 0.1, 1000, &d, &surface);
+  for (int k = 0; k < 16; ++k) {
+    const std::optional<RayHit> hit = CastRay(w, {0, 0}, 0.1 + k * std::numbers::pi / 8, 1000);
+    ASSERT_TRUE(hit.has_value()) << k;
+    EXPECT_DOUBLE_EQ(d[k], hit->distance) << k;
+    EXPECT_EQ(surface[k], 0) << k;
+  }
+}
+
 TEST(FanCaster, SurfacesBeyondRangeAreNotSeen) {
   FloorWorld w;
   w.walls.push_back({{1000, -10}, {1000, 10}});

@@ -249,3 +249,73 @@ TEST(SensorOptions, RefuseWhatNoSensorCanBe) {
 
 }  // namespace
 }  // namespace topocover::floorsim
+
+namespace topocover::floorsim {
+namespace {
+
+// A sonar echo worked out ray by ray with CastRay, as the model's description says.
+std::optional<double> EchoRayByRay(const FloorWorld& w, const Pose2d& pose, int k,
+                                   const SonarOptions& o) {
+  const double bearing = 2 * std::numbers::pi * k / o.count;
+  const Pose2d at{pose.x + o.ring_radius_mm * std::cos(pose.theta + bearing),
+                  pose.y + o.ring_radius_mm * std::sin(pose.theta + bearing),
+                  pose.theta + bearing};
+  std::optional<double> first;
+  for (int q = 0; q < o.rays_per_cone; ++q) {
+    const double a = at.theta + DegToRad(0.5 * o.cone_deg) * (2.0 * q / (o.rays_per_cone - 1) - 1);
+    const std::optional<RayHit> hit = CastRay(w, {at.x, at.y}, a, o.max_range_mm);
+    if (hit && IncidenceAngle(*hit, a) <= DegToRad(o.critical_angle_deg))
+      first = std::min(first.value_or(hit->distance), hit->distance);
+  }
+  return first;
+}
+
+TEST(SonarModel, TheConesRaysCastTogetherGiveTheEchoesCastOneByOne) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> at(-1000, 1000), len(-400, 400), turn(-3, 3);
+  FloorWorld w;
+  w.walls = {{{-1100, -1100}, {1100, -1100}},
+             {{1100, -1100}, {1100, 1100}},
+             {{1100, 1100}, {-1100, 1100}},
+             {{-1100, 1100}, {-1100, -1100}}};
+  for (int k = 0; k < 40; ++k) {
+    const Point2d a{at(rng), at(rng)};
+    w.walls.push_back({a, {a.x + len(rng), a.y + len(rng)}});
+  }
+  for (int k = 0; k < 8; ++k) w.discs.push_back({{at(rng), at(rng)}, 40});
+  const SonarOptions o = ExactSonar();
+  const SonarModel sonar(o);
+  int compared = 0, differ = 0;
+  for (int p = 0; p < 200; ++p) {
+    const Pose2d pose{at(rng), at(rng), turn(rng)};
+    for (int k = 0; k < o.count; ++k) {
+      const std::optional<double> a = sonar.Echo(w, pose, k), b = EchoRayByRay(w, pose, k, o);
+      ++compared;
+      if (a.has_value() != b.has_value() || (a && std::abs(*a - *b) > 1e-6)) ++differ;
+    }
+  }
+  EXPECT_EQ(differ, 0) << "of " << compared;
+  // Where a robot's ring stands when its body touches a wall: a hair off the surface.
+  differ = compared = 0;
+  std::uniform_real_distribution<double> along(0.05, 0.95), hair(0.0, 0.02);
+  for (int p = 0; p < 400; ++p) {
+    const Segment& s = w.walls[static_cast<std::size_t>(p) % w.walls.size()];
+    const double u = along(rng), ex = s.b.x - s.a.x, ey = s.b.y - s.a.y, len = std::hypot(ex, ey);
+    const double side = p % 2 == 0 ? 1 : -1, gap = 27.5 + hair(rng);
+    const Point2d foot{s.a.x + u * ex, s.a.y + u * ey};
+    const Point2d centre{foot.x - side * gap * ey / len, foot.y + side * gap * ex / len};
+    const double facing = std::atan2(foot.y - centre.y, foot.x - centre.x);
+    for (double twist : {0.0, 0.3, -0.7, 1.2}) {
+      const Pose2d pose{centre.x, centre.y, facing + twist};
+      for (int k = 0; k < o.count; ++k) {
+        const std::optional<double> a = sonar.Echo(w, pose, k), b = EchoRayByRay(w, pose, k, o);
+        ++compared;
+        if (a.has_value() != b.has_value() || (a && std::abs(*a - *b) > 1e-6)) ++differ;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0) << "of " << compared << " beside a wall";
+}
+
+}  // namespace
+}  // namespace topocover::floorsim

@@ -66,9 +66,11 @@ void FanCaster::ForRaysInArc(double start, double length, Hit hit) const {
 }
 
 void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
-                     double max_range, std::vector<double>* out) const {
+                     double max_range, std::vector<double>* out,
+                     std::vector<int>* surfaces) const {
   std::vector<double>& d = *out;
   d.assign(static_cast<std::size_t>(count_), std::numeric_limits<double>::infinity());
+  if (surfaces) surfaces->assign(static_cast<std::size_t>(count_), -1);
   const double c0 = std::cos(first), s0 = std::sin(first);
   // An angle from atan2, in [-pi, pi], relative to the first ray, in [0, 2 pi): one
   // wrap of `first` here, at most two additions per angle below (no fmod).
@@ -93,18 +95,29 @@ void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
   // An arc widened by this much on each side holds every ray FastAtan2 may misplace.
   constexpr double kAngleSlack = 1e-4;
   const double range2 = max_range * max_range;
-  for (const Segment& s : world.walls) {
+  for (std::size_t w = 0; w < world.walls.size(); ++w) {
+    const Segment& s = world.walls[w];
     const double ax = s.a.x - o.x, ay = s.a.y - o.y, bx = s.b.x - o.x, by = s.b.y - o.y;
     if (SquaredDistanceToSegment(ax, ay, bx, by) > range2) continue;
     const double cross = ax * by - ay * bx;  // > 0: a to b runs counter-clockwise
-    if (std::abs(cross) < 1e-12) continue;   // seen edge-on, or through the origin
+    if (std::abs(cross) < 1e-12) {
+      // Seen edge-on: no ray meets it but along it. Through the origin (the origin on
+      // the surface, as CastRay has it): every ray meets it at once.
+      if (ax * bx + ay * by <= 0) {
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          d[k] = 0;
+          if (surfaces) (*surfaces)[k] = static_cast<int>(w);
+        }
+      }
+      continue;
+    }
     const double alpha_a = relative(FastAtan2(ay, ax));
     const double alpha_b = relative(FastAtan2(by, bx));
     double start = (cross > 0 ? alpha_a : alpha_b) - kAngleSlack;
     if (start < 0) start += kTwoPi;
     double length = (cross > 0 ? alpha_b : alpha_a) - (cross > 0 ? alpha_a : alpha_b);
     if (length < 0) length += kTwoPi;
-    length = std::min(length + 2 * kAngleSlack, std::numbers::pi);
+    length = std::min(length + 2 * kAngleSlack, std::numbers::pi + 2 * kAngleSlack);
     // A ray meets the segment at t = (a x e) / (d x e), e = b - a, where
     // u = (a x d) / (d x e) lies in [0, 1]; the first numerator is the segment's own.
     const double ex = bx - ax, ey = by - ay;
@@ -120,11 +133,14 @@ void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
       if (den > 0 ? (u_num >= -1e-9 * den && u_num <= den * (1 + 1e-9) && num >= 0 &&
                      num < best * den)
                   : (u_num <= -1e-9 * den && u_num >= den * (1 + 1e-9) && num <= 0 &&
-                     num > best * den))
+                     num > best * den)) {
         best = num / den;
+        if (surfaces) (*surfaces)[static_cast<std::size_t>(k)] = static_cast<int>(w);
+      }
     });
   }
-  for (const Disc& disc : world.discs) {
+  for (std::size_t j = 0; j < world.discs.size(); ++j) {
+    const Disc& disc = world.discs[j];
     const double fx = disc.centre.x - o.x, fy = disc.centre.y - o.y;
     const double dist = std::hypot(fx, fy);
     if (dist <= disc.radius || dist - disc.radius > max_range) continue;
@@ -138,12 +154,17 @@ void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
       const double q = b * b - (dist * dist - disc.radius * disc.radius);
       if (q < 0) return;
       const double t = b - std::sqrt(q);
-      if (t >= 0 && t < d[static_cast<std::size_t>(k)])
+      if (t >= 0 && t < d[static_cast<std::size_t>(k)]) {
         d[static_cast<std::size_t>(k)] = t;
+        if (surfaces)
+          (*surfaces)[static_cast<std::size_t>(k)] = static_cast<int>(world.walls.size() + j);
+      }
     });
   }
-  for (double& v : d) {
-    if (v > max_range) v = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    if (d[k] <= max_range) continue;
+    d[k] = std::numeric_limits<double>::infinity();
+    if (surfaces) (*surfaces)[k] = -1;
   }
 }
 

@@ -50,6 +50,20 @@ std::optional<RayHit> CastRay(const FloorWorld& world, const Point2d& o, double 
   return RayHit{best, normal};
 }
 
+Point2d SurfaceNormal(const FloorWorld& world, int index, const Point2d& p,
+                      const Point2d& dir) {
+  const auto i = static_cast<std::size_t>(index);
+  if (i < world.walls.size()) {
+    const Segment& s = world.walls[i];
+    const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y, len = std::hypot(ex, ey);
+    Point2d n{-ey / len, ex / len};
+    if (n.x * dir.x + n.y * dir.y > 0) n = {-n.x, -n.y};
+    return n;
+  }
+  const Disc& d = world.discs[i - world.walls.size()];
+  return {(p.x - d.centre.x) / d.radius, (p.y - d.centre.y) / d.radius};
+}
+
 double IncidenceAngle(const RayHit& hit, double ray_angle_rad) {
   const double c =
       -(hit.normal.x * std::cos(ray_angle_rad) + hit.normal.y * std::sin(ray_angle_rad));

@@ -215,10 +215,14 @@ std::vector<LaneEvent> LaneOccupancy::Events() const {
       std::fill(blocked.begin() + last_blocked + 1, blocked.begin() + c, 1);
     last_blocked = c;
   }
+  // Within a station of the strip's ends the lane is seen from one side only (the
+  // readings there fall past the end): no event is taken there.
   std::vector<LaneEvent> events;
   for (int c = 1; c < columns_; ++c) {
+    const double at = c * cell_;
+    if (at < options_.station_mm || at > length_ - options_.station_mm) continue;
     if (blocked[static_cast<std::size_t>(c)] != blocked[static_cast<std::size_t>(c - 1)])
-      events.push_back({c * cell_, blocked[static_cast<std::size_t>(c)] != 0});
+      events.push_back({at, blocked[static_cast<std::size_t>(c)] != 0});
   }
   return events;
 }
@@ -313,6 +317,32 @@ LandmarkReport RunLandmarkHarness(
   return report;
 }
 
+namespace {
+
+struct KindTotals {
+  std::string kind;
+  long long events = 0, detected = 0, false_detections = 0, runs = 0;
+  double error_sum = 0;
+};
+
+// The situations' results summed by kind, in the order the kinds first appear.
+std::vector<KindTotals> ByKind(const std::vector<SituationResult>& situations) {
+  std::vector<KindTotals> kinds;
+  for (const SituationResult& s : situations) {
+    auto it = std::find_if(kinds.begin(), kinds.end(),
+                           [&](const KindTotals& k) { return k.kind == s.kind; });
+    if (it == kinds.end()) it = kinds.insert(kinds.end(), KindTotals{s.kind});
+    it->events += static_cast<long long>(s.true_events) * s.runs;
+    it->detected += s.detected;
+    it->false_detections += s.false_detections;
+    it->runs += s.runs;
+    it->error_sum += s.position_error_mm * s.detected;
+  }
+  return kinds;
+}
+
+}  // namespace
+
 nlohmann::json LandmarkReport::ToJson() const {
   nlohmann::json rows = nlohmann::json::array();
   for (const SituationResult& s : situations) {
@@ -326,8 +356,23 @@ nlohmann::json LandmarkReport::ToJson() const {
                     {"false_detections", s.false_detections},
                     {"position_error_mm", s.position_error_mm}});
   }
+  nlohmann::json kinds = nlohmann::json::array();
+  for (const KindTotals& k : ByKind(situations)) {
+    kinds.push_back(
+        {{"kind", k.kind},
+         {"true_events", k.events},
+         {"detected", k.detected},
+         {"detection_rate",
+          k.events > 0 ? nlohmann::json(static_cast<double>(k.detected) / k.events)
+                       : nullptr},
+         {"false_detections_per_run", static_cast<double>(k.false_detections) /
+                                          static_cast<double>(std::max(1LL, k.runs))},
+         {"position_error_mm",
+          k.detected > 0 ? nlohmann::json(k.error_sum / k.detected) : nullptr}});
+  }
   return {{"sensor", sensor},
           {"situations", rows},
+          {"kinds", kinds},
           {"detection_rate", detection_rate},
           {"false_detections", false_per_run},
           {"position_error_mm", position_error_mm}};
@@ -348,6 +393,16 @@ std::string LandmarkReport::Table() const {
   }
   out += fmt::format("  {:<44} {:>8.1f}% {:>7.2f} {:>9.1f}\n", "all (false: per run)",
                      100 * detection_rate, false_per_run, position_error_mm);
+  out += fmt::format("  by kind (false: per run)\n");
+  for (const KindTotals& k : ByKind(situations)) {
+    const std::string rate =
+        k.events > 0 ? fmt::format("{:.1f}%", 100.0 * k.detected / k.events) : "-";
+    const std::string error =
+        k.detected > 0 ? fmt::format("{:.1f}", k.error_sum / k.detected) : "-";
+    out += fmt::format("  {:<44} {:>9} {:>7.2f} {:>9}\n", k.kind, rate,
+                       static_cast<double>(k.false_detections) / std::max(1LL, k.runs),
+                       error);
+  }
   return out;
 }
 

@@ -28,7 +28,10 @@ bool SonarOptions::IsValid(std::string* error) const {
   return true;
 }
 
-SonarModel::SonarModel(const SonarOptions& o) : options_(o) {
+SonarModel::SonarModel(const SonarOptions& o)
+    : options_(o),
+      fan_(o.rays_per_cone > 1 ? DegToRad(o.cone_deg) / (o.rays_per_cone - 1) : 1.0,
+           o.rays_per_cone) {
   for (int k = 0; k < o.count; ++k) {
     const double bearing = WrapAngle(2 * std::numbers::pi * k / o.count);
     specs_.push_back({bearing, DegToRad(0.5 * o.cone_deg),
@@ -45,29 +48,33 @@ std::optional<double> SonarModel::Echo(const FloorWorld& world, const Pose2d& po
              options_.ring_radius_mm * std::sin(spec.bearing_rad), spec.bearing_rad});
   const double critical = DegToRad(options_.critical_angle_deg);
   const int n = options_.rays_per_cone;
+  const double first_ray = n == 1 ? at.theta : at.theta - spec.half_width_rad;
+  thread_local std::vector<double> t;
+  thread_local std::vector<int> surface;
+  fan_.Cast(world, {at.x, at.y}, first_ray, options_.max_range_mm, &t, &surface);
   double first = std::numeric_limits<double>::infinity();
   for (int q = 0; q < n; ++q) {
-    const double off = n == 1 ? 0.0 : spec.half_width_rad * (2.0 * q / (n - 1) - 1.0);
-    const double a = at.theta + off;
-    const std::optional<RayHit> hit =
-        CastRay(world, {at.x, at.y}, a, options_.max_range_mm);
-    if (!hit) continue;
-    if (IncidenceAngle(*hit, a) <= critical) {
-      first = std::min(first, hit->distance);
+    const auto i = static_cast<std::size_t>(q);
+    if (surface[i] < 0) continue;
+    const double a = first_ray + q * fan_.step_rad();
+    const double dx = std::cos(a), dy = std::sin(a);
+    const RayHit hit{t[i], SurfaceNormal(world, surface[i], {at.x + t[i] * dx, at.y + t[i] * dy},
+                                         {dx, dy})};
+    if (IncidenceAngle(hit, a) <= critical) {
+      first = std::min(first, hit.distance);
       continue;
     }
     if (!options_.multipath) continue;
     // Glanced off: the mirrored ray, from just off the surface.
-    const double dx = std::cos(a), dy = std::sin(a);
-    const double dn = dx * hit->normal.x + dy * hit->normal.y;
-    const double rx = dx - 2 * dn * hit->normal.x, ry = dy - 2 * dn * hit->normal.y;
+    const double dn = dx * hit.normal.x + dy * hit.normal.y;
+    const double rx = dx - 2 * dn * hit.normal.x, ry = dy - 2 * dn * hit.normal.y;
     const double ra = std::atan2(ry, rx);
-    const Point2d from{at.x + hit->distance * dx + 1e-6 * hit->normal.x,
-                       at.y + hit->distance * dy + 1e-6 * hit->normal.y};
+    const Point2d from{at.x + hit.distance * dx + 1e-6 * hit.normal.x,
+                       at.y + hit.distance * dy + 1e-6 * hit.normal.y};
     const std::optional<RayHit> second =
-        CastRay(world, from, ra, options_.max_range_mm - hit->distance);
+        CastRay(world, from, ra, options_.max_range_mm - hit.distance);
     if (second && IncidenceAngle(*second, ra) <= critical)
-      first = std::min(first, hit->distance + second->distance);
+      first = std::min(first, hit.distance + second->distance);
   }
   if (!std::isfinite(first)) return std::nullopt;
   return first;

@@ -20,9 +20,13 @@ class FanCaster {
 
   // The distance along each ray from `origin` to the first surface, the ray k at
   // `first_rad + k * step_rad` (floor frame); +infinity where none lies within
-  // `max_range`. Surfaces the origin lies on or inside are not seen.
+  // `max_range`. A wall through the origin is met by every ray at 0; a disc the origin
+  // lies inside is not seen (CastRay's rules). `surfaces`, when
+  // given, gets which surface each ray met: a wall's index, the walls' count plus a
+  // disc's, or -1.
   void Cast(const FloorWorld& world, const Point2d& origin, double first_rad,
-            double max_range, std::vector<double>* distances) const;
+            double max_range, std::vector<double>* distances,
+            std::vector<int>* surfaces = nullptr) const;
 
  private:
   // Calls `hit(k)` for every ray k whose direction lies in the arc of `length`

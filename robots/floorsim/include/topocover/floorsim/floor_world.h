@@ -39,6 +39,11 @@ struct RayHit {
 std::optional<RayHit> CastRay(const FloorWorld& world, const Point2d& from,
                               double angle_rad, double max_range);
 
+// The unit normal of surface `index` (a wall's index, or the walls' count plus a
+// disc's: FanCaster's numbering) at `point`, on the side `direction` came from.
+Point2d SurfaceNormal(const FloorWorld& world, int index, const Point2d& point,
+                      const Point2d& direction);
+
 // The angle between the ray's reverse and the surface's normal, radians in
 // [0, pi/2]: 0 when the ray meets the surface square on.
 double IncidenceAngle(const RayHit& hit, double ray_angle_rad);

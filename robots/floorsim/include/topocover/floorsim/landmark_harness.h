@@ -98,7 +98,9 @@ struct LandmarkReport {
 // the cells it crossed free (short of its end by `free_margin_mm`) and the cell it
 // ended in hit. A cell is blocked when its
 // hits outnumber its free crossings; a column is blocked when any of its cells
-// is; free gaps shorter than `merge_mm` between blocked stretches close. Rays are in
+// is; free gaps shorter than `merge_mm` between blocked stretches close; a column no
+// reading crossed takes its neighbour's state; no event is taken within a station of
+// the strip's ends (seen from one side only). Rays are in
 // the strip's frame (origin on the strip's line, angle from +x).
 class LaneOccupancy {
  public:

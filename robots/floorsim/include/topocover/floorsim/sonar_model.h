@@ -7,6 +7,7 @@
 // transducers (docs/sensors.md).
 #pragma once
 
+#include "topocover/floorsim/fan_caster.h"
 #include "topocover/floorsim/range_sensor_model.h"
 
 #include <string>
@@ -39,6 +40,7 @@ class SonarModel final : public RangeSensorModel {
 
  private:
   SonarOptions options_;
+  FanCaster fan_;  // a cone's rays
   std::vector<RangeSensorSpec> specs_;
 };
 

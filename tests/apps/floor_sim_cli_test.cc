@@ -1,0 +1,174 @@
+// `topocover sim --arena` (the continuous floor, by sensor type), `topocover
+// landmarks` and the batch's floor runs, end to end.
+#include "cli_runner.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using topocover::testing::CliRun;
+using topocover::testing::Topocover;
+
+class FloorSimCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("topocover_floor_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  fs::path dir_;
+};
+
+constexpr const char* kBox = "units mm\nsize 400 400\nstart 60 60 N\n";
+
+TEST_F(FloorSimCli, EachSensorTypeRunsToTheEndAndTheBodyNeverEntersAWall) {
+  const std::string box = Write("box.env", kBox);
+  for (const char* sensor : {"laser", "sonar", "ir", "grid"}) {
+    const fs::path out = dir_ / sensor;
+    const CliRun r = Topocover(
+        "sim --arena " + box + " --sensor " + sensor + " --json --out " + out.string(),
+        false);
+    ASSERT_EQ(r.exit_code, 0) << sensor << ": " << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const char* key : {"C", "L", "path_length_mm", "contacts", "steps", "sensor",
+                            "finished", "metrics_source"})
+      EXPECT_TRUE(j.contains(key)) << sensor << " " << key;
+    EXPECT_EQ(j["sensor"], sensor);
+    EXPECT_TRUE(j["finished"].get<bool>()) << sensor;
+    EXPECT_GT(j["C"].get<double>(), 0.5) << sensor;  // the ideal sectors: 0.62
+    for (const char* file :
+         {"run.json", "metrics.json", "heat_map.png", "truth.csv", "report.html"})
+      EXPECT_TRUE(fs::exists(out / file)) << sensor << " " << file;
+    // The truth, read here: the path's length is its segments' sum, and the body's
+    // centre stays 27.5 mm inside the box's walls.
+    std::ifstream csv(out / "truth.csv");
+    std::string line;
+    std::getline(csv, line);
+    ASSERT_EQ(line, "t_s,x_mm,y_mm,theta_rad");
+    double length = 0, px = 0, py = 0, worst = 1e9;
+    bool first = true;
+    while (std::getline(csv, line)) {
+      std::stringstream ss(line);
+      std::string t, x, y;
+      std::getline(ss, t, ',');
+      std::getline(ss, x, ',');
+      std::getline(ss, y, ',');
+      const double cx = std::stod(x), cy = std::stod(y);
+      if (!first) length += std::hypot(cx - px, cy - py);
+      first = false;
+      px = cx;
+      py = cy;
+      worst = std::min({worst, cx, cy, 400 - cx, 400 - cy});
+    }
+    EXPECT_NEAR(length, j["path_length_mm"].get<double>(), 0.01 * length + 1) << sensor;
+    EXPECT_GE(worst, 27.5 - 0.01) << sensor;
+  }
+}
+
+TEST_F(FloorSimCli, TheInfraRedRobotCoversAnEmptyBoxAsTheZigzagDoes) {
+  // 400 x 400 mm, a 55 mm body: C over the floor it can reach, at least 0.9.
+  const CliRun r =
+      Topocover("sim --arena " + Write("box.env", kBox) + " --sensor ir --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j["C"].get<double>(), 0.9);
+  EXPECT_LE(j["L"].get<double>(), 1.2);
+}
+
+TEST_F(FloorSimCli, ACellEnvironmentRunsAtTheScaleGiven) {
+  const std::string cells = Write("cells.env", "size 8 8\nstart 1 1 N\n");
+  const CliRun no_scale = Topocover("sim --arena " + cells);
+  EXPECT_EQ(no_scale.exit_code, 2);
+  EXPECT_NE(no_scale.out.find("--cell-mm"), std::string::npos) << no_scale.out;
+  const CliRun r =
+      Topocover("sim --arena " + cells + " --cell-mm 55 --sensor laser --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // 8 x 8 cells of 55 mm: the floor a 55 mm body's centre can reach is 385 mm square,
+  // the covered floor (the body's sweep) at most 440 x 440 mm.
+  EXPECT_LE(j["covered_mm2"].get<double>(), 440.0 * 440.0 + 1);
+  EXPECT_GT(j["C"].get<double>(), 0.8);
+}
+
+TEST_F(FloorSimCli, RefusesWhatItCannotRunNamingTheCause) {
+  const std::string box = Write("box.env", kBox);
+  struct Case {
+    std::string args, says;
+  };
+  const std::vector<Case> cases = {
+      {"sim --sensor laser", "--arena"},
+      {"sim --arena " + box + " --planner random-bounce", "topological"},
+      {"sim --arena " + box + " --sensor radar", "radar"},
+      {"sim --arena " + Write("nostart.env", "units mm\nsize 400 400\n"), "start"},
+      {"sim --arena " + Write("blocked.env",
+                              "units mm\nsize 400 400\ncircle 60 60 40\nstart 60 60 N\n"),
+       "no room"},
+      {"sim --arena " + (dir_ / "missing.env").string(), "missing.env"},
+      {"sim --arena " + box + " --laser-resolution-deg 0", "resolution"},
+      {"landmarks --runs 0", "runs"},
+      {"landmarks --sensor radar", "radar"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = Topocover(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << ": " << r.out;
+  }
+}
+
+TEST_F(FloorSimCli, LandmarksPrintsTheTableAndItsJson) {
+  const CliRun r = Topocover("landmarks --sensor laser --runs 2 --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"situations", "detection_rate", "false_detections", "position_error_mm"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GE(j["situations"].size(), 30u);
+  EXPECT_GE(j["detection_rate"].get<double>(), 0.9);
+  const CliRun two = Topocover("landmarks --sensor laser,ir --runs 1 --json", false);
+  ASSERT_EQ(two.exit_code, 0) << two.out;
+  EXPECT_EQ(nlohmann::json::parse(two.out)["sensors"].size(), 2u);
+}
+
+TEST_F(FloorSimCli, ABatchRunsFloorRunsAndRefusesTheirUnknownKeys) {
+  Write("box.env", kBox);
+  const std::string manifest =
+      Write("m.yml", "runs:\n  - kind: floor\n    arena: box.env\n    sensor: laser\n");
+  const fs::path out = dir_ / "out";
+  const CliRun r = Topocover("batch " + manifest + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  bool found = false;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (!fs::exists(e.path() / "run.done.json")) continue;
+    std::ifstream in(e.path() / "run.done.json");
+    const nlohmann::json done = nlohmann::json::parse(in);
+    EXPECT_EQ(done["kind"], "floor");
+    EXPECT_GT(done["summary"]["C"].get<double>(), 0.6);
+    found = true;
+  }
+  EXPECT_TRUE(found);
+  const std::string bad =
+      Write("bad.yml", "runs:\n  - kind: floor\n    arena: box.env\n    range: 3\n");
+  const CliRun refused = Topocover("batch " + bad + " --out " + (dir_ / "o2").string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.out;
+  EXPECT_NE(refused.out.find("range"), std::string::npos) << refused.out;
+}
+
+}  // namespace
