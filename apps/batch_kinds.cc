@@ -62,6 +62,8 @@ Result<nlohmann::json> RunFloor(const BatchRun& run, const fs::path& dir) {
   fo.arena_file = o["arena"].get<std::string>();
   fo.sensor.type = o.value("sensor", fo.sensor.type);
   if (o.contains("cell_mm")) fo.cell_mm = o["cell_mm"].get<double>();
+  if (o.contains("resolution")) fo.map_resolution_m = o["resolution"].get<double>();
+  if (o.contains("cell_size")) fo.map_cell_m = o["cell_size"].get<double>();
   if (o.contains("body_mm")) fo.robot.body_diameter_mm = o["body_mm"].get<double>();
   if (o.contains("noise_seed")) {
     if (o["noise_seed"].get<long long>() < 0)

@@ -48,7 +48,8 @@ const std::vector<Key>& KeysOf(const std::string& kind) {
   static const std::vector<Key> kFloor = {
       {"arena", Type::kPath, true},          {"sensor", Type::kString, false},
       {"cell_mm", Type::kNumber, false},     {"body_mm", Type::kNumber, false},
-      {"noise_seed", Type::kInteger, false}, {"max_steps", Type::kInteger, false}};
+      {"noise_seed", Type::kInteger, false}, {"max_steps", Type::kInteger, false},
+      {"resolution", Type::kNumber, false},  {"cell_size", Type::kNumber, false}};
   static const std::vector<Key> kTrial = {{"arena", Type::kPath, true},
                                           {"seed", Type::kInteger, false},
                                           {"faults", Type::kString, false},

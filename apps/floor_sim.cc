@@ -5,6 +5,7 @@
 #include "topocover/environment/environment_format.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/evaluate_path.h"
+#include "topocover/gridworld/occupancy_image.h"
 #include "topocover/report/html.h"
 #include "topocover/vision/image_file.h"
 
@@ -14,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <numbers>
@@ -98,6 +100,78 @@ Result<Environment> InMillimetres(Environment env, std::optional<double> cell_mm
   return env;
 }
 
+bool IsMapFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".png" || ext == ".pgm" || ext == ".yaml" || ext == ".yml";
+}
+
+// A map's obstacle cells (and its border cells, as GridWorld has them) as walls in
+// millimetres: every edge between a free cell and an obstacle cell, runs along a row
+// or a column joined into one line; the grid's outline is the arena's.
+Environment EnvironmentFromMap(const WorldMap& map, double cell_mm) {
+  const Grid<std::uint8_t>& g = map.obstacle;
+  const int w = g.width(), h = g.height();
+  // The border cells count as obstacles, as GridWorld has them.
+  auto blocked = [&](int x, int y) {
+    return x <= 0 || y <= 0 || x >= w - 1 || y >= h - 1 || g(x, y) != 0;
+  };
+  Environment env;
+  env.unit = LengthUnit::kMillimetres;
+  env.width = w * cell_mm;
+  env.height = h * cell_mm;
+  env.source = map.source;
+  auto add = [&](double x0, double y0, double x1, double y1) {
+    env.shapes.push_back(
+        LineShape{x0 * cell_mm, y0 * cell_mm, x1 * cell_mm, y1 * cell_mm});
+  };
+  // Between rows y - 1 and y, and between columns x - 1 and x; not on the outline.
+  for (int y = 1; y < h; ++y) {
+    for (int x = 0; x < w;) {
+      if (blocked(x, y - 1) == blocked(x, y)) {
+        ++x;
+        continue;
+      }
+      int e = x;
+      while (e < w && blocked(e, y - 1) != blocked(e, y)) ++e;
+      add(x, y, e, y);
+      x = e;
+    }
+  }
+  for (int x = 1; x < w; ++x) {
+    for (int y = 0; y < h;) {
+      if (blocked(x - 1, y) == blocked(x, y)) {
+        ++y;
+        continue;
+      }
+      int e = y;
+      while (e < h && blocked(x - 1, e) != blocked(x, e)) ++e;
+      add(x, y, x, e);
+      y = e;
+    }
+  }
+  // The map's start, else GridWorld's: the southernmost, then westernmost, free cell
+  // with no obstacle among its 8 neighbours. A map's outside and its walls' insides
+  // are closed regions too, where a start found by the body's fit alone could fall.
+  auto clear = [&](int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (blocked(x + dx, y + dy)) return false;
+    return true;
+  };
+  std::optional<StartCell> start = map.start;
+  for (int y = 1; !start && y < h - 1; ++y) {
+    for (int x = 1; !start && x < w - 1; ++x) {
+      if (clear(x, y)) start = StartCell{{x, y}, Heading::kNorth};
+    }
+  }
+  if (start)
+    env.start = StartSpec{(start->cell.i + 0.5) * cell_mm,
+                          (start->cell.j + 0.5) * cell_mm, start->heading};
+  return env;
+}
+
 // The southernmost, then westernmost, centre of a `cell_mm` cell where the body fits.
 std::optional<Pose2d> FirstFreeCell(const Arena& arena, const floorsim::FloorWorld& world,
                                     double cell_mm, double body_mm) {
@@ -152,10 +226,28 @@ bool FloorSimOptions::IsValid(std::string* error) const {
 
 Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   if (std::string why; !o.IsValid(&why)) return Error{why, ""};
-  Result<Environment> loaded = LoadEnvironmentFile(o.arena_file);
-  if (!loaded) return loaded.error();
-  Result<Environment> env = InMillimetres(*loaded, o.cell_mm, o.arena_file);
-  if (!env) return env.error();
+  Result<Environment> env = Error{"", ""};
+  if (IsMapFile(o.arena_file)) {
+    if (!o.cell_mm)
+      return Error{"an occupancy map needs --cell-mm (55: a Khepera's body a cell)",
+                   o.arena_file};
+    OccupancyImageOptions io;
+    io.resolution_m = o.map_resolution_m;
+    io.cell_size_m = o.map_cell_m;
+    if (std::string why; !io.IsValid(&why)) return Error{why, o.arena_file};
+    const std::string ext = std::filesystem::path(o.arena_file).extension().string();
+    Result<WorldMap> map =
+        ext == ".yaml" || ext == ".yml" || ext == ".YAML" || ext == ".YML"
+            ? LoadRosMapYaml(o.arena_file, o.map_cell_m)
+            : LoadOccupancyImage(o.arena_file, io);
+    if (!map) return map.error();
+    env = EnvironmentFromMap(*map, *o.cell_mm);
+  } else {
+    Result<Environment> loaded = LoadEnvironmentFile(o.arena_file);
+    if (!loaded) return loaded.error();
+    env = InMillimetres(*loaded, o.cell_mm, o.arena_file);
+    if (!env) return env.error();
+  }
   Result<Arena> arena = ArenaFromEnvironment(*env);
   if (!arena) return Error{arena.error().message, o.arena_file};
   const floorsim::FloorWorld world = floorsim::FloorWorldFromArena(*arena);
@@ -213,6 +305,11 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   PathRunOptions po;
   po.footprint.diameter_mm = o.robot.body_diameter_mm;
   po.dx_mm = dx;
+  // The metrics' raster: 2 mm a pixel, coarser on floors so large that it would pass
+  // 20 million pixels (a floor plan at a Khepera's scale).
+  const double area_mm2 =
+      (arena->max_mm.x - arena->min_mm.x) * (arena->max_mm.y - arena->min_mm.y);
+  po.mm_per_px = std::max(po.mm_per_px, std::ceil(2 * std::sqrt(area_mm2 / 20e6)) / 2);
   Result<PathRunEvaluation> e = EvaluatePathRun(*floor, o.arena_file, in, po);
   if (!e) return e.error();
   r.json = e->ToJson();

@@ -44,9 +44,14 @@ std::unique_ptr<floorsim::RangeSensorModel> MakeSensorModel(
 struct FloorSimOptions {
   // An environment in `units mm` with a `start`, or one in cells with `cell_mm`
   // (every coordinate scaled; the start at its cell's centre, else the southernmost,
-  // then westernmost, cell centre where the body fits).
+  // then westernmost, cell centre where the body fits), or an occupancy image (.png,
+  // .pgm) or ROS map YAML (.yaml, .yml) read into cells of `map_cell_m` metres (as
+  // `topocover sim --map` reads one) whose obstacle cells' edges become walls, each
+  // cell `cell_mm` on the floor.
   std::string arena_file;
   std::optional<double> cell_mm;
+  double map_resolution_m = 0.05;  // an image's metres per pixel
+  double map_cell_m = 0.055;       // the cells it is read into
   FloorSensorOptions sensor;
   floorsim::FloorRobotOptions robot;
   // The Khepera trials' controller and motion settings (KheperaTrialOptions).

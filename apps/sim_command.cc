@@ -26,6 +26,8 @@ int RunFloor(SimArgs a) {
     return kExitBadInput;
   }
   if (a.job.simulation.max_steps > 0) a.floor.max_steps = a.job.simulation.max_steps;
+  a.floor.map_resolution_m = a.job.world.resolution_m;
+  a.floor.map_cell_m = a.job.world.cell_size_m;
   Result<FloorSimResult> r = RunFloorSim(a.floor);
   if (!r) {
     std::cerr << "topocover sim: " << r.error().ToString() << "\n";
@@ -92,8 +94,10 @@ Runner AddSimCommand(CLI::App& app) {
   FloorSimOptions& f = args->floor;
   auto* arena = sim->add_option(
       "--arena", f.arena_file,
-      "Arena in millimetres with a start (docs/environment-format.md): the topological "
-      "controller on the continuous floor, a disc robot carrying --sensor");
+      "Arena in millimetres with a start (docs/environment-format.md), an environment in "
+      "cells with --cell-mm, or an occupancy image / ROS map YAML read at --resolution "
+      "into cells of --cell-size with --cell-mm: the topological controller on the "
+      "continuous floor, a disc robot carrying --sensor (docs/sensors.md)");
   arena->excludes(env)->excludes(map);
   auto need_arena = [&](CLI::Option* opt) { opt->needs(arena); };
   need_arena(sim->add_option("--sensor", f.sensor.type,

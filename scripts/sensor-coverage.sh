@@ -26,7 +26,7 @@ runs = []
 for f in glob.glob(os.path.join(sys.argv[1], "*", "run.done.json")):
     r = json.load(open(f))
     o, s = r["options"], r["summary"]
-    runs.append((os.path.basename(o["arena"]).replace(".env", ""), o["sensor"], s))
+    runs.append((os.path.splitext(os.path.basename(o["arena"]))[0], o["sensor"], s))
 failed = glob.glob(os.path.join(sys.argv[1], "*", "run.failed.json"))
 sensors = ["laser", "sonar", "ir", "grid"]
 arenas = sorted({a for a, _, _ in runs})

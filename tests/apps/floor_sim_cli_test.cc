@@ -108,6 +108,37 @@ TEST_F(FloorSimCli, ACellEnvironmentRunsAtTheScaleGiven) {
   EXPECT_GT(j["C"].get<double>(), 0.8);
 }
 
+TEST_F(FloorSimCli, AFloorPlanRunsAtTheScaleGivenFromTheGridsStart) {
+  const std::string plan =
+      (fs::path(TOPOCOVER_DATASETS_DIR) / "floorplans/Freiburg52_scan.png").string();
+  // The grid simulator's start for the same plan in 0.3 m cells: the floor run starts
+  // at that cell's centre, 55 mm a cell.
+  const CliRun grid = Topocover("sim --map " + plan + " --cell-size 0.3 --json", false);
+  ASSERT_EQ(grid.exit_code, 0) << grid.out;
+  const nlohmann::json start = nlohmann::json::parse(grid.out)["start"];
+  const fs::path out = dir_ / "plan";
+  const CliRun r = Topocover(
+      "sim --arena " + plan + " --cell-size 0.3 --cell-mm 55 --sensor ir --json --out " +
+          out.string(),
+      false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_GT(nlohmann::json::parse(r.out)["C"].get<double>(), 0.8);
+  std::ifstream csv(out / "truth.csv");
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::stringstream ss(first);
+  std::string t, x, y;
+  std::getline(ss, t, ',');
+  std::getline(ss, x, ',');
+  std::getline(ss, y, ',');
+  EXPECT_NEAR(std::stod(x), (start["x"].get<double>() + 0.5) * 55, 1e-3);
+  EXPECT_NEAR(std::stod(y), (start["y"].get<double>() + 0.5) * 55, 1e-3);
+  const CliRun no_scale = Topocover("sim --arena " + plan + " --cell-size 0.3");
+  EXPECT_EQ(no_scale.exit_code, 2);
+  EXPECT_NE(no_scale.out.find("--cell-mm"), std::string::npos) << no_scale.out;
+}
+
 TEST_F(FloorSimCli, RefusesWhatItCannotRunNamingTheCause) {
   const std::string box = Write("box.env", kBox);
   struct Case {
