@@ -37,14 +37,7 @@ class FloorSimObserver final : public RunObserver {
 
  private:
   void Record(long long step) {
-    const Pose2d p = robot_.Odometry();
-    const long q = std::lround(p.theta / (std::numbers::pi / 2));
-    trace_.push_back({step,
-                      {static_cast<int>(std::lround(p.x / dx_)),
-                       static_cast<int>(std::lround(p.y / dx_))},
-                      static_cast<int>(((q % 4) + 4) % 4),
-                      std::string(controller_.State()),
-                      std::string(controller_.Behaviour())});
+    trace_.push_back(TraceEntryAt(controller_, robot_.Odometry(), dx_, step));
   }
   const TopologicalCoverage& controller_;
   const floorsim::FloorRobot& robot_;
@@ -52,21 +45,6 @@ class FloorSimObserver final : public RunObserver {
   long long steps_ = 0;
   std::vector<TraceEntry> trace_;
 };
-
-std::string EndReason(const RunLoopResult& end, long long max_steps) {
-  switch (end.end) {
-    case RunEnd::kFinished:
-      return "coverage complete";
-    case RunEnd::kFailed:
-      return "controller failed: " + end.reason;
-    case RunEnd::kBudget:
-    case RunEnd::kCallLimit:
-      return fmt::format("the step budget of {} ended the run", max_steps);
-    case RunEnd::kStopped:
-      break;
-  }
-  return end.reason;
-}
 
 // `env` in millimetres: as it is, or a cell environment scaled by `cell_mm`.
 Result<Environment> InMillimetres(Environment env, std::optional<double> cell_mm,
@@ -281,7 +259,7 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   FloorSimResult r;
   r.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.reason = EndReason(end, o.max_steps);
+  r.reason = RunEndReason(end, o.max_steps);
   r.finished = end.end == RunEnd::kFinished;
   r.steps = end.calls;
   r.contacts = robot.contacts();

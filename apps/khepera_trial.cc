@@ -139,7 +139,8 @@ class TrialObserver final : public RunObserver {
     const double t = elapsed_();
     if (link_health_.empty() || t - link_health_.back()[0] >= 1.0) {
       link_health_.push_back({t, c.at("commands").get<double>(),
-                              c.at("retries").get<double>(), c.at("timeouts").get<double>()});
+                              c.at("retries").get<double>(),
+                              c.at("timeouts").get<double>()});
     }
     for (const auto& [kind, key, seen] :
          {std::tuple{"contact", "contacts", &contacts_seen_},
@@ -151,14 +152,7 @@ class TrialObserver final : public RunObserver {
 
   void Record(long long step) {
     if (!keep_trace_) return;
-    const Pose2d p = robot_.Odometry();
-    const long q = std::lround(p.theta / (std::numbers::pi / 2));
-    trace_.push_back({step,
-                      {static_cast<int>(std::lround(p.x / dx_)),
-                       static_cast<int>(std::lround(p.y / dx_))},
-                      static_cast<int>(((q % 4) + 4) % 4),
-                      std::string(controller_.State()),
-                      std::string(controller_.Behaviour())});
+    trace_.push_back(TraceEntryAt(controller_, robot_.Odometry(), dx_, step));
   }
 
   const TopologicalCoverage& controller_;
@@ -182,21 +176,6 @@ class TrialObserver final : public RunObserver {
   std::vector<Event> events_;
   long long contacts_seen_ = 0, bypasses_seen_ = 0;
 };
-
-std::string EndReason(const RunLoopResult& end, long long max_steps) {
-  switch (end.end) {
-    case RunEnd::kFinished:
-      return "coverage complete";
-    case RunEnd::kFailed:
-      return "controller failed: " + end.reason;
-    case RunEnd::kBudget:
-    case RunEnd::kCallLimit:
-      return "the step budget of " + std::to_string(max_steps) + " ended the run";
-    case RunEnd::kStopped:
-      break;
-  }
-  return end.reason;
-}
 
 }  // namespace
 
@@ -325,7 +304,7 @@ Result<KheperaTrialResult> RunKheperaTrial(
   const Status stopped = robot.Stop();
 
   KheperaTrialSummary& s = result.summary;
-  s.reason = EndReason(end, o.max_steps);
+  s.reason = RunEndReason(end, o.max_steps);
   s.finished = end.end == RunEnd::kFinished;
   s.motors_stopped = stopped.ok();
   s.steps = end.calls;
@@ -378,9 +357,9 @@ Result<KheperaTrialResult> RunKheperaTrial(
 }
 
 Result<OdometryMetrics> OdometryRunMetrics(const std::vector<OdometrySample>& odometry,
-                                          const ArenaFloor& arena,
-                                          const std::string& arena_source,
-                                          double robot_diameter_mm, double dx_mm) {
+                                           const ArenaFloor& arena,
+                                           const std::string& arena_source,
+                                           double robot_diameter_mm, double dx_mm) {
   if (!arena.arena.start) {
     return Error{
         "the arena names no start pose: the trial's odometry cannot be placed "

@@ -245,4 +245,30 @@ Status WriteRunFolder(const std::string& dir, const RunRecord& run,
   return WriteTextFile((folder / "report.html").string(), *page);
 }
 
+TraceEntry TraceEntryAt(const TopologicalCoverage& controller, const Pose2d& p, double dx,
+                        long long step) {
+  const long q = std::lround(p.theta / (std::numbers::pi / 2));
+  return {
+      step,
+      {static_cast<int>(std::lround(p.x / dx)), static_cast<int>(std::lround(p.y / dx))},
+      static_cast<int>(((q % 4) + 4) % 4),
+      std::string(controller.State()),
+      std::string(controller.Behaviour())};
+}
+
+std::string RunEndReason(const RunLoopResult& end, long long max_steps) {
+  switch (end.end) {
+    case RunEnd::kFinished:
+      return "coverage complete";
+    case RunEnd::kFailed:
+      return "controller failed: " + end.reason;
+    case RunEnd::kBudget:
+    case RunEnd::kCallLimit:
+      return "the step budget of " + std::to_string(max_steps) + " ended the run";
+    case RunEnd::kStopped:
+      break;
+  }
+  return end.reason;
+}
+
 }  // namespace topocover::cli

@@ -3,11 +3,12 @@
 // robot whose world is only what it knows.
 #pragma once
 
-#include "topocover/report/html.h"
+#include "topocover/controller/run_loop.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/map_image.h"
 #include "topocover/gridworld/simulation.h"
+#include "topocover/report/html.h"
 
 #include "run_record.h"
 #include <nlohmann/json.hpp>
@@ -56,6 +57,12 @@ struct TraceEntry {
 };
 RunRecord BeliefRunRecord(const TopologicalCoverage& controller,
                           const std::vector<TraceEntry>& trace, const std::string& port);
+// The trace's entry after `step` motion commands: the map cell of the odometry (cells
+// `dx` across), its heading to the nearest quarter turn, the controller's state.
+TraceEntry TraceEntryAt(const TopologicalCoverage& controller, const Pose2d& odometry,
+                        double dx, long long step);
+// Why a run of the controller ended, in words ("coverage complete", ...).
+std::string RunEndReason(const RunLoopResult& end, long long max_steps);
 
 // Writes DIR/run.json and DIR/report.html (the browser viewer, with `figures` below
 // the run's metrics) for a run; DIR is created if missing.

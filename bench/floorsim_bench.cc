@@ -52,22 +52,6 @@ LaserOptions FullCircle() {
   return o;
 }
 
-void BM_LaserSense(benchmark::State& state) {
-  const FloorWorld world = RandomRoom(1);
-  const std::vector<Pose2d> poses = Poses();
-  const LaserModel laser(FullCircle());
-  std::mt19937_64 rng(1);
-  std::vector<RangeReading> r;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    laser.Read(world, poses[k++ % poses.size()], rng, &r);
-    benchmark::DoNotOptimize(r.data());
-  }
-  state.counters["beams"] = static_cast<double>(r.size());
-  state.counters["walls"] = static_cast<double>(world.walls.size());
-}
-BENCHMARK(BM_LaserSense);
-
 void BM_LaserScanNoiseless(benchmark::State& state) {
   const FloorWorld world = RandomRoom(1);
   const std::vector<Pose2d> poses = Poses();
@@ -98,32 +82,30 @@ void BM_LaserSenseOneRayAtATime(benchmark::State& state) {
 }
 BENCHMARK(BM_LaserSenseOneRayAtATime);
 
-void BM_SonarSense(benchmark::State& state) {
+// One model's readings from the room's poses in turn.
+template <typename Model>
+void SenseWith(benchmark::State& state, const Model& model) {
   const FloorWorld world = RandomRoom(1);
   const std::vector<Pose2d> poses = Poses();
-  const SonarModel sonar;
   std::mt19937_64 rng(1);
   std::vector<RangeReading> r;
   std::size_t k = 0;
   for (auto _ : state) {
-    sonar.Read(world, poses[k++ % poses.size()], rng, &r);
+    model.Read(world, poses[k++ % poses.size()], rng, &r);
     benchmark::DoNotOptimize(r.data());
   }
+  state.counters["readings"] = static_cast<double>(r.size());
 }
+
+void BM_LaserSense(benchmark::State& state) {
+  SenseWith(state, LaserModel(FullCircle()));
+}
+BENCHMARK(BM_LaserSense);
+
+void BM_SonarSense(benchmark::State& state) { SenseWith(state, SonarModel()); }
 BENCHMARK(BM_SonarSense);
 
-void BM_InfraredSense(benchmark::State& state) {
-  const FloorWorld world = RandomRoom(1);
-  const std::vector<Pose2d> poses = Poses();
-  const InfraredModel ir;
-  std::mt19937_64 rng(1);
-  std::vector<RangeReading> r;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    ir.Read(world, poses[k++ % poses.size()], rng, &r);
-    benchmark::DoNotOptimize(r.data());
-  }
-}
+void BM_InfraredSense(benchmark::State& state) { SenseWith(state, InfraredModel()); }
 BENCHMARK(BM_InfraredSense);
 
 }  // namespace

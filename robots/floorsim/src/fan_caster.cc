@@ -1,7 +1,9 @@
 #include "topocover/floorsim/fan_caster.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -95,10 +97,31 @@ void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
   // An arc widened by this much on each side holds every ray FastAtan2 may misplace.
   constexpr double kAngleSlack = 1e-4;
   const double range2 = max_range * max_range;
+  // The walls within range, nearest first: a ray that has met a wall nearer than the
+  // next one's nearest point is done with it, so near walls met first spare the tests
+  // of the far ones they hide.
+  // Each key: the nearest distance as a float's bits (ordered as the floats are, for
+  // positive ones) above the wall's index.
+  thread_local std::vector<std::uint64_t> order;
+  order.clear();
   for (std::size_t w = 0; w < world.walls.size(); ++w) {
     const Segment& s = world.walls[w];
+    const double d2 =
+        SquaredDistanceToSegment(s.a.x - o.x, s.a.y - o.y, s.b.x - o.x, s.b.y - o.y);
+    if (d2 > range2) continue;
+    const auto bits = std::bit_cast<std::uint32_t>(static_cast<float>(std::sqrt(d2)));
+    order.push_back(static_cast<std::uint64_t>(bits) << 32 | w);
+  }
+  // (Worth its sort for a scan; a narrow fan of a few rays meets few walls at all.)
+  if (count_ >= 64) std::sort(order.begin(), order.end());
+  for (const std::uint64_t key : order) {
+    const auto w = static_cast<std::size_t>(key & 0xffffffffu);
+    const Segment& s = world.walls[w];
     const double ax = s.a.x - o.x, ay = s.a.y - o.y, bx = s.b.x - o.x, by = s.b.y - o.y;
-    if (SquaredDistanceToSegment(ax, ay, bx, by) > range2) continue;
+    // A lower bound on any ray's distance to the wall (the float's rounding allowed for).
+    const double nearest =
+        static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32))) *
+        (1 - 1e-6);
     const double cross = ax * by - ay * bx;  // > 0: a to b runs counter-clockwise
     if (std::abs(cross) < 1e-12) {
       // Seen edge-on: no ray meets it but along it. Through the origin (the origin on
@@ -123,6 +146,7 @@ void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
     const double ex = bx - ax, ey = by - ay;
     const double num = ax * ey - ay * ex;
     ForRaysInArc(start, length, [&](int k) {
+      if (d[static_cast<std::size_t>(k)] <= nearest) return;  // met something nearer
       double dx, dy;
       dir(k, &dx, &dy);
       const double den = dx * ey - dy * ex;
@@ -157,7 +181,8 @@ void FanCaster::Cast(const FloorWorld& world, const Point2d& o, double first,
       if (t >= 0 && t < d[static_cast<std::size_t>(k)]) {
         d[static_cast<std::size_t>(k)] = t;
         if (surfaces)
-          (*surfaces)[static_cast<std::size_t>(k)] = static_cast<int>(world.walls.size() + j);
+          (*surfaces)[static_cast<std::size_t>(k)] =
+              static_cast<int>(world.walls.size() + j);
       }
     });
   }

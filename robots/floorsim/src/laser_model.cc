@@ -1,6 +1,7 @@
 #include "topocover/floorsim/laser_model.h"
 
 #include <boost/random/normal_distribution.hpp>
+#include <boost/random/taus88.hpp>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -54,18 +55,21 @@ void LaserModel::Read(const FloorWorld& world, const Pose2d& pose, std::mt19937_
   thread_local std::vector<double> d;
   Scan(world, pose, &d);
   readings->resize(d.size());
-  // Boost's ziggurat: a scan draws hundreds of values.
+  // A scan draws hundreds of values: Boost's ziggurat on a Tausworthe generator seeded
+  // from the robot's own engine once a scan (the same seed, the same scans).
   boost::random::normal_distribution<double> noise(0.0, options_.sigma_mm);
+  const double per_quantum = options_.quantum_mm > 0 ? 1.0 / options_.quantum_mm : 0.0;
+  boost::random::taus88 fast(static_cast<std::uint32_t>(rng() >> 32) | 0x100u);
   for (std::size_t k = 0; k < d.size(); ++k) {
     if (!std::isfinite(d[k])) {
       (*readings)[k].distance.reset();
       continue;
     }
-    double r = std::max(0.0, d[k] + (options_.sigma_mm > 0 ? noise(rng) : 0.0));
+    double r = std::max(0.0, d[k] + (options_.sigma_mm > 0 ? noise(fast) : 0.0));
     // To the nearest step (r >= 0: truncating r / q + 1/2 rounds it, inline).
     if (options_.quantum_mm > 0)
       r = options_.quantum_mm *
-          static_cast<double>(static_cast<long long>(r / options_.quantum_mm + 0.5));
+          static_cast<double>(static_cast<long long>(r * per_quantum + 0.5));
     if (r > options_.max_range_mm)
       (*readings)[k].distance.reset();
     else
