@@ -21,7 +21,7 @@ inline void AddSensorModelFlags(CLI::App* cmd, FloorSensorOptions* s,
           ->check(CLI::Range(0.01, 90.0)));
   tag(cmd->add_option("--laser-range-mm", s->laser.max_range_mm, "Laser maximum range")
           ->capture_default_str()
-          ->check(CLI::Range(1.0, 1e6)));
+          ->check(CLI::Range(1.0, 80000.0)));
   tag(cmd->add_option("--laser-sigma-mm", s->laser.sigma_mm,
                       "Laser range noise, one standard deviation")
           ->capture_default_str()
@@ -47,11 +47,11 @@ inline void AddSensorModelFlags(CLI::App* cmd, FloorSensorOptions* s,
   tag(cmd->add_option("--sonar-min-range-mm", s->sonar.min_range_mm,
                       "Sonar blanking range: nearer echoes read as this")
           ->capture_default_str()
-          ->check(CLI::Range(0.0, 1e6)));
+          ->check(CLI::Range(0.0, 15000.0)));
   tag(cmd->add_option("--sonar-max-range-mm", s->sonar.max_range_mm,
                       "Sonar maximum range")
           ->capture_default_str()
-          ->check(CLI::Range(1.0, 1e6)));
+          ->check(CLI::Range(1.0, 15000.0)));
   tag(cmd->add_option("--sonar-noise", s->sonar.noise_fraction,
                       "Sonar range noise per mm read")
           ->capture_default_str()
@@ -67,7 +67,7 @@ inline void AddSensorModelFlags(CLI::App* cmd, FloorSensorOptions* s,
           ->check(CLI::Range(0.0, 1.0)));
   tag(cmd->add_option("--grid-range-mm", s->grid.range_mm, "The ideal sectors' range")
           ->capture_default_str()
-          ->check(CLI::Range(1.0, 1e6)));
+          ->check(CLI::Range(1.0, 20000.0)));
 }
 
 }  // namespace topocover::cli

@@ -154,6 +154,7 @@ TEST_F(FloorSimCli, RefusesWhatItCannotRunNamingTheCause) {
        "no room"},
       {"sim --arena " + (dir_ / "missing.env").string(), "missing.env"},
       {"sim --arena " + box + " --laser-resolution-deg 0", "resolution"},
+      {"sim --arena " + box + " --laser-range-mm 1e6", "laser-range-mm"},
       {"landmarks --runs 0", "runs"},
       {"landmarks --sensor radar", "radar"},
   };

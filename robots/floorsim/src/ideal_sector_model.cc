@@ -28,8 +28,8 @@ double RayToSegment(double angle, const Point2d& a, const Point2d& b) {
 }  // namespace
 
 bool IdealSectorOptions::IsValid(std::string* error) const {
-  if (!(range_mm > 0 && range_mm <= 1e6)) {
-    if (error) *error = "grid: the range must be in (0, 1e6] mm";
+  if (!(range_mm > 0 && range_mm <= 20000)) {
+    if (error) *error = "grid: the range must be in (0, 20000] mm";
     return false;
   }
   return true;

@@ -26,8 +26,10 @@ bool LaserOptions::IsValid(std::string* error) const {
     return fail("the field of view must be in (0, 360] degrees");
   if (!(resolution_deg >= 0.01 && resolution_deg <= fov_deg))
     return fail("the resolution must be between 0.01 degrees and the field of view");
-  if (!(max_range_mm > 0 && max_range_mm <= 1e6))
-    return fail("the range must be in (0, 1e6] mm");
+  // The controller's belief lays out a field's cells to its range: 80 m (the LMS 200's
+  // centimetre mode) at most (30 m takes 2.5 s for 361 beams).
+  if (!(max_range_mm > 0 && max_range_mm <= 80000))
+    return fail("the range must be in (0, 80000] mm");
   if (!(sigma_mm >= 0 && sigma_mm <= 1000))
     return fail("the noise must be in [0, 1000] mm");
   if (!(quantum_mm >= 0 && quantum_mm <= 1000))

@@ -17,8 +17,8 @@ bool SonarOptions::IsValid(std::string* error) const {
     return fail("the ring radius must be in [0, 1000] mm");
   if (!(cone_deg > 0 && cone_deg <= 120))
     return fail("the cone must be in (0, 120] degrees");
-  if (!(min_range_mm >= 0 && min_range_mm < max_range_mm && max_range_mm <= 1e6))
-    return fail("the ranges must satisfy 0 <= min < max <= 1e6 mm");
+  if (!(min_range_mm >= 0 && min_range_mm < max_range_mm && max_range_mm <= 15000))
+    return fail("the ranges must satisfy 0 <= min < max <= 15000 mm");
   if (!(critical_angle_deg >= 0 && critical_angle_deg <= 90))
     return fail("the critical angle must be in [0, 90] degrees");
   if (!(noise_fraction >= 0 && noise_fraction <= 1))
@@ -58,8 +58,8 @@ std::optional<double> SonarModel::Echo(const FloorWorld& world, const Pose2d& po
     if (surface[i] < 0) continue;
     const double a = first_ray + q * fan_.step_rad();
     const double dx = std::cos(a), dy = std::sin(a);
-    const RayHit hit{t[i], SurfaceNormal(world, surface[i], {at.x + t[i] * dx, at.y + t[i] * dy},
-                                         {dx, dy})};
+    const RayHit hit{t[i], SurfaceNormal(world, surface[i],
+                                         {at.x + t[i] * dx, at.y + t[i] * dy}, {dx, dy})};
     if (IncidenceAngle(hit, a) <= critical) {
       first = std::min(first, hit.distance);
       continue;
