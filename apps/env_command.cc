@@ -1,6 +1,7 @@
 // topocover env: check an environment file as the simulator reads it, or print a
 // seeded random one.
 #include "topocover/environment/environment_format.h"
+#include "topocover/environment/random_arena.h"
 #include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/grid_world.h"
 #include "topocover/gridworld/world_map.h"
@@ -18,6 +19,7 @@ namespace {
 struct EnvArgs {
   std::string file;
   std::optional<std::uint64_t> random_seed;
+  std::optional<std::uint64_t> arena_seed;
   int side = 50;
   double cell_size_m = 0.055;
   bool json = false;
@@ -34,7 +36,20 @@ int RunEnv(const EnvArgs& a) {
         RandomEnvironment(*a.random_seed, RandomEnvironmentOptions::Scaled(a.side)));
     return kExitOk;
   }
-  if (a.file.empty()) return Fail("give a FILE or --random SEED");
+  if (a.arena_seed) {
+    const RandomArena arena = MakeRandomArena(*a.arena_seed);
+    if (a.json) {
+      nlohmann::json j = EnvironmentJson(arena.env);
+      j["kind"] = arena.kind;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "# A generated Khepera arena (topocover env --random-arena "
+                << *a.arena_seed << "): " << arena.kind << "\n"
+                << WriteEnvironment(arena.env);
+    }
+    return kExitOk;
+  }
+  if (a.file.empty()) return Fail("give a FILE, --random SEED or --random-arena SEED");
   Result<Environment> env = LoadEnvironmentFile(a.file);
   if (!env) return Fail(env.error().ToString());
   RasterOptions raster;
@@ -77,6 +92,13 @@ Runner AddEnvCommand(CLI::App& app) {
                                "instead (the generator of docs/results.md)");
   random->check(Seed());
   random->excludes(file);
+  auto* arena =
+      n->add_option("--random-arena", env->arena_seed,
+                    "Print a seeded Khepera-scale arena in millimetres instead "
+                    "(polygons with walls at any angle, regular polygons, boxes at "
+                    "any rotation and cylinders, passages; docs/khepera.md)");
+  arena->check(Seed());
+  arena->excludes(file)->excludes(random);
   n->add_option("--side", env->side,
                 "Grid side for --random, cells (obstacles scale with the area)")
       ->capture_default_str()

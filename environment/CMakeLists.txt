@@ -8,5 +8,6 @@ topocover_add_library(topocover_environment SOURCES
   src/arena.cc
   src/default_environment.cc
   src/random_environment.cc
+  src/random_arena.cc
 )
-target_link_libraries(topocover_environment PUBLIC topocover_core nlohmann_json::nlohmann_json)
+target_link_libraries(topocover_environment PUBLIC topocover_core nlohmann_json::nlohmann_json PRIVATE Boost::headers)

@@ -46,6 +46,7 @@ add_test(NAME controller/sim_traces
 set_tests_properties(controller/sim_traces PROPERTIES LABELS regression TIMEOUT 600)
 topocover_add_test(environment/parser environment/environment_parser_test.cc
                    LIBS topocover_environment)
+topocover_add_test(environment/random_arena environment/random_arena_test.cc LIBS topocover_environment)
 topocover_add_test(environment/writer environment/environment_writer_test.cc
                    LIBS topocover_environment)
 topocover_add_test(gridworld/rasterize gridworld/rasterize_test.cc LIBS topocover_gridworld)

@@ -1,5 +1,7 @@
 #include "topocover/environment/random_environment.h"
 
+#include "split_mix.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -7,26 +9,7 @@
 namespace topocover {
 namespace {
 
-// SplitMix64: small, fast, and identical everywhere.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(Next() >> 11) * 0x1.0p-53;
-  }
-  int Int(int lo, int hi) {  // inclusive
-    return lo + static_cast<int>(Next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-
- private:
-  std::uint64_t state_;
-};
+using Rng = SplitMix;
 
 // Coordinates rounded to a quarter cell keep the written files short and exact.
 double Quarter(double v) { return std::round(v * 4.0) / 4.0; }

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# The controller on the generated arena family (docs/khepera.md, "Generated arenas"):
+# `topocover env --random-arena SEED` for seeds 1 to N (default 40), each run by the
+# floor robot carrying the Khepera's infra-red sensors (`topocover sim --arena A
+# --sensor ir`, the Khepera trials' settings), or with EMULATE=1 as an emulated Khepera
+# trial in virtual time (`topocover emulate --lockstep` + `topocover khepera`, C and L
+# from the emulator's truth by `topocover metrics`). Prints the table and the share of
+# arenas meeting C >= 0.95 and L <= 1.2.
+#
+#   scripts/arena-family.sh            # 40 arenas, the floor robot (about a minute)
+#   EMULATE=1 scripts/arena-family.sh  # the emulated Khepera (a few minutes)
+#   KEEP=dir scripts/arena-family.sh 10
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="$root/build/apps/topocover"
+[[ -x "$bin" ]] || { echo "arena-family: build first (scripts/setup.sh)" >&2; exit 2; }
+n="${1:-40}"
+[[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "arena-family: N must be a whole number, got '$n'" >&2; exit 2; }
+if [[ -n "${KEEP:-}" ]]; then
+  work="$KEEP"
+  mkdir -p "$work"
+else
+  work="$(mktemp -d)"
+  trap 'rm -rf "$work"' EXIT
+fi
+
+run() {  # seed
+  local dir="$work/arena_$1"
+  mkdir -p "$dir"
+  "$bin" env --random-arena "$1" > "$dir/arena.env"
+  if [[ -n "${EMULATE:-}" ]]; then
+    "$bin" emulate --arena "$dir/arena.env" --lockstep --baud 115200 --seed 1 \
+      --link "$dir/kh" --truth "$dir/truth.csv" >/dev/null 2>&1 &
+    local emulator=$!
+    for _ in $(seq 100); do [[ -e "$dir/kh" ]] && break; sleep 0.05; done
+    "$bin" khepera --port "$dir/kh" --baud 115200 --timeout 2 --retries 10 \
+      --log "$dir/trial.jsonl" --json > "$dir/summary.json" || true
+    kill -INT "$emulator"; wait "$emulator" || true
+    "$bin" metrics --truth "$dir/truth.csv" --arena "$dir/arena.env" --json > "$dir/metrics.json" || true
+  else
+    "$bin" sim --arena "$dir/arena.env" --sensor ir --json > "$dir/metrics.json" || true
+  fi
+  echo "arena-family: seed $1 done" >&2
+}
+
+for ((s = 1; s <= n; s += 2)); do
+  run "$s" &
+  [[ $((s + 1)) -le $n ]] && run $((s + 1)) &
+  wait
+done
+
+python3 - "$work" "$n" "${EMULATE:-}" <<'PY'
+import json, os, statistics, sys
+work, n, emulate = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+print("| seed | kind | C | L | contacts | ended |")
+print("| --- | --- | --- | --- | --- | --- |")
+rows = []
+for s in range(1, n + 1):
+    d = os.path.join(work, "arena_%d" % s)
+    kind = open(os.path.join(d, "arena.env")).readline().rsplit(": ", 1)[-1].strip()
+    try:
+        m = json.load(open(os.path.join(d, "metrics.json")))
+    except (OSError, ValueError):
+        print("| %d | %s | n/a | n/a | n/a | no metrics |" % (s, kind)); continue
+    if emulate:
+        end = json.loads(open(os.path.join(d, "trial.jsonl")).read().splitlines()[-1])
+        contacts, reason = end.get("contacts", -1), end.get("reason", "?")
+    else:
+        contacts, reason = m.get("contacts", -1), m.get("reason", "?")
+    rows.append((kind, m["C"], m["L"], contacts))
+    print("| %d | %s | %.3f | %s | %d | %s |" % (s, kind, m["C"],
+          "%.3f" % m["L"] if m["L"] is not None else "n/a", contacts, reason))
+print()
+goal = sum(1 for _, c, l, _ in rows if c >= 0.95 and l is not None and l <= 1.2)
+print("%d of %d arenas meet C >= 0.95 and L <= 1.2; median C %.3f, median L %.3f, contacts %d" % (
+    goal, len(rows), statistics.median(r[1] for r in rows),
+    statistics.median(r[2] for r in rows if r[2] is not None), sum(r[3] for r in rows)))
+print()
+print("| kind | arenas | median C | min C | median L | meeting the goal |")
+print("| --- | --- | --- | --- | --- | --- |")
+for k in ["convex", "concave", "regular", "boxes", "passage"]:
+    rk = [r for r in rows if r[0] == k]
+    if not rk: continue
+    print("| %s | %d | %.3f | %.3f | %.3f | %d |" % (k, len(rk), statistics.median(r[1] for r in rk),
+          min(r[1] for r in rk), statistics.median(r[2] for r in rk if r[2] is not None),
+          sum(1 for r in rk if r[1] >= 0.95 and r[2] is not None and r[2] <= 1.2)))
+PY
