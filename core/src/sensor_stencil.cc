@@ -42,9 +42,11 @@ CellBox SectorBox(const SectorField& field, int reach) {
     const double axis = k * std::numbers::pi / 2;
     if (axis > lo && axis < hi) take(axis);
   }
-  auto clamp = [reach](double v) { return std::clamp(static_cast<int>(v), -reach, reach); };
-  return {clamp(std::floor(f_lo) - 1), clamp(std::ceil(f_hi) + 1), clamp(std::floor(l_lo) - 1),
-          clamp(std::ceil(l_hi) + 1)};
+  auto clamp = [reach](double v) {
+    return std::clamp(static_cast<int>(v), -reach, reach);
+  };
+  return {clamp(std::floor(f_lo) - 1), clamp(std::ceil(f_hi) + 1),
+          clamp(std::floor(l_lo) - 1), clamp(std::ceil(l_hi) + 1)};
 }
 
 }  // namespace

@@ -21,9 +21,9 @@ std::vector<StencilCell> EveryCentreTested(const SectorField& field) {
       cells.push_back({f, l, d});
     }
   }
-  std::stable_sort(cells.begin(), cells.end(), [](const StencilCell& a, const StencilCell& b) {
-    return a.distance < b.distance;
-  });
+  std::stable_sort(
+      cells.begin(), cells.end(),
+      [](const StencilCell& a, const StencilCell& b) { return a.distance < b.distance; });
   return cells;
 }
 
@@ -32,7 +32,8 @@ TEST(SectorCells, AreEveryCentreInTheSectorInTheSameOrder) {
   std::uniform_real_distribution<double> bearing(-4, 4), width(0.001, 3.2), range(1, 40);
   for (int k = 0; k < 400; ++k) {
     const SectorField field{bearing(rng), k % 4 == 0 ? 0.004 : width(rng), range(rng)};
-    const std::vector<StencilCell> got = SectorCells(field), want = EveryCentreTested(field);
+    const std::vector<StencilCell> got = SectorCells(field),
+                                   want = EveryCentreTested(field);
     ASSERT_EQ(got.size(), want.size()) << k;
     for (std::size_t c = 0; c < got.size(); ++c) {
       EXPECT_EQ(got[c].forward, want[c].forward) << k;
@@ -57,9 +58,10 @@ TEST(FieldCells, ANarrowBeamNamesTheCellsItCrosses) {
     const int f = static_cast<int>(std::lround(t * std::cos(std::numbers::pi / 6)));
     const int l = static_cast<int>(std::lround(t * std::sin(std::numbers::pi / 6)));
     if ((f == 0 && l == 0) || std::hypot(f, l) > 6) continue;
-    EXPECT_TRUE(std::any_of(cells.begin(), cells.end(), [&](const StencilCell& c) {
-      return c.forward == f && c.left == l;
-    })) << f << " " << l;
+    EXPECT_TRUE(
+        std::any_of(cells.begin(), cells.end(),
+                    [&](const StencilCell& c) { return c.forward == f && c.left == l; }))
+        << f << " " << l;
   }
   // A wide field is its sector.
   const SectorField wide{0, 0.4, 8};

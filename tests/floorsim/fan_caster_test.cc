@@ -73,7 +73,8 @@ TEST(FanCaster, AWallThroughTheOriginStopsEveryRayAtOnceAsOneRayFindsIt) {
   std::vector<int> surface;
   fan.Cast(w, {0, 0}, 0.1, 1000, &d, &surface);
   for (int k = 0; k < 16; ++k) {
-    const std::optional<RayHit> hit = CastRay(w, {0, 0}, 0.1 + k * std::numbers::pi / 8, 1000);
+    const std::optional<RayHit> hit =
+        CastRay(w, {0, 0}, 0.1 + k * std::numbers::pi / 8, 1000);
     ASSERT_TRUE(hit.has_value()) << k;
     EXPECT_DOUBLE_EQ(d[k], hit->distance) << k;
     EXPECT_EQ(surface[k], 0) << k;

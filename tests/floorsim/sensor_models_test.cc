@@ -262,7 +262,8 @@ std::optional<double> EchoRayByRay(const FloorWorld& w, const Pose2d& pose, int 
                   pose.theta + bearing};
   std::optional<double> first;
   for (int q = 0; q < o.rays_per_cone; ++q) {
-    const double a = at.theta + DegToRad(0.5 * o.cone_deg) * (2.0 * q / (o.rays_per_cone - 1) - 1);
+    const double a =
+        at.theta + DegToRad(0.5 * o.cone_deg) * (2.0 * q / (o.rays_per_cone - 1) - 1);
     const std::optional<RayHit> hit = CastRay(w, {at.x, at.y}, a, o.max_range_mm);
     if (hit && IncidenceAngle(*hit, a) <= DegToRad(o.critical_angle_deg))
       first = std::min(first.value_or(hit->distance), hit->distance);
@@ -289,7 +290,8 @@ TEST(SonarModel, TheConesRaysCastTogetherGiveTheEchoesCastOneByOne) {
   for (int p = 0; p < 200; ++p) {
     const Pose2d pose{at(rng), at(rng), turn(rng)};
     for (int k = 0; k < o.count; ++k) {
-      const std::optional<double> a = sonar.Echo(w, pose, k), b = EchoRayByRay(w, pose, k, o);
+      const std::optional<double> a = sonar.Echo(w, pose, k),
+                                  b = EchoRayByRay(w, pose, k, o);
       ++compared;
       if (a.has_value() != b.has_value() || (a && std::abs(*a - *b) > 1e-6)) ++differ;
     }
@@ -300,7 +302,8 @@ TEST(SonarModel, TheConesRaysCastTogetherGiveTheEchoesCastOneByOne) {
   std::uniform_real_distribution<double> along(0.05, 0.95), hair(0.0, 0.02);
   for (int p = 0; p < 400; ++p) {
     const Segment& s = w.walls[static_cast<std::size_t>(p) % w.walls.size()];
-    const double u = along(rng), ex = s.b.x - s.a.x, ey = s.b.y - s.a.y, len = std::hypot(ex, ey);
+    const double u = along(rng), ex = s.b.x - s.a.x, ey = s.b.y - s.a.y,
+                 len = std::hypot(ex, ey);
     const double side = p % 2 == 0 ? 1 : -1, gap = 27.5 + hair(rng);
     const Point2d foot{s.a.x + u * ex, s.a.y + u * ey};
     const Point2d centre{foot.x - side * gap * ey / len, foot.y + side * gap * ex / len};
@@ -308,7 +311,8 @@ TEST(SonarModel, TheConesRaysCastTogetherGiveTheEchoesCastOneByOne) {
     for (double twist : {0.0, 0.3, -0.7, 1.2}) {
       const Pose2d pose{centre.x, centre.y, facing + twist};
       for (int k = 0; k < o.count; ++k) {
-        const std::optional<double> a = sonar.Echo(w, pose, k), b = EchoRayByRay(w, pose, k, o);
+        const std::optional<double> a = sonar.Echo(w, pose, k),
+                                    b = EchoRayByRay(w, pose, k, o);
         ++compared;
         if (a.has_value() != b.has_value() || (a && std::abs(*a - *b) > 1e-6)) ++differ;
       }
