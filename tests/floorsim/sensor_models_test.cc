@@ -303,10 +303,11 @@ TEST(SonarModel, TheConesRaysCastTogetherGiveTheEchoesCastOneByOne) {
   for (int p = 0; p < 400; ++p) {
     const Segment& s = w.walls[static_cast<std::size_t>(p) % w.walls.size()];
     const double u = along(rng), ex = s.b.x - s.a.x, ey = s.b.y - s.a.y,
-                 len = std::hypot(ex, ey);
+                 norm = std::hypot(ex, ey);
     const double side = p % 2 == 0 ? 1 : -1, gap = 27.5 + hair(rng);
     const Point2d foot{s.a.x + u * ex, s.a.y + u * ey};
-    const Point2d centre{foot.x - side * gap * ey / len, foot.y + side * gap * ex / len};
+    const Point2d centre{foot.x - side * gap * ey / norm,
+                         foot.y + side * gap * ex / norm};
     const double facing = std::atan2(foot.y - centre.y, foot.x - centre.x);
     for (double twist : {0.0, 0.3, -0.7, 1.2}) {
       const Pose2d pose{centre.x, centre.y, facing + twist};
