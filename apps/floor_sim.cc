@@ -5,7 +5,7 @@
 #include "topocover/environment/environment_format.h"
 #include "topocover/evaluation/arena_floor.h"
 #include "topocover/evaluation/evaluate_path.h"
-#include "topocover/gridworld/occupancy_image.h"
+#include "topocover/gridworld/world_source.h"
 #include "topocover/report/html.h"
 #include "topocover/vision/image_file.h"
 
@@ -209,15 +209,14 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
     if (!o.cell_mm)
       return Error{"an occupancy map needs --cell-mm (55: a Khepera's body a cell)",
                    o.arena_file};
-    OccupancyImageOptions io;
-    io.resolution_m = o.map_resolution_m;
-    io.cell_size_m = o.map_cell_m;
-    if (std::string why; !io.IsValid(&why)) return Error{why, o.arena_file};
-    const std::string ext = std::filesystem::path(o.arena_file).extension().string();
-    Result<WorldMap> map =
-        ext == ".yaml" || ext == ".yml" || ext == ".YAML" || ext == ".YML"
-            ? LoadRosMapYaml(o.arena_file, o.map_cell_m)
-            : LoadOccupancyImage(o.arena_file, io);
+    // Read as `topocover sim --map` reads it.
+    WorldSource source;
+    source.map_file = o.arena_file;
+    source.resolution_m = o.map_resolution_m;
+    source.cell_size_m = o.map_cell_m;
+    if (std::string why; !source.IsValid(&why)) return Error{why, o.arena_file};
+    std::string name;
+    Result<WorldMap> map = LoadWorldMap(source, &name);
     if (!map) return map.error();
     env = EnvironmentFromMap(*map, *o.cell_mm);
   } else {

@@ -10,10 +10,7 @@ Result<KheperaArena> KheperaArenaFrom(const Environment& env) {
   Result<Arena> arena = ArenaFromEnvironment(local);
   if (!arena) return Error{"a Khepera arena needs 'units mm'", env.source, 1};
   KheperaArena out;
-  for (const ArenaWall& s : arena->SurfaceSegments())
-    out.world.walls.push_back({s.a_mm, s.b_mm});
-  for (const ArenaDisc& d : arena->discs)
-    out.world.discs.push_back({d.centre_mm, d.radius_mm});
+  out.world = floorsim::FloorWorldFromArena(*arena);
   out.start = arena->start.value_or(Pose2d{60, 60, HeadingAngle(Heading::kNorth)});
   if (env.origin) out.origin_mm = *env.origin;
   return out;
