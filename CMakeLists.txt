@@ -4,6 +4,11 @@ project(topocover VERSION 0.1.0 LANGUAGES CXX)
 # Every option here has its default in place; see docs/building.md.
 option(TOPOCOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOPOCOVER_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
+# Which tests a tree builds, a list of kinds (tests/CMakeLists.txt, docs/building.md):
+# unit (the libraries' tests, the fuzz corpora replayed), timed (against real-time
+# deadlines) and command (the topocover command, its pages, batches, regression trials).
+set(TOPOCOVER_TESTS "unit;timed;command" CACHE STRING "The kinds of tests to build: unit, timed, command")
+option(TOPOCOVER_BUILD_COMMAND "Build the topocover command" ON)
 option(TOPOCOVER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TOPOCOVER_WERROR "Treat compiler warnings as errors" OFF)
 option(TOPOCOVER_FUZZ "Build the fuzz targets with libFuzzer, everything instrumented (clang; scripts/fuzz.sh)" OFF)
@@ -23,6 +28,14 @@ if(TOPOCOVER_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+foreach(kind IN LISTS TOPOCOVER_TESTS)
+  if(NOT kind MATCHES "^(unit|timed|command)$")
+    message(FATAL_ERROR "TOPOCOVER_TESTS: '${kind}' is not a kind of test (unit, timed, command)")
+  endif()
+endforeach()
+if("command" IN_LIST TOPOCOVER_TESTS AND TOPOCOVER_BUILD_TESTS AND NOT TOPOCOVER_BUILD_COMMAND)
+  message(FATAL_ERROR "TOPOCOVER_TESTS has command, which needs TOPOCOVER_BUILD_COMMAND=ON")
 endif()
 if(TOPOCOVER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

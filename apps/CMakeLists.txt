@@ -28,6 +28,9 @@ target_link_libraries(topocover_runs
           fmt::fmt)
 topocover_set_warnings(topocover_runs)
 
+if(NOT TOPOCOVER_BUILD_COMMAND)
+  return()
+endif()
 add_executable(topocover
   main.cc
   view_command.cc

@@ -1,5 +1,6 @@
 #include "batch.h"
 
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 #include "topocover/core/version.h"
 
@@ -147,7 +148,7 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
       if (result) {
         record["status"] = "done";
         record["summary"] = std::move(*result);
-        if (Status s = WriteAtomically(dir / "run.done.json", record.dump(2) + "\n");
+        if (Status s = WriteAtomically(dir / "run.done.json", JsonText(record, 2) + "\n");
             !s) {
           result = s.error();
         }
@@ -166,7 +167,7 @@ Result<BatchSummary> RunBatch(const BatchManifest& manifest, const BatchOptions&
           fs::remove_all(dir, mv);
           fs::create_directories(final_dir, mv);
         }
-        (void)WriteAtomically(final_dir / "run.failed.json", record.dump(2) + "\n");
+        (void)WriteAtomically(final_dir / "run.failed.json", JsonText(record, 2) + "\n");
       }
       {
         std::lock_guard<std::mutex> lock(mutex);

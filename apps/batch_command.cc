@@ -1,5 +1,6 @@
 // topocover batch: a manifest's runs, each in its own folder, resumable and sharded;
 // topocover batch merge: the folders as one table.
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 
 #include "batch.h"
@@ -41,7 +42,7 @@ int RunBatchCommand(BatchArgs a) {
   Result<BatchManifest> manifest = ReadBatchManifest(a.manifest);
   if (!manifest) return Fail(kExitBadInput, manifest.error().ToString());
   if (a.list) {
-    std::cout << ListRuns(*manifest).dump(2) << "\n";
+    std::cout << JsonText(ListRuns(*manifest), 2) << "\n";
     return kExitOk;
   }
   Result<BatchSummary> s = RunBatch(*manifest, a.options, [](const std::string& line) {
@@ -64,7 +65,7 @@ int RunMergeCommand(const BatchArgs& a) {
   json.replace_extension(".json");
   if (Status s = WriteTextFile(csv.string(), t->Csv()); !s)
     return Fail(kExitFailure, "--out: " + s.error().ToString());
-  if (Status s = WriteTextFile(json.string(), t->ToJson().dump(2) + "\n"); !s)
+  if (Status s = WriteTextFile(json.string(), JsonText(t->ToJson(), 2) + "\n"); !s)
     return Fail(kExitFailure, "--out: " + s.error().ToString());
   fmt::print("topocover batch merge: {} runs into {} and {}\n", t->rows.size(),
              csv.string(), json.string());

@@ -1,4 +1,5 @@
 // Reading a batch manifest: its runs' kinds and options, matrices crossed, ids.
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 
 #include "batch.h"
@@ -153,7 +154,7 @@ Result<BatchRun> RunFrom(const std::map<std::string, YAML::Node>& fields,
   }
   if (run.kind == "sim" && run.options.contains("env") && run.options.contains("map"))
     return Error{where + ": give 'env' or 'map', not both", ""};
-  run.id = run.kind + "-" + Hash(run.options.dump());
+  run.id = run.kind + "-" + Hash(JsonText(run.options));
   return run;
 }
 
@@ -265,7 +266,7 @@ Result<BatchManifest> ReadBatchManifest(const std::string& path) {
       return Error{"'floor: " + floor + "': no calibrate run of that name", path};
     r.needs = {it->second->id};
     r.options["floor_run"] = it->second->id;
-    r.id = r.kind + "-" + Hash(r.options.dump());
+    r.id = r.kind + "-" + Hash(JsonText(r.options));
   }
   // The same options twice are one run, done once.
   std::set<std::string> seen;

@@ -1,4 +1,5 @@
 // The folders of batches as one table (topocover batch merge).
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 
 #include "batch.h"
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 std::string BatchTable::Csv() const {
   auto field = [](const nlohmann::json& v) -> std::string {
     if (v.is_null()) return "";
-    std::string s = v.is_string() ? v.get<std::string>() : v.dump();
+    std::string s = v.is_string() ? v.get<std::string>() : JsonText(v);
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string q = "\"";
     for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);

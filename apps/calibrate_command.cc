@@ -2,6 +2,7 @@
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/chessboard.h"
 #include "topocover/calibration/intrinsics.h"
+#include "topocover/core/json_text.h"
 
 #include "cli.h"
 #include <fmt/core.h>
@@ -59,7 +60,7 @@ int RunIntrinsics(const IntrinsicsArgs& a) {
       return Fail(kExitFailure, "--out: " + w.error().ToString());
   }
   if (a.json) {
-    std::cout << s->ToJson(found.views).dump(2) << "\n";
+    std::cout << JsonText(s->ToJson(found.views), 2) << "\n";
   } else {
     fmt::print("topocover calibrate intrinsics: {} of {} images used\n",
                found.views.size(), files.size());

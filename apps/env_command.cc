@@ -1,5 +1,6 @@
 // topocover env: check an environment file as the simulator reads it, or print a
 // seeded random one.
+#include "topocover/core/json_text.h"
 #include "topocover/environment/environment_format.h"
 #include "topocover/environment/random_arena.h"
 #include "topocover/environment/random_environment.h"
@@ -41,7 +42,7 @@ int RunEnv(const EnvArgs& a) {
     if (a.json) {
       nlohmann::json j = EnvironmentJson(arena.env);
       j["kind"] = arena.kind;
-      std::cout << j.dump(2) << "\n";
+      std::cout << JsonText(j, 2) << "\n";
     } else {
       std::cout << "# A generated Khepera arena (topocover env --random-arena "
                 << *a.arena_seed << "): " << arena.kind << "\n"
@@ -74,7 +75,7 @@ int RunEnv(const EnvArgs& a) {
   j["start"] = {{"x", world->start().cell.i},
                 {"y", world->start().cell.j},
                 {"heading", std::string(ToString(world->start().heading))}};
-  std::cout << j.dump(2) << "\n";
+  std::cout << JsonText(j, 2) << "\n";
   return kExitOk;
 }
 

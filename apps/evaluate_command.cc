@@ -1,6 +1,7 @@
 // topocover evaluate: a coverage trial's video in, its C and L out, with both
 // composite images compared and a report.
 #include "topocover/calibration/floor.h"
+#include "topocover/core/json_text.h"
 #include "topocover/evaluation/evaluate_trial.h"
 #include "topocover/khepera/trial_log.h"
 
@@ -62,7 +63,7 @@ int RunEvaluate(EvaluateArgs a) {
     return Fail(kExitBadInput, e.error().ToString() + flag);
   }
   if (a.json) {
-    std::cout << e->ToJson().dump(2) << "\n";
+    std::cout << JsonText(e->ToJson(), 2) << "\n";
   } else {
     fmt::print("topocover evaluate: {}\n", e->BriefReport());
     fmt::print("  report: {}\n", (fs::path(a.out) / "report.html").string());

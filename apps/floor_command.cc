@@ -1,6 +1,7 @@
 // topocover calibrate floor: the floor plane from point correspondences.
 #include "topocover/calibration/camera_yaml.h"
 #include "topocover/calibration/floor.h"
+#include "topocover/core/json_text.h"
 
 #include "cli.h"
 #include "progress.h"
@@ -90,7 +91,7 @@ int RunFloor(const FloorArgs& a) {
     if (!cv::imwrite(a.check, DrawFloorCheck(image, *points, s->calibration)))
       return Fail(kExitFailure, "--check: " + a.check + ": cannot write");
   }
-  std::cout << (a.json ? s->ToJson().dump(2) + "\n" : s->BriefReport());
+  std::cout << (a.json ? JsonText(s->ToJson(), 2) + "\n" : s->BriefReport());
   return kExitOk;
 }
 

@@ -1,5 +1,6 @@
 #include "floor_sim.h"
 
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 #include "topocover/environment/arena.h"
 #include "topocover/environment/environment_format.h"
@@ -319,7 +320,8 @@ Status WriteFloorSimFolder(const std::string& dir, const FloorSimResult& r) {
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create the folder: " + ec.message(), dir};
   const std::filesystem::path d(dir);
-  if (Status s = WriteTextFile((d / "metrics.json").string(), r.json.dump(2) + "\n"); !s)
+  if (Status s = WriteTextFile((d / "metrics.json").string(), JsonText(r.json, 2) + "\n");
+      !s)
     return s;
   std::string csv = "t_s,x_mm,y_mm,theta_rad\n";
   for (std::size_t k = 0; k < r.truth.size(); ++k)

@@ -1,5 +1,6 @@
 // topocover khepera: a coverage trial with the topological controller on a Khepera
 // behind a serial port (a real one, or `topocover emulate`'s pty).
+#include "topocover/core/json_text.h"
 #include "topocover/vision/image_file.h"
 
 #include "arena_flags.h"
@@ -148,7 +149,7 @@ int RunKhepera(KheperaArgs a) {
     if (Status s = WriteRunFolder(a.out_dir, *trial->record, figures); !s)
       std::cerr << "topocover khepera: --out: " << s.error().ToString() << "\n";
   }
-  std::cout << (a.json ? json.dump(2) + "\n" : report);
+  std::cout << (a.json ? JsonText(json, 2) + "\n" : report);
   return code;
 }
 

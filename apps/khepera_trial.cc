@@ -1,6 +1,7 @@
 #include "khepera_trial.h"
 
 #include "topocover/controller/run_loop.h"
+#include "topocover/core/json_text.h"
 #include "topocover/evaluation/evaluate_path.h"
 
 #include "run_json.h"
@@ -130,7 +131,7 @@ class TrialObserver final : public RunObserver {
     for (const RunMapEdge& e : r.map->edges)
       edges.push_back({{"source", e.source}, {"target", e.target}, {"kind", e.kind}});
     j["map"] = {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}};
-    monitor_->Publish(j.dump());
+    monitor_->Publish(JsonText(j));
   }
 
  private:
@@ -366,14 +367,11 @@ Result<OdometryMetrics> OdometryRunMetrics(const std::vector<OdometrySample>& od
         "on its floor",
         arena_source};
   }
-  const Pose2d& start = *arena.arena.start;
-  const double c = std::cos(start.theta), sn = std::sin(start.theta);
   PathRunInputs in;
   in.path_source = "the trial's odometry";
   in.path_kind = "odometry";
   for (const OdometrySample& o : odometry) {
-    in.path_mm.push_back(Point2d{start.x + c * o.pose.x - sn * o.pose.y,
-                                 start.y + sn * o.pose.x + c * o.pose.y});
+    in.path_mm.push_back(FromFrame(*arena.arena.start, Point2d{o.pose.x, o.pose.y}));
     in.times_s.push_back(o.t_s);
   }
   PathRunOptions options;

@@ -1,5 +1,6 @@
 // topocover landmarks: how well a sensor type detects the topological coverage
 // algorithm's landmarks (the source thesis's section 7.1), on canonical situations.
+#include "topocover/core/json_text.h"
 #include "topocover/floorsim/landmark_harness.h"
 
 #include "cli.h"
@@ -95,7 +96,7 @@ int RunLandmarks(LandmarksArgs a) {
       for (const floorsim::LandmarkReport& r : reports)
         out["sensors"].push_back(r.ToJson());
     }
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out, 2) << "\n";
   }
   if (!a.figure.empty()) {
     if (Status s = DrawLandmarkFigures(reports, a.figure); !s) {

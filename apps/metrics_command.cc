@@ -1,4 +1,5 @@
 // topocover metrics: C and L of a real run from its path and its arena.
+#include "topocover/core/json_text.h"
 #include "topocover/evaluation/evaluate_path.h"
 #include "topocover/khepera/trial_log.h"
 #include "topocover/vision/image_file.h"
@@ -94,7 +95,7 @@ int RunMetrics(const MetricsArgs& a) {
         return Fail(kExitFailure, w.error().ToString());
     }
   }
-  std::cout << (a.json ? e->ToJson().dump(2) + "\n" : e->BriefReport());
+  std::cout << (a.json ? JsonText(e->ToJson(), 2) + "\n" : e->BriefReport());
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 #include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/controller/planner_factory.h"
 #include "topocover/controller/topological_coverage.h"
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 #include "topocover/environment/environment_format.h"
 #include "topocover/environment/random_environment.h"
@@ -206,7 +207,8 @@ Result<PlannerSweep> RunPlannerSweep(const PlannerSweepOptions& o,
         const std::string file = (fs::path(o.runs_dir) / (c.group + "-" + c.name + "-" +
                                                           std::string(planner) + ".json"))
                                      .string();
-        if (Status s = WriteTextFile(file, summary.dump(2) + "\n"); !s) return s.error();
+        if (Status s = WriteTextFile(file, JsonText(summary, 2) + "\n"); !s)
+          return s.error();
       }
     }
     if (progress) progress(k + 1, total);

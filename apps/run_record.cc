@@ -1,5 +1,6 @@
 #include "run_record.h"
 
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 
 #include <cctype>
@@ -278,7 +279,7 @@ Result<RunRecord> ReadRunRecord(const std::string& path) {
 }
 
 Status WriteRunRecord(const RunRecord& run, const std::string& path) {
-  return WriteTextFile(path, ToJson(run).dump() + "\n");
+  return WriteTextFile(path, JsonText(ToJson(run)) + "\n");
 }
 
 }  // namespace topocover::cli

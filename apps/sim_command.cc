@@ -1,4 +1,6 @@
 // topocover sim: run a coverage planner on the grid simulator.
+#include "topocover/core/json_text.h"
+
 #include "cli.h"
 #include "floor_sim.h"
 #include "sensor_flags.h"
@@ -34,7 +36,7 @@ int RunFloor(SimArgs a) {
     return kExitBadInput;
   }
   if (a.json) {
-    std::cout << r->json.dump(2) << "\n";
+    std::cout << JsonText(r->json, 2) << "\n";
   } else {
     const nlohmann::json& j = r->json;
     std::cout << fmt::format(
@@ -62,7 +64,7 @@ int RunSim(SimArgs a) {
     return kExitBadInput;
   }
   if (a.json) {
-    std::cout << SummaryJson(job->info, job->world, job->result).dump(2) << "\n";
+    std::cout << JsonText(SummaryJson(job->info, job->world, job->result), 2) << "\n";
   } else {
     std::cout << job->BriefReport();
   }

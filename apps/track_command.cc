@@ -1,5 +1,6 @@
 // topocover track VIDEO: the robot's path from overhead video.
 #include "topocover/calibration/floor.h"
+#include "topocover/core/json_text.h"
 #include "topocover/vision/track_report.h"
 #include "topocover/vision/track_video.h"
 
@@ -64,9 +65,10 @@ int RunTrack(TrackArgs a) {
   }
   const char* detector = a.track.detector == Detector::kOpenCv ? "opencv" : "topocover";
   if (a.json) {
-    std::cout
-        << TrackSummaryJson(*r, a.video, detector, truth ? &*truth : nullptr).dump(2)
-        << "\n";
+    std::cout << JsonText(
+                     TrackSummaryJson(*r, a.video, detector, truth ? &*truth : nullptr),
+                     2)
+              << "\n";
   } else {
     std::cout << TrackBriefReport(*r, truth ? &*truth : nullptr)
               << fmt::format("  written: {}/path.csv, path.tum\n", a.out);

@@ -11,3 +11,4 @@ topocover_add_library(topocover_core SOURCES
 configure_file(version/version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/topocover/core/version.h @ONLY)
 target_include_directories(topocover_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(topocover_core PUBLIC nlohmann_json::nlohmann_json)

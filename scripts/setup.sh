@@ -5,6 +5,7 @@
 #
 #   scripts/setup.sh            # Release build in build/
 #   BUILD_DIR=build-asan CMAKE_ARGS=-DTOPOCOVER_SANITIZE=ON scripts/setup.sh
+# WEB_TOOLS_DIR: where the npm packages go (default BUILD_DIR/web-tools).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
@@ -33,7 +34,7 @@ fi
 # playwright-core for the browser tests (no browser download: it drives Debian's
 # chromium).
 npm_packages=(uplot@1.6.32 playwright-core@1.66.0)
-web_tools="$build_dir/web-tools"
+web_tools="${WEB_TOOLS_DIR:-$build_dir/web-tools}"
 npm_missing=()
 for spec in "${npm_packages[@]}"; do
   name="${spec%@*}" version="${spec##*@}"

@@ -98,14 +98,32 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
   } else {
     image = PathComposite(path, o.footprint, raster->raster);
   }
+  PathRunEvaluation e;
   if (in.encoders && path.size() > 1) {
     if (Status same = CheckSameRun(in.encoders->encoder_path_mm, in.encoders->odometry_mm,
                                    in.encoders->source, path, length, in.path_source);
         !same) {
       return same.error();
     }
+    e.log_check = "path";
+  } else if (in.encoders && in.composite) {
+    if (!floor.arena.start) {
+      e.log_check = "not checked: the arena names no start pose to place its odometry at";
+    } else if (in.encoders->odometry_mm.empty()) {
+      e.log_check = "not checked: the log has no odometry";
+    } else {
+      std::vector<std::optional<Point2d>> placed;
+      for (const Point2d& p : in.encoders->odometry_mm)
+        placed.emplace_back(FromFrame(*floor.arena.start, p));
+      const cv::Mat sweep = PathComposite(placed, o.footprint, raster->raster) > 0;
+      Result<CompositeAgreement> same =
+          CheckSameRunComposite(sweep & raster->coverable, image & raster->coverable,
+                                o.mm_per_px, in.encoders->source, in.composite_source);
+      if (!same) return same.error();
+      e.log_check = "composite";
+      e.log_agreement = *same;
+    }
   }
-  PathRunEvaluation e;
   // ||Pa||: the trial's encoders when its log is given, else the path's length.
   e.path_length_mm = in.encoders ? in.encoders->encoder_path_mm : length;
   e.floor_path_mm = length;
@@ -147,6 +165,11 @@ nlohmann::json PathRunEvaluation::ToJson() const {
     j["floor_path_mm"] = floor_path_mm;
     j["path_difference_mm"] = encoders->encoder_path_mm - floor_path_mm;
     j["log_partial"] = encoders->partial;
+    j["log_check"] = log_check;
+    if (log_agreement) {
+      j["log_agreement"] = {{"sweep_on_composite", log_agreement->sweep_on_composite},
+                            {"composite_on_sweep", log_agreement->composite_on_sweep}};
+    }
   }
   j["minimal_path_mm"] = metrics.metrics.minimal_path_length;
   j["covered_mm2"] = metrics.covered_mm2;
@@ -170,9 +193,16 @@ std::string PathRunEvaluation::BriefReport() const {
   out += fmt::format(
       "  path {:.1f} mm ({}), minimal path {:.1f} mm (strips of {:.0f} mm)\n",
       path_length_mm, encoders ? "encoders" : "floor path", m.minimal_path_length, dx_mm);
-  if (encoders) {
+  if (encoders && log_check == "path") {
     out += fmt::format("  floor path {:.1f} mm: the encoders say {:+.1f} mm more\n",
                        floor_path_mm, encoders->encoder_path_mm - floor_path_mm);
+  } else if (log_agreement) {
+    out += fmt::format(
+        "  the log's odometry sweeps the composite's floor: {:.1f}% of its sweep near "
+        "the composite's cover, {:.1f}% of that near its sweep\n",
+        100 * log_agreement->sweep_on_composite, 100 * log_agreement->composite_on_sweep);
+  } else if (encoders) {
+    out += "  the log was " + log_check + "\n";
   }
   out += fmt::format("  covered {:.0f} of {:.0f} mm^2\n", metrics.covered_mm2,
                      metrics.coverable_mm2);

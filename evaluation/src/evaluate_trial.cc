@@ -1,5 +1,6 @@
 #include "topocover/evaluation/evaluate_trial.h"
 
+#include "topocover/core/json_text.h"
 #include "topocover/core/text_file.h"
 #include "topocover/core/version.h"
 #include "topocover/evaluation/appearance_composite.h"
@@ -324,7 +325,7 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
     if (Status s = WriteImage(out / name, image); !s) return s.error();
   }
   const nlohmann::json metrics = e.ToJson();
-  if (Status s = WriteFile(out / "metrics.json", metrics.dump(2) + "\n"); !s)
+  if (Status s = WriteFile(out / "metrics.json", JsonText(metrics, 2) + "\n"); !s)
     return s.error();
   // The report's copies of the composites carry a scale bar (the files stay pictures
   // of the floor alone: `topocover metrics --composite` reads them).

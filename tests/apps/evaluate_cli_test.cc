@@ -79,6 +79,21 @@ TEST(EvaluateCli, RendersATrialAndEvaluatesIt) {
         "disagreement.png", "heat_map.png", "path.csv"}) {
     EXPECT_TRUE(fs::exists(dir / "ev" / f)) << f;
   }
+  // A video whose name is not UTF-8 (Latin-1 "café.avi"): metrics.json is written, the
+  // byte that JSON cannot carry shown as U+FFFD (writing it used to throw).
+  const fs::path latin1 = dir / "caf\xE9.avi";
+  fs::copy_file(dir / "run.avi", latin1);
+  r = Topocover("evaluate '" + latin1.string() + "' --floor " + (dir / "floor.yml").string() +
+                    " --arena " + (dir / "arena.env").string() + " --out " +
+                    (dir / "ev_latin1").string(),
+                false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  {
+    std::ifstream in(dir / "ev_latin1" / "metrics.json");
+    const nlohmann::json m = nlohmann::json::parse(in);
+    EXPECT_EQ(m["inputs"]["video"], (dir / "caf\xEF\xBF\xBD.avi").string());
+    EXPECT_DOUBLE_EQ(m["C"].get<double>(), j["C"].get<double>());
+  }
   // An arena placed out of the camera's view is refused, saying how much.
   r = Topocover("evaluate " + (dir / "run.avi").string() + " --floor " +
                 (dir / "floor.yml").string() + " --arena " + (dir / "far.env").string() +

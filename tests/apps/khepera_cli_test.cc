@@ -16,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
@@ -200,6 +201,40 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   EXPECT_EQ(j["turns"], t.metrics["turns"]);
   EXPECT_GT(j["controller"]["travels"].get<int>(), 0);
   EXPECT_EQ(j["reason"], "coverage complete");  // the trial's summary beside them
+
+  // The trial's log against a composite of its run (drawn from its truth, as a video's
+  // would be): the log's odometry, placed at the arena's start, sweeps the floor the
+  // composite covers. The log cut to its first third (a run killed early, given with
+  // the whole run's composite) does not.
+  const fs::path dir = fs::temp_directory_path() / "topocover_khepera_cli_box";
+  auto m = Topocover("metrics --truth " + (dir / "truth.csv").string() + " --arena " +
+                         arena.string() + " --out " + (dir / "metrics").string(),
+                     false);
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const std::string composite = (dir / "metrics" / "path_composite.png").string();
+  m = Topocover("metrics --composite " + composite + " --log " +
+                    (dir / "trial.jsonl").string() + " --arena " + arena.string() +
+                    " --json",
+                false);
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const nlohmann::json same = nlohmann::json::parse(m.out);
+  EXPECT_EQ(same["log_check"], "composite");
+  std::printf("the log's sweep on the composite %.4f, the composite on its sweep %.4f\n",
+              same["log_agreement"]["sweep_on_composite"].get<double>(),
+              same["log_agreement"]["composite_on_sweep"].get<double>());
+  EXPECT_GE(same["log_agreement"]["sweep_on_composite"].get<double>(), 0.97);
+  EXPECT_GE(same["log_agreement"]["composite_on_sweep"].get<double>(), 0.97);
+  const std::vector<nlohmann::json> lines = ReadLog(dir / "trial.jsonl");
+  const fs::path cut = dir / "first_third.jsonl";
+  {
+    std::ofstream out(cut);
+    for (std::size_t k = 0; k < lines.size() / 3; ++k) out << lines[k].dump() << "\n";
+  }
+  m = Topocover("metrics --composite " + composite + " --log " + cut.string() +
+                " --arena " + arena.string());
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.out.find("do not cover the same floor"), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find(cut.string()), std::string::npos) << m.out;
 }
 
 TEST(KheperaTrial, TheSameTrialGivesTheSameNumbersOnABusyHost) {

@@ -101,6 +101,10 @@ TEST(MetricsCli, ACompositeImageGivesC) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["coverage_source"], "composite");
   EXPECT_NEAR(j["C"].get<double>(), c_truth, 0.002);
+  // The regression trials' logs are reduced to their start, state and end records:
+  // without the sensor samples' odometry the log cannot be checked against the
+  // composite, and says so (a full log is: apps/khepera_cli, TheEmbeddedArena).
+  EXPECT_EQ(j["log_check"], "not checked: the log has no odometry");
   // A composite of another size is named.
   r = Topocover("metrics --composite " + (dir / "path_composite.png").string() +
                 " --log " + (kTrials / "box_cylinder/trial.jsonl").string() +

@@ -99,6 +99,34 @@ TEST(OccupancyImage, RosMapYamlErrorsNameTheFile) {
   EXPECT_FALSE(LoadRosMapYaml("/nonexistent.yaml").ok());
 }
 
+TEST(OccupancyImage, RosMapYamlResolutionsOutOfRangeAreErrors) {
+  cv::Mat m(4, 4, CV_8UC1, cv::Scalar(254));
+  ASSERT_TRUE(cv::imwrite(Temp("ros_range.pgm").string(), m));
+  auto load = [&](const std::string& resolution) {
+    std::ofstream(Temp("ros_range.yaml"))
+        << "image: ros_range.pgm\nresolution: " << resolution
+        << "\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    return LoadRosMapYaml(Temp("ros_range.yaml").string(), 0.05);
+  };
+  // 1e300 m per pixel: 4 pixels make a plan of 8e301 cells a side, refused with its
+  // size (the message once converted that to an integer, undefined behaviour).
+  Result<WorldMap> huge = load("1e300");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message.find("8e+301 x 8e+301 cells"), std::string::npos)
+      << huge.error().message;
+  for (const char* bad : {".inf", ".nan", "-0.05", "0"}) {
+    Result<WorldMap> r = load(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.error().message.find("resolution"), std::string::npos) << bad;
+  }
+  // 1e-300 m per pixel: the whole image a speck of one cell, a plan without cells
+  // (it was returned as a world of 0 x 0 cells).
+  Result<WorldMap> tiny = load("1e-300");
+  ASSERT_FALSE(tiny.ok());
+  EXPECT_NE(tiny.error().message.find("0 x 0 cells"), std::string::npos)
+      << tiny.error().message;
+}
+
 TEST(OccupancyImage, UnreadableImagesAreErrorsNotCrashes) {
   EXPECT_FALSE(LoadOccupancyImage("/nonexistent/plan.png").ok());
   {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace topocover {
@@ -45,10 +46,11 @@ WorldMap Resample(const cv::Mat& blocked, double resolution_m, double cell_size_
   auto pixel_range = [&](int c, int limit, int* lo, int* hi) {
     // Pixels overlapping [c, c+1) cells, with a small tolerance so that an exact
     // multiple does not pull in the neighbouring pixel.
-    *lo = static_cast<int>(std::floor(c * px_per_cell + 1e-9));
-    *hi = static_cast<int>(std::ceil((c + 1) * px_per_cell - 1e-9));
-    *lo = std::clamp(*lo, 0, limit);
-    *hi = std::clamp(*hi, 0, limit);
+    // Clamped before the conversion: a cell may span more pixels than an int holds.
+    *lo = static_cast<int>(
+        std::clamp(std::floor(c * px_per_cell + 1e-9), 0.0, 1.0 * limit));
+    *hi = static_cast<int>(
+        std::clamp(std::ceil((c + 1) * px_per_cell - 1e-9), 0.0, 1.0 * limit));
   };
   for (int j = 0; j < h_cells; ++j) {
     int r_lo, r_hi;  // image rows, counted from the bottom
@@ -72,13 +74,21 @@ WorldMap Resample(const cv::Mat& blocked, double resolution_m, double cell_size_
 
 Status CheckSizes(const std::string& path, double resolution_m, double cell_size_m,
                   int cols, int rows) {
-  const double w = std::ceil(cols * resolution_m / cell_size_m);
-  const double h = std::ceil(rows * resolution_m / cell_size_m);
-  if (w > kMaxGridSideCells || h > kMaxGridSideCells) {
-    return Error{"the plan would be " + std::to_string(static_cast<long long>(w)) +
-                     " x " + std::to_string(static_cast<long long>(h)) +
-                     " cells; at most " + std::to_string(kMaxGridSideCells) +
+  // As Resample counts them (+ 0.0: no "-0").
+  const double w = std::ceil(cols * resolution_m / cell_size_m - 1e-9) + 0.0;
+  const double h = std::ceil(rows * resolution_m / cell_size_m - 1e-9) + 0.0;
+  char size[64];
+  std::snprintf(size, sizeof size, "%.6g x %.6g", w, h);
+  if (!(w <= kMaxGridSideCells && h <= kMaxGridSideCells)) {
+    return Error{std::string("the plan would be ") + size + " cells; at most " +
+                     std::to_string(kMaxGridSideCells) +
                      " per side (use a larger cell size)",
+                 path};
+  }
+  if (!(w >= 1 && h >= 1)) {
+    return Error{std::string("the plan would be ") + size +
+                     " cells: the image is a small part of one cell (check the "
+                     "resolution and the cell size)",
                  path};
   }
   return OkStatus();
@@ -152,11 +162,14 @@ Result<WorldMap> LoadRosMapYaml(const std::string& path, double cell_size_m) {
   } catch (const YAML::Exception& e) {
     return Error{"bad value: " + e.msg, path, e.mark.line + 1, e.mark.column + 1};
   }
-  if (!(resolution > 0.0)) return Error{"resolution must be positive", path};
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    return Error{"resolution must be a positive number of metres per pixel", path};
+  }
   if (!(free_thresh >= 0.0 && free_thresh <= occupied && occupied <= 1.0)) {
     return Error{"need 0 <= free_thresh <= occupied_thresh <= 1", path};
   }
-  if (!(cell_size_m > 0.0)) return Error{"the cell size must be positive", path};
+  if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m))
+    return Error{"the cell size must be a positive number of metres", path};
   std::filesystem::path image_path(image_name);
   if (image_path.is_relative())
     image_path = std::filesystem::path(path).parent_path() / image_path;

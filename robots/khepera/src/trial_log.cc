@@ -1,5 +1,7 @@
 #include "topocover/khepera/trial_log.h"
 
+#include "topocover/core/json_text.h"
+
 #include <fmt/core.h>
 
 #include <cmath>
@@ -43,7 +45,7 @@ Status TrialLogWriter::Open(const std::string& path) {
 
 void TrialLogWriter::Write(const nlohmann::json& record) {
   if (!file_) return;
-  const std::string line = record.dump() + "\n";
+  const std::string line = JsonText(record) + "\n";
   std::fwrite(line.data(), 1, line.size(), file_);
   std::fflush(file_);
 }

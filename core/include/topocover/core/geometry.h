@@ -42,6 +42,15 @@ inline double WrapAngle(double angle_rad) {
   return angle_rad;
 }
 
+// A point given in the frame of `frame` (its origin at frame's position, +x along
+// its heading), in the frame `frame` is given in: odometry from a robot's start
+// frame onto the floor at its start pose.
+inline Point2d FromFrame(const Pose2d& frame, const Point2d& point_in_frame) {
+  const double c = std::cos(frame.theta), s = std::sin(frame.theta);
+  return {frame.x + c * point_in_frame.x - s * point_in_frame.y,
+          frame.y + s * point_in_frame.x + c * point_in_frame.y};
+}
+
 inline double DegToRad(double deg) { return deg * std::numbers::pi / 180.0; }
 inline double RadToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
 

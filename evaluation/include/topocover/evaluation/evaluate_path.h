@@ -10,6 +10,7 @@
 #include "topocover/evaluation/footprint.h"
 #include "topocover/evaluation/path_turns.h"
 #include "topocover/evaluation/real_metrics.h"
+#include "topocover/evaluation/same_run.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -62,6 +63,11 @@ struct PathRunEvaluation {
   std::string path_source;      // "encoders", "path" or "truth"
   std::string coverage_source;  // "composite", "path" or "truth"
   std::optional<EncoderPath> encoders;
+  // With a log: how it was checked to be of this run ("path": against the path's
+  // length and shape; "composite": its odometry's sweep against the composite's
+  // cover, `log_agreement`; else why it could not be).
+  std::string log_check;
+  std::optional<CompositeAgreement> log_agreement;
   double dx_mm = 0;
   std::optional<RunCoverage> coverage;  // C(t), where the path has two positions
   std::optional<PathTurns> turns;       // where the path has two positions
@@ -76,7 +82,8 @@ struct PathRunEvaluation {
 
 // Errors: a path whose first position is not where the robot fits in the arena, a
 // path mostly outside it, a composite of another size than the arena's raster, a
-// trial log of another run.
+// trial log of another run (than the path, or than the composite when no path is
+// given and the arena names the start pose to place the log's odometry at).
 // `arena_source` names the arena in them.
 Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
                                           const std::string& arena_source,
