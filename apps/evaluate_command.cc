@@ -113,6 +113,11 @@ Runner AddEvaluateCommand(CLI::App& app) {
                   "Resamples for the C and L intervals")
       ->capture_default_str()
       ->check(CLI::Range(10, 1000));
+  cmd->add_option("--resample-mm-per-px", a->options.intervals.raster_mm_per_px,
+                  "Each resample's change to C measured on a raster of this resolution "
+                  "(0: each resample's exact sweep, about 0.1 s each)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--min-track-sigma-px", a->options.intervals.min_track_sigma_px,
                   "The intervals move each frame by its fit's standard error, at least "
                   "this (px)")

@@ -22,6 +22,7 @@ struct MetricsArgs {
   std::string path, truth, out, log, composite;
   ArenaFlags arena;
   double dx_mm = 55.0, diameter_mm = 55.0, mm_per_px = 2.0;
+  SameRunOptions same_run;
   FootprintFlags footprint;
   bool json = false;
 };
@@ -75,6 +76,7 @@ int RunMetrics(const MetricsArgs& a) {
   o.footprint = *footprint;
   o.dx_mm = a.dx_mm;
   o.mm_per_px = a.mm_per_px;
+  o.same_run = a.same_run;
   Result<ArenaFloor> floor = ArenaFloorFrom(a.arena, a.diameter_mm);
   if (!floor) return Fail(kExitBadInput, "--arena: " + floor.error().ToString());
   Result<PathRunInputs> inputs = ReadInputs(a);
@@ -113,6 +115,17 @@ Runner AddMetricsCommand(CLI::App& app) {
   cmd->add_option("--log", a->log,
                   "A topocover khepera trial log: ||Pa|| from its encoders (the floor "
                   "path's length is reported beside it)");
+  cmd->add_option("--log-shape-tolerance-mm", a->same_run.shape_tolerance_mm,
+                  "With --log and a path: the log's odometry, aligned onto the path, "
+                  "within this RMS of it")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 1e6));
+  cmd->add_option("--log-composite-tolerance-mm", a->same_run.composite_tolerance_mm,
+                  "With --log and --composite: the log's sweep (its odometry placed at "
+                  "the arena's start) and the composite's cover each within this of the "
+                  "other for 90% of their area (allow for the odometry's drift)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   AddArenaFlags(cmd, &a->arena);
   cmd->add_option("--dx-mm", a->dx_mm, "Inter-strip distance of ||Pm||")
       ->capture_default_str()

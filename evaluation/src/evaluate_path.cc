@@ -42,7 +42,7 @@ bool PathRunOptions::IsValid(std::string* error) const {
     if (error) *error = "the raster's resolution must be a positive length per pixel";
     return false;
   }
-  return turns.IsValid(error);
+  return turns.IsValid(error) && same_run.IsValid(error);
 }
 
 Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
@@ -100,8 +100,9 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
   }
   PathRunEvaluation e;
   if (in.encoders && path.size() > 1) {
-    if (Status same = CheckSameRun(in.encoders->encoder_path_mm, in.encoders->odometry_mm,
-                                   in.encoders->source, path, length, in.path_source);
+    if (Status same =
+            CheckSameRun(in.encoders->encoder_path_mm, in.encoders->odometry_mm,
+                         in.encoders->source, path, length, in.path_source, o.same_run);
         !same) {
       return same.error();
     }
@@ -116,9 +117,9 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
       for (const Point2d& p : in.encoders->odometry_mm)
         placed.emplace_back(FromFrame(*floor.arena.start, p));
       const cv::Mat sweep = PathComposite(placed, o.footprint, raster->raster) > 0;
-      Result<CompositeAgreement> same =
-          CheckSameRunComposite(sweep & raster->coverable, image & raster->coverable,
-                                o.mm_per_px, in.encoders->source, in.composite_source);
+      Result<CompositeAgreement> same = CheckSameRunComposite(
+          sweep & raster->coverable, image & raster->coverable, o.mm_per_px,
+          in.encoders->source, in.composite_source, o.same_run);
       if (!same) return same.error();
       e.log_check = "composite";
       e.log_agreement = *same;

@@ -232,6 +232,7 @@ Result<TrialEvaluation> EvaluateTrial(TrialInputs inputs,
               {"mm_per_px", options.mm_per_px},
               {"max_gap_s", options.max_gap_s},
               {"resamples", options.intervals.resamples},
+              {"resample_mm_per_px", options.intervals.raster_mm_per_px},
               {"appearance_chroma_threshold", options.appearance.chroma_threshold},
               {"visible_only", options.visible_only}};
   if (!inputs.camera_file.empty()) e.inputs["camera"] = inputs.camera_file;

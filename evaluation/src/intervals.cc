@@ -1,10 +1,14 @@
 #include "topocover/evaluation/intervals.h"
 
+#include "topocover/evaluation/image_path.h"
 #include "topocover/evaluation/real_metrics.h"
 #include "topocover/evaluation/swept_region.h"
 
+#include <opencv2/core.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <thread>
 #include <tuple>
@@ -168,6 +172,10 @@ bool IntervalOptions::IsValid(std::string* error) const {
     if (error) *error = "the robot height's sigma must be 0 to 1000 mm";
     return false;
   }
+  if (!(raster_mm_per_px >= 0 && raster_mm_per_px <= 100)) {
+    if (error) *error = "the resamples' raster must be 0 to 100 mm per pixel";
+    return false;
+  }
   if (!(arc_tolerance_mm > 0) || threads < 0 || threads > 64) {
     if (error) *error = "the arc tolerance must be > 0 and the threads 0 to 64";
     return false;
@@ -191,6 +199,35 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
   for (std::size_t i = 0; i < run.path.size(); ++i) {
     if (run.path[i].px)
       jacobians[i] = FloorJacobian(run.floor, *run.path[i].px, run.height_mm);
+  }
+  // C on the raster: the coverable floor drawn once, each path's sweep on it.
+  struct CoverRaster {
+    RectifyOptions raster;
+    cv::Mat coverable;
+    double pixels = 0;
+    double c_estimate = 0;  // of the estimate's path
+  };
+  std::optional<CoverRaster> cover;
+  const double coverable_mm2 = arena.coverable.AreaMm2();
+  auto raster_c = [&](const std::vector<std::optional<Point2d>>& path) {
+    cv::Mat swept = SweptMask(path, run.footprint, cover->raster);
+    cv::bitwise_and(swept, cover->coverable, swept);
+    return cv::countNonZero(swept) / cover->pixels;
+  };
+  if (o.raster_mm_per_px > 0) {
+    // At most 16 million pixels: coarser for a large arena.
+    const double area_mm2 = (arena.arena.max_mm.x - arena.arena.min_mm.x) *
+                            (arena.arena.max_mm.y - arena.arena.min_mm.y);
+    const double mm_per_px = std::max(o.raster_mm_per_px, std::sqrt(area_mm2 / 16e6));
+    if (Result<RectifyOptions> r = ArenaRasterOptions(arena, mm_per_px); r) {
+      CoverRaster c{*r, RasteriseRegion(arena.coverable, *r)};
+      c.pixels = cv::countNonZero(c.coverable);
+      if (c.pixels > 0) {
+        cover = std::move(c);
+        cover->c_estimate =
+            raster_c(FloorPath(run.path, run.floor, run.height_mm, run.max_gap_frames));
+      }
+    }
   }
   auto resample = [&](int k, const ArenaFloor& mine) {
     std::mt19937_64 rng(o.seed * 1000003ULL + static_cast<std::uint64_t>(k));
@@ -243,6 +280,15 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
     }
     // The length from the path without the per-frame noise: independent jitter
     // would only lengthen it.
+    if (cover) {
+      const double c = std::clamp(run.c + raster_c(moved) - cover->c_estimate, 0.0, 1.0);
+      const PathMetrics m =
+          ComputePathMetrics(c * coverable_mm2, coverable_mm2, PathLength(still),
+                             StripMinimalPath(coverable_mm2, run.dx_mm));
+      c_of[k] = m.coverage;
+      l_of[k] = m.l;
+      return;
+    }
     const RealRunMetrics r =
         ComputeRealRunMetrics(mine, SweptRegion(moved, run.footprint, o.arc_tolerance_mm),
                               PathLength(still), run.dx_mm);
@@ -258,8 +304,11 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
     pool.emplace_back([&, w] {
       // Each worker with its own copy of the coverable floor (GEOS objects are not
       // shared across threads).
-      ArenaFloor mine = arena;
-      mine.coverable = arena.coverable.Clone();
+      ArenaFloor mine;
+      if (!cover) {
+        mine = arena;
+        mine.coverable = arena.coverable.Clone();
+      }
       for (int k = w; k < o.resamples; k += workers) resample(k, mine);
     });
   }

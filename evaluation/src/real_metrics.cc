@@ -108,86 +108,150 @@ cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path, double di
   return PathComposite(path, f, raster);
 }
 
-cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
-                      const Footprint& footprint, const RectifyOptions& raster) {
-  const int w =
-      static_cast<int>(std::ceil((raster.max_mm.x - raster.min_mm.x) / raster.mm_per_px));
-  const int h =
-      static_cast<int>(std::ceil((raster.max_mm.y - raster.min_mm.y) / raster.mm_per_px));
-  cv::Mat counts = cv::Mat::zeros(h, w, CV_16U);
-  const bool disc = footprint.shape == Footprint::Shape::kDisc;
-  const double reach_mm = disc
-                              ? 0.5 * footprint.diameter_mm
-                              : 0.5 * std::hypot(footprint.width_mm, footprint.length_mm);
-  const int r = static_cast<int>(std::ceil(reach_mm / raster.mm_per_px)) + 1;
-  cv::Mat stamp;
+namespace {
+
+// The raster's size in pixels.
+cv::Size RasterSize(const RectifyOptions& raster) {
+  return {
+      static_cast<int>(std::ceil((raster.max_mm.x - raster.min_mm.x) / raster.mm_per_px)),
+      static_cast<int>(
+          std::ceil((raster.max_mm.y - raster.min_mm.y) / raster.mm_per_px))};
+}
+
+// How far the footprint reaches from its centre, mm.
+double FootprintReach(const Footprint& footprint) {
+  return footprint.shape == Footprint::Shape::kDisc
+             ? 0.5 * footprint.diameter_mm
+             : 0.5 * std::hypot(footprint.width_mm, footprint.length_mm);
+}
+
+// The outline of what the footprint sweeps from `from` to `to` (floor mm), as pixel
+// vertices relative to `origin` with `*shift` fractional bits, for cv::fillConvexPoly:
+// a pixel is in when its centre is. A disc sweeps a capsule; a rectangle moving along
+// `heading` (its last direction of motion) a rectangle as wide as it and as long as it
+// plus the segment.
+std::vector<cv::Point> SweepOutline(const RectifyOptions& raster, const Point2d& from,
+                                    const Point2d& to, const Footprint& footprint,
+                                    const Point2d& heading, cv::Point origin,
+                                    int* shift) {
+  std::vector<cv::Point> poly;
+  if (footprint.shape == Footprint::Shape::kDisc) {
+    const Point2d pa = FloorToRectified(raster, from);
+    const Point2d pb = FloorToRectified(raster, to);
+    // Half a pixel in: the fill includes pixels its outline touches.
+    const double rad_px =
+        std::max(0.0, FootprintReach(footprint) / raster.mm_per_px - 0.5);
+    // Each end's half circle: the unit half circle's vertices, computed once, turned to
+    // face away from the other end (one cosine and sine a segment, not one a vertex).
+    constexpr int kHalf = 48;  // vertices per half circle
+    constexpr double kScale = 1 << kShift;
+    static const std::array<Point2d, kHalf + 1> kUnitHalf = [] {
+      std::array<Point2d, kHalf + 1> u;
+      for (int v = 0; v <= kHalf; ++v)
+        u[v] = {std::cos(std::numbers::pi * v / kHalf),
+                std::sin(std::numbers::pi * v / kHalf)};
+      return u;
+    }();
+    const double along = std::atan2(pb.y - pa.y, pb.x - pa.x);
+    // The first end's half circle starts a quarter turn clockwise of `along`.
+    const Point2d start{std::sin(along), -std::cos(along)};
+    poly.reserve(2 * kHalf + 2);
+    for (int end = 0; end < 2; ++end) {
+      const Point2d& c = end == 0 ? pb : pa;
+      const double sign = end == 0 ? 1.0 : -1.0;  // the second end half a turn on
+      const double ux = sign * start.x, uy = sign * start.y;
+      for (const Point2d& u : kUnitHalf) {
+        const double dx = ux * u.x - uy * u.y, dy = uy * u.x + ux * u.y;
+        poly.emplace_back(cvRound((c.x + rad_px * dx - origin.x) * kScale),
+                          cvRound((c.y + rad_px * dy - origin.y) * kScale));
+      }
+    }
+    *shift = kShift;
+    return poly;
+  }
+  // Half a pixel in from each side: the polygon fill includes its boundary.
+  const double half_px = 0.5 * raster.mm_per_px;
+  const double hl = std::max(0.0, 0.5 * footprint.length_mm - half_px);
+  const double hw = std::max(0.0, 0.5 * footprint.width_mm - half_px);
+  const Point2d across{-heading.y, heading.x};
+  const Point2d back{from.x - hl * heading.x, from.y - hl * heading.y};
+  const Point2d front{to.x + hl * heading.x, to.y + hl * heading.y};
+  const std::array<Point2d, 4> corners{
+      Point2d{back.x + hw * across.x, back.y + hw * across.y},
+      Point2d{front.x + hw * across.x, front.y + hw * across.y},
+      Point2d{front.x - hw * across.x, front.y - hw * across.y},
+      Point2d{back.x - hw * across.x, back.y - hw * across.y}};
+  for (const Point2d& c : corners) poly.push_back(ToPx(raster, c) - origin);
+  *shift = 0;
+  return poly;
+}
+
+// Calls `segment(k, a, b, outline origin..)` for each segment of the path: its
+// positions' pixels and its sweep's outline relative to `box`'s corner, `box` the
+// segment's bounding box cut to the raster (skipped when empty).
+template <typename Segment>
+void ForEachSweptSegment(const std::vector<std::optional<Point2d>>& path,
+                         const Footprint& footprint, const RectifyOptions& raster,
+                         bool relative_to_box, Segment&& segment) {
+  const cv::Size size = RasterSize(raster);
+  const int r =
+      static_cast<int>(std::ceil(FootprintReach(footprint) / raster.mm_per_px)) + 1;
   Point2d heading{1, 0};  // of a rectangle: the last direction of motion
   for (std::size_t k = 0; k < path.size(); ++k) {
     if (!path[k]) continue;
     const cv::Point a = ToPx(raster, *path[k]);
     const bool has_next = k + 1 < path.size() && path[k + 1];
     const cv::Point b = has_next ? ToPx(raster, *path[k + 1]) : a;
-    // The segment's footprint once into a patch, then added to the counts, so a
-    // pixel under one segment counts one pass.
-    cv::Rect box =
+    const cv::Rect box =
         cv::Rect(std::min(a.x, b.x) - r - 1, std::min(a.y, b.y) - r - 1,
                  std::abs(a.x - b.x) + 2 * r + 3, std::abs(a.y - b.y) + 2 * r + 3) &
-        cv::Rect(0, 0, w, h);
+        cv::Rect(0, 0, size.width, size.height);
     if (box.area() == 0) continue;
-    stamp = cv::Mat::zeros(box.size(), CV_16U);
-    if (disc) {
-      // The capsule a-b of the disc's radius, its outline with sub-pixel vertices: a
-      // pixel is in when its centre is.
-      const Point2d pa = FloorToRectified(raster, *path[k]);
-      const Point2d pb = has_next ? FloorToRectified(raster, *path[k + 1]) : pa;
-      // Half a pixel in: the fill includes pixels its outline touches.
-      const double rad_px = std::max(0.0, reach_mm / raster.mm_per_px - 0.5);
-      const double along = std::atan2(pb.y - pa.y, pb.x - pa.x);
-      constexpr int kHalf = 48;  // vertices per half circle
-      constexpr double kScale = 1 << kShift;
-      std::vector<cv::Point> capsule;
-      capsule.reserve(2 * kHalf + 2);
-      for (int end = 0; end < 2; ++end) {
-        const Point2d& c = end == 0 ? pb : pa;
-        for (int v = 0; v <= kHalf; ++v) {
-          const double t = along - std::numbers::pi / 2 + end * std::numbers::pi +
-                           std::numbers::pi * v / kHalf;
-          capsule.emplace_back(cvRound((c.x + rad_px * std::cos(t) - box.x) * kScale),
-                               cvRound((c.y + rad_px * std::sin(t) - box.y) * kScale));
-        }
-      }
-      cv::fillConvexPoly(stamp, capsule, cv::Scalar(1), cv::LINE_8, kShift);
-    } else {
-      // A rectangle moving along its own heading sweeps a rectangle as wide as it
-      // and as long as it plus the segment.
-      if (has_next && Distance(*path[k], *path[k + 1]) > 1e-9) {
-        const double len = Distance(*path[k], *path[k + 1]);
-        heading = {(path[k + 1]->x - path[k]->x) / len,
-                   (path[k + 1]->y - path[k]->y) / len};
-      }
-      const Point2d from = *path[k], to = has_next ? *path[k + 1] : *path[k];
-      // Half a pixel in from each side: the polygon fill includes its boundary.
-      const double half_px = 0.5 * raster.mm_per_px;
-      const double hl = std::max(0.0, 0.5 * footprint.length_mm - half_px);
-      const double hw = std::max(0.0, 0.5 * footprint.width_mm - half_px);
-      const Point2d across{-heading.y, heading.x};
-      const Point2d back{from.x - hl * heading.x, from.y - hl * heading.y};
-      const Point2d front{to.x + hl * heading.x, to.y + hl * heading.y};
-      const std::array<Point2d, 4> corners{
-          Point2d{back.x + hw * across.x, back.y + hw * across.y},
-          Point2d{front.x + hw * across.x, front.y + hw * across.y},
-          Point2d{front.x - hw * across.x, front.y - hw * across.y},
-          Point2d{back.x - hw * across.x, back.y - hw * across.y}};
-      std::vector<cv::Point> poly;
-      for (const Point2d& c : corners) poly.push_back(ToPx(raster, c) - box.tl());
-      cv::fillConvexPoly(stamp, poly, cv::Scalar(1), cv::LINE_8);
+    if (has_next && Distance(*path[k], *path[k + 1]) > 1e-9) {
+      const double len = Distance(*path[k], *path[k + 1]);
+      heading = {(path[k + 1]->x - path[k]->x) / len,
+                 (path[k + 1]->y - path[k]->y) / len};
     }
-    // Only segments whose end moved add a pass; a robot standing still adds none
-    // after its first frame.
-    if (a == b && k > 0 && path[k - 1] && ToPx(raster, *path[k - 1]) == a) continue;
-    counts(box) += stamp;
+    int shift = 0;
+    const std::vector<cv::Point> outline =
+        SweepOutline(raster, *path[k], has_next ? *path[k + 1] : *path[k], footprint,
+                     heading, relative_to_box ? box.tl() : cv::Point(0, 0), &shift);
+    segment(k, a, b, box, outline, shift);
   }
+}
+
+}  // namespace
+
+cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path,
+                      const Footprint& footprint, const RectifyOptions& raster) {
+  cv::Mat counts = cv::Mat::zeros(RasterSize(raster), CV_16U);
+  cv::Mat stamp;
+  ForEachSweptSegment(
+      path, footprint, raster, true,
+      [&](std::size_t k, cv::Point a, cv::Point b, const cv::Rect& box,
+          const std::vector<cv::Point>& outline, int shift) {
+        // The segment's footprint once into a patch, then added to the counts, so a
+        // pixel under one segment counts one pass.
+        stamp = cv::Mat::zeros(box.size(), CV_16U);
+        cv::fillConvexPoly(stamp, outline, cv::Scalar(1), cv::LINE_8, shift);
+        // Only segments whose end moved add a pass; a robot standing still adds none
+        // after its first frame.
+        if (a == b && k > 0 && path[k - 1] && ToPx(raster, *path[k - 1]) == a) return;
+        counts(box) += stamp;
+      });
   return counts;
+}
+
+cv::Mat SweptMask(const std::vector<std::optional<Point2d>>& path,
+                  const Footprint& footprint, const RectifyOptions& raster) {
+  cv::Mat mask = cv::Mat::zeros(RasterSize(raster), CV_8U);
+  ForEachSweptSegment(path, footprint, raster, false,
+                      [&](std::size_t, cv::Point, cv::Point, const cv::Rect&,
+                          const std::vector<cv::Point>& outline, int shift) {
+                        cv::fillConvexPoly(mask, outline, cv::Scalar(255), cv::LINE_8,
+                                           shift);
+                      });
+  return mask;
 }
 
 cv::Mat ShadeComposite(const cv::Mat& composite, const ArenaRaster& a) {

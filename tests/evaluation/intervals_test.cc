@@ -8,8 +8,11 @@
 #include "topocover/evaluation/swept_region.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <numbers>
 
 namespace topocover {
@@ -76,6 +79,16 @@ TEST(ImagePath, ShortGapsAreBridgedStraightLongOnesAndEndsStayGaps) {
   EXPECT_NEAR(PathLength(p), 30.0, 1e-12);
 }
 
+// The intervals are computed two ways: each resample's exact sweep (raster 0), and the
+// estimate's exact C plus each resample's change to C on a raster of 1 mm per pixel
+// (the default's 0.5 mm and 1 mm). The closed forms hold for all: to 1e-5 for the exact
+// sweeps (their arcs), to 3e-4 (0.03 points of C) for the raster's changes.
+struct Method {
+  double raster_mm_per_px;
+  double tolerance;
+};
+constexpr Method kMethods[] = {{0.0, 1e-5}, {0.5, 3e-4}, {1.0, 3e-4}};
+
 TEST(Intervals, TheFarthestPathsReachTheCornerTheChordsCut) {
   const ArenaFloor arena = Square(200);
   const double coverable = 400.0 * 400.0 - (4 - kPi) * kR * kR;
@@ -86,15 +99,19 @@ TEST(Intervals, TheFarthestPathsReachTheCornerTheChordsCut) {
   const double truth_c = swept / coverable;
   const RunForIntervals run = RunOf(RightAngle(), arena);
   EXPECT_LT(run.c, truth_c);  // the chords cut the corner
-  IntervalOptions o;
-  o.min_track_sigma_px = 0;
-  const MetricIntervals iv = ResampleIntervals(arena, run, o);
-  EXPECT_LE(iv.c.lo, run.c);
-  EXPECT_GE(iv.c.hi, truth_c);
-  // The farthest path reaches the corner (and a frame's step past each end), not
-  // much beyond: the ends add 2 x 10 mm of band.
-  EXPECT_LE(iv.c.hi, (swept + 2 * 2 * kR * 10) / coverable + 1e-6);
-  EXPECT_EQ(iv.resamples, 30);
+  for (const Method& method : kMethods) {
+    SCOPED_TRACE(method.raster_mm_per_px);
+    IntervalOptions o;
+    o.min_track_sigma_px = 0;
+    o.raster_mm_per_px = method.raster_mm_per_px;
+    const MetricIntervals iv = ResampleIntervals(arena, run, o);
+    EXPECT_LE(iv.c.lo, run.c);
+    EXPECT_GE(iv.c.hi, truth_c - method.tolerance);
+    // The farthest path reaches the corner (and a frame's step past each end), not
+    // much beyond: the ends add 2 x 10 mm of band.
+    EXPECT_LE(iv.c.hi, (swept + 2 * 2 * kR * 10) / coverable + method.tolerance);
+    EXPECT_EQ(iv.resamples, 30);
+  }
 }
 
 TEST(Intervals, AStraightRunWithoutErrorsHasOnlyItsEndsToGo) {
@@ -104,13 +121,18 @@ TEST(Intervals, AStraightRunWithoutErrorsHasOnlyItsEndsToGo) {
   std::vector<Point2d> line;
   for (double x = -100; x <= 100 + 1e-9; x += 10) line.push_back({x, 0});
   const RunForIntervals run = RunOf(line, arena);
-  IntervalOptions o;
-  o.min_track_sigma_px = 0;
-  o.arc_tolerance_mm = 0.001;  // the estimate's
-  const MetricIntervals iv = ResampleIntervals(arena, run, o);
   const double coverable = 400.0 * 400.0 - (4 - kPi) * kR * kR;
-  EXPECT_NEAR(iv.c.lo, run.c, 1e-9);
-  EXPECT_NEAR(iv.c.hi, run.c + 2 * 2 * kR * 10 / coverable, 1e-5);
+  for (const Method& method : kMethods) {
+    SCOPED_TRACE(method.raster_mm_per_px);
+    IntervalOptions o;
+    o.min_track_sigma_px = 0;
+    o.arc_tolerance_mm = 0.001;  // the estimate's
+    o.raster_mm_per_px = method.raster_mm_per_px;
+    const MetricIntervals iv = ResampleIntervals(arena, run, o);
+    // The chords' resamples are the estimate's path: its C exactly, either way.
+    EXPECT_NEAR(iv.c.lo, run.c, 1e-9);
+    EXPECT_NEAR(iv.c.hi, run.c + 2 * 2 * kR * 10 / coverable, method.tolerance);
+  }
 }
 
 TEST(Intervals, AGapAtAStripsEndMayHideAU) {
@@ -135,12 +157,87 @@ TEST(Intervals, AGapAtAStripsEndMayHideAU) {
   run.c = m.metrics.coverage;
   run.l = m.metrics.l;
   EXPECT_LT(run.c, truth_run.c);
-  IntervalOptions o;
-  o.min_track_sigma_px = 0;
-  o.between_frames = false;
-  const MetricIntervals iv = ResampleIntervals(arena, run, o);
-  EXPECT_LE(iv.c.lo, run.c);
-  EXPECT_GE(iv.c.hi, truth_run.c - 1e-4);
+  for (const Method& method : kMethods) {
+    SCOPED_TRACE(method.raster_mm_per_px);
+    IntervalOptions o;
+    o.min_track_sigma_px = 0;
+    o.between_frames = false;
+    o.raster_mm_per_px = method.raster_mm_per_px;
+    const MetricIntervals iv = ResampleIntervals(arena, run, o);
+    EXPECT_LE(iv.c.lo, run.c);
+    EXPECT_GE(iv.c.hi, truth_run.c - 1e-4 - method.tolerance);
+  }
+}
+
+TEST(Intervals, TheRastersChangesOfCAreTheExactSweepsChanges) {
+  // A zigzag of 6 strips of 300 mm, 50 mm apart, through the downward camera, moved
+  // by 1 mm steps of a seeded walk (every frame on its own, as tracking noise moves
+  // them) and shifted whole by up to 20 mm: the change to C on the raster equals the
+  // change of the exact sweeps within 2e-4 at the default 0.5 mm per pixel (within 5e-4
+  // at 1 mm per pixel, where the raster leans to more change).
+  const ArenaFloor arena = Square(250);
+  std::vector<Point2d> zigzag;
+  for (int s = 0; s < 6; ++s) {
+    const double x = -125 + 50.0 * s;
+    for (int k = 0; k <= 30; ++k)
+      zigzag.push_back({x, s % 2 == 0 ? -150 + 10.0 * k : 150 - 10.0 * k});
+  }
+  Footprint footprint;
+  const double mm_per_px = IntervalOptions{}.raster_mm_per_px;
+  Result<RectifyOptions> raster = ArenaRasterOptions(arena, mm_per_px);
+  ASSERT_TRUE(raster.ok());
+  const cv::Mat coverable = RasteriseRegion(arena.coverable, *raster);
+  const double pixels = cv::countNonZero(coverable);
+  auto exact_c = [&](const std::vector<std::optional<Point2d>>& p) {
+    return ComputeRealRunMetrics(arena, SweptRegion(p, footprint, 0.001), 1.0, 55.0)
+        .metrics.coverage;
+  };
+  auto raster_c = [&](const std::vector<std::optional<Point2d>>& p) {
+    cv::Mat m = SweptMask(p, footprint, *raster);
+    cv::bitwise_and(m, coverable, m);
+    return cv::countNonZero(m) / pixels;
+  };
+  const std::vector<std::optional<Point2d>> base(zigzag.begin(), zigzag.end());
+  std::uint64_t state = 12345;
+  auto uniform = [&] {  // SplitMix64 in [-1, 1)
+    state += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) / 4503599627370496.0 - 1.0;
+  };
+  double worst = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Point2d shift{20 * uniform(), 20 * uniform()};
+    std::vector<std::optional<Point2d>> moved;
+    for (const Point2d& p : zigzag)
+      moved.push_back(Point2d{p.x + shift.x + uniform(), p.y + shift.y + uniform()});
+    const double exact = exact_c(moved) - exact_c(base);
+    const double drawn = raster_c(moved) - raster_c(base);
+    worst = std::max(worst, std::abs(drawn - exact));
+    EXPECT_NEAR(drawn, exact, 2e-4) << "trial " << trial;
+  }
+  std::printf("largest difference of the changes: %.2e\n", worst);
+}
+
+TEST(SweptMask, IsThePathCompositesSetPixels) {
+  const ArenaFloor arena = Square(200);
+  Result<RectifyOptions> raster = ArenaRasterOptions(arena, 2.0);
+  ASSERT_TRUE(raster.ok());
+  const std::vector<std::optional<Point2d>> path{Point2d{-100, -50}, Point2d{-20, -48},
+                                                 std::nullopt, Point2d{30, 60},
+                                                 Point2d{90, 10}};
+  for (const Footprint::Shape shape :
+       {Footprint::Shape::kDisc, Footprint::Shape::kRectangle}) {
+    Footprint f;
+    f.shape = shape;
+    f.width_mm = 50;
+    f.length_mm = 70;
+    const cv::Mat composite = PathComposite(path, f, *raster) > 0;
+    const cv::Mat mask = SweptMask(path, f, *raster);
+    EXPECT_EQ(cv::countNonZero(composite != mask), 0);
+    EXPECT_GT(cv::countNonZero(mask), 1000);
+  }
 }
 
 TEST(Intervals, OptionsAreChecked) {
@@ -154,6 +251,9 @@ TEST(Intervals, OptionsAreChecked) {
   EXPECT_FALSE(o.IsValid(&why));
   o = IntervalOptions{};
   o.min_track_sigma_px = -0.1;
+  EXPECT_FALSE(o.IsValid(&why));
+  o = IntervalOptions{};
+  o.raster_mm_per_px = -1;
   EXPECT_FALSE(o.IsValid(&why));
 }
 

@@ -48,10 +48,11 @@ struct PathRunInputs {
 Result<PathRunInputs> TruthRunInputs(const std::string& truth_csv);
 
 struct PathRunOptions {
-  Footprint footprint;     // what the robot sweeps
-  double dx_mm = 55.0;     // the strips' spacing in ||Pm||
-  double mm_per_px = 2.0;  // the composite's raster
-  PathTurnsOptions turns;  // how the path's turns are counted
+  Footprint footprint;      // what the robot sweeps
+  double dx_mm = 55.0;      // the strips' spacing in ||Pm||
+  double mm_per_px = 2.0;   // the composite's raster
+  PathTurnsOptions turns;   // how the path's turns are counted
+  SameRunOptions same_run;  // how far a trial log may be from the run it is given with
 
   bool IsValid(std::string* error) const;
 };

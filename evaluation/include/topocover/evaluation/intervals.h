@@ -46,7 +46,14 @@ struct IntervalOptions {
   // The path between frames and across bridged gaps resampled (as above).
   bool between_frames = true;
   bool gaps = true;
-  // The sweeps' arc tolerance, mm (the spread needs no finer arcs).
+  // Each resample's C is the estimate's plus the change the resample makes to C on a
+  // raster of this many mm per pixel (its sweep drawn, SweptMask, over the coverable
+  // floor drawn once): the raster's own bias is the same for both and cancels, and a
+  // resample costs a few milliseconds (docs/evaluation.md). Coarser where the arena
+  // would be more than 16 million pixels. 0: each resample's exact sweep (SweptRegion,
+  // about 0.1 s each).
+  double raster_mm_per_px = 0.25;
+  // The exact sweeps' arc tolerance, mm (the spread needs no finer arcs).
   double arc_tolerance_mm = 0.01;
   std::uint64_t seed = 1;
   // Worker threads (0: the machine's cores, at most 4).

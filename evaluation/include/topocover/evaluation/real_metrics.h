@@ -65,6 +65,10 @@ RealRunMetrics ComputeRealRunMetricsFromImage(const ArenaFloor& floor,
 // from SweptRegion.
 cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path_mm,
                       const Footprint& footprint, const RectifyOptions& raster);
+// The set pixels of PathComposite alone, drawn straight into one mask (CV_8U, 255):
+// for C on a raster, where the passes are not needed.
+cv::Mat SweptMask(const std::vector<std::optional<Point2d>>& path_mm,
+                  const Footprint& footprint, const RectifyOptions& raster);
 // The same with a disc of `diameter_mm`.
 cv::Mat PathComposite(const std::vector<std::optional<Point2d>>& path_mm,
                       double diameter_mm, const RectifyOptions& raster);
