@@ -80,9 +80,9 @@ TEST(ImagePath, ShortGapsAreBridgedStraightLongOnesAndEndsStayGaps) {
 }
 
 // The intervals are computed two ways: each resample's exact sweep (raster 0), and the
-// estimate's exact C plus each resample's change to C on a raster of 1 mm per pixel
-// (the default's 0.5 mm and 1 mm). The closed forms hold for all: to 1e-5 for the exact
-// sweeps (their arcs), to 3e-4 (0.03 points of C) for the raster's changes.
+// estimate's exact C plus each resample's change to C on a raster (here at 0.5 and 1 mm
+// per pixel, coarser than the default). The closed forms hold for all: to 1e-5 for the
+// exact sweeps (their arcs), to 3e-4 (0.03 points of C) for the raster's changes.
 struct Method {
   double raster_mm_per_px;
   double tolerance;
@@ -173,8 +173,8 @@ TEST(Intervals, TheRastersChangesOfCAreTheExactSweepsChanges) {
   // A zigzag of 6 strips of 300 mm, 50 mm apart, through the downward camera, moved
   // by 1 mm steps of a seeded walk (every frame on its own, as tracking noise moves
   // them) and shifted whole by up to 20 mm: the change to C on the raster equals the
-  // change of the exact sweeps within 2e-4 at the default 0.5 mm per pixel (within 5e-4
-  // at 1 mm per pixel, where the raster leans to more change).
+  // change of the exact sweeps within 2e-4 at the default resolution (docs/evaluation.md
+  // gives the largest difference at 0.25, 0.5 and 1 mm per pixel).
   const ArenaFloor arena = Square(250);
   std::vector<Point2d> zigzag;
   for (int s = 0; s < 6; ++s) {
