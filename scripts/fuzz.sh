@@ -24,6 +24,10 @@ corpus="$build/corpus/$target"
 mkdir -p "$corpus"
 cp -n "$root/tests/fuzz/corpus/$target/"* "$corpus/" 2>/dev/null || true
 cd "$build"
+# OpenCV allocates an image as its header states, up to OPENCV_IO_MAX_IMAGE_PIXELS
+# (1 Gpx by default: 3 GB for colour, past libFuzzer's 2 GB limit, from a header of a
+# few bytes); the runs cap it as a user can (docs/fuzzing.md).
+OPENCV_IO_MAX_IMAGE_PIXELS="${OPENCV_IO_MAX_IMAGE_PIXELS:-67108864}" \
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   "./tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -max_len=65536 \
   -print_final_stats=1 2>&1 | tee "$build/fuzz_$target.log" | grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|ERROR|SUMMARY" | tail -4

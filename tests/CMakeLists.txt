@@ -9,7 +9,9 @@
 set(topocover_sanitizer_env
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp"
+    # As scripts/fuzz.sh: images no larger than 64 Mpx (docs/fuzzing.md).
+    "OPENCV_IO_MAX_IMAGE_PIXELS=67108864")
 function(topocover_register_test name kind)
   cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "${kind};${ARG_LABELS}")
