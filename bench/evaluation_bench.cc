@@ -66,6 +66,30 @@ void BM_SweptRegion(benchmark::State& state) {
 // The arc tolerance in micrometres.
 BENCHMARK(BM_SweptRegion)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
+// What an interval's resample costs on a raster instead (evaluation/intervals.h): the
+// same path's sweep drawn into a mask at 0.25, 0.5 and 1 mm a pixel (the argument in
+// micrometres) and counted over the coverable floor, drawn once beforehand.
+void BM_SweptMaskCoverage(benchmark::State& state) {
+  const double mm_per_px = state.range(0) / 1000.0;
+  Footprint disc;
+  const Result<RectifyOptions> raster = ArenaRasterOptions(Floor(), mm_per_px);
+  const cv::Mat coverable = RasteriseRegion(Floor().coverable, *raster);
+  const double pixels = cv::countNonZero(coverable);
+  double c = 0;
+  for (auto _ : state) {
+    cv::Mat swept = SweptMask(TrialPath(), disc, *raster);
+    cv::bitwise_and(swept, coverable, swept);
+    c = cv::countNonZero(swept) / pixels;
+  }
+  state.counters["positions"] = static_cast<double>(TrialPath().size());
+  state.counters["C_raster"] = c;
+}
+BENCHMARK(BM_SweptMaskCoverage)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
+
 // Coverage over the course of the trial on the composites' raster (2 mm a pixel):
 // the same path, a time a position.
 void BM_FloorCoverage(benchmark::State& state) {
