@@ -163,8 +163,10 @@ nlohmann::json PathRunEvaluation::ToJson() const {
   j["coverage_source"] = coverage_source;
   if (encoders) {
     j["encoder_path_mm"] = encoders->encoder_path_mm;
-    j["floor_path_mm"] = floor_path_mm;
-    j["path_difference_mm"] = encoders->encoder_path_mm - floor_path_mm;
+    if (log_check == "path") {  // only a path has a floor length to compare
+      j["floor_path_mm"] = floor_path_mm;
+      j["path_difference_mm"] = encoders->encoder_path_mm - floor_path_mm;
+    }
     j["log_partial"] = encoders->partial;
     j["log_check"] = log_check;
     if (log_agreement) {

@@ -189,8 +189,10 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
   for (std::size_t i = 0; i < run.path.size(); ++i) seen[i] = run.path[i].px.has_value();
   const std::vector<std::pair<std::size_t, std::size_t>> bridged =
       ShortGaps(seen, run.max_gap_frames);
-  const double gap_step_mm =
-      MedianStep(FloorPath(run.path, run.floor, run.height_mm, run.max_gap_frames));
+  // The estimate's path on the floor, as its C was computed.
+  const std::vector<std::optional<Point2d>> estimate_path =
+      FloorPath(run.path, run.floor, run.height_mm, run.max_gap_frames);
+  const double gap_step_mm = MedianStep(estimate_path);
   std::vector<double> c_of(o.resamples, 0.0);
   std::vector<std::optional<double>> l_of(o.resamples);
   // Each frame's derivatives of its floor position by the calibration's parameters,
@@ -224,8 +226,7 @@ MetricIntervals ResampleIntervals(const ArenaFloor& arena, const RunForIntervals
       c.pixels = cv::countNonZero(c.coverable);
       if (c.pixels > 0) {
         cover = std::move(c);
-        cover->c_estimate =
-            raster_c(FloorPath(run.path, run.floor, run.height_mm, run.max_gap_frames));
+        cover->c_estimate = raster_c(estimate_path);
       }
     }
   }

@@ -30,12 +30,18 @@ Result<cv::Mat> ReadGrey(const std::string& path) {
   return image;
 }
 
+// Cells across `pixels` of an image (a cell reaching past the edge counts; + 0.0: no
+// "-0"). As a double: CheckSizes bounds it before Resample converts it.
+double CellsAcross(int pixels, double resolution_m, double cell_size_m) {
+  return std::ceil(pixels * resolution_m / cell_size_m - 1e-9) + 0.0;
+}
+
 // `blocked` is CV_8U, non-zero where a pixel is not free, row 0 at the top (north).
 WorldMap Resample(const cv::Mat& blocked, double resolution_m, double cell_size_m) {
   const int w_cells =
-      static_cast<int>(std::ceil(blocked.cols * resolution_m / cell_size_m - 1e-9));
+      static_cast<int>(CellsAcross(blocked.cols, resolution_m, cell_size_m));
   const int h_cells =
-      static_cast<int>(std::ceil(blocked.rows * resolution_m / cell_size_m - 1e-9));
+      static_cast<int>(CellsAcross(blocked.rows, resolution_m, cell_size_m));
   cv::Mat ones;
   cv::threshold(blocked, ones, 0, 1, cv::THRESH_BINARY);
   cv::Mat integral;
@@ -74,9 +80,8 @@ WorldMap Resample(const cv::Mat& blocked, double resolution_m, double cell_size_
 
 Status CheckSizes(const std::string& path, double resolution_m, double cell_size_m,
                   int cols, int rows) {
-  // As Resample counts them (+ 0.0: no "-0").
-  const double w = std::ceil(cols * resolution_m / cell_size_m - 1e-9) + 0.0;
-  const double h = std::ceil(rows * resolution_m / cell_size_m - 1e-9) + 0.0;
+  const double w = CellsAcross(cols, resolution_m, cell_size_m);
+  const double h = CellsAcross(rows, resolution_m, cell_size_m);
   char size[64];
   std::snprintf(size, sizeof size, "%.6g x %.6g", w, h);
   if (!(w <= kMaxGridSideCells && h <= kMaxGridSideCells)) {
