@@ -35,6 +35,12 @@ class CoverageMap {
   void set_last(NodeId node) { last_ = node; }
 
   const NodeData& node(NodeId id) const { return map_.node(id); }
+  // The node standing at `cell`, if any.
+  std::optional<NodeId> NodeAt(CellIndex cell) const {
+    const auto it = node_at_.find({cell.i, cell.j});
+    if (it == node_at_.end() || !map_.HasNode(it->second)) return std::nullopt;
+    return it->second;
+  }
   // The node at `cell`, made of `kind` if there is none; a landmark found where an
   // uncovered or free node stood takes its place.
   NodeId NodeAtOrNew(CellIndex cell, NodeKind kind);

@@ -23,10 +23,16 @@ int DirBetween(CellIndex from, CellIndex to) {
   return 3;
 }
 
-// Safe unvisited cells in a row from `from` (not counted) along `sign` * u.
-int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign) {
+// Safe unvisited cells in a row from `from` (not counted) along `sign` * u. With a
+// `behind` column offset (the side the sweep came from, 0 for none), the run stops
+// before the first cell whose neighbour there is safe and unvisited too: a strip
+// entered by a next-strip move ends at that merge (ContinueStrip).
+int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign, int behind = 0) {
   int n = 0;
-  for (CellIndex c{from.i + sign, from.j}; belief.IsSafeUnvisited(c); c.i += sign) ++n;
+  for (CellIndex c{from.i + sign, from.j}; belief.IsSafeUnvisited(c); c.i += sign) {
+    if (behind != 0 && belief.IsSafeUnvisited({c.i, c.j + behind})) break;
+    ++n;
+  }
   return n;
 }
 
@@ -224,8 +230,21 @@ void TopologicalCoverage::EnterStrip() {
   strip = StripProgress{};
   strip.lateral = entry == StripEntry::kByNextStripMove;
   strip.run = CellRun{pose.cell.j, pose.cell.i, pose.cell.i};
-  const int up = RunLength(*belief_, pose.cell, +1);
-  const int down = RunLength(*belief_, pose.cell, -1);
+  // After a next-strip move the strip stops at a merge from uncovered space beside
+  // it (ContinueStrip): the side up to there is all of it the strip will cover, and
+  // the side that stops at once is left to the cell beyond that landmark.
+  const int behind = strip.lateral && cell_ ? -cell_->sweep : 0;
+  const int up = RunLength(*belief_, pose.cell, +1, behind);
+  const int down = RunLength(*belief_, pose.cell, -1, behind);
+  if (behind != 0) {
+    for (int sign : {+1, -1}) {
+      if ((sign > 0 ? up : down) > 0) continue;
+      if (const std::optional<CellRun> rest =
+              RunThrough(*belief_, pose.cell.j, pose.cell.i + sign)) {
+        map_->RegisterUncovered(*rest, strip.run, pose.cell.i);
+      }
+    }
+  }
   if (up == 0 && down == 0) {
     strip.dir = 0;
   } else if (up > 0 && down > 0) {

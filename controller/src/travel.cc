@@ -1,5 +1,6 @@
 #include "travel.h"
 
+#include "topocover/controller/landmark_detection.h"
 #include "topocover/controller/safe_path.h"
 
 #include <algorithm>
@@ -76,6 +77,28 @@ std::optional<CellIndex> Travel::NextFrontierOrViewpoint(const FreeSpaceBelief& 
   return found;
 }
 
+std::optional<NodeId> Travel::NearestUncoveredByRoute(const FreeSpaceBelief& belief,
+                                                      CellIndex from) {
+  // Over known free space, nearest first: the first cell of a region on the map (a
+  // column run holding an uncovered node). The map's edges are lower bounds of
+  // their routes and misjudge which region is nearest; and a region is entered
+  // where the robot first reaches it, not at the end its node marks.
+  std::optional<NodeId> goal;
+  belief.VisitSafeCellsFrom(from, [&](CellIndex c) {
+    if (!belief.IsSafeUnvisited(c)) return true;
+    const std::optional<CellRun> run = RunThrough(belief, c.j, c.i);
+    for (int row = run->lo; row <= run->hi; ++row) {
+      const std::optional<NodeId> region = map_.NodeAt({row, c.j});
+      if (!region || map_.node(*region).kind != NodeKind::kUncovered) continue;
+      goal = map_.NodeAtOrNew(c, NodeKind::kUncovered);
+      map_.Connect(*region, *goal, EdgeKind::kVertical);
+      return false;
+    }
+    return true;
+  });
+  return goal;
+}
+
 bool Travel::Plan(const FreeSpaceBelief& belief, CellIndex at,
                   TopologicalCoverageSummary& summary) {
   const NodeId here = map_.NodeAtOrNew(at, NodeKind::kJoint);
@@ -83,9 +106,15 @@ bool Travel::Plan(const FreeSpaceBelief& belief, CellIndex at,
   map_.set_last(here);
   std::vector<NodeId> path;
   if (map_.uncovered() > 0) {
+    const std::optional<NodeId> goal = NearestUncoveredByRoute(belief, at);
     path = map_.PathToNearest(here, NodeKind::kUncovered, [&](NodeId n) {
-      return belief.IsSafeUnvisited(map_.node(n).cell);
+      return goal ? n == *goal : belief.IsSafeUnvisited(map_.node(n).cell);
     });
+    if (path.empty() && goal) {
+      path = map_.PathToNearest(here, NodeKind::kUncovered, [&](NodeId n) {
+        return belief.IsSafeUnvisited(map_.node(n).cell);
+      });
+    }
   }
   if (path.empty()) {
     // Every uncovered node is gone. A last look over the belief, nearest first,

@@ -56,6 +56,12 @@ class Travel {
   std::optional<CellIndex> NextFrontierOrViewpoint(const FreeSpaceBelief& belief,
                                                    CellIndex from, bool* probe);
 
+  // The uncovered region nearest `from` by a route over known free space: a node
+  // of it at the cell where the route first reaches it (made and joined to the
+  // region's node if none stands there); nullopt when no region is reachable.
+  std::optional<NodeId> NearestUncoveredByRoute(const FreeSpaceBelief& belief,
+                                                CellIndex from);
+
   const TopologicalCoverageOptions& options_;
   CoverageMap& map_;
   std::vector<NodeId> path_;  // the node path to the goal

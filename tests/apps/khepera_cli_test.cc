@@ -179,7 +179,7 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   const fs::path arena = kArenas / "khepera_box_cylinder.env";
   const Trial t =
       RunTrial("box", arena, "", "--out " + run.string() + " --arena " + arena.string());
-  ExpectRecorded(t, 0.9087, 1.2196);
+  ExpectRecorded(t, 0.9137, 1.2600);
   EXPECT_GE(t.summary["bypasses"].get<long long>(), 1);
   // --out: the run for the browser viewer, which topocover view reads too.
   EXPECT_TRUE(fs::exists(run / "report.html"));
@@ -268,13 +268,13 @@ TEST(KheperaTrial, TheSameTrialGivesTheSameNumbersOnABusyHost) {
 
 TEST(KheperaTrial, TheEmbeddedArenaInWallClockTime) {
   // The wall-clock mode (hardware-in-the-loop realism): its numbers move with the
-  // host's load, so a band: measured C 0.907 and 0.908, L 1.220 and 1.221 on a quiet
-  // host.
+  // host's load, so a band: measured C 0.9139, L 1.2601 (in virtual time 0.9137 and
+  // 1.2600).
   const Trial t = RunTrial("box_wall", kArenas / "khepera_box_cylinder.env", "", "",
                            "0.05", Clock::kWall);
   ExpectCompleteTrial(t);
   EXPECT_GE(t.metrics["C"].get<double>(), 0.88);
-  EXPECT_LE(t.metrics["L"].get<double>(), 1.26);
+  EXPECT_LE(t.metrics["L"].get<double>(), 1.30);
 }
 
 TEST(KheperaTrial, TwoRoomsAndADoor) {
@@ -291,15 +291,15 @@ TEST(KheperaTrial, AnLShapedArena) {
 }
 
 TEST(KheperaTrial, FourPillars) {
-  ExpectRecorded(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.8872,
-                 1.3282);
+  ExpectRecorded(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.8864,
+                 1.2554);
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
   // A lost reply costs the client's 20 ms deadline, in robot time too.
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  ExpectRecorded(t, 0.9062, 1.2228);
+  ExpectRecorded(t, 0.9121, 1.2616);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
 

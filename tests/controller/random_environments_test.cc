@@ -1,5 +1,7 @@
 // The topological controller over 200 seeded random worlds of lines and circles.
-// Regression guards at the levels measured in docs/results.md.
+// Regression guards at the levels measured in docs/results.md; the boustrophedon
+// oracle, which reads the known grid, is the reference for the path length.
+#include "topocover/controller/boustrophedon_oracle.h"
 #include "topocover/controller/topological_coverage.h"
 #include "topocover/environment/random_environment.h"
 #include "topocover/gridworld/simulation.h"
@@ -14,7 +16,15 @@ namespace {
 struct Tally {
   int runs = 0, complete = 0, bumped = 0, unfinished = 0;
   double worst_c = 1.0;
-  std::vector<double> ls;
+  std::vector<double> ls, oracle_ls;
+  double MedianL() const { return Median(ls); }
+  double OracleMedianL() const { return Median(oracle_ls); }
+
+ private:
+  static double Median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : 0.5 * (v[v.size() / 2] + v[(v.size() - 1) / 2]);
+  }
 };
 
 Tally CoverRandomWorlds(double range) {
@@ -37,8 +47,12 @@ Tally CoverRandomWorlds(double range) {
       EXPECT_FALSE(r.failure.empty()) << "seed " << seed;
     }
     if (r.stats.metrics.l) t.ls.push_back(*r.stats.metrics.l);
+    SimRobot oracle_robot(*world, ro);
+    BoustrophedonOracle oracle(world->obstacles(), world->start().cell,
+                               world->start().heading);
+    const SimulationResult o = RunSimulation(*world, oracle, oracle_robot);
+    if (o.stats.metrics.l) t.oracle_ls.push_back(*o.stats.metrics.l);
   }
-  std::sort(t.ls.begin(), t.ls.end());
   return t;
 }
 
@@ -47,8 +61,9 @@ TEST(RandomEnvironments, TheGeneratorIsDeterministic) {
   EXPECT_FALSE(RandomEnvironment(17) == RandomEnvironment(18));
 }
 
-// Measured: every world complete, no bumps, every run finished, median L 1.074 at
-// range 10 and 1.054 at range 3 (docs/results.md).
+// Measured: every world complete, no bumps, every run finished; median L 1.047 at
+// range 10 and 1.048 at range 3, the oracle's 1.056 (docs/results.md). The goal: a
+// median of at most 1.05, within 0.01 of the oracle's.
 class AtRange : public ::testing::TestWithParam<double> {};
 
 TEST_P(AtRange, EveryWorldIsCoveredWithoutBumps) {
@@ -57,7 +72,8 @@ TEST_P(AtRange, EveryWorldIsCoveredWithoutBumps) {
   EXPECT_EQ(t.complete, 200);
   EXPECT_EQ(t.bumped, 0);
   EXPECT_EQ(t.unfinished, 0);
-  EXPECT_LE(t.ls[t.ls.size() / 2], 1.10);
+  EXPECT_LE(t.MedianL(), 1.05);
+  EXPECT_NEAR(t.MedianL(), t.OracleMedianL(), 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(TenAndThreeCells, AtRange, ::testing::Values(10.0, 3.0));
