@@ -268,8 +268,8 @@ TEST(KheperaTrial, TheSameTrialGivesTheSameNumbersOnABusyHost) {
 
 TEST(KheperaTrial, TheEmbeddedArenaInWallClockTime) {
   // The wall-clock mode (hardware-in-the-loop realism): its numbers move with the
-  // host's load, so a band: measured C 0.9139, L 1.2601 (in virtual time 0.9137 and
-  // 1.2600).
+  // host's load, so a band: measured C 0.9139 and 0.9156, L 1.2601 and 1.2593 (in
+  // virtual time 0.9137 and 1.2600).
   const Trial t = RunTrial("box_wall", kArenas / "khepera_box_cylinder.env", "", "",
                            "0.05", Clock::kWall);
   ExpectCompleteTrial(t);
