@@ -4,6 +4,7 @@ topocover_add_library(topocover_vision SOURCES
   src/tracker.cc
   src/renderer.cc
   src/track_video.cc
+  src/frame_prefetch.cc
   src/track_report.cc
   src/video_reader.cc
   src/image_file.cc

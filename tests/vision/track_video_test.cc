@@ -4,6 +4,7 @@
 #include "topocover/vision/track_video.h"
 
 #include "topocover/vision/renderer.h"
+#include "topocover/vision/video_reader.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -226,6 +227,37 @@ TEST_F(RenderedArena, EachFrameComesWithItsChromaAndTheBackgroundsInColour) {
   EXPECT_EQ(seen, r->tracked);
   EXPECT_GE(neutral, 0.99 * seen);
   EXPECT_GT(background_cr_max, 160);
+}
+
+TEST_F(RenderedArena, EveryFrameReachesTheTrackerAsDecodedInOrderWithItsTime) {
+  // The tracking pass decodes ahead on a thread of its own: each frame it hands on
+  // must be the one the reader gives at that place, with that frame's time.
+  Result<VideoReader> reader = VideoReader::Open(video_);
+  ASSERT_TRUE(reader.ok()) << reader.error().ToString();
+  std::vector<double> sums, times;
+  cv::Mat luma, full;
+  while (reader->Read(&luma)) {
+    if (reader->range() == LumaRange::kLimited) {
+      StretchToFullRange(luma, &full);
+    } else {
+      full = luma;
+    }
+    sums.push_back(cv::sum(full)[0]);
+    times.push_back(reader->time_s());
+  }
+  ASSERT_GT(sums.size(), 100u);
+  long long k = 0;
+  TrackVideoOptions o;
+  o.on_frame = [&](const TrackFrame& f, const TrackPoint& p) {
+    ASSERT_EQ(p.frame, k);
+    ASSERT_LT(static_cast<std::size_t>(k), sums.size());
+    EXPECT_EQ(cv::sum(f.grey)[0], sums[k]) << "frame " << k;
+    EXPECT_DOUBLE_EQ(p.t_s, times[k]) << "frame " << k;
+    ++k;
+  };
+  Result<TrackVideoResult> r = TrackVideo(video_, floor_, o);
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(static_cast<std::size_t>(k), sums.size());
 }
 
 TEST(TrackVideo, AnImageSequenceWithAFrameOfAnotherSizeEndsThereAndSaysSo) {

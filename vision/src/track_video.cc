@@ -4,8 +4,9 @@
 #include "topocover/core/text_file.h"
 #include "topocover/vision/video_reader.h"
 
+#include "frame_prefetch.h"
+#include "frame_source.h"
 #include <fmt/core.h>
-#include <glob.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -19,109 +20,10 @@
 namespace topocover {
 namespace {
 
-// The chroma planes (Cb, Cr) of a BGR image; false for an empty one.
-bool ChromaOfImage(const cv::Mat& bgr, cv::Mat* cb, cv::Mat* cr) {
-  if (bgr.empty() || bgr.type() != CV_8UC3) return false;
-  cv::Mat ycrcb, planes[3];
-  cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
-  cv::split(ycrcb, planes);
-  *cr = planes[1];
-  *cb = planes[2];
-  return true;
-}
-
 // "W x H" of an image.
 std::string SizeText(const cv::Mat& m) {
   return std::to_string(m.cols) + " x " + std::to_string(m.rows);
 }
-
-// Frames, as 8-bit grey, from a video file or an image sequence.
-class FrameSource {
- public:
-  static Result<FrameSource> Open(const std::string& path, double sequence_fps) {
-    FrameSource s;
-    if (path.find('*') != std::string::npos) {
-      glob_t g{};
-      if (glob(path.c_str(), 0, nullptr, &g) == 0) {
-        for (std::size_t k = 0; k < g.gl_pathc; ++k) s.files_.emplace_back(g.gl_pathv[k]);
-      }
-      globfree(&g);
-      std::sort(s.files_.begin(), s.files_.end());
-      if (s.files_.empty()) return Error{"no image matches the pattern", path};
-      s.fps_ = sequence_fps;
-      s.total_ = static_cast<long long>(s.files_.size());
-      return s;
-    }
-    Result<VideoReader> video = VideoReader::Open(path);
-    if (!video) return video.error();
-    s.fps_ = video->fps();
-    if (!(s.fps_ > 0 && s.fps_ < 10000)) s.fps_ = sequence_fps;
-    s.total_ = video->frame_count();
-    s.video_.emplace(std::move(*video));
-    return s;
-  }
-  // Past the next frame, decoding it only where it must (video_reader.h).
-  bool Skip() {
-    if (video_) return video_->Skip();
-    if (next_ >= files_.size()) return false;
-    ++next_;
-    return true;
-  }
-  // The next frame (valid until the next call), grey in range().
-  bool Read(cv::Mat* frame) {
-    if (video_) return video_->Read(frame);
-    if (next_ >= files_.size()) return false;
-    *frame = cv::imread(files_[next_++], cv::IMREAD_GRAYSCALE);
-    return !frame->empty();
-  }
-  // The chroma planes (Cb, Cr) of the frame last read in full range (valid until the
-  // next read); false when it has none. An image sequence's frame is read again in
-  // colour for them.
-  bool Chroma(cv::Mat* cb, cv::Mat* cr) {
-    if (video_) {
-      if (!video_->Chroma(cb, cr)) return false;
-      if (range() == LumaRange::kLimited) {
-        StretchChromaToFullRange(*cb, &cb_);
-        StretchChromaToFullRange(*cr, &cr_);
-        *cb = cb_;
-        *cr = cr_;
-      }
-      return true;
-    }
-    if (next_ == 0) return false;
-    if (!ChromaOfImage(cv::imread(files_[next_ - 1], cv::IMREAD_COLOR), &cb_, &cr_))
-      return false;
-    *cb = cb_;
-    *cr = cr_;
-    return true;
-  }
-  LumaRange range() const { return video_ ? video_->range() : LumaRange::kFull; }
-  // The frame last read in full range: stretched, or the frame itself (valid until
-  // the next read).
-  cv::Mat FullRange(const cv::Mat& frame) const {
-    if (range() == LumaRange::kFull) return frame;
-    cv::Mat full;
-    StretchToFullRange(frame, &full);
-    return full;
-  }
-  double fps() const { return fps_; }
-  // The time of the frame last read, from the container when it says, else from
-  // the frame rate.
-  double TimeOf(long long index) const {
-    return video_ ? video_->time_s() : index / fps_;
-  }
-  long long total() const { return total_ > 0 ? total_ : 0; }
-  // Why the video stopped early, if it did.
-  std::string damage() const { return video_ ? video_->damage() : std::string(); }
-
- private:
-  std::vector<std::string> files_;
-  std::size_t next_ = 0;
-  std::optional<VideoReader> video_;
-  cv::Mat cb_, cr_;
-  double fps_ = 0;
-  long long total_ = 0;
-};
 
 // One frame of the overlay video: the detection drawn over the frame.
 void DrawOverlayFrame(const cv::Mat& frame, const TrackPoint& p, double radius,
@@ -300,23 +202,26 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   TrackFrame shown;
   shown.background = background;
   std::string size_damage;
-  for (long long k = 0; have_frame || source->Read(&frame); ++k) {
-    have_frame = false;
-    if (frame.size() != background.size()) {  // the path up to it is kept
+  // Decoded on a thread of its own, a few frames ahead of the tracker.
+  FramePrefetch frames(std::move(*source), !background_cb.empty(),
+                       have_frame ? &frame : nullptr);
+  DecodedFrame f;
+  for (long long k = 0; frames.Next(&f); ++k) {
+    if (f.grey.size() != background.size()) {  // the path up to it is kept
       size_damage = fmt::format("frame {} is {} but the video's frames are {}", k,
-                                SizeText(frame), SizeText(background));
+                                SizeText(f.grey), SizeText(background));
       break;
     }
-    const double t = source->TimeOf(k);
+    const double t = f.t_s;
     TrackPoint p;
     if (o.detector == Detector::kTopocover) {
-      p = tracker.Process(frame, k, t, source->range());
+      p = tracker.Process(f.grey, k, t, frames.range());
     } else {
       p.frame = k;
       p.t_s = t;
       p.u_px = p.v_px = std::nan("");
       if (const std::optional<Point2d> c =
-              HoughCirclesBaseline(frame, radius, source->range())) {
+              HoughCirclesBaseline(f.grey, radius, frames.range())) {
         p.u_px = c->x;
         p.v_px = c->y;
         p.confidence = 1.0;
@@ -326,27 +231,26 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
     }
     r.points.push_back(p);
     if (o.on_frame) {
-      shown.grey = source->FullRange(frame);
+      shown.grey = f.grey_full;
       shown.cb.release();
       shown.cr.release();
       shown.background_cb.release();
       shown.background_cr.release();
-      if (!background_cb.empty() && source->Chroma(&shown.cb, &shown.cr) &&
-          shown.cb.size() == background_cb.size()) {
+      if (!background_cb.empty() && !f.cb.empty() &&
+          f.cb.size() == background_cb.size()) {
+        shown.cb = f.cb;
+        shown.cr = f.cr;
         shown.background_cb = background_cb;
         shown.background_cr = background_cr;
-      } else {
-        shown.cb.release();
-        shown.cr.release();
       }
       o.on_frame(shown, p);
     }
     if (overlay.isOpened())
-      DrawOverlayFrame(source->FullRange(frame), p, radius, floor,
-                       o.tracker.robot_height_mm, o.tracker.min_confidence, &overlay);
+      DrawOverlayFrame(f.grey_full, p, radius, floor, o.tracker.robot_height_mm,
+                       o.tracker.min_confidence, &overlay);
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_report).count() > 0.25) {
-      o.progress(k + 1, source->total(), std::chrono::duration<double>(now - t0).count());
+      o.progress(k + 1, frames.total(), std::chrono::duration<double>(now - t0).count());
       last_report = now;
     }
   }
@@ -355,10 +259,10 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   r.frames = static_cast<long long>(r.points.size());
   r.processing_fps = seconds > 0 ? r.frames / seconds : 0.0;
   // Damage: the reader says why it stopped, or the video is shorter than it says.
-  const std::string stopped = size_damage.empty() ? source->damage() : size_damage;
-  if (!stopped.empty() || (source->total() > 0 && r.frames + 1 < source->total())) {
+  const std::string stopped = size_damage.empty() ? frames.damage() : size_damage;
+  if (!stopped.empty() || (frames.total() > 0 && r.frames + 1 < frames.total())) {
     r.damage = path + ": the video ended at frame " + std::to_string(r.frames) +
-               (source->total() > 0 ? " of " + std::to_string(source->total()) : "") +
+               (frames.total() > 0 ? " of " + std::to_string(frames.total()) : "") +
                " (" + (stopped.empty() ? "truncated or damaged" : stopped) +
                "); the path up to there is kept";
   }
