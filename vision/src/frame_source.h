@@ -104,6 +104,8 @@ class FrameSource {
     return video_ ? video_->time_s() : index / fps_;
   }
   long long total() const { return total_ > 0 ? total_ : 0; }
+  // Whether decoding keeps more than one core busy by itself.
+  bool DecodesOnManyThreads() const { return video_ && video_->DecodesOnManyThreads(); }
   // Why the video stopped early, if it did.
   std::string damage() const { return video_ ? video_->damage() : std::string(); }
 

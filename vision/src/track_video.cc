@@ -203,8 +203,10 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   shown.background = background;
   std::string size_damage;
   // Decoded on a thread of its own, a few frames ahead of the tracker.
-  FramePrefetch frames(std::move(*source), !background_cb.empty(),
-                       have_frame ? &frame : nullptr);
+  FrameParts parts;
+  parts.full_range = static_cast<bool>(o.on_frame) || overlay.isOpened();
+  parts.chroma = !background_cb.empty();
+  FramePrefetch frames(std::move(*source), parts, have_frame ? &frame : nullptr);
   DecodedFrame f;
   for (long long k = 0; frames.Next(&f); ++k) {
     if (f.grey.size() != background.size()) {  // the path up to it is kept

@@ -287,6 +287,9 @@ LumaRange VideoReader::range() const { return s_->range; }
 double VideoReader::time_s() const { return s_->time_s; }
 double VideoReader::fps() const { return s_->fps; }
 long long VideoReader::frame_count() const { return s_->frame_count; }
+bool VideoReader::DecodesOnManyThreads() const {
+  return s_->codec->active_thread_type != 0 && s_->codec->thread_count > 1;
+}
 int VideoReader::width() const { return s_->codec->width; }
 int VideoReader::height() const { return s_->codec->height; }
 const std::string& VideoReader::damage() const { return s_->damage; }

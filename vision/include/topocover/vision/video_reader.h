@@ -62,6 +62,9 @@ class VideoReader {
   // Frames in the stream as the container states it (or from its duration); 0 when
   // unknown.
   long long frame_count() const;
+  // Whether libavcodec decodes this stream on more than one thread (frame or slice
+  // threads: MPEG-4, H.264; not MJPEG).
+  bool DecodesOnManyThreads() const;
   int width() const;
   int height() const;
   // Why reading stopped before the end of the stream (empty at a clean end).
