@@ -115,9 +115,11 @@ class Fidelity : public ::testing::Test {
                    bool l_interval = true) {
     ASSERT_TRUE(j.contains("C") && j["L"].is_number()) << j.dump();
     const double c = j["C"], l = j["L"];
-    std::printf("C %.4f (truth %.4f, interval %.4f to %.4f), L %.4f (truth %.4f)\n", c,
-                truth.c, j["C_interval"][0].get<double>(),
-                j["C_interval"][1].get<double>(), l, truth.l);
+    std::printf(
+        "C %.4f (truth %.4f, interval %.4f to %.4f), L %.4f (truth %.4f, interval %.4f "
+        "to %.4f)\n",
+        c, truth.c, j["C_interval"][0].get<double>(), j["C_interval"][1].get<double>(), l,
+        truth.l, j["L_interval"][0].get<double>(), j["L_interval"][1].get<double>());
     EXPECT_NEAR(c, truth.c, c_points / 100);
     EXPECT_NEAR(l, truth.l, 0.01 * truth.l);
     EXPECT_LE(j["C_interval"][0].get<double>(), truth.c);

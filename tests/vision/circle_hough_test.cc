@@ -47,6 +47,21 @@ TEST(CircleHough, FindsASubPixelCentre) {
   EXPECT_LT(std::sqrt(se / n), 0.1);  // Davies: about 0.1 px after refinement
 }
 
+TEST(CircleHough, FindsSmallCirclesWholeAsWellAsLargeOnes) {
+  // A whole outline shows as whole at any size: a circle of 5 px has about 31 px of
+  // edge, fewer than the 64 sectors a large one's confidence is counted over.
+  for (double r : {5.0, 6.0, 8.0, 9.0, 12.0, 20.0}) {
+    CircleHoughOptions o;
+    o.radius_px = r;
+    const double x = 150.3, y = 110.6;
+    const auto d = DetectCircle(Disc(x, y, r, 1.0, 5), o);
+    ASSERT_TRUE(d.has_value()) << "radius " << r;
+    EXPECT_GT(d->confidence, 0.9) << "radius " << r;
+    EXPECT_NEAR(d->centre_px.x, x, 0.2) << "radius " << r;
+    EXPECT_NEAR(d->centre_px.y, y, 0.2) << "radius " << r;
+  }
+}
+
 TEST(CircleHough, LooksOnlyInsideTheWindow) {
   CircleHoughOptions o;
   o.radius_px = 12;

@@ -155,7 +155,7 @@ TEST_P(ClutteredFloor, TracksAlmostEveryVisibleFrameWithinAFifthOfAPixel) {
 // holds the radius at the calibration's, which leaves 0.09 px of bias towards the
 // camera's nadir: without a shadow it tracks 675 of 676 frames at 0.204 px. Its
 // shadow darkens much of the other half's surroundings to about its own grey over
-// the red discs and the tape: 649 of 676 frames, 0.30 px. The tall scenes' bounds
+// the red discs and the tape: 668 of 676 frames, 0.30 px. The tall scenes' bounds
 // are what the tracker does there, not the goal.
 INSTANTIATE_TEST_SUITE_P(
     Scenes, ClutteredFloor,
@@ -163,7 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
         Scene{"flat_robot", 0.0, {14, -10}, 0.35, 1},
         Scene{"flat_robot_faint_shadow", 0.0, {10, 10}, 0.2, 3},
         Scene{"tall_robot", 30.0, {0, 0}, 0.0, 2, 0.995, 0.25},
-        Scene{"tall_robot_in_a_shadow", 30.0, {-12, 14}, 0.35, 2, 0.95, 0.35}),
+        Scene{"tall_robot_in_a_shadow", 30.0, {-12, 14}, 0.35, 2, 0.98, 0.35}),
     [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace

@@ -282,6 +282,40 @@ TEST(TrackVideo, AnImageSequenceWithAFrameOfAnotherSizeEndsThereAndSaysSo) {
   EXPECT_NE(r->damage->find("frame 7 is 160 x 100"), std::string::npos) << *r->damage;
 }
 
+TEST(TrackVideo, ARobotOfAFewPixelsIsTrackedInEveryFrame) {
+  // A wide view of a large arena makes the robot small in the image: at 5 to 9 px
+  // its whole outline has fewer edge pixels than a large circle's confidence is
+  // counted over, and must still count as whole.
+  for (int radius : {5, 6, 8, 9}) {
+    const fs::path dir = fs::temp_directory_path() / "topocover_track_small";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (int k = 0; k < 12; ++k) {
+      // Drawn 8 times finer and averaged: a soft edge at sub-pixel centres.
+      cv::Mat big(120 * 8, 200 * 8, CV_8UC1, cv::Scalar::all(190));
+      cv::circle(big, {(40 + 9 * k) * 8 + 3, 60 * 8 + 5}, radius * 8, cv::Scalar::all(45),
+                 cv::FILLED);
+      cv::Mat f;
+      cv::resize(big, f, cv::Size(200, 120), 0, 0, cv::INTER_AREA);
+      char name[32];
+      std::snprintf(name, sizeof name, "%03d.png", k);
+      ASSERT_TRUE(cv::imwrite((dir / name).string(), f));
+    }
+    TrackVideoOptions o;
+    o.tracker.radius_px = radius;
+    o.background_samples = 12;
+    Result<TrackVideoResult> r = TrackVideo((dir / "*.png").string(), nullptr, o);
+    ASSERT_TRUE(r.ok()) << r.error().ToString();
+    EXPECT_EQ(r->tracked, 12) << "radius " << radius;
+    // A pixel b of the fine drawing is at (b + 0.5) / 8 - 0.5 in the frame.
+    for (const TrackPoint& p : r->points) {
+      if (p.lost) continue;
+      EXPECT_NEAR(p.u_px, 40 + 9 * p.frame + 3.5 / 8 - 0.5, 0.3) << "radius " << radius;
+      EXPECT_NEAR(p.v_px, 60 + 5.5 / 8 - 0.5, 0.3) << "radius " << radius;
+    }
+  }
+}
+
 TEST(TrackVideo, FootageWithoutARobotFindsNone) {
   const std::string vtest = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
   if (!fs::exists(vtest)) GTEST_FAIL() << "opencv-doc is not installed";

@@ -335,11 +335,18 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
         std::abs(std::sqrt((e->x - cx) * (e->x - cx) + (e->y - cy) * (e->y - cy)) - r);
   residual /= static_cast<double>(support.size());
   if (residual > o.max_fit_residual_px) return std::nullopt;
-  // Confidence: the fraction of 64 sectors of the circumference with support.
-  std::vector<bool> covered(64, false);
+  // Confidence: the fraction of the circumference's sectors with support. A sector
+  // spans at least sqrt(2) px of arc (the longest step between neighbouring edge
+  // pixels), so a whole outline fills every one at any size; an even number (the
+  // halves of a tall robot's outline), 64 from a radius of 14.4 px up (a small circle's
+  // whole outline has fewer edge pixels than 64).
+  const int sectors =
+      2 * std::clamp(static_cast<int>(std::numbers::pi * r / std::numbers::sqrt2), 4, 32);
+  std::vector<bool> covered(static_cast<std::size_t>(sectors), false);
   for (const Edge* e : support) {
     const double a = std::atan2(e->y - cy, e->x - cx) + std::numbers::pi;
-    covered[std::min(63, static_cast<int>(a / (2 * std::numbers::pi) * 64))] = true;
+    covered[std::min(sectors - 1,
+                     static_cast<int>(a / (2 * std::numbers::pi) * sectors))] = true;
   }
   CircleDetection det;
   det.centre_px = {cx + area.x, cy + area.y};  // edges are in the padded window
@@ -347,7 +354,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   det.support = static_cast<int>(support.size());
   det.fit_residual_px = residual;
   det.confidence = static_cast<double>(std::count(covered.begin(), covered.end(), true)) /
-                   (half ? 32.0 : 64.0);
+                   (half ? 0.5 * sectors : static_cast<double>(sectors));
   if (det.confidence < o.min_confidence) return std::nullopt;
   // The centre's standard error: the fit's covariance, s^2 (J^T J)^-1 at the
   // solution with s^2 the residuals' variance, its larger axis.
