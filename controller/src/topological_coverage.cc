@@ -23,17 +23,35 @@ int DirBetween(CellIndex from, CellIndex to) {
   return 3;
 }
 
-// Safe unvisited cells in a row from `from` (not counted) along `sign` * u. With a
-// `behind` column offset (the side the sweep came from, 0 for none), the run stops
-// before the first cell whose neighbour there is safe and unvisited too: a strip
-// entered by a next-strip move ends at that merge (ContinueStrip).
-int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign, int behind = 0) {
+// The column offset of the side a strip entered by a next-strip move came from (0
+// for any other strip): where the free space there is uncovered beside a cell of
+// the strip, the strip stops before it (a merge from uncovered space).
+int BehindOffset(const StripProgress& strip, const CellRecord* cell) {
+  return strip.lateral && cell ? -cell->sweep : 0;
+}
+
+// A cell of the strip beside uncovered free space on the side `behind`.
+bool MergesFromBehind(const FreeSpaceBelief& belief, CellIndex c, int behind) {
+  return behind != 0 && belief.IsSafeUnvisited({c.i, c.j + behind});
+}
+
+// Safe unvisited cells in a row from `from` (not counted) along `sign` * u, up to
+// the first that merges from behind (a strip entered by a next-strip move ends
+// there: ContinueStrip).
+int RunLength(const FreeSpaceBelief& belief, CellIndex from, int sign, int behind) {
   int n = 0;
-  for (CellIndex c{from.i + sign, from.j}; belief.IsSafeUnvisited(c); c.i += sign) {
-    if (behind != 0 && belief.IsSafeUnvisited({c.i, c.j + behind})) break;
+  for (CellIndex c{from.i + sign, from.j};
+       belief.IsSafeUnvisited(c) && !MergesFromBehind(belief, c, behind); c.i += sign)
     ++n;
-  }
   return n;
+}
+
+// The rest of a column from `c` on, when a merge from behind ends the strip there:
+// it belongs to the cell beyond that landmark, registered as uncovered.
+void LeaveRestOfColumn(CoverageMap& map, const FreeSpaceBelief& belief, CellIndex c,
+                       const CellRun& strip, int u) {
+  if (const std::optional<CellRun> rest = RunThrough(belief, c.j, c.i))
+    map.RegisterUncovered(*rest, strip, u);
 }
 
 }  // namespace
@@ -230,20 +248,15 @@ void TopologicalCoverage::EnterStrip() {
   strip = StripProgress{};
   strip.lateral = entry == StripEntry::kByNextStripMove;
   strip.run = CellRun{pose.cell.j, pose.cell.i, pose.cell.i};
-  // After a next-strip move the strip stops at a merge from uncovered space beside
-  // it (ContinueStrip): the side up to there is all of it the strip will cover, and
-  // the side that stops at once is left to the cell beyond that landmark.
-  const int behind = strip.lateral && cell_ ? -cell_->sweep : 0;
+  // Each side counted up to the merge from behind where the strip will stop: a
+  // side that stops at once is not driven into and back.
+  const int behind = BehindOffset(strip, cell_.get());
   const int up = RunLength(*belief_, pose.cell, +1, behind);
   const int down = RunLength(*belief_, pose.cell, -1, behind);
-  if (behind != 0) {
-    for (int sign : {+1, -1}) {
-      if ((sign > 0 ? up : down) > 0) continue;
-      if (const std::optional<CellRun> rest =
-              RunThrough(*belief_, pose.cell.j, pose.cell.i + sign)) {
-        map_->RegisterUncovered(*rest, strip.run, pose.cell.i);
-      }
-    }
+  for (int sign : {+1, -1}) {
+    const CellIndex first{pose.cell.i + sign, pose.cell.j};
+    if ((sign > 0 ? up : down) == 0 && MergesFromBehind(*belief_, first, behind))
+      LeaveRestOfColumn(*map_, *belief_, first, strip.run, pose.cell.i);
   }
   if (up == 0 && down == 0) {
     strip.dir = 0;
@@ -271,14 +284,11 @@ void TopologicalCoverage::ContinueStrip() {
     const CellIndex next{pose.cell.i + strip.dir, pose.cell.j};
     const bool own = strip.turned && next.i >= strip.run.lo && next.i <= strip.run.hi;
     bool go = belief_->IsSafe(next) && (belief_->Visits(next) == 0 || own);
-    if (go && !own && strip.lateral && cell_ &&
-        belief_->IsSafeUnvisited({next.i, next.j - cell_->sweep})) {
+    if (go && !own &&
+        MergesFromBehind(*belief_, next, BehindOffset(strip, cell_.get()))) {
       // The free space behind the strip goes on here, but the previous strip did
-      // not reach it: another segment joins (a merge from uncovered space). The
-      // rest of this column belongs to the cell beyond that landmark.
-      if (const std::optional<CellRun> rest = RunThrough(*belief_, next.j, next.i)) {
-        map_->RegisterUncovered(*rest, strip.run, pose.cell.i);
-      }
+      // not reach it: another segment joins (a merge from uncovered space).
+      LeaveRestOfColumn(*map_, *belief_, next, strip.run, pose.cell.i);
       go = false;
     }
     if (!go && motion_->QueueStripEnd(ctx_, next)) return;

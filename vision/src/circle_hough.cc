@@ -337,9 +337,9 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   if (residual > o.max_fit_residual_px) return std::nullopt;
   // Confidence: the fraction of the circumference's sectors with support. A sector
   // spans at least sqrt(2) px of arc (the longest step between neighbouring edge
-  // pixels), so a whole outline fills every one at any size; an even number (the
-  // halves of a tall robot's outline), 64 from a radius of 14.4 px up (a small circle's
-  // whole outline has fewer edge pixels than 64).
+  // pixels), so a whole outline fills every one at any size (a small circle's has
+  // fewer edge pixels than 64); an even number, for the halves of a tall robot's
+  // outline; 64 from a radius of 14.4 px up.
   const int sectors =
       2 * std::clamp(static_cast<int>(std::numbers::pi * r / std::numbers::sqrt2), 4, 32);
   std::vector<bool> covered(static_cast<std::size_t>(sectors), false);

@@ -45,27 +45,33 @@ DecodedFrame FramePrefetch::Take(const cv::Mat& grey, long long index, bool copy
   return f;
 }
 
-void FramePrefetch::Run() {
-  std::string why;
+bool FramePrefetch::ReadNext(DecodedFrame* frame, bool copy, std::string* why) {
   try {
     cv::Mat grey;
-    for (;;) {
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [this] { return stop_ || ready_.size() < depth_; });
-        if (stop_) break;
-      }
-      if (!source_.Read(&grey)) {
-        why = source_.damage();
-        break;
-      }
-      DecodedFrame f = Take(grey, next_index_++, true);
-      std::lock_guard<std::mutex> lock(mutex_);
-      ready_.push_back(std::move(f));
-      changed_.notify_all();
+    if (source_.Read(&grey)) {
+      *frame = Take(grey, next_index_++, copy);
+      return true;
     }
+    *why = source_.damage();
   } catch (const std::exception& e) {
-    why = std::string("the frames cannot be read further: ") + e.what();
+    *why = std::string("the frames cannot be read further: ") + e.what();
+  }
+  return false;
+}
+
+void FramePrefetch::Run() {
+  std::string why;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return stop_ || ready_.size() < depth_; });
+      if (stop_) break;
+    }
+    DecodedFrame f;
+    if (!ReadNext(&f, true, &why)) break;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ready_.push_back(std::move(f));
+    changed_.notify_all();
   }
   std::lock_guard<std::mutex> lock(mutex_);
   done_ = true;
@@ -74,28 +80,15 @@ void FramePrefetch::Run() {
 }
 
 bool FramePrefetch::Next(DecodedFrame* frame) {
-  if (!threaded_) {
-    if (!ready_.empty()) {  // the frame handed in at construction
-      *frame = std::move(ready_.front());
-      ready_.pop_front();
-      return true;
-    }
-    if (done_) return false;
-    cv::Mat grey;
-    try {
-      if (source_.Read(&grey)) {
-        *frame = Take(grey, next_index_++, false);
-        return true;
-      }
-      damage_ = source_.damage();
-    } catch (const std::exception& e) {
-      damage_ = std::string("the frames cannot be read further: ") + e.what();
-    }
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (threaded_) {
+    lock.lock();
+    changed_.wait(lock, [this] { return !ready_.empty() || done_; });
+  } else if (ready_.empty() && !done_) {
+    // No decoder thread: read here, straight from the source's buffers.
+    if (ReadNext(frame, false, &damage_)) return true;
     done_ = true;
-    return false;
   }
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return !ready_.empty() || done_; });
   if (ready_.empty()) return false;
   *frame = std::move(ready_.front());
   ready_.pop_front();

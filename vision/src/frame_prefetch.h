@@ -55,6 +55,10 @@ class FramePrefetch {
  private:
   // The frame just read as `grey`, copied when it must outlive the next read.
   DecodedFrame Take(const cv::Mat& grey, long long index, bool copy);
+  // Reads the source's next frame into `frame`; false at its end, with `why` the
+  // reason it stopped early (empty at a clean end).
+  bool ReadNext(DecodedFrame* frame, bool copy, std::string* why);
+  // The decoder thread.
   void Run();
 
   FrameSource source_;  // the decoder thread's alone while it runs

@@ -202,7 +202,8 @@ Result<TrackVideoResult> TrackVideo(const std::string& path,
   TrackFrame shown;
   shown.background = background;
   std::string size_damage;
-  // Decoded on a thread of its own, a few frames ahead of the tracker.
+  // Decoded a few frames ahead of the tracker, on a thread of its own where the
+  // decoder runs on one (frame_prefetch.h).
   FrameParts parts;
   parts.full_range = static_cast<bool>(o.on_frame) || overlay.isOpened();
   parts.chroma = !background_cb.empty();
