@@ -271,11 +271,16 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   PathRunInputs in;
   in.path_source = "the body's true path";
   in.path_kind = "truth";
+  // The wheels run at the cruising speed: along a move the centre does, in a turn in
+  // place each wheel runs its arc, half the body across from the centre.
   double travelled = 0;
   for (std::size_t k = 0; k < r.truth.size(); ++k) {
-    if (k > 0)
-      travelled +=
-          std::hypot(r.truth[k].x - r.truth[k - 1].x, r.truth[k].y - r.truth[k - 1].y);
+    if (k > 0) {
+      const Pose2d &a = r.truth[k - 1], &b = r.truth[k];
+      travelled += std::hypot(b.x - a.x, b.y - a.y) +
+                   0.5 * o.robot.body_diameter_mm *
+                       std::abs(std::remainder(b.theta - a.theta, 2 * M_PI));
+    }
     in.path_mm.push_back(Point2d{r.truth[k].x, r.truth[k].y});
     in.times_s.push_back(travelled / o.speed_mm_s);
   }
@@ -324,9 +329,16 @@ Status WriteFloorSimFolder(const std::string& dir, const FloorSimResult& r) {
       !s)
     return s;
   std::string csv = "t_s,x_mm,y_mm,theta_rad\n";
-  for (std::size_t k = 0; k < r.truth.size(); ++k)
-    csv += fmt::format("{:.3f},{:.3f},{:.3f},{:.6f}\n", r.times_s[k], r.truth[k].x,
+  // A pose within a microsecond of the last one written is the same pose again (no
+  // move, no turn, or less than 0.0001 mm of one): left out, so that the file is a
+  // path `topocover metrics --truth` reads.
+  double written = -1.0;
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
+    if (!(r.times_s[k] >= written + 1e-6)) continue;
+    written = r.times_s[k];
+    csv += fmt::format("{:.6f},{:.3f},{:.3f},{:.6f}\n", r.times_s[k], r.truth[k].x,
                        r.truth[k].y, r.truth[k].theta);
+  }
   if (Status s = WriteTextFile((d / "truth.csv").string(), csv); !s) return s;
   std::vector<report::ImageFigure> figures;
   if (!r.heat_map.empty()) {

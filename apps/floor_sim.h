@@ -58,7 +58,7 @@ struct FloorSimOptions {
   TopologicalCoverageOptions controller;
   FloorMotionOptions motion;
   long long max_steps = 20000;  // controller steps
-  // C(t)'s clock: the body's path at a Khepera's cruising speed.
+  // C(t)'s clock: the wheels at a Khepera's cruising speed (moves and turns).
   double speed_mm_s = 40.0;
   FloorSimOptions();
   bool IsValid(std::string* error) const;

@@ -83,6 +83,24 @@ TEST_F(FloorSimCli, EachSensorTypeRunsToTheEndAndTheBodyNeverEntersAWall) {
   }
 }
 
+TEST_F(FloorSimCli, ItsTruthIsAPathThatMetricsReadsBackToTheSameNumbers) {
+  // The run's truth.csv, turns in place and repeated poses included, is a path file
+  // (times strictly increasing): `topocover metrics --truth` gives the run's C and L.
+  const std::string box = Write("box.env", kBox);
+  const fs::path out = dir_ / "run";
+  const CliRun run = Topocover(
+      "sim --arena " + box + " --sensor ir --json --out " + out.string(), false);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json sim = nlohmann::json::parse(run.out);
+  const CliRun back = Topocover(
+      "metrics --truth " + (out / "truth.csv").string() + " --arena " + box + " --json",
+      false);
+  ASSERT_EQ(back.exit_code, 0) << back.out;
+  const nlohmann::json m = nlohmann::json::parse(back.out);
+  EXPECT_NEAR(m["C"].get<double>(), sim["C"].get<double>(), 1e-4);
+  EXPECT_NEAR(m["L"].get<double>(), sim["L"].get<double>(), 1e-3);
+}
+
 TEST_F(FloorSimCli, TheInfraRedRobotCoversAnEmptyBoxAsTheZigzagDoes) {
   // 400 x 400 mm, a 55 mm body: C over the floor it can reach, at least 0.9.
   const CliRun r =
