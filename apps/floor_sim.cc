@@ -311,6 +311,8 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   r.json["wall_follows"] = r.motion.wall_follows;
   r.json["band_passes"] = r.motion.band_passes;
   r.json["bypasses"] = r.motion.bypasses;
+  r.json["contour_moves"] = r.motion.contour_moves;
+  r.json["contour_contacts"] = r.motion.contour_contacts;
   r.json["run_seconds"] = r.seconds;
 
   if (controller.belief()) {

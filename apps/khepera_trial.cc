@@ -221,6 +221,8 @@ nlohmann::json KheperaTrialSummary::ToJson() const {
           {"band_passes", motion.band_passes},
           {"bypasses", motion.bypasses},
           {"bypasses_abandoned", motion.bypasses_abandoned},
+          {"contour_moves", motion.contour_moves},
+          {"contour_contacts", motion.contour_contacts},
           {"obstacles_cleared", obstacles_cleared},
           {"state", state},
           {"map_nodes", map_nodes},

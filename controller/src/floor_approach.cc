@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace topocover {
 namespace {
@@ -89,6 +90,7 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c) {
       ++summary_.approaches;
       c.lattice.fixed_row = c.pose.cell.i;
       c.lattice.fixed_row_heading = c.pose.dir;
+      contour_end_ = !SquareAcross(c, *ahead);
       robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
       c.off_centre = true;
     }
@@ -98,41 +100,58 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c) {
 }
 
 void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
-  // How far the body can go straight on before it touches what the sensors of the
-  // front half see (RoomAhead). A forward sensor must see the obstacle.
+  // A wall at an angle, a post, a corner, or an obstacle the map holds ahead that
+  // the sensors do not reach yet: straight on in steps, each as far as the
+  // readings then leave room for (ApproachRoom), at most 0.9 strip steps in all
+  // (past that the readings taken there would be referred to the cell's centre from
+  // too far).
   const double dx = c.lattice.step();
   const double body_r = 0.5 * c.body;
-  bool ahead_seen = false;
-  const std::optional<double> room =
-      floor::RoomAhead(c.sensors, c.readings, c.body, &ahead_seen);
-  if (!ahead_seen || !room) return;
-  const double go = std::min(*room - options_.round_approach_gap, 0.45 * dx);
-  if (!(go > 0.1 * dx)) return;
-  ++summary_.approaches;
-  const MotionOutcome in = robot.Forward(go);
-  // Staying there, as at a wall, when the next move runs sideways (the next strip)
-  // and nothing the sensors see now lies in its way: a face ahead does not, a round
-  // obstacle bulging towards that side does.
-  if (const int side = NextMoveSide(c); side != 0 && in.achieved > 0) {
-    std::vector<RangeReading> now;
+  const double gap = options_.round_approach_gap;
+  std::vector<RangeReading> now = c.readings;
+  double advanced = 0.0;
+  bool bumped = false;
+  for (int k = 0; k < 4 && !bumped; ++k) {
+    const std::optional<double> room = floor::ApproachRoom(c.sensors, now, c.body, gap);
+    if (!room) break;
+    const double go = std::min(*room, 0.9 * dx - advanced);
+    if (!(go > 0.02 * dx)) break;
+    ++c.commands;
+    const MotionOutcome in = robot.Forward(go);
+    advanced += in.achieved;
+    bumped = in.bumped;
     robot.Sense(&now);
-    bool clear = true;
+  }
+  if (!(advanced > 0.1 * dx)) {
+    if (advanced > 0) BackOut(robot, c, advanced);
+    c.pose = c.lattice.PoseOf(robot.Odometry());
+    c.host->Sense(robot);
+    return;
+  }
+  ++summary_.approaches;
+  // Staying there, as at a wall, when the next move runs sideways (the next strip),
+  // backed out only as far as that move needs to pass what the sensors on its side
+  // see (a wall closing in towards that side, a round obstacle bulging there).
+  if (const int side = NextMoveSide(c); side != 0) {
+    double back = 0.0;
     for (std::size_t k = 0; k < c.sensors.size() && k < now.size(); ++k) {
       const double b = c.sensors[k].bearing_rad;
       if (side * b <= 0.0 || !now[k].distance) continue;
       const double x = *now[k].distance * std::cos(b),
                    y = side * *now[k].distance * std::sin(b);
-      if (x < body_r + 1.0 && y > 0.0 && y < dx + body_r) clear = false;
+      if (y > 0.0 && y < dx + body_r) back = std::max(back, body_r + 1.0 - x);
     }
-    if (clear) {
+    if (back < advanced - 0.1 * dx) {
+      if (back > 0) BackOut(robot, c, back);
       c.lattice.fixed_row = c.pose.cell.i;
       c.lattice.fixed_row_heading = c.pose.dir;
+      contour_end_ = true;
       c.off_centre = true;
       return;
     }
   }
   // Else straight back out to the cell's centre.
-  BackOut(robot, c, in.achieved);
+  BackOut(robot, c, advanced);
   c.pose = c.lattice.PoseOf(robot.Odometry());
   c.host->Sense(robot);
 }
@@ -149,6 +168,27 @@ void FloorMotion::BackToCellCentre(Robot& robot, MotionContext& c) {
   c.pose = c.lattice.PoseOf(robot.Odometry());
   c.off_centre = false;
   c.host->Sense(robot);
+}
+
+bool FloorMotion::SquareAcross(const MotionContext& c, double ahead) {
+  // A face square across the strip at `ahead` is seen by each 45 degree sensor at
+  // about ahead / cos(45 degrees - the field's half width). A wall at an angle is
+  // nearer than that on one side and farther (or not seen) on the other; a wall
+  // beside the strip's end makes one side nearer and leaves the other as it was.
+  std::optional<double> left, right;
+  std::optional<double> expected;
+  for (std::size_t k = 0; k < c.sensors.size() && k < c.readings.size(); ++k) {
+    const double b = c.sensors[k].bearing_rad;
+    if (std::abs(std::abs(b) - std::numbers::pi / 4) > 0.2) continue;
+    (b > 0 ? left : right) = c.readings[k].distance;
+    expected = ahead / std::cos(std::abs(b) - c.sensors[k].half_width_rad);
+  }
+  if (!expected) return true;
+  auto nearer = [&](const std::optional<double>& d) { return d && *d < 0.9 * *expected; };
+  auto farther = [&](const std::optional<double>& d) {
+    return !d || *d > 1.1 * *expected;
+  };
+  return !((nearer(left) && farther(right)) || (nearer(right) && farther(left)));
 }
 
 int FloorMotion::NextMoveSide(const MotionContext& c) {

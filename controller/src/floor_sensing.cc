@@ -38,4 +38,31 @@ std::optional<double> RoomAhead(const std::vector<RangeSensorSpec>& sensors,
   return room;
 }
 
+std::optional<double> ApproachRoom(const std::vector<RangeSensorSpec>& sensors,
+                                   const std::vector<RangeReading>& readings, double body,
+                                   double gap) {
+  const double body_r = 0.5 * body;
+  std::optional<double> room;
+  auto least = [&room](double s) { room = room ? std::min(*room, s) : s; };
+  if (const std::optional<double> points = RoomAhead(sensors, readings, body, nullptr))
+    least(*points - gap);
+  std::optional<double> nearest, normal_from, reach;
+  bool ahead_seen = false;
+  for (std::size_t k = 0; k < sensors.size() && k < readings.size(); ++k) {
+    const RangeSensorSpec& spec = sensors[k];
+    if (std::abs(spec.bearing_rad) >= 0.4 * std::numbers::pi) continue;
+    if (LooksAhead(spec)) {
+      const double r = spec.max_range * std::cos(spec.half_width_rad);
+      reach = reach ? std::min(*reach, r) : r;
+      if (readings[k].distance) ahead_seen = true;
+    }
+    if (!readings[k].distance || (nearest && *readings[k].distance >= *nearest)) continue;
+    nearest = *readings[k].distance;
+    normal_from = std::max(0.0, std::abs(spec.bearing_rad) - spec.half_width_rad);
+  }
+  if (nearest) least((*nearest - body_r - gap) / std::cos(*normal_from));
+  if (!ahead_seen && reach) least(*reach - body_r - gap);
+  return room;
+}
+
 }  // namespace topocover::floor

@@ -40,6 +40,17 @@ std::optional<double> RoomAhead(const std::vector<RangeSensorSpec>& sensors,
                                 const std::vector<RangeReading>& readings, double body,
                                 bool* ahead_seen);
 
+// How far a body of diameter `body` can go straight on and stay `gap` from what the
+// front half's sensors see, or may fail to see: the least of
+//  - RoomAhead (each reading a point somewhere in its field);
+//  - the nearest reading taken as a straight wall's distance, its normal no nearer
+//    the heading than the edge of that sensor's field (a wall at any angle);
+//  - when no forward sensor sees anything, their reach: nothing nearer is there.
+// nullopt when no front-half sensor reaches ahead.
+std::optional<double> ApproachRoom(const std::vector<RangeSensorSpec>& sensors,
+                                   const std::vector<RangeReading>& readings, double body,
+                                   double gap);
+
 // How far the body may go towards something read `reading` from its centre and stop
 // `gap` short of it (negative: it is nearer than that already).
 inline double RoomBefore(double body, double reading, double gap) {

@@ -27,7 +27,9 @@ bool FreeSpaceBeliefOptions::IsValid(std::string* error) const {
 
 void FreeSpaceBelief::VisitSafeCellsFrom(
     CellIndex from, const std::function<bool(CellIndex)>& visit) const {
-  if (!IsSafe(from)) return;
+  // From `from` whatever the belief holds of it: the robot stands there (a cell a
+  // reading or a bump marked later may have an obstacle in a corner the body's disc
+  // leaves).
   // A stamp per cell marks the cells this search has seen; nothing is cleared.
   if (search_stamp_.size() != state_.size()) {
     search_stamp_.assign(state_.size(), 0);

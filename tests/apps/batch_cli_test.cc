@@ -247,7 +247,7 @@ TEST(BatchCli, ATrialRunIsAnEmulatedTrialWithItsTruth) {
   const nlohmann::json j = nlohmann::json::parse(m.out);
   EXPECT_EQ(row["truth_C"], j["C"]);
   EXPECT_EQ(row["truth_L"], j["L"]);
-  EXPECT_NEAR(row["truth_C"].get<double>(), 0.9137, 1e-4);
+  EXPECT_NEAR(row["truth_C"].get<double>(), 0.9149, 1e-4);
   EXPECT_NEAR(row["C"].get<double>(), row["truth_C"].get<double>(), 0.003);
 }
 

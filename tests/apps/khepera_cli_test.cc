@@ -179,7 +179,7 @@ TEST(KheperaTrial, TheEmbeddedArena) {
   const fs::path arena = kArenas / "khepera_box_cylinder.env";
   const Trial t =
       RunTrial("box", arena, "", "--out " + run.string() + " --arena " + arena.string());
-  ExpectRecorded(t, 0.9137, 1.2600);
+  ExpectRecorded(t, 0.9149, 1.2609);
   EXPECT_GE(t.summary["bypasses"].get<long long>(), 1);
   // --out: the run for the browser viewer, which topocover view reads too.
   EXPECT_TRUE(fs::exists(run / "report.html"));
@@ -268,8 +268,8 @@ TEST(KheperaTrial, TheSameTrialGivesTheSameNumbersOnABusyHost) {
 
 TEST(KheperaTrial, TheEmbeddedArenaInWallClockTime) {
   // The wall-clock mode (hardware-in-the-loop realism): its numbers move with the
-  // host's load, so a band: measured C 0.9139 and 0.9156, L 1.2601 and 1.2593 (in
-  // virtual time 0.9137 and 1.2600).
+  // host's load, so a band: measured C 0.9163, L 1.2600 (in virtual time 0.9149 and
+  // 1.2609).
   const Trial t = RunTrial("box_wall", kArenas / "khepera_box_cylinder.env", "", "",
                            "0.05", Clock::kWall);
   ExpectCompleteTrial(t);
@@ -281,7 +281,7 @@ TEST(KheperaTrial, TwoRoomsAndADoor) {
   // The room beyond the door starts 70 mm from the dividing wall: its first strip
   // follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
-  ExpectRecorded(t, 0.9154, 1.1704);
+  ExpectRecorded(t, 0.9217, 1.2450);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }
@@ -291,15 +291,15 @@ TEST(KheperaTrial, AnLShapedArena) {
 }
 
 TEST(KheperaTrial, FourPillars) {
-  ExpectRecorded(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.8864,
-                 1.2554);
+  ExpectRecorded(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.8811,
+                 1.3402);
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
   // A lost reply costs the client's 20 ms deadline, in robot time too.
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  ExpectRecorded(t, 0.9121, 1.2616);
+  ExpectRecorded(t, 0.9147, 1.2618);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
 

@@ -56,8 +56,10 @@ class ScriptedRobot final : public Robot {
  public:
   // What Sense returns, in order; the last one again once the script is spent.
   std::deque<Seen> script;
-  // A move along the heading goes at most this far, then bumps.
+  // A move along the heading goes at most this far, then bumps (with `stop_once`,
+  // only the next move).
   std::optional<double> stop_after;
+  bool stop_once = false;
   Pose2d pose;
   std::vector<std::string> commands;
 
@@ -93,6 +95,7 @@ class ScriptedRobot final : public Robot {
   }
   MotionOutcome Go(double distance, double left) {
     const double d = stop_after ? std::min(distance, *stop_after) : distance;
+    if (stop_once) stop_after.reset();
     bumped_ = d < distance;
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     pose.x += d * c - left * s;
@@ -165,6 +168,14 @@ class FloorMotionTest : public ::testing::Test {
       if (!done.complete) c_.pose = c_.lattice.PoseOf(robot_.Odometry());
     }
   }
+  // A strip end at the face `ahead` sees, and the next strip to the right queued
+  // after it (a right turn and the move).
+  void EndStripThenNextToTheRight(FloorMotion& motion, std::initializer_list<Seen> seen) {
+    Script(seen);
+    motion.QueueStripEnd(c_, {1, 0});
+    c_.queue.push_back({MoveKind::kTurnRight, ControllerBehaviour::kNextStrip});
+    c_.queue.push_back({MoveKind::kForward, ControllerBehaviour::kNextStrip});
+  }
   std::vector<MoveKind> Queued() const {
     std::vector<MoveKind> k;
     for (const Move& m : c_.queue) k.push_back(m.kind);
@@ -195,8 +206,9 @@ TEST_F(FloorMotionTest, AFaceAcrossTheStripEndIsClosedInOnToTheApproachGap) {
 }
 
 TEST_F(FloorMotionTest, APostAheadIsApproachedToTheRoundGapAndLeftStraightBack) {
-  // Only the left forward sensor sees it: not a face.
-  Script({{.ahead_left = 50.0}});
+  // Only the left forward sensor sees it: not a face. After the step it is 30.5 mm
+  // ahead: no room for another.
+  Script({{.ahead_left = 50.0}, {.ahead_left = 30.5}});
   FloorMotion motion;
   motion.QueueStripEnd(c_, {1, 0});
   RunQueue(motion);
@@ -214,8 +226,10 @@ TEST_F(FloorMotionTest, APostAheadIsApproachedToTheRoundGapAndLeftStraightBack) 
 
 TEST_F(FloorMotionTest, ABoxCornerIsApproachedAndTheRobotStaysWhenTheNextStripIsClear) {
   // The corner: seen by both forward sensors, 20 mm apart (more than 0.15 strip
-  // steps: not a face). The next strip lies to the right, where nothing is seen.
-  Script({{.ahead_left = 70.0, .ahead_right = 50.0}, {}});
+  // steps: not a face); after the step, 19.5 mm nearer. The next strip lies to the
+  // right, where the corner stands 30 mm ahead: the body passes it.
+  Script({{.ahead_left = 70.0, .ahead_right = 50.0},
+          {.ahead_left = 50.5, .ahead_right = 30.5}});
   FloorMotion motion;
   motion.QueueStripEnd(c_, {1, 0});
   c_.queue.push_back({MoveKind::kTurnRight, ControllerBehaviour::kNextStrip});
@@ -226,6 +240,192 @@ TEST_F(FloorMotionTest, ABoxCornerIsApproachedAndTheRobotStaysWhenTheNextStripIs
   EXPECT_EQ(robot_.commands, (Commands{"forward 19.5"}));
   EXPECT_EQ(c_.lattice.fixed_row, 0);
   EXPECT_TRUE(c_.off_centre);
+}
+
+// A robot before one straight wall, for the approach at any angle. Its readings
+// are worked out from the wall, not from the controller's estimate: each sensor
+// sees the nearest point of the line in its field (from the robot's centre), and
+// nothing beyond its range. A move stops where the body touches the wall.
+class WallRobot final : public Robot {
+ public:
+  // The wall: the points q with q . normal = offset; the robot on the side where
+  // q . normal < offset, its distance from the wall offset - q . normal.
+  WallRobot(double normal_rad, double offset) : normal_(normal_rad), offset_(offset) {}
+  Pose2d pose;
+  std::vector<std::string> commands;
+  bool touched = false;
+  double least_gap = 1e9;  // the least gap between body and wall over every move
+
+  double Gap() const {
+    return offset_ - pose.x * std::cos(normal_) - pose.y * std::sin(normal_) -
+           0.5 * kBody;
+  }
+  const RobotDescription& Description() const override { return description_; }
+  void Sense(std::vector<RangeReading>* readings) override {
+    readings->clear();
+    const double d = Gap() + 0.5 * kBody;
+    for (const RangeSensorSpec& s : description_.sensors) {
+      const double off =
+          std::abs(std::remainder(normal_ - pose.theta - s.bearing_rad, 2 * kPi));
+      const double a = std::max(0.0, off - s.half_width_rad);  // nearest in the field
+      std::optional<double> r;
+      if (a < kPi / 2 && d / std::cos(a) <= s.max_range) r = d / std::cos(a);
+      readings->push_back({r});
+    }
+  }
+  Pose2d Odometry() const override { return pose; }
+  MotionOutcome Forward(double distance) override {
+    commands.push_back("forward");
+    return Move(distance);
+  }
+  MotionOutcome FollowWall(double distance, int side, double gap,
+                           double max_shift) override {
+    char b[96];
+    std::snprintf(b, sizeof b, "follow wall %s gap %.1f shift %.1f",
+                  side > 0 ? "left" : "right", gap, max_shift);
+    commands.push_back(b);
+    return Move(distance);
+  }
+  MotionOutcome TurnLeft() override { return Turn(+1); }
+  MotionOutcome TurnRight() override { return Turn(-1); }
+  bool LastMoveBumped() const override { return touched; }
+
+ private:
+  MotionOutcome Move(double distance) {
+    // How fast the gap closes per mm along the heading.
+    const double closing = std::cos(pose.theta - normal_);
+    double go = distance;
+    if (closing > 0 && Gap() - go * closing < 0) {
+      go = Gap() / closing;
+      touched = true;
+    }
+    pose.x += go * std::cos(pose.theta);
+    pose.y += go * std::sin(pose.theta);
+    least_gap = std::min(least_gap, Gap());
+    return {go, go < distance};
+  }
+  MotionOutcome Turn(int sign) {
+    commands.push_back(sign > 0 ? "left" : "right");
+    pose.theta += sign * kPi / 2;
+    return {kPi / 2, false};
+  }
+  static constexpr double kPi = std::numbers::pi;
+  RobotDescription description_ = Khepera();
+  double normal_, offset_;
+};
+
+TEST_F(FloorMotionTest, AWallAtAnAngleAheadIsClosedInOnToAboutTheGapWithoutTouchingIt) {
+  // The wall 90 mm ahead along the strip, its normal 35 to 60 degrees off the
+  // heading: the next cell is blocked, the floor before the wall is not.
+  belief_.SetState({1, 0}, CellState::kObstacle);
+  for (double deg : {35.0, 50.0, 60.0}) {
+    const double psi = deg * std::numbers::pi / 180.0;
+    WallRobot wall(psi, 90.0 * std::cos(psi));
+    c_.queue.clear();
+    c_.pose = c_.planned = {{0, 0}, 0};
+    c_.lattice.fixed_row.reset();
+    wall.Sense(&c_.readings);
+    FloorMotion motion;
+    EXPECT_FALSE(motion.QueueStripEnd(c_, {1, 0})) << deg;
+    while (!c_.queue.empty()) {
+      const Move m = c_.queue.front();
+      c_.queue.pop_front();
+      motion.Execute(wall, m, c_);
+    }
+    // From 90 cos(psi) - 27.5 mm (45 to 46 mm) to within a few mm of the 3 mm
+    // round gap, then back to the cell's centre (no next strip queued).
+    EXPECT_FALSE(wall.touched) << deg;
+    EXPECT_GE(wall.least_gap, 1.0) << deg;
+    EXPECT_LE(wall.least_gap, 3.0 + 3.0) << deg;
+    EXPECT_NEAR(wall.pose.x, 0.0, 1e-9) << deg;
+    EXPECT_EQ(motion.summary().approaches, 1) << deg;
+  }
+}
+
+TEST_F(FloorMotionTest, FromAWallAtAnAngleTheNextStripIsReachedAlongTheWall) {
+  // The wall 70 mm ahead, its normal 35 degrees to the left of the heading: it
+  // falls back towards the next strip, on the right. The robot stays closed in, and
+  // the next-strip move follows the wall, now on its left, to the approach gap,
+  // allowed towards it up to 0.9 strip steps past the row's line.
+  belief_.SetState({1, 0}, CellState::kObstacle);
+  const double psi = 35.0 * std::numbers::pi / 180.0;
+  WallRobot wall(psi, 70.0 * std::cos(psi));
+  wall.Sense(&c_.readings);
+  FloorMotion motion;
+  motion.QueueStripEnd(c_, {1, 0});
+  c_.queue.push_back({MoveKind::kTurnRight, ControllerBehaviour::kNextStrip});
+  c_.queue.push_back({MoveKind::kForward, ControllerBehaviour::kNextStrip});
+  while (!c_.queue.empty()) {
+    const Move m = c_.queue.front();
+    c_.queue.pop_front();
+    motion.Execute(wall, m, c_);
+    c_.pose = c_.lattice.PoseOf(wall.Odometry());
+  }
+  ASSERT_GE(wall.commands.size(), 2u);
+  const std::string follow = "follow wall left gap 6.0 shift ";
+  ASSERT_EQ(wall.commands.back().substr(0, follow.size()), follow);
+  const double shift = std::stod(wall.commands.back().substr(follow.size()));
+  EXPECT_GT(shift, 5.0);
+  EXPECT_LE(shift, 27.5);
+  EXPECT_EQ(wall.commands[wall.commands.size() - 2], "right");
+  EXPECT_EQ(motion.summary().contour_moves, 1);
+  EXPECT_FALSE(wall.touched);
+}
+
+TEST_F(FloorMotionTest, FromAFaceSquareAcrossTheStripTheNextStripMoveIsPlain) {
+  // Both diagonal sensors see the face alike: a wall square across the strip.
+  FloorMotion motion;
+  EndStripThenNextToTheRight(
+      motion,
+      {{.diag_left = 66.0, .ahead_left = 60.0, .ahead_right = 60.0, .diag_right = 66.0}});
+  RunQueue(motion);
+  EXPECT_EQ(robot_.commands,
+            (Commands{"close in 26.5 gap 6.0", "right", "forward 55.0"}));
+  EXPECT_EQ(motion.summary().contour_moves, 0);
+}
+
+// A face at an angle: the right diagonal sensor sees it far nearer than the left.
+constexpr Seen kFaceAtAnAngle{
+    .diag_left = 90.0, .ahead_left = 60.0, .ahead_right = 58.0, .diag_right = 45.0};
+
+TEST_F(FloorMotionTest, AWallTheSideSensorDoesNotSeeBesideIsNotFollowed) {
+  // The same face at an angle, but turned, the side sensor sees nothing beside: a
+  // plain move to the next cell's centre.
+  FloorMotion motion;
+  EndStripThenNextToTheRight(motion, {kFaceAtAnAngle, {}});
+  RunQueue(motion);
+  EXPECT_EQ(robot_.commands,
+            (Commands{"close in 24.5 gap 6.0", "right", "forward 55.0"}));
+  EXPECT_EQ(motion.summary().contour_moves, 0);
+}
+
+TEST_F(FloorMotionTest, AContourMoveCutShortIsFinishedFromTheRowsLine) {
+  // A face at an angle (the right diagonal sees it far nearer than the left): the
+  // robot closes in 24.5 mm past its cell's centre. The contour move, allowed 25 mm
+  // more towards the wall (to 0.9 strip steps past the row's line), bumps after
+  // 10 mm, the whole 25 mm nearer it (this robot takes its shift at once); the robot
+  // steps back those 49.5 mm onto the row's line (turn, forward, turn) and goes the
+  // other 45 mm to the next cell's centre.
+  FloorMotion motion;
+  // Turned, the wall beside it on the left.
+  EndStripThenNextToTheRight(motion, {kFaceAtAnAngle, {.left = 35.0}});
+  for (int k = 0; k < 2; ++k) {  // the close-in and the turn
+    const Move m = c_.queue.front();
+    c_.queue.pop_front();
+    motion.Execute(robot_, m, c_);
+    c_.pose = c_.lattice.PoseOf(robot_.Odometry());
+  }
+  robot_.stop_after = 10.0;
+  robot_.stop_once = true;
+  const Move next = c_.queue.front();
+  c_.queue.pop_front();
+  const StripMotion::Executed done = motion.Execute(robot_, next, c_);
+  EXPECT_TRUE(done.cell_move);
+  EXPECT_EQ(robot_.commands, (Commands{"close in 24.5 gap 6.0", "right",
+                                       "follow wall 55.0 left gap 6.0 shift 25.0",
+                                       "right", "forward 49.5", "left", "forward 45.0"}));
+  EXPECT_EQ(motion.summary().contour_contacts, 1);
+  EXPECT_FALSE(c_.lattice.fixed_row);
 }
 
 TEST_F(FloorMotionTest, AnObstacleToTheLeftOfTheStripIsBypassedOnTheRight) {

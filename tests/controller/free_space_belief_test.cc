@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <numbers>
 
 namespace topocover {
@@ -22,6 +23,26 @@ std::vector<RangeReading> Readings(std::initializer_list<std::optional<double>> 
   std::vector<RangeReading> r;
   for (const auto& v : d) r.push_back({v});
   return r;
+}
+
+TEST(FreeSpaceBelief, TheSearchFromTheRobotsCellSetsOutWhateverThatCellIsHeldToBe) {
+  // The robot stands in (0, 0); a bump or a reading has since marked it as an
+  // obstacle (something in a corner its body leaves). The safe cells beside it are
+  // still reached from it, nearest first.
+  FreeSpaceBeliefOptions o;
+  o.clearance_cells = 0;
+  FreeSpaceBelief b(EightSectors(5), o);
+  for (int i = -2; i <= 2; ++i) b.SetState({i, 0}, CellState::kFree);
+  b.SetState({0, 0}, CellState::kObstacle);
+  std::vector<CellIndex> seen;
+  b.VisitSafeCellsFrom({0, 0}, [&](CellIndex c) {
+    seen.push_back(c);
+    return true;
+  });
+  ASSERT_EQ(seen.size(), 5u);
+  EXPECT_EQ(seen[0], (CellIndex{0, 0}));
+  for (std::size_t k = 1; k < 3; ++k) EXPECT_EQ(std::abs(seen[k].i), 1);
+  for (std::size_t k = 3; k < 5; ++k) EXPECT_EQ(std::abs(seen[k].i), 2);
 }
 
 TEST(FreeSpaceBelief, NothingSeenMeansFreeUpToRange) {

@@ -27,10 +27,22 @@ struct FloorMotionOptions {
   bool approach_obstacles = true;
   double approach_gap = 6.0;  // length units
   // With approach_obstacles: an obstacle ahead that is not a face both forward
-  // sensors see alike (a post, a pillar) is approached too, to
-  // `round_approach_gap` of the nearest point any front-half sensor's field may
-  // hold, if that is more than 0.1 strip steps, and the robot comes straight back
-  // to its cell's centre (unless the next move runs along the obstacle).
+  // sensors see alike (a wall at an angle, a post, a pillar; or one the map holds
+  // that the sensors do not reach yet) is approached too, in steps, each to
+  // `round_approach_gap` of what the readings then allow (a point anywhere in a
+  // field, a straight wall at any angle the fields leave open, nothing nearer than
+  // a forward sensor's reach when it sees nothing), at most 0.9 strip steps, if
+  // that is more than 0.1 strip steps. The robot comes straight back to its cell's
+  // centre unless the next move runs sideways (the next strip): then it backs out
+  // only as far as that move needs to pass what the sensors on that side see, and
+  // with follow_side_walls the move follows the wall (FollowWall, the wall on the
+  // side the robot closed in on, `approach_gap` from it, up to half a strip step
+  // towards it but no more than 0.9 strip steps past the row's line, away from it
+  // as far as it closes in; only where the side sensor then sees the wall within 0.3
+  // strip steps of that gap), so the wedge between two
+  // strip ends at the wall is swept. So does the next-strip move from a face the
+  // diagonal sensors see at an angle. A contour move cut short by a bump steps back
+  // onto the row's line and finishes as a plain move.
   bool approach_round_obstacles = true;
   double round_approach_gap = 3.0;  // length units
   // With approach_obstacles: a strip blocked by an obstacle that lies to one side
@@ -76,6 +88,8 @@ struct FloorMotionSummary {
   int bypasses = 0;            // obstacles a strip went past on one side
   int bypasses_abandoned = 0;  // ... of which it came back from
   int contacts = 0;            // band passes and bypasses cut short by a bump
+  int contour_moves = 0;       // next-strip moves along the wall a strip closed in on
+  int contour_contacts = 0;    // ... cut short by a bump, finished from the row's line
 };
 
 class FloorMotion final : public StripMotion {
@@ -107,6 +121,9 @@ class FloorMotion final : public StripMotion {
   // Which way the queue's next move goes after its turns: +1 to the left of the
   // heading now, -1 to the right, 0 ahead, behind or not a move.
   static int NextMoveSide(const MotionContext& c);
+  // Whether the face the forward sensors see `ahead` (the readings at the cell's
+  // centre) lies square across the strip, by what the diagonal sensors see.
+  static bool SquareAcross(const MotionContext& c, double ahead);
 
   // Bypass: the side (+1 left of the heading, -1 right) an obstacle blocking the
   // strip ahead at `next` may be passed on; 0: none.
@@ -119,6 +136,13 @@ class FloorMotion final : public StripMotion {
   // along `heading`) is an obstacle (the sweep's side first), else 0.
   int WallSide(const MotionContext& c, CellIndex next, int heading) const;
   MotionOutcome FollowWall(Robot& robot, MotionContext& c, int side);
+  // Next-strip moves along a wall: +1 / -1 when `move` leaves a strip end closed in
+  // on a wall, the wall then on that side of the heading; else 0.
+  int ContourSide(const Move& move, const MotionContext& c) const;
+  Executed FollowContour(Robot& robot, MotionContext& c, int side);
+  // How far the robot stands past its row's centre line, along the heading it
+  // closed in on.
+  static double Depth(const Robot& robot, const MotionContext& c);
 
   // Band pass: queues the band pass of the strip just finished when it is due.
   bool QueueBandPass(MotionContext& c);
@@ -142,6 +166,9 @@ class FloorMotion final : public StripMotion {
   FloorMotionOptions options_;
   FloorMotionSummary summary_;
   bool anchored_ = false;  // the lattice was laid by a wall beside the start
+  // The strip end the robot stands at was closed in on a wall at an angle (or a
+  // post), not on a face across the strip.
+  bool contour_end_ = false;
 };
 
 }  // namespace topocover

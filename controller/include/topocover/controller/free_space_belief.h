@@ -87,8 +87,9 @@ class FreeSpaceBelief {
   void AddVisit(CellIndex c);
   bool IsSafeUnvisited(CellIndex c) const { return Visits(c) == 0 && IsSafe(c); }
 
-  // Visits the safe cells 4-connected to `from` over safe cells, nearest (in
-  // moves) first, until `visit` returns false.
+  // Visits `from` (whatever it is held to be: the robot stands there), then the
+  // safe cells 4-connected to it over safe cells, nearest (in moves) first, until
+  // `visit` returns false.
   void VisitSafeCellsFrom(CellIndex from,
                           const std::function<bool(CellIndex)>& visit) const;
 
