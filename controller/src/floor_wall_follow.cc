@@ -1,7 +1,13 @@
 // FloorMotion, wall following: along a strip with an obstacle in the map cells
 // beside it, the robot follows it with its side sensors and sweeps the floor
-// between the strip and the obstacle.
+// between the strip and the obstacle; from a strip end closed in on a wall at an
+// angle, the next-strip move follows that wall and sweeps the wedge between the
+// two strip ends.
 #include "topocover/controller/floor_motion.h"
+
+#include "floor_sensing.h"
+
+#include <algorithm>
 
 namespace topocover {
 
@@ -50,6 +56,60 @@ MotionOutcome FloorMotion::FollowWall(Robot& robot, MotionContext& c, int side) 
   }
   return robot.FollowWall(c.lattice.MoveLength(o.along), side, options_.wall_gap,
                           limit - o.across);
+}
+
+int FloorMotion::ContourSide(const Move& move, const MotionContext& c) const {
+  // A next-strip move from a strip end closed in on a wall: the wall lies along the
+  // heading the robot closed in on, now to one side.
+  if (!options_.follow_side_walls || move.behaviour != ControllerBehaviour::kNextStrip ||
+      c.pose.dir % 2 == 0 || !c.lattice.fixed_row || !contour_end_)
+    return 0;
+  const int rel = ((c.lattice.fixed_row_heading - c.pose.dir) % 4 + 4) % 4;
+  return rel == 1 ? 1 : rel == 3 ? -1 : 0;
+}
+
+double FloorMotion::Depth(const Robot& robot, const MotionContext& c) {
+  const Pose2d at = robot.Odometry();
+  const Point2d centre = c.lattice.CentreOf(c.pose.cell);
+  const CellIndex in = DirStep(c.lattice.fixed_row_heading);
+  return (at.x - centre.x) * in.i + (at.y - centre.y) * in.j;
+}
+
+StripMotion::Executed FloorMotion::FollowContour(Robot& robot, MotionContext& c,
+                                                 int side) {
+  // Along the wall's contour to the next strip: the side sensor keeps the body the
+  // gap from the wall, towards it where it falls back (up to half a strip step),
+  // away from it where it closes in; the wedge between two strip ends at a wall at
+  // an angle to the strips is swept on the way.
+  // Towards the wall no farther than 0.9 strip steps past the row's centre line, as
+  // a close-in goes.
+  // Only along a wall the side sensor sees beside the robot at the start, within
+  // 0.3 strip steps of the gap: elsewhere the move is a plain one.
+  CellLattice::Offsets o = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, side);
+  std::vector<RangeReading> now;
+  robot.Sense(&now);
+  const std::optional<double> wall = floor::NearestBeside(c.sensors, now, side);
+  ++c.commands;
+  if (!wall ||
+      floor::RoomBefore(c.body, *wall, options_.approach_gap) > 0.3 * c.lattice.step())
+    return Executed::CellMove(robot.Forward(c.lattice.MoveLength(o.along)));
+  ++summary_.contour_moves;
+  const double toward =
+      std::clamp(0.9 * c.lattice.step() - Depth(robot, c), 0.0, 0.5 * c.lattice.step());
+  const MotionOutcome along = robot.FollowWall(c.lattice.MoveLength(o.along), side,
+                                               options_.approach_gap, toward);
+  if (!along.bumped) return Executed::CellMove(along);
+  // The wall turns across the way (a corner, or it closes in faster than the robot
+  // can steer away): back onto the row's centre line, then on to the next cell's
+  // centre as on the grid.
+  ++summary_.contour_contacts;
+  const double depth = Depth(robot, c);
+  if (depth > 0.02 * c.lattice.step()) MoveSideways(robot, c, -side, depth);
+  c.lattice.fixed_row.reset();
+  o = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, side);
+  if (!(o.along > 0.02 * c.lattice.step())) return Executed::CellMove({});
+  ++c.commands;
+  return Executed::CellMove(robot.Forward(o.along));
 }
 
 }  // namespace topocover

@@ -4,9 +4,11 @@
 //   sensor geometry (floor_sensing.h): what the readings say lies ahead and beside;
 //   lattice (floor_lattice.cc): the cells laid so that a wall beside the start runs
 //     along the first strip;
-//   approach (floor_approach.cc): a strip end closed in on, a face or a post;
+//   approach (floor_approach.cc): a strip end closed in on, a face, a wall at an
+//     angle or a post;
 //   bypass (floor_bypass.cc): an obstacle to one side of a strip passed;
-//   wall following (floor_wall_follow.cc): the obstacle beside a strip followed;
+//   wall following (floor_wall_follow.cc): the obstacle beside a strip followed,
+//     and the wall at an angle a strip end closed in on, to the next strip;
 //   band pass (floor_band_pass.cc): the band a strip leaves by a wall driven back.
 // docs/topological-controller.md ("On a continuous floor") says why each is there.
 #pragma once
