@@ -77,14 +77,13 @@ double FloorMotion::Depth(const Robot& robot, const MotionContext& c) {
 
 StripMotion::Executed FloorMotion::FollowContour(Robot& robot, MotionContext& c,
                                                  int side) {
-  // Along the wall's contour to the next strip: the side sensor keeps the body the
-  // gap from the wall, towards it where it falls back (up to half a strip step),
-  // away from it where it closes in; the wedge between two strip ends at a wall at
-  // an angle to the strips is swept on the way.
-  // Towards the wall no farther than 0.9 strip steps past the row's centre line, as
-  // a close-in goes.
-  // Only along a wall the side sensor sees beside the robot at the start, within
-  // 0.3 strip steps of the gap: elsewhere the move is a plain one.
+  // Along the wall's contour to the next strip, so the wedge between two strip ends
+  // at a wall at an angle to the strips is swept on the way: the side sensor keeps
+  // the body the gap from the wall, towards it where it falls back (up to half a
+  // strip step, and no farther than 0.9 strip steps past the row's centre line, as
+  // a close-in goes), away from it where it closes in. Only along a wall the side
+  // sensor sees beside the robot at the start, within 0.3 strip steps of the gap;
+  // elsewhere the move is a plain one.
   CellLattice::Offsets o = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, side);
   std::vector<RangeReading> now;
   robot.Sense(&now);
