@@ -279,7 +279,7 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
       const Pose2d &a = r.truth[k - 1], &b = r.truth[k];
       travelled += std::hypot(b.x - a.x, b.y - a.y) +
                    0.5 * o.robot.body_diameter_mm *
-                       std::abs(std::remainder(b.theta - a.theta, 2 * M_PI));
+                       std::abs(std::remainder(b.theta - a.theta, 2 * std::numbers::pi));
     }
     in.path_mm.push_back(Point2d{r.truth[k].x, r.truth[k].y});
     in.times_s.push_back(travelled / o.speed_mm_s);

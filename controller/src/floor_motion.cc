@@ -59,7 +59,7 @@ StripMotion::Executed FloorMotion::Execute(Robot& robot, const Move& move,
       if (move.kind == MoveKind::kFollowWall) {
         done = Executed::CellMove(FollowWall(robot, c, move.side));
       } else if (const int wall = ContourSide(move, c); wall != 0) {
-        done = FollowContour(robot, c, wall);
+        done = FollowContour(robot, move, c, wall);
       } else {
         // Along the strips, back onto the cells' centre line first if a wall
         // followed before left the robot off it (steering back over the move would

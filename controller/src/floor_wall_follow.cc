@@ -69,14 +69,13 @@ int FloorMotion::ContourSide(const Move& move, const MotionContext& c) const {
 }
 
 double FloorMotion::Depth(const Robot& robot, const MotionContext& c) {
-  const Pose2d at = robot.Odometry();
-  const Point2d centre = c.lattice.CentreOf(c.pose.cell);
-  const CellIndex in = DirStep(c.lattice.fixed_row_heading);
-  return (at.x - centre.x) * in.i + (at.y - centre.y) * in.j;
+  // A cell step less the way on to the next cell's centre along that heading.
+  const MapPose closed_in{c.pose.cell, c.lattice.fixed_row_heading};
+  return c.lattice.step() - c.lattice.OffsetsFrom(robot.Odometry(), closed_in, 1).along;
 }
 
-StripMotion::Executed FloorMotion::FollowContour(Robot& robot, MotionContext& c,
-                                                 int side) {
+StripMotion::Executed FloorMotion::FollowContour(Robot& robot, const Move& move,
+                                                 MotionContext& c, int side) {
   // Along the wall's contour to the next strip, so the wedge between two strip ends
   // at a wall at an angle to the strips is swept on the way: the side sensor keeps
   // the body the gap from the wall, towards it where it falls back (up to half a
@@ -84,15 +83,14 @@ StripMotion::Executed FloorMotion::FollowContour(Robot& robot, MotionContext& c,
   // a close-in goes), away from it where it closes in. Only along a wall the side
   // sensor sees beside the robot at the start, within 0.3 strip steps of the gap;
   // elsewhere the move is a plain one.
-  CellLattice::Offsets o = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, side);
   std::vector<RangeReading> now;
   robot.Sense(&now);
   const std::optional<double> wall = floor::NearestBeside(c.sensors, now, side);
-  ++c.commands;
   if (!wall ||
       floor::RoomBefore(c.body, *wall, options_.approach_gap) > 0.3 * c.lattice.step())
-    return Executed::CellMove(robot.Forward(c.lattice.MoveLength(o.along)));
+    return grid_.Execute(robot, move, c);
   ++summary_.contour_moves;
+  CellLattice::Offsets o = c.lattice.OffsetsFrom(robot.Odometry(), c.pose, side);
   const double toward =
       std::clamp(0.9 * c.lattice.step() - Depth(robot, c), 0.0, 0.5 * c.lattice.step());
   const MotionOutcome along = robot.FollowWall(c.lattice.MoveLength(o.along), side,

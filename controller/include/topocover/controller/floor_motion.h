@@ -141,7 +141,9 @@ class FloorMotion final : public StripMotion {
   // Next-strip moves along a wall: +1 / -1 when `move` leaves a strip end closed in
   // on a wall, the wall then on that side of the heading; else 0.
   int ContourSide(const Move& move, const MotionContext& c) const;
-  Executed FollowContour(Robot& robot, MotionContext& c, int side);
+  // Carries out `move` along that wall, or as a plain move where the side sensor
+  // does not see it beside the robot.
+  Executed FollowContour(Robot& robot, const Move& move, MotionContext& c, int side);
   // How far the robot stands past its row's centre line, along the heading it
   // closed in on.
   static double Depth(const Robot& robot, const MotionContext& c);
