@@ -383,10 +383,26 @@ Result<std::vector<FloorCorrespondence>> LoadFloorPoints(const std::string& path
   return ext == ".xml" ? LoadXml(path) : LoadCsv(path);
 }
 
+double CameraSide(const FloorCalibration& f) {
+  // The camera's centre in the floor frame is -R^T t: its z is the camera's side.
+  const double minus_r[3] = {-f.rotation[0], -f.rotation[1], -f.rotation[2]};
+  double rt[3];
+  ceres::AngleAxisRotatePoint(minus_r, f.translation.data(), rt);
+  return -rt[2] >= 0 ? 1.0 : -1.0;
+}
+
+double CameraHeightMm(const FloorCalibration& f) {
+  const double minus_r[3] = {-f.rotation[0], -f.rotation[1], -f.rotation[2]};
+  double rt[3];
+  ceres::AngleAxisRotatePoint(minus_r, f.translation.data(), rt);
+  return std::abs(rt[2]);
+}
+
 Point2d FloorToImage(const FloorCalibration& f, const Point2d& floor_mm,
                      double height_mm) {
   double c[3];
-  const double p[3] = {floor_mm.x, floor_mm.y, height_mm};
+  const double p[3] = {floor_mm.x, floor_mm.y,
+                       height_mm == 0.0 ? 0.0 : CameraSide(f) * height_mm};
   ceres::AngleAxisRotatePoint(f.rotation.data(), p, c);
   for (int k = 0; k < 3; ++k) c[k] += f.translation[k];
   return Project(f.camera, {c[0], c[1], c[2]});
@@ -395,15 +411,16 @@ Point2d FloorToImage(const FloorCalibration& f, const Point2d& floor_mm,
 std::optional<Point2d> ImageToFloor(const FloorCalibration& f, const Point2d& pixel,
                                     double height_mm) {
   const Point2d n = Undistort(f.camera, pixel);
-  // Ray d in the camera frame; floor point X_f = R^T (lambda d - t) with z_f = the
-  // height.
+  // Ray d in the camera frame; floor point X_f = R^T (lambda d - t) with z_f the
+  // height on the camera's side.
   const double d[3] = {n.x, n.y, 1.0};
   const double minus_r[3] = {-f.rotation[0], -f.rotation[1], -f.rotation[2]};
   double rd[3], rt[3];
   ceres::AngleAxisRotatePoint(minus_r, d, rd);
   ceres::AngleAxisRotatePoint(minus_r, f.translation.data(), rt);
   if (std::abs(rd[2]) < 1e-12) return std::nullopt;
-  const double lambda = (height_mm + rt[2]) / rd[2];
+  const double z = (-rt[2] >= 0 ? 1.0 : -1.0) * height_mm;
+  const double lambda = (z + rt[2]) / rd[2];
   if (lambda <= 0) return std::nullopt;
   return Point2d{lambda * rd[0] - rt[0], lambda * rd[1] - rt[1]};
 }
@@ -557,8 +574,7 @@ std::string FloorSummary::BriefReport() const {
   out += fmt::format("  f {:.2f} {:.2f}  c {:.2f} {:.2f}  k1 {:.5f} k2 {:.5f}\n",
                      f.camera.fx, f.camera.fy, f.camera.cx, f.camera.cy,
                      f.camera.distortion[0], f.camera.distortion[1]);
-  out += fmt::format("  camera height above the floor {:.1f} mm\n",
-                     std::abs(f.translation[2]));
+  out += fmt::format("  camera height above the floor {:.1f} mm\n", CameraHeightMm(f));
   return out;
 }
 

@@ -1,7 +1,7 @@
 // Fidelity: rendered trials whose C and L are known in closed form (computed here,
 // not by the evaluator's code), through `topocover render` and `topocover evaluate`
 // as a user runs them. C within 0.2 points and L within 1% of the truth, on a square
-// arena (a flat robot; one 30 mm tall within 0.3 points) and on a round one whose
+// arena (a flat robot and one 30 mm tall) and on a round one whose
 // file's grid is larger than the camera's view; each truth inside its interval. Videos at
 // 30 frames a second: at 15 the chords between frames cut each turn's corner, which alone
 // takes about 0.1 points of C (docs/evaluation.md, "Fidelity"). The appearance
@@ -109,10 +109,8 @@ class Fidelity : public ::testing::Test {
     return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
   }
 
-  // C within `c_points` percentage points, L within 1%, and each truth inside its
-  // interval (L's when `l_interval`).
-  void ExpectTruth(const nlohmann::json& j, const Truth& truth, double c_points = 0.2,
-                   bool l_interval = true) {
+  // C within 0.2 percentage points, L within 1%, and each truth inside its interval.
+  void ExpectTruth(const nlohmann::json& j, const Truth& truth) {
     ASSERT_TRUE(j.contains("C") && j["L"].is_number()) << j.dump();
     const double c = j["C"], l = j["L"];
     std::printf(
@@ -120,11 +118,10 @@ class Fidelity : public ::testing::Test {
         "to %.4f)\n",
         c, truth.c, j["C_interval"][0].get<double>(), j["C_interval"][1].get<double>(), l,
         truth.l, j["L_interval"][0].get<double>(), j["L_interval"][1].get<double>());
-    EXPECT_NEAR(c, truth.c, c_points / 100);
+    EXPECT_NEAR(c, truth.c, 0.002);
     EXPECT_NEAR(l, truth.l, 0.01 * truth.l);
     EXPECT_LE(j["C_interval"][0].get<double>(), truth.c);
     EXPECT_GE(j["C_interval"][1].get<double>(), truth.c);
-    if (!l_interval) return;
     EXPECT_LE(j["L_interval"][0].get<double>(), truth.l);
     EXPECT_GE(j["L_interval"][1].get<double>(), truth.l);
   }
@@ -156,11 +153,9 @@ TEST_F(Fidelity, ASquareArena) {
 }
 
 TEST_F(Fidelity, ASquareArenaAndARobot30mmTall) {
-  // As above, the robot a 30 mm cylinder seen in parallax, evaluated at its height.
-  // The tracker leaves about 0.1 px of bias towards the camera's nadir on a tall
-  // robot (docs/vision.md), which takes C 0.24 points low: short of the 0.2-point
-  // goal, held to 0.3 here. C's interval holds the truth; the bias is not among the
-  // intervals' sources, and L's, 0.9950 to 1.0140, misses its truth by 0.03%.
+  // As above, the robot a 30 mm cylinder seen in parallax, evaluated at its height:
+  // its top and its base are fitted together (docs/vision.md), both intervals hold
+  // the truth.
   {
     std::ofstream env(dir_ / "arena.env");
     env << "units mm\nsize 440 440\norigin -220 -220\n";
@@ -168,7 +163,7 @@ TEST_F(Fidelity, ASquareArenaAndARobot30mmTall) {
   const double length = WriteZigzag(dir_ / "truth.csv", -220 + kR, -190, 190, 6);
   const double coverable = 440.0 * 440.0 - (4 - kPi) * kR * kR;
   ExpectTruth(RenderAndEvaluate(dir_ / "arena.env", 30),
-              TruthOf(ZigzagSweptArea(-190, 190, 6), coverable, length), 0.3, false);
+              TruthOf(ZigzagSweptArea(-190, 190, 6), coverable, length));
 }
 
 TEST_F(Fidelity, ARoundArenaWhoseGridIsLargerThanTheView) {

@@ -147,6 +147,49 @@ TEST(FloorCalibration, MapsBothWaysConsistently) {
   }
 }
 
+// A point `height` towards the camera from floor point p lies on the ray from the
+// camera's centre C (OpenCV's Rodrigues, -R^T t) to the floor point p' that similar
+// triangles give: p' = C + (P - C) C_z / (C_z - P_z).
+Point2d FloorPointBehind(const FloorCalibration& f, const Point2d& p, double height) {
+  cv::Mat r;
+  cv::Rodrigues(cv::Vec3d(f.rotation[0], f.rotation[1], f.rotation[2]), r);
+  const cv::Mat c =
+      -r.t() * cv::Mat(cv::Vec3d(f.translation[0], f.translation[1], f.translation[2]));
+  const double cx = c.at<double>(0), cy = c.at<double>(1), cz = c.at<double>(2);
+  const double pz = cz > 0 ? height : -height;  // towards the camera
+  const double k = cz / (cz - pz);
+  return {cx + (p.x - cx) * k, cy + (p.y - cy) * k};
+}
+
+TEST(FloorCalibration, HeightsAreTowardsTheCameraOnEitherSideOfTheFloorFrame) {
+  // The synthetic camera lies on the floor frame's +z side; the overhead arena's
+  // fit (its floor frame's x and y seen as the image's) on its -z side.
+  Result<FloorSummary> arena =
+      CalibrateFloor(ArenaPoints(), FloorOptions{}, nullptr, false);
+  ASSERT_TRUE(arena.ok());
+  const FloorCalibration cameras[] = {KnownCamera(), arena->calibration};
+  EXPECT_EQ(CameraSide(cameras[0]), 1.0);
+  EXPECT_EQ(CameraSide(cameras[1]), -1.0);
+  EXPECT_NEAR(CameraHeightMm(cameras[0]), 1500, 40);
+  for (const FloorCalibration& f : cameras) {
+    for (const Point2d p : {Point2d{0, 0}, Point2d{300, -200}, Point2d{-350, 250}}) {
+      const Point2d top = FloorToImage(f, p, 30.0);
+      const Point2d seen = FloorToImage(f, FloorPointBehind(f, p, 30.0));
+      EXPECT_NEAR(top.x, seen.x, 1e-6);
+      EXPECT_NEAR(top.y, seen.y, 1e-6);
+      const auto under = ImageToFloor(f, top, 30.0);
+      ASSERT_TRUE(under.has_value());
+      EXPECT_NEAR(under->x, p.x, 1e-6);
+      EXPECT_NEAR(under->y, p.y, 1e-6);
+      // Nearer the camera, a span looks longer.
+      const double on_floor =
+          Distance(FloorToImage(f, p), FloorToImage(f, {p.x + 50, p.y}));
+      const double up = Distance(top, FloorToImage(f, {p.x + 50, p.y}, 30.0));
+      EXPECT_GT(up, on_floor * 1.005);
+    }
+  }
+}
+
 TEST(FloorCalibration, PoseModelRecoversThePoseWithKnownIntrinsics) {
   const FloorCalibration truth = KnownCamera();
   std::mt19937 rng(5);

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cstdio>
+#include <numbers>
 #include <random>
+#include <vector>
 
 namespace topocover {
 namespace {
@@ -25,6 +29,39 @@ cv::Mat Disc(double cx, double cy, double r, double noise_sigma, std::uint64_t s
     f += n;
     f.convertTo(img, CV_8U);
   }
+  return img;
+}
+
+// A tall robot seen from above, drawn 8 times finer and averaged: its side (the
+// hull of its base's circle, radius rb at (cx, cy) + offset, and its top's) in a
+// mid grey, its top (radius r at (cx, cy)) darker, on a light floor.
+cv::Mat TallRobot(double cx, double cy, double r, const cv::Point2d& offset, double rb,
+                  double noise_sigma, std::uint64_t seed) {
+  const int s = 8;
+  cv::Mat big(240 * s, 320 * s, CV_8UC1, cv::Scalar(190));
+  auto ring = [&](double x, double y, double radius) {
+    std::vector<cv::Point> pts;
+    for (int k = 0; k < 720; ++k) {
+      const double a = 2 * std::numbers::pi * k / 720;
+      pts.emplace_back(cvRound((x + radius * std::cos(a)) * s + (s - 1) / 2.0),
+                       cvRound((y + radius * std::sin(a)) * s + (s - 1) / 2.0));
+    }
+    return pts;
+  };
+  std::vector<cv::Point> both = ring(cx + offset.x, cy + offset.y, rb), hull;
+  const std::vector<cv::Point> top = ring(cx, cy, r);
+  both.insert(both.end(), top.begin(), top.end());
+  cv::convexHull(both, hull);
+  cv::fillConvexPoly(big, hull, cv::Scalar(70), cv::LINE_8);
+  cv::fillConvexPoly(big, top, cv::Scalar(45), cv::LINE_8);
+  cv::Mat img;
+  cv::resize(big, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  cv::Mat n(img.size(), CV_32F);
+  cv::RNG(seed).fill(n, cv::RNG::NORMAL, 0, noise_sigma);
+  cv::Mat f;
+  img.convertTo(f, CV_32F);
+  f += n;
+  f.convertTo(img, CV_8U);
   return img;
 }
 
@@ -59,6 +96,54 @@ TEST(CircleHough, FindsSmallCirclesWholeAsWellAsLargeOnes) {
     EXPECT_GT(d->confidence, 0.9) << "radius " << r;
     EXPECT_NEAR(d->centre_px.x, x, 0.2) << "radius " << r;
     EXPECT_NEAR(d->centre_px.y, y, 0.2) << "radius " << r;
+  }
+}
+
+TEST(CircleHough, FindsATallRobotsTopFromItsTopAndBase) {
+  // Its top's far half and its base's near half, at parallax offsets of 1 to 5 px
+  // (a 30 mm robot 100 to 450 mm from the nadir of a camera 2.4 m up) in directions
+  // all round: the top's centre within 0.1 px RMS. Where the top's edge over the side
+  // lies within 2.5 px of the base's, the two blend (the gradient's 3 x 3 support)
+  // and the base's edge is found up to 0.07 px towards the top's centre, moving the
+  // centre that much away from the base. A circle fitted to the whole silhouette is
+  // off by a quarter of the offset or more, when it is found at all.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(80, 160), angle(0, 2 * std::numbers::pi);
+  for (double shift : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0}) {
+    double se = 0, along = 0, plain_along = 0;
+    int plain_found = 0;
+    const int n = 24;
+    for (int k = 0; k < n; ++k) {
+      const double x = pos(rng) + 40, y = pos(rng), a = angle(rng);
+      const cv::Point2d offset(shift * std::cos(a), shift * std::sin(a));
+      const cv::Mat image = TallRobot(x, y, 13.5, offset, 13.2, 2.0, k);
+      CircleHoughOptions o;
+      o.radius_px = 13.5;
+      const auto plain = DetectCircle(image, o);
+      o.base_offset_px = {offset.x, offset.y};
+      o.base_radius_px = 13.2;
+      const auto d = DetectCircle(image, o);
+      ASSERT_TRUE(d.has_value()) << "offset " << shift;
+      EXPECT_GE(d->confidence, 0.85) << "offset " << shift;
+      const double ex = d->centre_px.x - x, ey = d->centre_px.y - y;
+      se += ex * ex + ey * ey;
+      along += (ex * offset.x + ey * offset.y) / shift;
+      if (plain) {
+        ++plain_found;
+        plain_along +=
+            ((plain->centre_px.x - x) * offset.x + (plain->centre_px.y - y) * offset.y) /
+            shift;
+      }
+    }
+    std::printf(
+        "offset %.1f px: RMS %.3f px, along it %+.3f px; a circle's %+.3f px (%d "
+        "found)\n",
+        shift, std::sqrt(se / n), along / n, plain_along / std::max(1, plain_found),
+        plain_found);
+    EXPECT_LT(std::sqrt(se / n), 0.1) << "offset " << shift;
+    EXPECT_LT(std::abs(along / n), 0.08) << "offset " << shift;
+    if (plain_found > 0)
+      EXPECT_GT(plain_along / plain_found, 0.25 * shift) << "offset " << shift;
   }
 }
 

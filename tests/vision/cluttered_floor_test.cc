@@ -150,20 +150,15 @@ TEST_P(ClutteredFloor, TracksAlmostEveryVisibleFrameWithinAFifthOfAPixel) {
   EXPECT_EQ(c->tracked_invisible, 0);        // and then it is lost, not guessed
 }
 
-// The goal (99.5% of the visible frames, 0.2 px RMS) holds for a flat robot in a
-// shadow. A tall robot's fit leaves out the half of its outline beside its side and
-// holds the radius at the calibration's, which leaves 0.09 px of bias towards the
-// camera's nadir: without a shadow it tracks 675 of 676 frames at 0.204 px. Its
-// shadow darkens much of the other half's surroundings to about its own grey over
-// the red discs and the tape: 668 of 676 frames, 0.30 px. The tall scenes' bounds
-// are what the tracker does there, not the goal.
+// The goal (99.5% of the visible frames, 0.2 px RMS) in every scene. A tall robot is
+// fitted as its top's circle on the half away from the camera's nadir and its
+// base's on the half towards it: its side, seen there, joins the two.
 INSTANTIATE_TEST_SUITE_P(
     Scenes, ClutteredFloor,
-    ::testing::Values(
-        Scene{"flat_robot", 0.0, {14, -10}, 0.35, 1},
-        Scene{"flat_robot_faint_shadow", 0.0, {10, 10}, 0.2, 3},
-        Scene{"tall_robot", 30.0, {0, 0}, 0.0, 2, 0.995, 0.25},
-        Scene{"tall_robot_in_a_shadow", 30.0, {-12, 14}, 0.35, 2, 0.98, 0.35}),
+    ::testing::Values(Scene{"flat_robot", 0.0, {14, -10}, 0.35, 1},
+                      Scene{"flat_robot_faint_shadow", 0.0, {10, 10}, 0.2, 3},
+                      Scene{"tall_robot", 30.0, {0, 0}, 0.0, 2},
+                      Scene{"tall_robot_in_a_shadow", 30.0, {-12, 14}, 0.35, 2}),
     [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace

@@ -52,20 +52,40 @@ double Bilinear(const cv::Mat& image, double x, double y) {
          ay * ((1 - ax) * r1[xi] + ax * r1[xi + 1]);
 }
 
-// The circle fit's normal equations at (cx, cy, r) over the support: J^T J and J^T
-// res of the distances' residuals d_i - r, and their sum of squares.
+// The outline fitted: a circle (cx, cy, r) and, for a tall robot, its base's circle
+// centred d from it with a radius dr less.
+struct Outline {
+  double cx, cy, r;
+  cv::Vec2d d{0, 0};
+  double dr = 0;
+};
+
+// An edge point in the fit, and which circle of the outline it is fitted to.
+struct Fitted {
+  const Edge* e;
+  bool base = false;
+};
+
+// Where an edge point lies from the centre of its circle, and that circle's radius.
+cv::Vec3d FromItsCircle(const Fitted& f, const Outline& c) {
+  return f.base ? cv::Vec3d(f.e->x - c.cx - c.d[0], f.e->y - c.cy - c.d[1], c.r - c.dr)
+                : cv::Vec3d(f.e->x - c.cx, f.e->y - c.cy, c.r);
+}
+
+// The fit's normal equations at `c` over the support: J^T J and J^T res of the
+// distances' residuals d_i - r_i, and their sum of squares.
 struct Normal {
   cv::Matx33d a = cv::Matx33d::zeros();
   cv::Vec3d b{0, 0, 0};
   double squares = 0;
 };
-template <typename EdgePtrs>
-Normal NormalEquations(const EdgePtrs& support, double cx, double cy, double r) {
+Normal NormalEquations(const std::vector<Fitted>& support, const Outline& c) {
   Normal n;
-  for (const auto* e : support) {
-    const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
-    const cv::Vec3d j(-dx / d, -dy / d, -1.0);
-    const double res = d - r;
+  for (const Fitted& f : support) {
+    const cv::Vec3d v = FromItsCircle(f, c);
+    const double d = std::hypot(v[0], v[1]);
+    const cv::Vec3d j(-v[0] / d, -v[1] / d, -1.0);
+    const double res = d - v[2];
     n.a += j * j.t();
     n.b += j * res;
     n.squares += res * res;
@@ -274,77 +294,98 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   const cv::Point peak = *found;
 
   // Refine: the edge points near the peak's circle whose gradient is radial, then a
-  // geometric least-squares circle fit (Gauss-Newton on centre and radius).
-  double cx = peak.x + wx, cy = peak.y + wy, r = o.radius_px;
-  // The candidates: edge points that can be within 2 px of a circle the fit can
-  // reach (centre within 3 px of the peak, radius within the tolerance + 1).
-  std::vector<const Edge*> near, support;
+  // geometric least-squares fit (Gauss-Newton on centre and radius; a tall robot's
+  // base moves with its top, its radius the same amount).
+  Outline c{peak.x + wx, peak.y + wy, o.radius_px};
+  const double offset = std::hypot(o.base_offset_px.x, o.base_offset_px.y);
+  const bool tall = offset > 1e-9;
+  if (tall) {
+    c.d = {o.base_offset_px.x, o.base_offset_px.y};
+    c.dr = o.base_radius_px > 0 ? o.radius_px - o.base_radius_px : 0.0;
+  }
+  const double sx = tall ? c.d[0] / offset : 0.0, sy = tall ? c.d[1] / offset : 0.0;
+  // The candidates: edge points that can be within 2 px of an outline the fit can
+  // reach (centre within 3 px of the peak, or 3 px and the offset for a tall
+  // robot's, radius within the tolerance + 1).
+  std::vector<const Edge*> near;
+  std::vector<Fitted> support;
   {
-    const double lo = std::max(0.0, r - o.radius_tolerance_px - 6.0),
-                 hi = r + o.radius_tolerance_px + 6.0;
+    const double lo = std::max(0.0, c.r - o.radius_tolerance_px - 6.0 - offset),
+                 hi = c.r + o.radius_tolerance_px + 6.0 + offset;
     for (const Edge& e : edges) {
-      const double dx = e.x - cx, dy = e.y - cy, d2 = dx * dx + dy * dy;
+      const double dx = e.x - c.cx, dy = e.y - c.cy, d2 = dx * dx + dy * dy;
       if (d2 >= lo * lo && d2 <= hi * hi) near.push_back(&e);
     }
   }
-  const double side_norm = std::hypot(o.side_direction.x, o.side_direction.y);
-  const bool half = side_norm > 1e-9;
-  const double sx = half ? o.side_direction.x / side_norm : 0.0,
-               sy = half ? o.side_direction.y / side_norm : 0.0;
+  // The circle an edge point is fitted to, or none: on a tall robot's near half,
+  // the tangents between its top's circle and its base's, and its top's own edge
+  // over its side (nearer the top's circle than the base's).
+  auto place = [&](const Edge* e) -> std::optional<Fitted> {
+    const double dx = e->x - c.cx, dy = e->y - c.cy;
+    if (!tall || dx * sx + dy * sy <= 0) return Fitted{e};
+    const double bx = dx - c.d[0], by = dy - c.d[1];
+    if (bx * sx + by * sy < 0) return std::nullopt;
+    if (std::abs(std::hypot(dx, dy) - c.r) < std::abs(std::hypot(bx, by) - (c.r - c.dr)))
+      return std::nullopt;
+    return Fitted{e, true};
+  };
   // The support band: 2 px while the fit settles, then 1 px, so that edges beside
   // the circle (a shadow's rim, the mark) stop pulling it once it is close.
   for (int it = 0; it < 12; ++it) {
     const double band = it < 6 ? 2.0 : 1.0;
     support.clear();
     for (const Edge* e : near) {
-      const double dx = e->x - cx, dy = e->y - cy, d = std::sqrt(dx * dx + dy * dy);
-      if (d < 1e-9 || std::abs(d - r) > band) continue;
-      if (std::abs(dx * e->gx + dy * e->gy) / d < 0.8) continue;  // not radial
-      if (half && dx * sx + dy * sy > 0) continue;                // the side's half
-      support.push_back(e);
+      const std::optional<Fitted> f = place(e);
+      if (!f) continue;
+      const cv::Vec3d v = FromItsCircle(*f, c);
+      const double d = std::hypot(v[0], v[1]);
+      if (d < 1e-9 || std::abs(d - v[2]) > band) continue;
+      if (std::abs(v[0] * e->gx + v[1] * e->gy) / d < 0.8) continue;  // not radial
+      support.push_back(*f);
     }
     if (support.size() < 8) return std::nullopt;
-    // Normal equations of the linearised distances d_i - r.
-    const Normal n = NormalEquations(support, cx, cy, r);
-    const cv::Matx33d& a = n.a;
-    const cv::Vec3d& b = n.b;
+    const Normal n = NormalEquations(support, c);
     cv::Vec3d step(0, 0, 0);
-    if (half || o.hold_radius) {  // the radius held: the centre alone
-      const cv::Matx22d a2(a(0, 0), a(0, 1), a(1, 0), a(1, 1));
+    if (o.hold_radius) {  // the radius held: the centre alone
+      const cv::Matx22d a2(n.a(0, 0), n.a(0, 1), n.a(1, 0), n.a(1, 1));
       cv::Vec2d s2;
-      if (!cv::solve(a2, cv::Vec2d(-b[0], -b[1]), s2, cv::DECOMP_CHOLESKY))
+      if (!cv::solve(a2, cv::Vec2d(-n.b[0], -n.b[1]), s2, cv::DECOMP_CHOLESKY))
         return std::nullopt;
       step = {s2[0], s2[1], 0.0};
-    } else if (!cv::solve(a, -b, step, cv::DECOMP_CHOLESKY)) {
+    } else if (!cv::solve(n.a, -n.b, step, cv::DECOMP_CHOLESKY)) {
       return std::nullopt;
     }
-    cx += step[0];
-    cy += step[1];
-    r += step[2];
+    c.cx += step[0];
+    c.cy += step[1];
+    c.r += step[2];
     if (it >= 6 && std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) < 1e-4)
       break;
-    const double ox = cx - peak.x - wx, oy = cy - peak.y - wy;
-    if (ox * ox + oy * oy > 9.0)
-      return std::nullopt;  // wandered off: not this peak's circle
+    // Wandered off: not this peak's outline (a tall robot's votes for its top's
+    // centre and its base's, and the peak may be the base's).
+    if (std::hypot(c.cx - peak.x - wx, c.cy - peak.y - wy) > 3.0 + offset)
+      return std::nullopt;
   }
+  const double cx = c.cx, cy = c.cy, r = c.r;
   if (std::abs(r - o.radius_px) > o.radius_tolerance_px + 1.0) return std::nullopt;
   // A real circle's edge fits it tightly; a round-ish blob's does not.
   double residual = 0;
-  for (const Edge* e : support)
-    residual +=
-        std::abs(std::sqrt((e->x - cx) * (e->x - cx) + (e->y - cy) * (e->y - cy)) - r);
+  for (const Fitted& f : support) {
+    const cv::Vec3d v = FromItsCircle(f, c);
+    residual += std::abs(std::hypot(v[0], v[1]) - v[2]);
+  }
   residual /= static_cast<double>(support.size());
   if (residual > o.max_fit_residual_px) return std::nullopt;
-  // Confidence: the fraction of the circumference's sectors with support. A sector
-  // spans at least sqrt(2) px of arc (the longest step between neighbouring edge
-  // pixels), so a whole outline fills every one at any size (a small circle's has
-  // fewer edge pixels than 64); an even number, for the halves of a tall robot's
-  // outline; 64 from a radius of 14.4 px up.
+  // Confidence: the fraction of the circumference's sectors with support (round
+  // the circle each point is fitted to). A sector spans at least sqrt(2) px of arc
+  // (the longest step between neighbouring edge pixels), so a whole outline fills
+  // every one at any size (a small circle's has fewer edge pixels than 64); 64 from
+  // a radius of 14.4 px up.
   const int sectors =
       2 * std::clamp(static_cast<int>(std::numbers::pi * r / std::numbers::sqrt2), 4, 32);
   std::vector<bool> covered(static_cast<std::size_t>(sectors), false);
-  for (const Edge* e : support) {
-    const double a = std::atan2(e->y - cy, e->x - cx) + std::numbers::pi;
+  for (const Fitted& f : support) {
+    const cv::Vec3d v = FromItsCircle(f, c);
+    const double a = std::atan2(v[1], v[0]) + std::numbers::pi;
     covered[std::min(sectors - 1,
                      static_cast<int>(a / (2 * std::numbers::pi) * sectors))] = true;
   }
@@ -354,12 +395,12 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   det.support = static_cast<int>(support.size());
   det.fit_residual_px = residual;
   det.confidence = static_cast<double>(std::count(covered.begin(), covered.end(), true)) /
-                   (half ? 0.5 * sectors : static_cast<double>(sectors));
+                   static_cast<double>(sectors);
   if (det.confidence < o.min_confidence) return std::nullopt;
   // The centre's standard error: the fit's covariance, s^2 (J^T J)^-1 at the
   // solution with s^2 the residuals' variance, its larger axis.
-  const Normal n = NormalEquations(support, cx, cy, r);
-  const bool held = half || o.hold_radius;
+  const Normal n = NormalEquations(support, c);
+  const bool held = o.hold_radius;
   const double s2 =
       n.squares / std::max(1, static_cast<int>(support.size()) - (held ? 2 : 3));
   cv::Matx22d cov;

@@ -215,14 +215,18 @@ double Tracker::RadiusAt(const std::optional<Point2d>& pixel) {
   return cached;
 }
 
-Point2d Tracker::SideDirection(const Point2d& top) const {
-  if (options_.robot_height_mm <= 0 || !floor_) return {0, 0};
+void Tracker::SetBase(const Point2d& top, CircleHoughOptions* h) const {
+  h->base_offset_px = {0, 0};
+  h->base_radius_px = 0;
+  if (options_.robot_height_mm <= 0 || !floor_) return;
   const std::optional<Point2d> under =
       ImageToFloor(*floor_, top, options_.robot_height_mm);
-  if (!under) return {0, 0};
+  if (!under) return;
   const Point2d base = FloorToImage(*floor_, *under, 0.0);
-  const Point2d side{base.x - top.x, base.y - top.y};
-  return std::hypot(side.x, side.y) < 0.05 ? Point2d{0, 0} : side;
+  const Point2d offset{base.x - top.x, base.y - top.y};
+  if (std::hypot(offset.x, offset.y) < 0.05) return;
+  h->base_offset_px = offset;
+  h->base_radius_px = ImageRadius(*floor_, *under, options_.robot_diameter_mm, 0.0);
 }
 
 std::optional<CircleDetection> Tracker::Search(const cv::Mat& frame, LumaRange range,
@@ -302,9 +306,8 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   h.radius_px = RadiusAt(around);
   h.radius_tolerance_px = std::max(1.0, 0.15 * h.radius_px);
   h.edge_threshold = options_.edge_threshold;
-  if (around) h.side_direction = SideDirection(*around);
+  if (around) SetBase(*around, &h);
   std::optional<CircleDetection> d;
-  bool side = std::hypot(h.side_direction.x, h.side_direction.y) > 0;
   if (around) {
     // Near where it must be, a partial outline will do: how near is checked below.
     h.min_confidence =
@@ -325,18 +328,16 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   }
   if (!d && !predicted) {
     // Not tracked: the whole frame, for a whole outline. A tall robot's outline is
-    // looked for without its side first, then measured where it was found, its side
-    // left out.
+    // looked for as a circle first (its side, towards the camera's nadir, changes
+    // with where it is), then measured where it was found as its top and base.
     const bool tall = options_.robot_height_mm > 0 && floor_;
     h.min_confidence = tall ? options_.min_tracking_confidence : options_.min_confidence;
-    h.side_direction = {0, 0};
-    side = false;
+    h.base_offset_px = {0, 0};
     if (tall) h.radius_px = RadiusAt(std::nullopt);
     d = Search(frame, range, h, std::nullopt, 0.0);
     if (d && tall) {
       const Point2d at = d->centre_px;
-      h.side_direction = SideDirection(at);
-      side = std::hypot(h.side_direction.x, h.side_direction.y) > 0;
+      SetBase(at, &h);
       h.radius_px = RadiusAt(at);
       h.min_confidence = options_.min_confidence;
       d = Search(frame, range, h, at, 2.0);
@@ -346,12 +347,12 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
     recent_.clear();  // lost: searched for around the last position, then everywhere
     return p;
   }
-  if (d->confidence >= options_.min_confidence && !side) {
+  if (d->confidence >= options_.min_confidence) {
     // A whole outline measures the radius: how it compares with the calibration's
     // is learnt (the edges' blur moves them a little), for the partial ones.
     const double ratio = d->radius_px / h.radius_px;
     radius_ratio_ = radius_ratio_ > 0 ? 0.9 * radius_ratio_ + 0.1 * ratio : ratio;
-  } else if (radius_ratio_ > 0 && !side) {
+  } else if (radius_ratio_ > 0) {
     // A partial outline: its centre fitted again with the radius held at what the
     // whole ones measure, which a part of a circle cannot pin down.
     CircleHoughOptions held = h;

@@ -101,12 +101,21 @@ Result<FloorSummary> CalibrateFloor(
     const CameraIntrinsics* camera = nullptr, bool leave_one_out = true,
     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-// The pixel of the point `height_mm` above the floor point (z up: a robot's top is
-// seen there, not where its centre stands).
+// Heights are measured from the floor towards the camera, whichever way the floor
+// frame's z points: a floor frame whose x and y look, from the camera, as the
+// image's x and y do (x right, y down) has z pointing away from the camera. This
+// is +1 when the camera lies on the floor frame's +z side, -1 when on its -z side.
+double CameraSide(const FloorCalibration& floor);
+// The camera centre's distance from the floor plane, mm.
+double CameraHeightMm(const FloorCalibration& floor);
+
+// The pixel of the point `height_mm` above the floor point (towards the camera: a
+// robot's top is seen there, not where its centre stands).
 Point2d FloorToImage(const FloorCalibration& floor, const Point2d& floor_mm,
                      double height_mm = 0.0);
 // The floor position under the point `height_mm` above the floor that a pixel sees
-// (undistorting): where the ray meets the plane z = height. nullopt if it misses it.
+// (undistorting): where the ray meets the plane at that height. nullopt if it
+// misses it.
 std::optional<Point2d> ImageToFloor(const FloorCalibration& floor, const Point2d& pixel,
                                     double height_mm = 0.0);
 // The 2 x 2 covariance (mm^2, row-major) of ImageToFloor(pixel) propagated from the

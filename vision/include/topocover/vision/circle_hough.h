@@ -29,12 +29,17 @@ struct CircleHoughOptions {
   // Detections whose supporting edge points lie farther from the fitted circle than
   // this on average (pixels) are rejected.
   double max_fit_residual_px = 0.45;
-  // A tall robot seen from above shows its side on one half of its top's circle
-  // (towards the image point under the camera): there the top's edge and its base's
-  // lie side by side. When this image direction (from the top's centre towards the
-  // base's) is not zero, the edge points on that half are left out of the fit, the
-  // radius is held at radius_px, and the confidence counts the other half only.
-  Point2d side_direction{0.0, 0.0};
+  // A tall robot seen from above shows its side towards the image point under the
+  // camera: its outline is its top's circle on the half away from that point, its
+  // base's circle (smaller, being farther) on the half towards it, and the two
+  // circles' common tangents between them. When this image offset (from the top's
+  // centre to the base's) is not zero, that outline is fitted: an edge point on the
+  // top's far half to the top's circle, one past the base's centre on the near half
+  // to the base's circle of radius base_radius_px (0: radius_px) plus the same
+  // correction as the top's, the tangents and the top's own edge inside the outline
+  // (over the side) left out. The centre found is the top's.
+  Point2d base_offset_px{0.0, 0.0};
+  double base_radius_px = 0.0;
   // The fit moves the centre only, the radius held at radius_px (for a circle whose
   // radius is known better than a partial outline can measure it).
   bool hold_radius = false;

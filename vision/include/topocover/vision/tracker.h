@@ -50,7 +50,7 @@ struct TrackerOptions {
   // itself), with `min_coasting_confidence` (without a prediction, more of the
   // outline is needed than while tracked), then in the whole frame for a whole one.
   double coast_s = 2.0;
-  double min_coasting_confidence = 0.5;
+  double min_coasting_confidence = 0.35;
   // A detection farther than this many radii from the prediction is a jump: lost.
   double max_jump_radii = 2.5;
   // A mark on the robot's top, off its centre towards its heading, from which the
@@ -99,10 +99,10 @@ class Tracker {
 
  private:
   double RadiusAt(const std::optional<Point2d>& pixel);
-  // Where a tall robot's base lies from its top seen at pixel `top`, in the image
-  // (its side shows that way); zero for a flat robot, without a calibration, or
-  // where the parallax is under 0.05 px.
-  Point2d SideDirection(const Point2d& top) const;
+  // Where a tall robot's base lies in the image from its top seen at pixel `top`,
+  // and its radius there, into the detector's options; none for a flat robot,
+  // without a calibration, or where the parallax is under 0.05 px.
+  void SetBase(const Point2d& top, CircleHoughOptions* h) const;
   // The detection in a window of half side `half_px` around `centre` (the whole
   // frame without one) that passes the foreground check, in frame pixels; the
   // region searched is left in roi_ and its grey, reference and difference images.
