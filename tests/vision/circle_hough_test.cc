@@ -142,8 +142,9 @@ TEST(CircleHough, FindsATallRobotsTopFromItsTopAndBase) {
         plain_found);
     EXPECT_LT(std::sqrt(se / n), 0.1) << "offset " << shift;
     EXPECT_LT(std::abs(along / n), 0.08) << "offset " << shift;
-    if (plain_found > 0)
+    if (plain_found > 0) {
       EXPECT_GT(plain_along / plain_found, 0.25 * shift) << "offset " << shift;
+    }
   }
 }
 

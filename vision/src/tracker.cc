@@ -357,6 +357,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
     // whole ones measure, which a part of a circle cannot pin down.
     CircleHoughOptions held = h;
     held.radius_px = radius_ratio_ * h.radius_px;
+    held.base_radius_px = radius_ratio_ * h.base_radius_px;
     held.hold_radius = true;
     held.min_confidence = options_.min_tracking_confidence;
     const Point2d local{d->centre_px.x - roi_.x, d->centre_px.y - roi_.y};
