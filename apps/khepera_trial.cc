@@ -223,6 +223,7 @@ nlohmann::json KheperaTrialSummary::ToJson() const {
           {"bypasses_abandoned", motion.bypasses_abandoned},
           {"contour_moves", motion.contour_moves},
           {"contour_contacts", motion.contour_contacts},
+          {"off_line_contacts", motion.off_line_contacts},
           {"obstacles_cleared", obstacles_cleared},
           {"state", state},
           {"map_nodes", map_nodes},

@@ -62,6 +62,20 @@ bool FloorMotion::QueueLeaveStrip(MotionContext& c) {
   return true;
 }
 
+bool FloorMotion::QueueAfterContact(MotionContext& c) {
+  // Stopped on the way to the next strip from where the strip end was closed in on
+  // (up to 0.9 strip steps past the row's centre line): the move swept floor beside
+  // the map's cells, where a corner or a wall's end the sensors did not see may
+  // stand in a cell held free. Back to the line and the move again from there, once
+  // from that cell; stopped from the line too, the cell ahead is blocked.
+  if (!c.off_centre || !c.lattice.fixed_row || retried_from_ == c.pose) return false;
+  retried_from_ = c.pose;
+  ++summary_.off_line_contacts;
+  c.QueueFace((c.lattice.fixed_row_heading + 2) % 4, ControllerBehaviour::kForward);
+  c.queue.push_back({MoveKind::kBackToCellCentre, ControllerBehaviour::kForward});
+  return true;
+}
+
 void FloorMotion::CloseIn(Robot& robot, MotionContext& c) {
   // The obstacle straight ahead, as the forward sensors saw it: only a face that
   // every forward sensor sees at about one distance (a wall across the strip), not

@@ -189,15 +189,20 @@ PlannerStatus TopologicalCoverage::AfterMove(Robot& robot,
                    std::to_string(ctx_.pose.cell.j) + ") that the belief held safe";
         return PlannerStatus::kFailed;
       }
-      // Stopped short: whatever stopped it is in the cell ahead of where it stands.
+      // Stopped short: whatever stopped it is in the cell ahead of where it stands,
+      // unless the motion says the move set out from elsewhere.
       ++summary_.contacts;
-      const CellIndex step = DirStep(ctx_.pose.dir);
-      belief_->SetState({ctx_.pose.cell.i + step.i, ctx_.pose.cell.j + step.j},
-                        CellState::kObstacle);
       ctx_.queue.clear();
       ctx_.planned = ctx_.pose;
+      if (motion_->QueueAfterContact(ctx_)) {
+        Note(behaviour_, "contact off the cell's centre line: back to it, then again");
+      } else {
+        const CellIndex step = DirStep(ctx_.pose.dir);
+        belief_->SetState({ctx_.pose.cell.i + step.i, ctx_.pose.cell.j + step.j},
+                          CellState::kObstacle);
+        Note(behaviour_, "contact: the cell ahead is blocked");
+      }
       if (belief_->Visits(ctx_.pose.cell) == 0) Visit(ctx_.pose.cell);
-      Note(behaviour_, "contact: the cell ahead is blocked");
       Sense(robot);
       return PlannerStatus::kRunning;
     }

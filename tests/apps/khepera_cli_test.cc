@@ -296,10 +296,18 @@ TEST(KheperaTrial, FourPillars) {
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
-  // A lost reply costs the client's 20 ms deadline, in robot time too.
+  // A lost reply costs the client's 20 ms deadline, in robot time too. That deadline
+  // is wall-clock time in the client: on a busy host a reply that was not lost may
+  // come after it, the client sends again, and the trial is another (measured under
+  // a full parallel ctest: 1917 retries, C 0.9146, L 1.2616, against the recorded
+  // 1911, 0.9147, 1.2618 on a quiet host). So its numbers are held near the
+  // recorded ones, not to them.
   const Trial t = RunTrial("faults", kArenas / "khepera_box_cylinder.env",
                            "drop=0.02,garble=0.01,seed=3", "", "0.02");
-  ExpectRecorded(t, 0.9147, 1.2618);
+  ExpectCompleteTrial(t);
+  ASSERT_TRUE(t.metrics["L"].is_number());
+  EXPECT_NEAR(t.metrics["C"].get<double>(), 0.9147, 0.002);
+  EXPECT_NEAR(t.metrics["L"].get<double>(), 1.2618, 0.01);
   EXPECT_GT(t.summary["retries"].get<long long>(), 50);
 }
 

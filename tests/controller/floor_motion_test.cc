@@ -158,6 +158,15 @@ class FloorMotionTest : public ::testing::Test {
     robot_.script = seen;
     robot_.Sense(&c_.readings);
   }
+  // Runs the queue's first `n` moves as the controller would.
+  void RunMoves(FloorMotion& motion, int n) {
+    for (int k = 0; k < n; ++k) {
+      const Move m = c_.queue.front();
+      c_.queue.pop_front();
+      motion.Execute(robot_, m, c_);
+      c_.pose = c_.lattice.PoseOf(robot_.Odometry());
+    }
+  }
   // Runs the queue as the controller would, each move once.
   void RunQueue(FloorMotion& motion) {
     while (!c_.queue.empty()) {
@@ -384,6 +393,33 @@ TEST_F(FloorMotionTest, FromAFaceSquareAcrossTheStripTheNextStripMoveIsPlain) {
   EXPECT_EQ(motion.summary().contour_moves, 0);
 }
 
+TEST_F(FloorMotionTest, AContactOnTheWayFromAStripEndClosedInOnIsTriedAgainFromTheLine) {
+  // Closed in 26.5 mm past the cell's centre, the plain move to the next strip
+  // bumps after 10 mm (a wall's end beside the way, which the sensors did not see):
+  // what it met need not be in the next cell. The robot turns back along the strip
+  // and drives to its cell's centre; the move is planned again from there. A second
+  // contact from the same cell is the next cell's.
+  FloorMotion motion;
+  EndStripThenNextToTheRight(
+      motion,
+      {{.diag_left = 66.0, .ahead_left = 60.0, .ahead_right = 60.0, .diag_right = 66.0}});
+  RunMoves(motion, 2);  // the close-in and the turn
+  robot_.stop_after = 10.0;
+  robot_.stop_once = true;
+  RunQueue(motion);
+  ASSERT_TRUE(c_.off_centre);
+  c_.planned = c_.pose;
+  EXPECT_TRUE(motion.QueueAfterContact(c_));
+  EXPECT_EQ(motion.summary().off_line_contacts, 1);
+  RunQueue(motion);
+  EXPECT_EQ(robot_.commands, (Commands{"close in 26.5 gap 6.0", "right", "forward 55.0",
+                                       "right", "forward 26.5"}));
+  EXPECT_FALSE(c_.off_centre);
+  EXPECT_FALSE(c_.lattice.fixed_row);
+  // From the line, a contact is the cell ahead's.
+  EXPECT_FALSE(motion.QueueAfterContact(c_));
+}
+
 // A face at an angle: the right diagonal sensor sees it far nearer than the left.
 constexpr Seen kFaceAtAnAngle{
     .diag_left = 90.0, .ahead_left = 60.0, .ahead_right = 58.0, .diag_right = 45.0};
@@ -409,12 +445,7 @@ TEST_F(FloorMotionTest, AContourMoveCutShortIsFinishedFromTheRowsLine) {
   FloorMotion motion;
   // Turned, the wall beside it on the left.
   EndStripThenNextToTheRight(motion, {kFaceAtAnAngle, {.left = 35.0}});
-  for (int k = 0; k < 2; ++k) {  // the close-in and the turn
-    const Move m = c_.queue.front();
-    c_.queue.pop_front();
-    motion.Execute(robot_, m, c_);
-    c_.pose = c_.lattice.PoseOf(robot_.Odometry());
-  }
+  RunMoves(motion, 2);  // the close-in and the turn
   robot_.stop_after = 10.0;
   robot_.stop_once = true;
   const Move next = c_.queue.front();

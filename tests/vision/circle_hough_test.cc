@@ -12,13 +12,8 @@
 namespace topocover {
 namespace {
 
-// A dark anti-aliased disc on a light floor, drawn 8 times finer and averaged.
-cv::Mat Disc(double cx, double cy, double r, double noise_sigma, std::uint64_t seed) {
-  const int s = 8;
-  cv::Mat big(240 * s, 320 * s, CV_8UC1, cv::Scalar(200));
-  cv::circle(big,
-             cv::Point(cvRound(cx * s + (s - 1) / 2.0), cvRound(cy * s + (s - 1) / 2.0)),
-             cvRound(r * s), cv::Scalar(50), cv::FILLED, cv::LINE_8);
+// A drawing 8 times finer than 320 x 240, averaged down, with Gaussian noise.
+cv::Mat DownWithNoise(const cv::Mat& big, double noise_sigma, std::uint64_t seed) {
   cv::Mat img;
   cv::resize(big, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
   if (noise_sigma > 0) {
@@ -30,6 +25,16 @@ cv::Mat Disc(double cx, double cy, double r, double noise_sigma, std::uint64_t s
     f.convertTo(img, CV_8U);
   }
   return img;
+}
+
+// A dark anti-aliased disc on a light floor, drawn 8 times finer and averaged.
+cv::Mat Disc(double cx, double cy, double r, double noise_sigma, std::uint64_t seed) {
+  const int s = 8;
+  cv::Mat big(240 * s, 320 * s, CV_8UC1, cv::Scalar(200));
+  cv::circle(big,
+             cv::Point(cvRound(cx * s + (s - 1) / 2.0), cvRound(cy * s + (s - 1) / 2.0)),
+             cvRound(r * s), cv::Scalar(50), cv::FILLED, cv::LINE_8);
+  return DownWithNoise(big, noise_sigma, seed);
 }
 
 // A tall robot seen from above, drawn 8 times finer and averaged: its side (the
@@ -54,15 +59,7 @@ cv::Mat TallRobot(double cx, double cy, double r, const cv::Point2d& offset, dou
   cv::convexHull(both, hull);
   cv::fillConvexPoly(big, hull, cv::Scalar(70), cv::LINE_8);
   cv::fillConvexPoly(big, top, cv::Scalar(45), cv::LINE_8);
-  cv::Mat img;
-  cv::resize(big, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
-  cv::Mat n(img.size(), CV_32F);
-  cv::RNG(seed).fill(n, cv::RNG::NORMAL, 0, noise_sigma);
-  cv::Mat f;
-  img.convertTo(f, CV_32F);
-  f += n;
-  f.convertTo(img, CV_8U);
-  return img;
+  return DownWithNoise(big, noise_sigma, seed);
 }
 
 TEST(CircleHough, FindsASubPixelCentre) {

@@ -92,6 +92,9 @@ struct FloorMotionSummary {
   int contacts = 0;            // band passes and bypasses cut short by a bump
   int contour_moves = 0;       // next-strip moves along the wall a strip closed in on
   int contour_contacts = 0;    // ... cut short by a bump, finished from the row's line
+  // Next-strip moves from a strip end closed in on, stopped by a contact and tried
+  // again from the row's centre line.
+  int off_line_contacts = 0;
 };
 
 class FloorMotion final : public StripMotion {
@@ -110,6 +113,7 @@ class FloorMotion final : public StripMotion {
   bool QueueStripEnd(MotionContext& c, CellIndex next) override;
   bool QueueStripDone(MotionContext& c) override;
   bool QueueLeaveStrip(MotionContext& c) override;
+  bool QueueAfterContact(MotionContext& c) override;
   Executed Execute(Robot& robot, const Move& move, MotionContext& c) override;
 
  private:
@@ -173,6 +177,8 @@ class FloorMotion final : public StripMotion {
   // The strip end the robot stands at was closed in on a wall at an angle (or a
   // post), not on a face across the strip.
   bool contour_end_ = false;
+  // Where the last move stopped off the row's line was tried again from: once.
+  std::optional<MapPose> retried_from_;
 };
 
 }  // namespace topocover

@@ -143,6 +143,14 @@ class StripMotion {
     static_cast<void>(c);
     return false;
   }
+  // A move into the next map cell was stopped by a contact. True: the robot had
+  // not set out from where the map's moves start (its cell's centre line), so what
+  // it touched need not be in the cell ahead; the moves queued take it there and the
+  // move is planned again. False: the cell ahead is what stopped it.
+  virtual bool QueueAfterContact(MotionContext& c) {
+    static_cast<void>(c);
+    return false;
+  }
 
   // What Execute did. `complete`: the motion took care of everything (pose, visits,
   // sensing). Else the controller takes `outcome` of a turn or, `cell_move`, a

@@ -1,0 +1,70 @@
+// CTest label `arenas`: a fixed sample of the generated Khepera-scale arenas
+// (`topocover env --random-arena SEED`, every kind: passages, boxes, convex, regular
+// and concave polygons), each covered by the floor robot carrying the Khepera's
+// infra-red sensors (`topocover sim --arena A --sensor ir`). Issue 18's goal, C >= 0.95
+// and L <= 1.2, is met by none of the 40 of docs/khepera.md ("Generated arenas"), so it
+// is printed per arena and counted, not asserted. What is asserted is what every run
+// of the 40 reaches: the run ends "coverage complete", C at least 0.75, and on a
+// passage arena at least 0.85 (seeds 2 and 9, covering one of their two rooms alone,
+// ended at 0.569 and 0.667). The contacts of each run are printed.
+#include "cli_runner.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using topocover::testing::CliRun;
+using topocover::testing::Topocover;
+
+struct Sample {
+  int seed;
+  const char* kind;  // as the generator names it on the file's first line
+};
+
+// Two of each kind the generator makes, one regular polygon (15 of the 40 are).
+constexpr Sample kSample[] = {{2, "passage"}, {9, "passage"}, {6, "boxes"},
+                              {13, "boxes"},  {7, "convex"},  {10, "convex"},
+                              {19, "regular"}, {24, "concave"}, {25, "concave"}};
+
+TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("topocover_arenas_" +
+                        std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::create_directories(dir);
+  int meeting = 0;
+  std::printf("| seed | kind | C | L | contacts | goal |\n| --- | --- | --- | --- | --- | --- |\n");
+  for (const Sample& s : kSample) {
+    const CliRun env = Topocover("env --random-arena " + std::to_string(s.seed), false);
+    ASSERT_EQ(env.exit_code, 0) << env.out;
+    ASSERT_NE(env.out.find(std::string(": ") + s.kind), std::string::npos)
+        << "seed " << s.seed << " is not a " << s.kind << " arena:\n"
+        << env.out;
+    const fs::path arena = dir / ("arena_" + std::to_string(s.seed) + ".env");
+    std::ofstream(arena) << env.out;
+    const CliRun run = Topocover("sim --arena " + arena.string() + " --sensor ir --json", false);
+    ASSERT_EQ(run.exit_code, 0) << "seed " << s.seed << ": " << run.out;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    const double c = j["C"].get<double>(), l = j["L"].get<double>();
+    const bool goal = c >= 0.95 && l <= 1.2;
+    meeting += goal ? 1 : 0;
+    std::printf("| %d | %s | %.3f | %.3f | %d | %s |\n", s.seed, s.kind, c, l,
+                j["contacts"].get<int>(), goal ? "met" : "not met");
+    EXPECT_EQ(j["reason"], "coverage complete") << "seed " << s.seed;
+    EXPECT_GE(c, 0.75) << "seed " << s.seed;
+    if (std::string(s.kind) == "passage") {
+      EXPECT_GE(c, 0.85) << "seed " << s.seed << ": a room never entered";
+    }
+  }
+  std::printf("%d of %zu arenas meet C >= 0.95 and L <= 1.2\n", meeting,
+              std::size(kSample));
+  fs::remove_all(dir);
+}
+
+}  // namespace
