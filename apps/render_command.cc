@@ -98,6 +98,10 @@ Runner AddRenderCommand(CLI::App& app) {
                   "The robot is a cylinder this tall (its top and side in parallax)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10000.0));
+  ren->add_option("--mark-height-mm", r->render.mark_height_mm,
+                  "The heading mark drawn at this height above the floor (default: on "
+                  "the robot's top)")
+      ->check(CLI::Range(0.0, 10000.0));
   ren->add_option("--occlusion-start", r->render.occlusion_start_s, "Occlusion start, s")
       ->capture_default_str();
   ren->add_option("--occlusion", r->render.occlusion_s, "Occlusion length, s (0: none)")

@@ -140,6 +140,10 @@ Runner AddTrackCommand(CLI::App& app) {
                   "The mark's centre from the robot's centre, in robot radii")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 0.99));
+  cmd->add_option("--mark-height-mm", o.tracker.mark_height_mm,
+                  "The mark's height above the floor where it is not on the robot's top "
+                  "(needs --floor; default: on the top)")
+      ->check(CLI::Range(0.0, 10000.0));
   cmd->add_flag("--json", a->json, "Print a JSON summary");
   return [a]() { return RunTrack(*a); };
 }

@@ -29,17 +29,20 @@ struct Sample {
 };
 
 // Two of each kind the generator makes, one regular polygon (15 of the 40 are).
-constexpr Sample kSample[] = {{2, "passage"}, {9, "passage"}, {6, "boxes"},
-                              {13, "boxes"},  {7, "convex"},  {10, "convex"},
+constexpr Sample kSample[] = {{2, "passage"},  {9, "passage"},  {6, "boxes"},
+                              {13, "boxes"},   {7, "convex"},   {10, "convex"},
                               {19, "regular"}, {24, "concave"}, {25, "concave"}};
 
 TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("topocover_arenas_" +
-                        std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("topocover_arenas_" +
+       std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(dir);
   int meeting = 0;
-  std::printf("| seed | kind | C | L | contacts | goal |\n| --- | --- | --- | --- | --- | --- |\n");
+  std::printf(
+      "| seed | kind | C | L | contacts | goal |\n| --- | --- | --- | --- | --- | --- "
+      "|\n");
   for (const Sample& s : kSample) {
     const CliRun env = Topocover("env --random-arena " + std::to_string(s.seed), false);
     ASSERT_EQ(env.exit_code, 0) << env.out;
@@ -48,7 +51,8 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
         << env.out;
     const fs::path arena = dir / ("arena_" + std::to_string(s.seed) + ".env");
     std::ofstream(arena) << env.out;
-    const CliRun run = Topocover("sim --arena " + arena.string() + " --sensor ir --json", false);
+    const CliRun run =
+        Topocover("sim --arena " + arena.string() + " --sensor ir --json", false);
     ASSERT_EQ(run.exit_code, 0) << "seed " << s.seed << ": " << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     const double c = j["C"].get<double>(), l = j["L"].get<double>();

@@ -362,7 +362,7 @@ double FloorRmsMm(const TrackVideoResult& r, const std::vector<TruthPose>& truth
 TEST(TrackVideo, ATallRobotIsPlacedUnderItsTop) {
   // A 30 mm cylinder (a Khepera's height) rendered in parallax: tracked at its top's
   // height, its floor positions are within half a millimetre of the truth (measured
-  // 0.29 mm); taken as flat, off by the top's displacement outwards (1.8 mm on this
+  // 0.20 mm); taken as flat, off by the top's displacement outwards (1.9 mm on this
   // path, which runs 170 to 350 mm from the camera's nadir).
   Result<std::vector<FloorCorrespondence>> pts =
       LoadFloorPoints((kArena / "calibrationPoints.xml").string());
@@ -388,6 +388,51 @@ TEST(TrackVideo, ATallRobotIsPlacedUnderItsTop) {
               rms_flat);
   EXPECT_LE(rms_top, 0.5);
   EXPECT_GT(rms_flat, 1.0);
+}
+
+TEST(TrackVideo, AMarkAboveTheTopIsReadAtItsHeight) {
+  // A 30 mm robot whose heading mark stands on a stalk 70 mm up: seen from the
+  // camera it lies up to 2 px outwards of where a mark on the top would be (this path
+  // runs 170 to 350 mm from the nadir). Read round the robot's axis at the mark's
+  // height, the heading is as good as a mark on the top gives (median under 3
+  // degrees; measured 0.5); read on the top's ring, 15 degrees off in the median.
+  Result<std::vector<FloorCorrespondence>> pts =
+      LoadFloorPoints((kArena / "calibrationPoints.xml").string());
+  ASSERT_TRUE(pts.ok());
+  Result<FloorSummary> f = CalibrateFloor(*pts, FloorOptions{}, nullptr, false);
+  ASSERT_TRUE(f.ok());
+  const std::vector<TruthPose> truth = Zigzag();
+  RenderOptions o;
+  o.robot_height_mm = 30;
+  o.mark_height_mm = 70;
+  const std::string video =
+      (fs::temp_directory_path() / "topocover_mark_above.avi").string();
+  Result<RenderSummary> s = RenderVideo(
+      truth, f->calibration, cv::imread((kArena / "background.png").string()), o, video);
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  auto median_error = [&](double mark_height) {
+    TrackVideoOptions t;
+    t.tracker.robot_height_mm = 30;
+    t.tracker.mark_polarity = 1;
+    t.tracker.mark_height_mm = mark_height;
+    Result<TrackVideoResult> r = TrackVideo(video, &f->calibration, t);
+    EXPECT_TRUE(r.ok());
+    std::vector<double> errors;
+    for (const TrackPoint& p : r->points) {
+      if (p.lost || !p.heading_rad) continue;
+      errors.push_back(std::abs(std::remainder(
+          *p.heading_rad - TruthAt(truth, truth.front().t_s + p.t_s).theta_rad,
+          2 * std::numbers::pi)));
+    }
+    EXPECT_GT(errors.size(), 0.95 * r->frames);
+    std::sort(errors.begin(), errors.end());
+    return errors.empty() ? 1e9 : errors[errors.size() / 2] * 180 / std::numbers::pi;
+  };
+  const double at_height = median_error(70), on_top = median_error(-1);
+  std::printf("heading error, median: %.2f degrees read at 70 mm, %.2f on the top\n",
+              at_height, on_top);
+  EXPECT_LT(at_height, 3.0);
+  EXPECT_LT(at_height, on_top);
 }
 
 }  // namespace

@@ -26,6 +26,10 @@ bool RenderOptions::IsValid(std::string* error) const {
           "occlusion)";
     return false;
   }
+  if (!(mark_height_mm <= 1e4)) {
+    if (error) *error = "the mark's height must be at most 10000 mm";
+    return false;
+  }
   if (!(brightness_drift >= 0 && brightness_drift < 1)) {
     if (error) *error = "the brightness drift must be in [0, 1)";
     return false;
@@ -190,7 +194,7 @@ std::vector<Point2d> RingPoints(const FloorCalibration& floor, double cx, double
 // Draws the robot into `canvas` at `scale` times the image's resolution: a cylinder
 // of its diameter and height, its visible side (the hull of its bottom and top
 // outlines as the camera sees them) in `side_grey`, its top in `robot_grey` with the
-// mark towards its heading.
+// mark towards its heading (at the mark's height).
 void DrawRobotAt(cv::Mat& canvas, int scale, const FloorCalibration& floor,
                  const TruthPose& p, const RenderOptions& o, cv::Point origin) {
   auto ring = [&](double cx, double cy, double r, double z) {
@@ -211,10 +215,11 @@ void DrawRobotAt(cv::Mat& canvas, int scale, const FloorCalibration& floor,
   }
   cv::fillPoly(canvas, std::vector<std::vector<cv::Point>>{ring(p.x_mm, p.y_mm, r, h)},
                cv::Scalar::all(o.robot_grey), cv::LINE_8);
+  const double mark_h = o.mark_height_mm >= 0 ? o.mark_height_mm : h;
   cv::fillPoly(canvas,
                std::vector<std::vector<cv::Point>>{
                    ring(p.x_mm + 0.45 * r * std::cos(p.theta_rad),
-                        p.y_mm + 0.45 * r * std::sin(p.theta_rad), 0.22 * r, h)},
+                        p.y_mm + 0.45 * r * std::sin(p.theta_rad), 0.22 * r, mark_h)},
                cv::Scalar::all(o.mark_grey), cv::LINE_8);
 }
 

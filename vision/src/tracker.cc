@@ -18,6 +18,10 @@ bool TrackerOptions::IsValid(std::string* error) const {
     if (error) *error = "the robot's height must be in [0, 10000] mm";
     return false;
   }
+  if (!(mark_height_mm <= 1e4)) {
+    if (error) *error = "the mark's height must be at most 10000 mm";
+    return false;
+  }
   if (!(radius_px >= 0) || !(min_window_radii >= 1.5) ||
       !(window_radii >= min_window_radii) || !(max_jump_radii > 0)) {
     if (error)
@@ -273,6 +277,37 @@ std::optional<CircleDetection> Tracker::Search(const cv::Mat& frame, LumaRange r
   return d;
 }
 
+void Tracker::ReadHeading(const CircleDetection& d, const cv::Rect& roi,
+                          TrackPoint* p) const {
+  // The mark's ring round the robot's axis where the mark is: the top's centre, or
+  // the axis's point at the mark's own height.
+  const bool own_height = options_.mark_height_mm >= 0 && floor_ && p->floor_mm &&
+                          options_.mark_height_mm != options_.robot_height_mm;
+  const double height = own_height ? options_.mark_height_mm : options_.robot_height_mm;
+  Point2d centre = d.centre_px;
+  double radius = d.radius_px;
+  if (own_height) {
+    centre = FloorToImage(*floor_, *p->floor_mm, height);
+    radius = ImageRadius(*floor_, *p->floor_mm, options_.robot_diameter_mm, height);
+  }
+  const Point2d local{centre.x - roi.x, centre.y - roi.y};
+  const std::optional<double> a =
+      MarkDirection(grey_, local, options_.mark_offset * radius, options_.mark_polarity,
+                    options_.mark_min_contrast);
+  if (!a) return;
+  if (!floor_ || !p->floor_mm) {
+    p->heading_rad = *a;
+    return;
+  }
+  // The image direction carried onto the floor through the calibration, at the
+  // mark's height.
+  const Point2d ahead{centre.x + 0.5 * radius * std::cos(*a),
+                      centre.y + 0.5 * radius * std::sin(*a)};
+  const std::optional<Point2d> under = ImageToFloor(*floor_, centre, height);
+  const std::optional<Point2d> f = ImageToFloor(*floor_, ahead, height);
+  if (under && f) p->heading_rad = std::atan2(f->y - under->y, f->x - under->x);
+}
+
 TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
                             LumaRange range) {
   TrackPoint p;
@@ -377,24 +412,7 @@ TrackPoint Tracker::Process(const cv::Mat& frame, long long index, double t_s,
   p.sigma_px = d->centre_sigma_px;
   p.lost = false;
   if (floor_) p.floor_mm = ImageToFloor(*floor_, d->centre_px, options_.robot_height_mm);
-  if (options_.mark_polarity != 0) {
-    const Point2d local{d->centre_px.x - roi.x, d->centre_px.y - roi.y};
-    if (const std::optional<double> a =
-            MarkDirection(grey_, local, options_.mark_offset * d->radius_px,
-                          options_.mark_polarity, options_.mark_min_contrast)) {
-      if (floor_ && p.floor_mm) {
-        // The image direction carried onto the floor through the calibration.
-        const Point2d ahead{d->centre_px.x + 0.5 * d->radius_px * std::cos(*a),
-                            d->centre_px.y + 0.5 * d->radius_px * std::sin(*a)};
-        if (const std::optional<Point2d> f =
-                ImageToFloor(*floor_, ahead, options_.robot_height_mm)) {
-          p.heading_rad = std::atan2(f->y - p.floor_mm->y, f->x - p.floor_mm->x);
-        }
-      } else {
-        p.heading_rad = *a;
-      }
-    }
-  }
+  if (options_.mark_polarity != 0) ReadHeading(*d, roi, &p);
   recent_.push_back(p);
   if (recent_.size() > 2) recent_.erase(recent_.begin());
   last_seen_ = p;

@@ -33,9 +33,12 @@ struct RenderOptions {
   // The body is a cylinder this tall (mm): its top, at this height, is drawn where
   // the camera sees it, over its visible side (0: a disc on the floor).
   double robot_height_mm = 0.0;
-  int robot_grey = 45;       // the top's grey level
-  int side_grey = 70;        // the side's
-  int mark_grey = 235;       // a light mark on top, towards the heading
+  int robot_grey = 45;  // the top's grey level
+  int side_grey = 70;   // the side's
+  int mark_grey = 235;  // a light mark on top, towards the heading
+  // The mark's height above the floor (towards the camera), mm, where it is not on
+  // the top (a disc on a stalk); < 0: on the top.
+  double mark_height_mm = -1.0;
   double noise_sigma = 2.0;  // Gaussian sensor noise, grey levels
   double flicker = 0.03;     // relative amplitude of a 5 Hz illumination flicker
   int blur_samples = 3;      // sub-frame renders averaged over the exposure

@@ -61,6 +61,11 @@ struct TrackerOptions {
   int mark_polarity = 0;
   double mark_offset = 0.45;
   double mark_min_contrast = 12.0;
+  // The mark's height above the floor, mm, where it is not on the top (a disc on a
+  // stalk; with a floor calibration): its ring is looked for round the robot's axis
+  // at that height, and its direction carried onto the floor from there. < 0: on the
+  // top.
+  double mark_height_mm = -1.0;
 
   bool IsValid(std::string* error) const;
 };
@@ -103,6 +108,9 @@ class Tracker {
   // and its radius there, into the detector's options; none for a flat robot,
   // without a calibration, or where the parallax is under 0.05 px.
   void SetBase(const Point2d& top, CircleHoughOptions* h) const;
+  // The heading from the mark on the robot detected as `d` (frame pixels), the
+  // region searched `roi`, into `p` (its floor position set).
+  void ReadHeading(const CircleDetection& d, const cv::Rect& roi, TrackPoint* p) const;
   // The detection in a window of half side `half_px` around `centre` (the whole
   // frame without one) that passes the foreground check, in frame pixels; the
   // region searched is left in roi_ and its grey, reference and difference images.
