@@ -359,27 +359,42 @@ double FloorRmsMm(const TrackVideoResult& r, const std::vector<TruthPose>& truth
   return n ? std::sqrt(sum / n) : INFINITY;
 }
 
+// The overhead arena's floor calibration from its 69 points.
+FloorCalibration ArenaFloor() {
+  Result<std::vector<FloorCorrespondence>> pts =
+      LoadFloorPoints((kArena / "calibrationPoints.xml").string());
+  EXPECT_TRUE(pts.ok());
+  Result<FloorSummary> f = CalibrateFloor(*pts, FloorOptions{}, nullptr, false);
+  EXPECT_TRUE(f.ok());
+  return f ? f->calibration : FloorCalibration{};
+}
+
+// `truth` rendered through `floor` over the arena's background into `name` (in the
+// temporary folder); the video's path.
+std::string RenderOverArena(const std::vector<TruthPose>& truth,
+                            const FloorCalibration& floor, const RenderOptions& o,
+                            const std::string& name) {
+  const std::string video = (fs::temp_directory_path() / name).string();
+  Result<RenderSummary> s = RenderVideo(
+      truth, floor, cv::imread((kArena / "background.png").string()), o, video);
+  EXPECT_TRUE(s.ok()) << s.error().ToString();
+  return video;
+}
+
 TEST(TrackVideo, ATallRobotIsPlacedUnderItsTop) {
   // A 30 mm cylinder (a Khepera's height) rendered in parallax: tracked at its top's
   // height, its floor positions are within half a millimetre of the truth (measured
   // 0.20 mm); taken as flat, off by the top's displacement outwards (1.9 mm on this
   // path, which runs 170 to 350 mm from the camera's nadir).
-  Result<std::vector<FloorCorrespondence>> pts =
-      LoadFloorPoints((kArena / "calibrationPoints.xml").string());
-  ASSERT_TRUE(pts.ok());
-  Result<FloorSummary> f = CalibrateFloor(*pts, FloorOptions{}, nullptr, false);
-  ASSERT_TRUE(f.ok());
+  const FloorCalibration floor = ArenaFloor();
   const std::vector<TruthPose> truth = Zigzag();
   RenderOptions o;
   o.robot_height_mm = 30;
-  const std::string video = (fs::temp_directory_path() / "topocover_tall.avi").string();
-  Result<RenderSummary> s = RenderVideo(
-      truth, f->calibration, cv::imread((kArena / "background.png").string()), o, video);
-  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  const std::string video = RenderOverArena(truth, floor, o, "topocover_tall.avi");
   TrackVideoOptions tall, flat;
   tall.tracker.robot_height_mm = 30;
-  Result<TrackVideoResult> at_top = TrackVideo(video, &f->calibration, tall);
-  Result<TrackVideoResult> on_floor = TrackVideo(video, &f->calibration, flat);
+  Result<TrackVideoResult> at_top = TrackVideo(video, &floor, tall);
+  Result<TrackVideoResult> on_floor = TrackVideo(video, &floor, flat);
   ASSERT_TRUE(at_top.ok() && on_floor.ok());
   EXPECT_GE(at_top->tracked, 0.99 * at_top->frames);
   const double rms_top = FloorRmsMm(*at_top, truth),
@@ -396,26 +411,18 @@ TEST(TrackVideo, AMarkAboveTheTopIsReadAtItsHeight) {
   // runs 170 to 350 mm from the nadir). Read round the robot's axis at the mark's
   // height, the heading is as good as a mark on the top gives (median under 3
   // degrees; measured 0.5); read on the top's ring, 15 degrees off in the median.
-  Result<std::vector<FloorCorrespondence>> pts =
-      LoadFloorPoints((kArena / "calibrationPoints.xml").string());
-  ASSERT_TRUE(pts.ok());
-  Result<FloorSummary> f = CalibrateFloor(*pts, FloorOptions{}, nullptr, false);
-  ASSERT_TRUE(f.ok());
+  const FloorCalibration floor = ArenaFloor();
   const std::vector<TruthPose> truth = Zigzag();
   RenderOptions o;
   o.robot_height_mm = 30;
   o.mark_height_mm = 70;
-  const std::string video =
-      (fs::temp_directory_path() / "topocover_mark_above.avi").string();
-  Result<RenderSummary> s = RenderVideo(
-      truth, f->calibration, cv::imread((kArena / "background.png").string()), o, video);
-  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  const std::string video = RenderOverArena(truth, floor, o, "topocover_mark_above.avi");
   auto median_error = [&](double mark_height) {
     TrackVideoOptions t;
     t.tracker.robot_height_mm = 30;
     t.tracker.mark_polarity = 1;
     t.tracker.mark_height_mm = mark_height;
-    Result<TrackVideoResult> r = TrackVideo(video, &f->calibration, t);
+    Result<TrackVideoResult> r = TrackVideo(video, &floor, t);
     EXPECT_TRUE(r.ok());
     std::vector<double> errors;
     for (const TrackPoint& p : r->points) {
