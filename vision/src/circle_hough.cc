@@ -66,6 +66,10 @@ struct Fitted {
   bool base = false;
 };
 
+// The length of (x, y): the fit's inner loops' (Norm guards against overflow at
+// a cost these pixel distances do not need).
+inline double Norm(double x, double y) { return std::sqrt(x * x + y * y); }
+
 // Where an edge point lies from the centre of its circle, and that circle's radius.
 cv::Vec3d FromItsCircle(const Fitted& f, const Outline& c) {
   return f.base ? cv::Vec3d(f.e->x - c.cx - c.d[0], f.e->y - c.cy - c.d[1], c.r - c.dr)
@@ -83,7 +87,7 @@ Normal NormalEquations(const std::vector<Fitted>& support, const Outline& c) {
   Normal n;
   for (const Fitted& f : support) {
     const cv::Vec3d v = FromItsCircle(f, c);
-    const double d = std::hypot(v[0], v[1]);
+    const double d = Norm(v[0], v[1]);
     const cv::Vec3d j(-v[0] / d, -v[1] / d, -1.0);
     const double res = d - v[2];
     n.a += j * j.t();
@@ -325,7 +329,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
     if (!tall || dx * sx + dy * sy <= 0) return Fitted{e};
     const double bx = dx - c.d[0], by = dy - c.d[1];
     if (bx * sx + by * sy < 0) return std::nullopt;
-    if (std::abs(std::hypot(dx, dy) - c.r) < std::abs(std::hypot(bx, by) - (c.r - c.dr)))
+    if (std::abs(Norm(dx, dy) - c.r) < std::abs(Norm(bx, by) - (c.r - c.dr)))
       return std::nullopt;
     return Fitted{e, true};
   };
@@ -338,7 +342,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
       const std::optional<Fitted> f = place(e);
       if (!f) continue;
       const cv::Vec3d v = FromItsCircle(*f, c);
-      const double d = std::hypot(v[0], v[1]);
+      const double d = Norm(v[0], v[1]);
       if (d < 1e-9 || std::abs(d - v[2]) > band) continue;
       if (std::abs(v[0] * e->gx + v[1] * e->gy) / d < 0.8) continue;  // not radial
       support.push_back(*f);
@@ -371,7 +375,7 @@ std::optional<CircleDetection> DetectCircle(const cv::Mat& image,
   double residual = 0;
   for (const Fitted& f : support) {
     const cv::Vec3d v = FromItsCircle(f, c);
-    residual += std::abs(std::hypot(v[0], v[1]) - v[2]);
+    residual += std::abs(Norm(v[0], v[1]) - v[2]);
   }
   residual /= static_cast<double>(support.size());
   if (residual > o.max_fit_residual_px) return std::nullopt;
