@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,6 +70,7 @@ struct Trial {
   nlohmann::json summary;             // the log's last line
   std::vector<nlohmann::json> lines;  // the whole log, every line parsed
   nlohmann::json metrics;             // C and L from the truth
+  fs::path dir;                       // its files: trial.jsonl, truth.csv
 };
 
 fs::path Fresh(const std::string& name) {
@@ -108,6 +110,7 @@ Trial RunTrial(const std::string& name, const fs::path& arena, const std::string
   const std::string deadline =
       clock == Clock::kLockstep && faults.empty() ? std::string("2") : timeout;
   Trial t;
+  t.dir = dir;
   {
     Child emulator("emulate --arena " + arena.string() +
                    (clock == Clock::kLockstep ? " --lockstep --client-timeout " + timeout
@@ -291,8 +294,40 @@ TEST(KheperaTrial, AnLShapedArena) {
 }
 
 TEST(KheperaTrial, FourPillars) {
-  ExpectRecorded(RunTrial("pillars", kArenas / "khepera_pillars.env", ""), 0.8811,
-                 1.3402);
+  const Trial t = RunTrial("pillars", kArenas / "khepera_pillars.env", "");
+  ExpectRecorded(t, 0.8811, 1.3402);
+  // Each contact placed against the arena by scripts/explain-contacts.py is the
+  // driver's stop (a front-half sensor saturated, about 7 mm from a surface) by a
+  // surface the sensors read, not a wall nobody saw (docs/khepera.md, "Contacts").
+  const fs::path script =
+      fs::path(TOPOCOVER_DATASETS_DIR).parent_path() / "scripts" / "explain-contacts.py";
+  const std::string command = "python3 " + script.string() + " " +
+                              (t.dir / "trial.jsonl").string() + " " +
+                              (kArenas / "khepera_pillars.env").string();
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  ASSERT_EQ(pclose(pipe), 0) << out;
+  std::istringstream rows(out);
+  std::string row;
+  long long contacts = 0;
+  while (std::getline(rows, row)) {
+    if (row.rfind("| ", 0) != 0 || row.find("---") != std::string::npos ||
+        row.find("step") != std::string::npos)
+      continue;
+    std::vector<std::string> cells;
+    std::istringstream fields(row);
+    for (std::string f; std::getline(fields, f, '|');) cells.push_back(f);
+    ASSERT_GE(cells.size(), 9u) << row;
+    const double clearance = std::stod(cells[6]);
+    EXPECT_GE(clearance, 0.0) << row;
+    EXPECT_LE(clearance, 12.0) << row;
+    EXPECT_EQ(cells[8].find("none"), std::string::npos) << row;
+    ++contacts;
+  }
+  EXPECT_EQ(contacts, t.summary["contacts"].get<long long>()) << out;
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
