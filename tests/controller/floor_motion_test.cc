@@ -1,203 +1,10 @@
-// FloorMotion's refinements, each on a scripted robot: the readings it returns are
-// written here by hand, its odometry integrates the commands it is given exactly,
-// and it records them. The belief is set by hand too. Lengths in mm; the robot is
-// a Khepera (55 mm across) on 55 mm map cells.
-#include "topocover/controller/floor_motion.h"
+// FloorMotion's strip ends, each on a scripted robot (floor_motion_fixture.h): faces
+// and posts closed in on, walls at an angle, next-strip moves along them, contacts on
+// the way.
+#include "floor_motion_fixture.h"
 
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <deque>
-#include <numbers>
-#include <string>
-
-namespace topocover {
+namespace topocover::floor_motion_test {
 namespace {
-
-constexpr double kBody = 55.0, kDx = 55.0;
-
-// What each of the eight sensors sees (mm from the robot's centre); unset: nothing.
-struct Seen {
-  std::optional<double> left = {}, diag_left = {}, ahead_left = {}, ahead_right = {},
-                        diag_right = {}, right = {};
-};
-
-RobotDescription Khepera() {
-  RobotDescription d;
-  d.length_unit = "mm";
-  d.body_diameter = kBody;
-  const double deg = std::numbers::pi / 180.0;
-  // Side, 45 degree and forward sensors on each side, then two at the back.
-  for (auto [bearing, offset] : {std::pair{90.0, 20.0},
-                                 {45.0, 18.0},
-                                 {10.0, 8.0},
-                                 {-10.0, -8.0},
-                                 {-45.0, -18.0},
-                                 {-90.0, -20.0},
-                                 {170.0, 5.0},
-                                 {-170.0, -5.0}}) {
-    d.sensors.push_back({bearing * deg, 15.0 * deg, 80.0, offset});
-  }
-  return d;
-}
-
-std::vector<RangeReading> Readings(const Seen& s) {
-  return {{s.left},
-          {s.diag_left},
-          {s.ahead_left},
-          {s.ahead_right},
-          {s.diag_right},
-          {s.right},
-          {},
-          {}};
-}
-
-class ScriptedRobot final : public Robot {
- public:
-  // What Sense returns, in order; the last one again once the script is spent.
-  std::deque<Seen> script;
-  // A move along the heading goes at most this far, then bumps (with `stop_once`,
-  // only the next move).
-  std::optional<double> stop_after;
-  bool stop_once = false;
-  Pose2d pose;
-  std::vector<std::string> commands;
-
-  const RobotDescription& Description() const override { return description_; }
-  void Sense(std::vector<RangeReading>* readings) override {
-    *readings = Readings(script.empty() ? Seen{} : script.front());
-    if (script.size() > 1) script.pop_front();
-  }
-  Pose2d Odometry() const override { return pose; }
-  MotionOutcome Forward(double distance) override {
-    commands.push_back("forward " + Mm(distance));
-    return Go(distance, 0.0);
-  }
-  MotionOutcome FollowWall(double distance, int side, double gap,
-                           double max_shift) override {
-    commands.push_back("follow wall " + Mm(distance) + (side > 0 ? " left" : " right") +
-                       " gap " + Mm(gap) + " shift " + Mm(max_shift));
-    return Go(distance, side * max_shift);
-  }
-  MotionOutcome CloseIn(double distance, double gap) override {
-    commands.push_back("close in " + Mm(distance) + " gap " + Mm(gap));
-    return Go(distance, 0.0);
-  }
-  MotionOutcome TurnLeft() override { return Turn(+1, "left"); }
-  MotionOutcome TurnRight() override { return Turn(-1, "right"); }
-  bool LastMoveBumped() const override { return bumped_; }
-
- private:
-  static std::string Mm(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.1f", v);
-    return b;
-  }
-  MotionOutcome Go(double distance, double left) {
-    const double d = stop_after ? std::min(distance, *stop_after) : distance;
-    if (stop_once) stop_after.reset();
-    bumped_ = d < distance;
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-    pose.x += d * c - left * s;
-    pose.y += d * s + left * c;
-    return {d, bumped_};
-  }
-  MotionOutcome Turn(int sign, const char* name) {
-    commands.push_back(name);
-    pose.theta += sign * std::numbers::pi / 2;
-    bumped_ = false;
-    return {std::numbers::pi / 2, false};
-  }
-  RobotDescription description_ = Khepera();
-  bool bumped_ = false;
-};
-
-// The controller's side of the seam, kept to what the tests look at.
-class Host final : public MotionHost {
- public:
-  MotionContext* c = nullptr;
-  std::vector<CellIndex> visited;
-  std::vector<std::string> notes;
-
-  void Sense(Robot& robot) override { robot.Sense(&c->readings); }
-  void Visit(CellIndex cell) override {
-    visited.push_back(cell);
-    c->belief->AddVisit(cell);
-  }
-  void Note(ControllerBehaviour, std::string note) override {
-    notes.push_back(std::move(note));
-  }
-  ControllerBehaviour CurrentBehaviour() const override {
-    return ControllerBehaviour::kForward;
-  }
-  int SweepSide() const override { return -1; }  // strips advance to the right
-};
-
-// A robot at the centre of map cell (0, 0) facing +u along a strip that runs +u,
-// having taken the first readings of its script.
-class FloorMotionTest : public ::testing::Test {
- protected:
-  FloorMotionTest() : belief_(Khepera(), BeliefOptions()) {
-    host_.c = &c_;
-    c_.host = &host_;
-    c_.belief = &belief_;
-    c_.lattice = CellLattice(kDx);
-    c_.sensors = Khepera().sensors;
-    c_.body = kBody;
-    c_.strip.run = {0, 0, 0};
-    c_.strip.dir = 1;
-    c_.strip.turned = true;
-  }
-  static FreeSpaceBeliefOptions BeliefOptions() {
-    FreeSpaceBeliefOptions o;
-    o.cell_size = kDx;
-    return o;
-  }
-  // The robot's script, and its first readings taken.
-  void Script(std::initializer_list<Seen> seen) {
-    robot_.script = seen;
-    robot_.Sense(&c_.readings);
-  }
-  // Runs the queue's first `n` moves as the controller would.
-  void RunMoves(FloorMotion& motion, int n) {
-    for (int k = 0; k < n; ++k) {
-      const Move m = c_.queue.front();
-      c_.queue.pop_front();
-      motion.Execute(robot_, m, c_);
-      c_.pose = c_.lattice.PoseOf(robot_.Odometry());
-    }
-  }
-  // Runs the queue as the controller would, each move once.
-  void RunQueue(FloorMotion& motion) {
-    while (!c_.queue.empty()) {
-      const Move m = c_.queue.front();
-      c_.queue.pop_front();
-      const StripMotion::Executed done = motion.Execute(robot_, m, c_);
-      ASSERT_TRUE(done.failure.empty()) << done.failure;
-      if (!done.complete) c_.pose = c_.lattice.PoseOf(robot_.Odometry());
-    }
-  }
-  // A strip end at the face `ahead` sees, and the next strip to the right queued
-  // after it (a right turn and the move).
-  void EndStripThenNextToTheRight(FloorMotion& motion, std::initializer_list<Seen> seen) {
-    Script(seen);
-    motion.QueueStripEnd(c_, {1, 0});
-    c_.queue.push_back({MoveKind::kTurnRight, ControllerBehaviour::kNextStrip});
-    c_.queue.push_back({MoveKind::kForward, ControllerBehaviour::kNextStrip});
-  }
-  std::vector<MoveKind> Queued() const {
-    std::vector<MoveKind> k;
-    for (const Move& m : c_.queue) k.push_back(m.kind);
-    return k;
-  }
-
-  FreeSpaceBelief belief_;
-  MotionContext c_;
-  Host host_;
-  ScriptedRobot robot_;
-};
-
-using Commands = std::vector<std::string>;
 
 TEST_F(FloorMotionTest, AFaceAcrossTheStripEndIsClosedInOnToTheApproachGap) {
   Script({{.ahead_left = 60.0, .ahead_right = 61.0}});
@@ -384,9 +191,7 @@ TEST_F(FloorMotionTest, FromAWallAtAnAngleTheNextStripIsReachedAlongTheWall) {
 TEST_F(FloorMotionTest, FromAFaceSquareAcrossTheStripTheNextStripMoveIsPlain) {
   // Both diagonal sensors see the face alike: a wall square across the strip.
   FloorMotion motion;
-  EndStripThenNextToTheRight(
-      motion,
-      {{.diag_left = 66.0, .ahead_left = 60.0, .ahead_right = 60.0, .diag_right = 66.0}});
+  EndStripThenNextToTheRight(motion, {kSquareFace});
   RunQueue(motion);
   EXPECT_EQ(robot_.commands,
             (Commands{"close in 26.5 gap 6.0", "right", "forward 55.0"}));
@@ -400,12 +205,7 @@ TEST_F(FloorMotionTest, AContactOnTheWayFromAStripEndClosedInOnIsTriedAgainFromT
   // and drives to its cell's centre; the move is planned again from there. A second
   // contact from the same cell is the next cell's.
   FloorMotion motion;
-  EndStripThenNextToTheRight(
-      motion,
-      {{.diag_left = 66.0, .ahead_left = 60.0, .ahead_right = 60.0, .diag_right = 66.0}});
-  RunMoves(motion, 2);  // the close-in and the turn
-  robot_.stop_after = 10.0;
-  robot_.stop_once = true;
+  EndStripThenBumpOnTheWayRight(motion, {kSquareFace});
   RunQueue(motion);
   ASSERT_TRUE(c_.off_centre);
   c_.planned = c_.pose;
@@ -419,10 +219,6 @@ TEST_F(FloorMotionTest, AContactOnTheWayFromAStripEndClosedInOnIsTriedAgainFromT
   // From the line, a contact is the cell ahead's.
   EXPECT_FALSE(motion.QueueAfterContact(c_));
 }
-
-// A face at an angle: the right diagonal sensor sees it far nearer than the left.
-constexpr Seen kFaceAtAnAngle{
-    .diag_left = 90.0, .ahead_left = 60.0, .ahead_right = 58.0, .diag_right = 45.0};
 
 TEST_F(FloorMotionTest, AWallTheSideSensorDoesNotSeeBesideIsNotFollowed) {
   // The same face at an angle, but turned, the side sensor sees nothing beside: a
@@ -444,10 +240,7 @@ TEST_F(FloorMotionTest, AContourMoveCutShortIsFinishedFromTheRowsLine) {
   // other 45 mm to the next cell's centre.
   FloorMotion motion;
   // Turned, the wall beside it on the left.
-  EndStripThenNextToTheRight(motion, {kFaceAtAnAngle, {.left = 35.0}});
-  RunMoves(motion, 2);  // the close-in and the turn
-  robot_.stop_after = 10.0;
-  robot_.stop_once = true;
+  EndStripThenBumpOnTheWayRight(motion, {kFaceAtAnAngle, {.left = 35.0}});
   const Move next = c_.queue.front();
   c_.queue.pop_front();
   const StripMotion::Executed done = motion.Execute(robot_, next, c_);
@@ -459,165 +252,5 @@ TEST_F(FloorMotionTest, AContourMoveCutShortIsFinishedFromTheRowsLine) {
   EXPECT_FALSE(c_.lattice.fixed_row);
 }
 
-TEST_F(FloorMotionTest, AnObstacleToTheLeftOfTheStripIsBypassedOnTheRight) {
-  belief_.SetState({1, 0}, CellState::kObstacle);
-  // Seen ahead and at 45 degrees on the left only; then nothing: the way past is
-  // clear, and once a cell on, nothing is beside on the left.
-  Script({{.diag_left = 60.0, .ahead_left = 55.0}, {}});
-  FloorMotionOptions o;
-  o.bypass_obstacles = true;
-  FloorMotion motion(o);
-  ASSERT_TRUE(motion.QueueStripEnd(c_, {1, 0}));  // the strip goes on
-  ASSERT_EQ(Queued(), std::vector<MoveKind>{MoveKind::kBypass});
-  EXPECT_EQ(c_.queue.front().side, -1);
-  RunQueue(motion);
-  // Half a strip step to the right, a cell on following the obstacle on the left,
-  // back onto the line.
-  EXPECT_EQ(robot_.commands, (Commands{"right", "forward 27.5", "left",
-                                       "follow wall 55.0 left gap 8.0 shift 0.0", "left",
-                                       "forward 27.5", "right"}));
-  EXPECT_NEAR(robot_.pose.x, kDx, 1e-9);
-  EXPECT_NEAR(robot_.pose.y, 0.0, 1e-9);
-  EXPECT_EQ(host_.visited, (std::vector<CellIndex>{{1, 0}}));  // the strip's now
-  EXPECT_EQ(c_.strip.run.hi, 1);
-  EXPECT_EQ(motion.summary().bypasses, 1);
-  EXPECT_EQ(motion.summary().bypasses_abandoned, 0);
-}
-
-TEST_F(FloorMotionTest, ABypassWithNoWayPastComesBackAndTheStripEnds) {
-  belief_.SetState({1, 0}, CellState::kObstacle);
-  // Stepped aside, the forward sensors see something ahead there too.
-  Script({{.diag_left = 60.0, .ahead_left = 55.0}, {.ahead_right = 40.0}, {}});
-  FloorMotionOptions o;
-  o.bypass_obstacles = true;
-  FloorMotion motion(o);
-  ASSERT_TRUE(motion.QueueStripEnd(c_, {1, 0}));
-  RunQueue(motion);
-  EXPECT_EQ(robot_.commands,
-            (Commands{"right", "forward 27.5", "left", "left", "forward 27.5", "right"}));
-  EXPECT_NEAR(robot_.pose.x, 0.0, 1e-9);
-  EXPECT_NEAR(robot_.pose.y, 0.0, 1e-9);
-  EXPECT_TRUE(host_.visited.empty());
-  EXPECT_EQ(motion.summary().bypasses_abandoned, 1);
-  EXPECT_EQ(c_.strip.bypass_tried_at, 0);
-  // Not tried again at this row: the strip end is approached instead.
-  robot_.Sense(&c_.readings);
-  EXPECT_FALSE(motion.QueueStripEnd(c_, {1, 0}));
-}
-
-TEST_F(FloorMotionTest, AFaceAcrossTheStripIsNotBypassed) {
-  belief_.SetState({1, 0}, CellState::kObstacle);
-  Script(
-      {{.diag_left = 70.0, .ahead_left = 55.0, .ahead_right = 55.0, .diag_right = 70.0}});
-  FloorMotionOptions o;
-  o.bypass_obstacles = true;
-  FloorMotion motion(o);
-  EXPECT_FALSE(motion.QueueStripEnd(c_, {1, 0}));
-  EXPECT_EQ(Queued(), std::vector<MoveKind>{MoveKind::kCloseIn});
-}
-
-TEST_F(FloorMotionTest, AStripAlongAWallIsDrivenBackInTheBandItLeaves) {
-  // A strip of four cells, the robot at its +u end, a wall in the cells to its
-  // right (the sweep side) all along; the right sensor reads 50 mm: a band of
-  // 50 - 27.5 - 8 = 14.5 mm between its disc and the wall gap.
-  c_.strip.run = {0, 0, 3};
-  c_.pose = c_.planned = {{3, 0}, 0};
-  robot_.pose.x = 3 * kDx;
-  for (int u = 0; u <= 3; ++u) belief_.SetState({u, -1}, CellState::kObstacle);
-  Script({{.right = 50.0}});
-  FloorMotion motion;
-  ASSERT_TRUE(motion.QueueStripDone(c_));
-  EXPECT_EQ(Queued(), (std::vector<MoveKind>{MoveKind::kTurnLeft, MoveKind::kTurnLeft,
-                                             MoveKind::kShiftAcross, MoveKind::kBandMove,
-                                             MoveKind::kBandMove, MoveKind::kBandMove,
-                                             MoveKind::kBackToLine}));
-  EXPECT_NEAR(c_.queue[2].distance, 14.5, 1e-9);
-  EXPECT_EQ(c_.queue[2].side, 1);  // turned round, the wall is on the left
-  EXPECT_TRUE(c_.strip.band_passed);
-  EXPECT_EQ(motion.summary().band_passes, 1);
-  EXPECT_FALSE(motion.QueueStripDone(c_)) << "a strip is driven back once";
-}
-
-TEST_F(FloorMotionTest, ANarrowBandIsNotDrivenBack) {
-  c_.strip.run = {0, 0, 3};
-  c_.pose = c_.planned = {{3, 0}, 0};
-  for (int u = 0; u <= 3; ++u) belief_.SetState({u, -1}, CellState::kObstacle);
-  Script({{.right = 40.0}});  // 4.5 mm: under 0.1 strip steps
-  FloorMotion motion;
-  EXPECT_FALSE(motion.QueueStripDone(c_));
-}
-
-TEST_F(FloorMotionTest, AnObstacleBesideTheNextCellIsFollowedOnItsSide) {
-  belief_.SetState({1, -1}, CellState::kObstacle);
-  Script({{}});
-  FloorMotion motion;
-  motion.QueueStripMove(c_, {1, 0}, 0);
-  ASSERT_EQ(Queued(), std::vector<MoveKind>{MoveKind::kFollowWall});
-  EXPECT_EQ(c_.queue.front().side, -1);
-  RunQueue(motion);
-  // On to the next cell's centre; no nearer the wall than the line: the cell on the
-  // other side is open.
-  EXPECT_EQ(robot_.commands, (Commands{"follow wall 55.0 right gap 8.0 shift 0.0"}));
-  EXPECT_EQ(motion.summary().wall_follows, 1);
-}
-
-TEST_F(FloorMotionTest, BetweenTwoWallsTheRobotMayGoHalfACellTowardsOne) {
-  belief_.SetState({1, -1}, CellState::kObstacle);
-  belief_.SetState({1, 1}, CellState::kObstacle);
-  Script({{}});
-  FloorMotion motion;
-  motion.QueueStripMove(c_, {1, 0}, 0);
-  RunQueue(motion);
-  EXPECT_EQ(robot_.commands, (Commands{"follow wall 55.0 right gap 8.0 shift 24.8"}));
-}
-
-TEST_F(FloorMotionTest, WithNothingKnownBesideTheMoveIsPlainForward) {
-  Script({{.right = 70.0}});  // seen, but not in the map cells beside
-  FloorMotion motion;
-  motion.QueueStripMove(c_, {1, 0}, 0);
-  ASSERT_EQ(Queued(), std::vector<MoveKind>{MoveKind::kForward});
-  RunQueue(motion);
-  EXPECT_EQ(robot_.commands, (Commands{"forward 55.0"}));
-  EXPECT_EQ(motion.summary().wall_follows, 0);
-}
-
-TEST_F(FloorMotionTest, WithoutWallFollowingNoWallIsFollowed) {
-  belief_.SetState({1, -1}, CellState::kObstacle);
-  Script({{}});
-  FloorMotionOptions o;
-  o.follow_side_walls = false;
-  FloorMotion motion(o);
-  motion.QueueStripMove(c_, {1, 0}, 0);
-  EXPECT_EQ(Queued(), std::vector<MoveKind>{MoveKind::kForward});
-}
-
-TEST_F(FloorMotionTest, AWallBesideTheStartLaysTheLatticeAWallGapFromIt) {
-  // The wall on the left (the side the sweep leaves behind) 45 mm from the centre:
-  // the first strip's line 45 - 27.5 - 8 = 9.5 mm nearer it than the start.
-  Script({{.left = 45.0}});
-  FloorMotion motion;
-  motion.LayLattice(robot_, c_);
-  EXPECT_NEAR(c_.lattice.origin().y, 9.5, 1e-9);
-  EXPECT_NEAR(c_.lattice.origin().x, 0.0, 1e-9);
-  c_.pose = c_.lattice.PoseOf(robot_.Odometry());
-  EXPECT_EQ(c_.pose.cell, (CellIndex{0, 0}));
-  motion.QueueStart(c_);
-  EXPECT_EQ(Queued(), std::vector<MoveKind>{MoveKind::kBackToLine});
-  RunQueue(motion);
-  EXPECT_EQ(robot_.commands, (Commands{"left", "forward 9.5", "right"}));
-}
-
-TEST_F(FloorMotionTest, OptionsOutOfRangeAreRefused) {
-  FloorMotionOptions o;
-  std::string why;
-  EXPECT_TRUE(o.IsValid(&why));
-  o.bypass_shift = 0.7;
-  EXPECT_FALSE(o.IsValid(&why));
-  EXPECT_NE(why.find("bypass shift"), std::string::npos);
-  o = {};
-  o.wall_gap = -1;
-  EXPECT_FALSE(o.IsValid(&why));
-}
-
 }  // namespace
-}  // namespace topocover
+}  // namespace topocover::floor_motion_test
