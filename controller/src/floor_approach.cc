@@ -18,11 +18,14 @@ int AlongDir(int sign) { return sign > 0 ? 0 : 2; }
 }  // namespace
 
 void FloorMotion::QueueStripStart(MotionContext& c, int up, int down, bool after_travel) {
-  // A strip begun at its cell's centre after a travel (not by a next-strip move
-  // along the obstacle) beside an obstacle it will not drive towards: the floor
-  // between them is swept first.
-  if (!options_.approach_obstacles || !after_travel || c.lattice.fixed_row ||
-      c.lattice.fixed_column)
+  // A strip begun at its cell's centre (after a travel, or by a next-strip move that
+  // did not set out from a strip end closed in on: the robot stands on its cells'
+  // lines) beside an obstacle it will not drive towards: the floor between them is
+  // swept first, as at the strip's other end. Not when there is nothing to drive
+  // after a next-strip move: the next move is sideways, to the next strip, and would
+  // set out off the row's line.
+  if (!options_.approach_obstacles || c.lattice.fixed_row || c.lattice.fixed_column ||
+      (!after_travel && up + down == 0))
     return;
   for (int end : {-1, 1}) {
     if ((end == 1 ? up : down) > 0 ||
@@ -137,9 +140,12 @@ void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
     robot.Sense(&now);
   }
   if (!(advanced > 0.1 * dx)) {
-    if (advanced > 0) BackOut(robot, c, advanced);
-    c.pose = c.lattice.PoseOf(robot.Odometry());
-    c.host->Sense(robot);
+    // No room worth the move: back where it stood, sensed again only if it moved.
+    if (advanced > 0) {
+      BackOut(robot, c, advanced);
+      c.pose = c.lattice.PoseOf(robot.Odometry());
+      c.host->Sense(robot);
+    }
     return;
   }
   ++summary_.approaches;

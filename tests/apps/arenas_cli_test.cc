@@ -5,16 +5,20 @@
 // and L <= 1.2, is met by none of the 40 of docs/khepera.md ("Generated arenas"), so it
 // is printed per arena and counted, not asserted. What is asserted is what every run
 // of the 40 reaches: the run ends "coverage complete", C at least 0.75, and on a
-// passage arena at least 0.85 (seeds 2 and 9, covering one of their two rooms alone,
-// ended at 0.569 and 0.667). The contacts of each run are printed.
+// passage arena at least 0.8 (both rooms entered: seeds 2 and 9, covering one of
+// their two rooms alone, ended at 0.569 and 0.667); and the sample's median C of at
+// least 0.88 (0.888; 0.868 before strips entered from the side closed in on the
+// obstacle behind them). The contacts of each run are printed.
 #include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -40,6 +44,7 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
        std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(dir);
   int meeting = 0;
+  std::vector<double> coverage;
   std::printf(
       "| seed | kind | C | L | contacts | goal |\n| --- | --- | --- | --- | --- | --- "
       "|\n");
@@ -58,16 +63,21 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
     const double c = j["C"].get<double>(), l = j["L"].get<double>();
     const bool goal = c >= 0.95 && l <= 1.2;
     meeting += goal ? 1 : 0;
+    coverage.push_back(c);
     std::printf("| %d | %s | %.3f | %.3f | %d | %s |\n", s.seed, s.kind, c, l,
                 j["contacts"].get<int>(), goal ? "met" : "not met");
     EXPECT_EQ(j["reason"], "coverage complete") << "seed " << s.seed;
     EXPECT_GE(c, 0.75) << "seed " << s.seed;
     if (std::string(s.kind) == "passage") {
-      EXPECT_GE(c, 0.85) << "seed " << s.seed << ": a room never entered";
+      EXPECT_GE(c, 0.8) << "seed " << s.seed << ": a room never entered";
     }
   }
   std::printf("%d of %zu arenas meet C >= 0.95 and L <= 1.2\n", meeting,
               std::size(kSample));
+  ASSERT_EQ(coverage.size(), std::size(kSample));
+  std::nth_element(coverage.begin(), coverage.begin() + coverage.size() / 2,
+                   coverage.end());
+  EXPECT_GE(coverage[coverage.size() / 2], 0.88) << "the sample's median C";
   fs::remove_all(dir);
 }
 

@@ -284,18 +284,18 @@ TEST(KheperaTrial, TwoRoomsAndADoor) {
   // The room beyond the door starts 70 mm from the dividing wall: its first strip
   // follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
-  ExpectRecorded(t, 0.9217, 1.2450);
+  ExpectRecorded(t, 0.9230, 1.2742);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }
 
 TEST(KheperaTrial, AnLShapedArena) {
-  ExpectRecorded(RunTrial("lshape", kArenas / "khepera_l_shape.env", ""), 0.9262, 1.1479);
+  ExpectRecorded(RunTrial("lshape", kArenas / "khepera_l_shape.env", ""), 0.9310, 1.1536);
 }
 
 TEST(KheperaTrial, FourPillars) {
   const Trial t = RunTrial("pillars", kArenas / "khepera_pillars.env", "");
-  ExpectRecorded(t, 0.8811, 1.3402);
+  ExpectRecorded(t, 0.8851, 1.2829);
   // Each contact placed against the arena by scripts/explain-contacts.py is the
   // driver's stop (a front-half sensor saturated, about 7 mm from a surface) by a
   // surface the sensors read, not a wall nobody saw (docs/khepera.md, "Contacts").

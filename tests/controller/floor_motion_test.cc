@@ -130,6 +130,52 @@ class WallRobot final : public Robot {
   double normal_, offset_;
 };
 
+TEST_F(FloorMotionTest, APostWithNoRoomBeforeItIsNotApproachedAndNothingIsSensedAgain) {
+  // 31 mm ahead: the body would have half a millimetre before the 3 mm round gap.
+  // The robot does not move, so its readings stand (the script's second entry is
+  // not taken).
+  Script({{.ahead_left = 31.0}, {.ahead_left = 99.0}});
+  FloorMotion motion;
+  motion.QueueStripEnd(c_, {1, 0});
+  RunQueue(motion);
+  EXPECT_TRUE(robot_.commands.empty());
+  EXPECT_EQ(motion.summary().approaches, 0);
+  ASSERT_TRUE(c_.readings[2].distance);
+  EXPECT_EQ(*c_.readings[2].distance, 31.0);
+  EXPECT_FALSE(c_.off_centre);
+}
+
+TEST_F(FloorMotionTest, AStripEnteredFromTheSideClosesInOnTheObstacleBehindItFirst) {
+  // Come to the next strip on the right (facing -v) at its cell's centre, three
+  // cells to drive along +u and the cell along -u blocked: the robot turns to face
+  // that obstacle and closes in on it, as it would at the strip's far end, before
+  // driving the strip.
+  belief_.SetState({-1, 0}, CellState::kObstacle);
+  c_.pose = c_.planned = {{0, 0}, 3};
+  robot_.pose.theta = -std::numbers::pi / 2;
+  Script({{}, {kSquareFace}});
+  FloorMotion motion;
+  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
+  ASSERT_EQ(Queued(), (std::vector<MoveKind>{MoveKind::kTurnRight, MoveKind::kCloseIn}));
+  RunMoves(motion, 1);  // the turn, after which the controller senses
+  host_.Sense(robot_);
+  RunQueue(motion);
+  EXPECT_EQ(robot_.commands, (Commands{"right", "close in 26.5 gap 6.0"}));
+  EXPECT_EQ(motion.summary().approaches, 1);
+}
+
+TEST_F(FloorMotionTest, AStripWithNothingToDriveIsNotClosedInOnUnlessTravelledTo) {
+  // After a next-strip move the next move is sideways again: closing in first would
+  // set it out off the row's line. After a travel the robot closes in as before.
+  belief_.SetState({-1, 0}, CellState::kObstacle);
+  FloorMotion motion;
+  motion.QueueStripStart(c_, 0, 0, /*after_travel=*/false);
+  EXPECT_TRUE(c_.queue.empty());
+  motion.QueueStripStart(c_, 0, 0, /*after_travel=*/true);
+  EXPECT_EQ(Queued(), (std::vector<MoveKind>{MoveKind::kTurnLeft, MoveKind::kTurnLeft,
+                                             MoveKind::kCloseIn}));
+}
+
 TEST_F(FloorMotionTest, AWallAtAnAngleAheadIsClosedInOnToAboutTheGapWithoutTouchingIt) {
   // The wall 90 mm ahead along the strip, its normal 35 to 60 degrees off the
   // heading: the next cell is blocked, the floor before the wall is not.
