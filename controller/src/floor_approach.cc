@@ -32,7 +32,12 @@ void FloorMotion::QueueStripStart(MotionContext& c, int up, int down, bool after
         c.belief->State({c.pose.cell.i + end, c.pose.cell.j}) != CellState::kObstacle)
       continue;
     c.QueueFace(AlongDir(end), ControllerBehaviour::kForward);
-    c.queue.push_back({MoveKind::kCloseIn, ControllerBehaviour::kForward});
+    // Come from the side, the robot may stand in a gap beside the end of a wall that
+    // runs away along the strip, seen edge on: the forward sensors see its face
+    // farther on, no field reaches its end beside the body's front.
+    Move close_in{MoveKind::kCloseIn, ControllerBehaviour::kForward};
+    close_in.flank_needed = !after_travel;
+    c.queue.push_back(close_in);
     break;
   }
 }
@@ -79,7 +84,7 @@ bool FloorMotion::QueueAfterContact(MotionContext& c) {
   return true;
 }
 
-void FloorMotion::CloseIn(Robot& robot, MotionContext& c) {
+void FloorMotion::CloseIn(Robot& robot, MotionContext& c, bool flank_needed) {
   // The obstacle straight ahead, as the forward sensors saw it: only a face that
   // every forward sensor sees at about one distance (a wall across the strip), not
   // a corner or a post that one of them catches.
@@ -111,7 +116,8 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c) {
       robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
       c.off_centre = true;
     }
-  } else if (options_.approach_round_obstacles) {
+  } else if (options_.approach_round_obstacles &&
+             !(flank_needed && !floor::FlankSeen(c.sensors, c.readings))) {
     RoundApproach(robot, c);
   }
 }

@@ -71,7 +71,7 @@ StripMotion::Executed FloorMotion::Execute(Robot& robot, const Move& move,
       return done;
     }
     case MoveKind::kCloseIn:
-      CloseIn(robot, c);
+      CloseIn(robot, c, move.flank_needed);
       break;
     case MoveKind::kBackToCellCentre:
       BackToCellCentre(robot, c);

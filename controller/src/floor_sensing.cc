@@ -65,4 +65,26 @@ std::optional<double> ApproachRoom(const std::vector<RangeSensorSpec>& sensors,
   return room;
 }
 
+bool FlankSeen(const std::vector<RangeSensorSpec>& sensors,
+               const std::vector<RangeReading>& readings) {
+  std::optional<double> nearest;
+  int side = 0;
+  for (std::size_t k = 0; k < sensors.size() && k < readings.size(); ++k) {
+    if (!LooksAhead(sensors[k]) || !readings[k].distance) continue;
+    if (!nearest || *readings[k].distance < *nearest) {
+      nearest = readings[k].distance;
+      const RangeSensorSpec& f = sensors[k];
+      side = (f.bearing_rad != 0.0 ? f.bearing_rad : f.offset_left) > 0.0 ? 1 : -1;
+    }
+  }
+  if (!nearest) return false;
+  for (std::size_t k = 0; k < sensors.size() && k < readings.size(); ++k) {
+    const double b = sensors[k].bearing_rad;
+    if (std::abs(std::abs(b) - std::numbers::pi / 4) <= 0.2 && (b > 0 ? 1 : -1) == side &&
+        readings[k].distance)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace topocover::floor

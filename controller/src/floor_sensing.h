@@ -51,6 +51,13 @@ std::optional<double> ApproachRoom(const std::vector<RangeSensorSpec>& sensors,
                                    const std::vector<RangeReading>& readings, double body,
                                    double gap);
 
+// Whether the 45 degree sensor on the side of the nearer forward reading sees
+// something too. A wall at an angle or a corner ahead shows there; a wall seen edge on
+// (running away beside the body, its end beside the front, where no field reaches)
+// shows to the forward sensors alone. False when no forward sensor sees anything.
+bool FlankSeen(const std::vector<RangeSensorSpec>& sensors,
+               const std::vector<RangeReading>& readings);
+
 // How far the body may go towards something read `reading` from its centre and stop
 // `gap` short of it (negative: it is nearer than that already).
 inline double RoomBefore(double body, double reading, double gap) {

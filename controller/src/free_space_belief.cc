@@ -179,6 +179,11 @@ void FreeSpaceBelief::MarkObstacle(CellIndex c) {
   ReleaseConstraintsOf(c);
 }
 
+bool FreeSpaceBelief::Clearable(CellIndex c) const {
+  return options_.free_views_to_clear > 0 && State(c) == CellState::kObstacle &&
+         !Settled(c);
+}
+
 bool FreeSpaceBelief::Settled(CellIndex c) const {
   return !never_clear_.empty() && never_clear_.contains(Key(c));
 }

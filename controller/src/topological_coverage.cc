@@ -236,6 +236,11 @@ void TopologicalCoverage::Decide() {
       ContinueStrip();
       break;
     case ControllerState::kTravel:
+      if (plan_after_look_) {
+        plan_after_look_ = false;
+        PlanOrFinish();
+        break;
+      }
       ContinueTravel();
       break;
     case ControllerState::kDone:
@@ -383,8 +388,41 @@ void TopologicalCoverage::OnStripComplete() {
 void TopologicalCoverage::BeginTravel() {
   SetState(ControllerState::kTravel, ControllerBehaviour::kChoose, "search the map");
   ++summary_.travels;
+  PlanOrFinish();
+}
+
+void TopologicalCoverage::PlanOrFinish() {
   if (travel_->Plan(*belief_, ctx_.pose.cell, summary_)) return;
+  // Nothing the belief can reach is left. A neighbour held blocked on readings that
+  // may still clear it (a wide field names the one cell in it near the distance read,
+  // where the obstacle may only pass by) is looked at straight on first: a turn costs
+  // no path, and a cell cleared may open the way on, where a robot boxed in by such
+  // cells would end here.
+  if (LookAtClearableNeighbour()) {
+    plan_after_look_ = true;
+    return;
+  }
   SetState(ControllerState::kDone, ControllerBehaviour::kNone, "no uncovered node left");
+}
+
+bool TopologicalCoverage::LookAtClearableNeighbour() {
+  if (looked_from_ != ctx_.pose.cell) {
+    looked_from_ = ctx_.pose.cell;
+    looked_dirs_ = 0;
+  }
+  for (int d = 0; d < 4; ++d) {
+    if (looked_dirs_ & (1 << d)) continue;
+    looked_dirs_ |= 1 << d;
+    const CellIndex step = DirStep(d);
+    if (ctx_.pose.dir == d ||
+        !belief_->Clearable({ctx_.pose.cell.i + step.i, ctx_.pose.cell.j + step.j}))
+      continue;
+    ctx_.QueueFace(d, ControllerBehaviour::kFaceDirection);
+    Note(ControllerBehaviour::kFaceDirection,
+         "nothing left to reach: looking at a blocked neighbour straight on");
+    return true;
+  }
+  return false;
 }
 
 void TopologicalCoverage::ContinueTravel() {

@@ -284,7 +284,7 @@ TEST(KheperaTrial, TwoRoomsAndADoor) {
   // The room beyond the door starts 70 mm from the dividing wall: its first strip
   // follows the wall and is driven back along it.
   const Trial t = RunTrial("rooms", kArenas / "khepera_two_rooms.env", "");
-  ExpectRecorded(t, 0.9230, 1.2742);
+  ExpectRecorded(t, 0.9264, 1.2611);
   EXPECT_GT(t.summary["wall_follows"].get<long long>(), 0);
   EXPECT_GT(t.summary["band_passes"].get<long long>(), 0);
 }

@@ -164,6 +164,43 @@ TEST_F(FloorMotionTest, AStripEnteredFromTheSideClosesInOnTheObstacleBehindItFir
   EXPECT_EQ(motion.summary().approaches, 1);
 }
 
+TEST_F(FloorMotionTest,
+       AStripEnteredFromTheSideDoesNotApproachWhatOnlyAForwardSensorSees) {
+  // Come through a gap, the wall behind runs away beside the strip's line, seen edge
+  // on: the left forward sensor reads its face 54 mm off, the left 45 degree sensor
+  // nothing (the wall's end stands beside the body's front, where no field reaches).
+  // The robot turns to it and stays.
+  belief_.SetState({-1, 0}, CellState::kObstacle);
+  c_.pose = c_.planned = {{0, 0}, 3};
+  robot_.pose.theta = -std::numbers::pi / 2;
+  Script({{}, {.ahead_left = 54.0, .ahead_right = 83.0}});
+  FloorMotion motion;
+  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
+  RunMoves(motion, 1);
+  host_.Sense(robot_);
+  RunQueue(motion);
+  EXPECT_EQ(robot_.commands, (Commands{"right"}));
+  EXPECT_EQ(motion.summary().approaches, 0);
+}
+
+TEST_F(FloorMotionTest, AStripEnteredFromTheSideApproachesAWallAtAnAngleItsFlankSees) {
+  // The same, but the left 45 degree sensor sees the obstacle too: a wall at an
+  // angle, approached as at a strip's far end.
+  belief_.SetState({-1, 0}, CellState::kObstacle);
+  c_.pose = c_.planned = {{0, 0}, 3};
+  robot_.pose.theta = -std::numbers::pi / 2;
+  Script({{}, {.diag_left = 60.0, .ahead_left = 54.0, .ahead_right = 83.0}});
+  FloorMotion motion;
+  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
+  RunMoves(motion, 1);
+  host_.Sense(robot_);
+  RunQueue(motion);
+  ASSERT_GE(robot_.commands.size(), 2u);
+  EXPECT_EQ(robot_.commands[0], "right");
+  EXPECT_EQ(robot_.commands[1].substr(0, 8), "forward ");
+  EXPECT_EQ(motion.summary().approaches, 1);
+}
+
 TEST_F(FloorMotionTest, AStripWithNothingToDriveIsNotClosedInOnUnlessTravelledTo) {
   // After a next-strip move the next move is sideways again: closing in first would
   // set it out off the row's line. After a travel the robot closes in as before.

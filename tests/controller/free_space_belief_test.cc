@@ -192,6 +192,23 @@ TEST(FreeSpaceBelief, AClearedCellNamedAgainIsAnObstacleForGood) {
   EXPECT_EQ(b.State({2, 0}), CellState::kObstacle);
 }
 
+TEST(FreeSpaceBelief, AnObstacleIsClearableUntilSetDirectlyOrClearedOnce) {
+  // Named by a reading, with free views counted: clearable. Exact sensors (no free
+  // views counted), a contact, or a cell cleared and named again: not.
+  EXPECT_TRUE(NamedAhead(1).Clearable({2, 0}));
+  EXPECT_FALSE(NamedAhead(1).Clearable({1, 0}));  // free, not an obstacle
+  EXPECT_FALSE(NamedAhead(0).Clearable({2, 0}));
+  FreeSpaceBelief contact = NamedAhead(1);
+  contact.SetState({2, 0}, CellState::kObstacle);
+  EXPECT_FALSE(contact.Clearable({2, 0}));
+  FreeSpaceBelief again = NamedAhead(1);
+  again.Integrate({{1, 0}, 0}, NothingSeen());
+  again.Integrate({{1, 1}, 0}, NothingSeen());
+  again.Integrate({{0, 0}, 0}, Readings({2.0, {}, {}, {}, {}, {}, {}, {}}));
+  ASSERT_EQ(again.State({2, 0}), CellState::kObstacle);
+  EXPECT_FALSE(again.Clearable({2, 0}));
+}
+
 TEST(FreeSpaceBelief, AnObstacleSetDirectlyIsNeverCleared) {
   FreeSpaceBeliefOptions o;
   o.free_views_to_clear = 1;

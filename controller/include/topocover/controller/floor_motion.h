@@ -121,7 +121,7 @@ class FloorMotion final : public StripMotion {
   bool AnchorLattice(Robot& robot, MotionContext& c);
 
   // Approach.
-  void CloseIn(Robot& robot, MotionContext& c);
+  void CloseIn(Robot& robot, MotionContext& c, bool flank_needed);
   void RoundApproach(Robot& robot, MotionContext& c);
   void BackToCellCentre(Robot& robot, MotionContext& c);
   // Which way the queue's next move goes after its turns: +1 to the left of the

@@ -80,6 +80,9 @@ class FreeSpaceBelief {
   void Integrate(const MapPose& pose, const std::vector<RangeReading>& readings);
 
   CellState State(CellIndex c) const;
+  // An obstacle cell that free views may still clear (free_views_to_clear > 0, not
+  // set directly, not cleared once already).
+  bool Clearable(CellIndex c) const;
   bool IsFree(CellIndex c) const { return State(c) == CellState::kFree; }
   // Every cell within clearance known free (proven or presumed).
   bool IsSafe(CellIndex c) const;

@@ -44,6 +44,10 @@ struct Move {
   // +1 the left of the heading, -1 the right (see MoveKind).
   int side = 0;
   double distance = 0.0;  // kShiftAcross
+  // kCloseIn: anything but a face across the strip is approached only where the 45
+  // degree sensor on the side of the nearer forward reading sees it too (a strip
+  // entered from the side may stand beside the end of a wall seen edge on).
+  bool flank_needed = false;
 };
 
 // The strip being driven.

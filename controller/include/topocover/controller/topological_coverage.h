@@ -133,6 +133,15 @@ class TopologicalCoverage final : public CoveragePlanner, private MotionHost {
   // How the next decision starts a strip where the robot is.
   enum class StripEntry { kNone, kInPlace, kByNextStripMove, kAfterTravel };
   StripEntry entry_ = StripEntry::kNone;
+  // Travel found nothing left: plans again, or looks at a neighbour first
+  // (LookAtClearableNeighbour), or ends.
+  void PlanOrFinish();
+  // Turns to face a neighbour held blocked on readings that may still clear it, once
+  // a direction from each cell; whether it queued the turn.
+  bool LookAtClearableNeighbour();
+  std::optional<CellIndex> looked_from_;
+  int looked_dirs_ = 0;  // bit d: direction d looked at from looked_from_
+  bool plan_after_look_ = false;
 };
 
 }  // namespace topocover
