@@ -7,7 +7,7 @@
 // of the 40 reaches: the run ends "coverage complete", C at least 0.75, and on a
 // passage arena at least 0.8 (both rooms entered: seeds 2 and 9, covering one of
 // their two rooms alone, ended at 0.569 and 0.667); and the sample's median C of at
-// least 0.875 (0.877; 0.868 before strips entered from the side closed in on the
+// least 0.875 (0.880; 0.868 before strips entered from the side closed in on the
 // obstacle behind them). The contacts of each run are printed.
 #include "cli_runner.h"
 #include <gtest/gtest.h>
