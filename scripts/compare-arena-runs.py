@@ -37,6 +37,8 @@ def read_run(folder, seed):
     for key in ("C", "L"):
         if key not in m:
             fail("%s: no key '%s'" % (path, key))
+    if m["C"] is None or m["L"] is None:
+        return None  # the run gave no C or L: reported as skipped
     contacts = m.get("contacts")
     log = os.path.join(d, "trial.jsonl")
     if os.path.exists(log):
@@ -49,12 +51,12 @@ def read_run(folder, seed):
         if end.get("type") != "end":
             fail("%s: the last record is not the trial's end" % log)
         contacts = end.get("contacts")
-    kind = "?"
+    arena = os.path.join(d, "arena.env")
     try:
-        with open(os.path.join(d, "arena.env")) as f:
+        with open(arena) as f:
             kind = f.readline().rsplit(": ", 1)[-1].strip()
-    except OSError:
-        pass
+    except OSError as e:
+        fail("%s: cannot read it (%s)" % (arena, e.strerror))
     return {"kind": kind, "C": m["C"], "L": m["L"], "contacts": contacts}
 
 
@@ -78,7 +80,7 @@ def main(argv):
     rows, skipped = [], []
     for s in seeds:
         b, a = read_run(before_dir, s), read_run(after_dir, s)
-        if b is None or a is None or b["L"] is None or a["L"] is None:
+        if b is None or a is None:
             skipped.append(s)
             continue
         rows.append((s, b, a))

@@ -205,7 +205,7 @@ bool FloorMotion::SquareAcross(const MotionContext& c, double ahead) {
   std::optional<double> expected;
   for (std::size_t k = 0; k < c.sensors.size() && k < c.readings.size(); ++k) {
     const double b = c.sensors[k].bearing_rad;
-    if (std::abs(std::abs(b) - std::numbers::pi / 4) > 0.2) continue;
+    if (!floor::LooksDiagonally(c.sensors[k])) continue;
     (b > 0 ? left : right) = c.readings[k].distance;
     expected = ahead / std::cos(std::abs(b) - c.sensors[k].half_width_rad);
   }

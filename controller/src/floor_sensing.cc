@@ -7,6 +7,10 @@ namespace topocover::floor {
 
 bool LooksAhead(const RangeSensorSpec& s) { return std::abs(s.bearing_rad) < 0.2; }
 
+bool LooksDiagonally(const RangeSensorSpec& s) {
+  return std::abs(std::abs(s.bearing_rad) - std::numbers::pi / 4) <= 0.2;
+}
+
 std::optional<double> NearestBeside(const std::vector<RangeSensorSpec>& sensors,
                                     const std::vector<RangeReading>& readings, int side) {
   return NearestSeen(sensors, readings, [side](const RangeSensorSpec& s) {
@@ -73,14 +77,12 @@ bool FlankSeen(const std::vector<RangeSensorSpec>& sensors,
     if (!LooksAhead(sensors[k]) || !readings[k].distance) continue;
     if (!nearest || *readings[k].distance < *nearest) {
       nearest = readings[k].distance;
-      const RangeSensorSpec& f = sensors[k];
-      side = (f.bearing_rad != 0.0 ? f.bearing_rad : f.offset_left) > 0.0 ? 1 : -1;
+      side = sensors[k].offset_left > 0.0 ? 1 : -1;
     }
   }
   if (!nearest) return false;
   for (std::size_t k = 0; k < sensors.size() && k < readings.size(); ++k) {
-    const double b = sensors[k].bearing_rad;
-    if (std::abs(std::abs(b) - std::numbers::pi / 4) <= 0.2 && (b > 0 ? 1 : -1) == side &&
+    if (LooksDiagonally(sensors[k]) && (sensors[k].bearing_rad > 0 ? 1 : -1) == side &&
         readings[k].distance)
       return true;
   }

@@ -11,8 +11,11 @@
 
 namespace topocover::floor {
 
-// A sensor that looks along the heading (the Khepera's two forward ones).
+// A sensor that looks along the heading (the Khepera's two forward ones; which side
+// of the line each sits on is its offset_left).
 bool LooksAhead(const RangeSensorSpec& s);
+// A sensor that looks 45 degrees off the heading, to either side.
+bool LooksDiagonally(const RangeSensorSpec& s);
 
 // The nearest of `readings` whose sensor `in_field` accepts; nullopt when none saw
 // anything.
