@@ -47,6 +47,7 @@ add_executable(topocover
   emulate_command.cc
   khepera_command.cc
   metrics_command.cc
+  oracle_command.cc
   evaluate_command.cc
 )
 target_link_libraries(topocover PRIVATE topocover_runs topocover_local_server topocover_evaluation topocover_khepera topocover_vision topocover_calibration topocover_gridworld topocover_controller topocover_core ${OpenCV_LIBS}

@@ -71,6 +71,7 @@ Runner AddEditCommand(CLI::App& app);
 Runner AddEnvCommand(CLI::App& app);
 Runner AddBatchCommand(CLI::App& app);
 Runner AddLandmarksCommand(CLI::App& app);
+Runner AddOracleCommand(CLI::App& app);
 // Registers both `track` and `render`.
 Runner AddTrackCommand(CLI::App& app);
 Runner AddRenderCommand(CLI::App& app);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   const topocover::cli::Runner env = topocover::cli::AddEnvCommand(app);
   const topocover::cli::Runner batch = topocover::cli::AddBatchCommand(app);
   const topocover::cli::Runner landmarks = topocover::cli::AddLandmarksCommand(app);
+  const topocover::cli::Runner oracle = topocover::cli::AddOracleCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -50,5 +51,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("env")) return env();
   if (app.got_subcommand("batch")) return batch();
   if (app.got_subcommand("landmarks")) return landmarks();
+  if (app.got_subcommand("floor-oracle")) return oracle();
   return topocover::cli::kExitBadInput;
 }

@@ -18,6 +18,7 @@ topocover_add_library(topocover_evaluation SOURCES
   src/floor_timeline.cc
   src/evaluate_path.cc
   src/path_turns.cc
+  src/floor_oracle.cc
 )
 target_link_libraries(topocover_evaluation
   PUBLIC topocover_core topocover_calibration topocover_environment topocover_vision

@@ -10,6 +10,9 @@
 #   scripts/arena-family.sh            # 40 arenas, the floor robot (about a minute)
 #   EMULATE=1 scripts/arena-family.sh  # the emulated Khepera (a few minutes)
 #   KEEP=dir scripts/arena-family.sh 10
+#   EMULATE=1 KHEPERA_ARGS="--wall-gap 4" scripts/arena-family.sh  # more flags for `topocover khepera`
+#   ORACLE=1 scripts/arena-family.sh   # the known-map boustrophedon (`topocover floor-oracle`)
+#   ORACLE=1 ORACLE_ARGS="--strip-angle-deg 0 45 90 135" scripts/arena-family.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$root/build/apps/topocover"
@@ -28,13 +31,15 @@ run() {  # seed
   local dir="$work/arena_$1"
   mkdir -p "$dir"
   "$bin" env --random-arena "$1" > "$dir/arena.env"
-  if [[ -n "${EMULATE:-}" ]]; then
+  if [[ -n "${ORACLE:-}" ]]; then
+    "$bin" floor-oracle --arena "$dir/arena.env" --json ${ORACLE_ARGS:-} > "$dir/metrics.json" || true
+  elif [[ -n "${EMULATE:-}" ]]; then
     "$bin" emulate --arena "$dir/arena.env" --lockstep --baud 115200 --seed 1 \
       --link "$dir/kh" --truth "$dir/truth.csv" >/dev/null 2>&1 &
     local emulator=$!
     for _ in $(seq 100); do [[ -e "$dir/kh" ]] && break; sleep 0.05; done
     "$bin" khepera --port "$dir/kh" --baud 115200 --timeout 2 --retries 10 \
-      --log "$dir/trial.jsonl" --json > "$dir/summary.json" || true
+      --log "$dir/trial.jsonl" --json ${KHEPERA_ARGS:-} > "$dir/summary.json" || true
     kill -INT "$emulator"; wait "$emulator" || true
     "$bin" metrics --truth "$dir/truth.csv" --arena "$dir/arena.env" --json > "$dir/metrics.json" || true
   else
@@ -49,9 +54,9 @@ for ((s = 1; s <= n; s += 2)); do
   wait
 done
 
-python3 - "$work" "$n" "${EMULATE:-}" <<'PY'
+python3 - "$work" "$n" "${EMULATE:-}" "${ORACLE:-}" <<'PY'
 import json, os, statistics, sys
-work, n, emulate = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+work, n, emulate, oracle = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 print("| seed | kind | C | L | contacts | ended |")
 print("| --- | --- | --- | --- | --- | --- |")
 rows = []
@@ -62,7 +67,9 @@ for s in range(1, n + 1):
         m = json.load(open(os.path.join(d, "metrics.json")))
     except (OSError, ValueError):
         print("| %d | %s | n/a | n/a | n/a | no metrics |" % (s, kind)); continue
-    if emulate:
+    if oracle:
+        contacts, reason = 0, "oracle, strips at %g deg" % m["strip_angle_deg"]
+    elif emulate:
         end = json.loads(open(os.path.join(d, "trial.jsonl")).read().splitlines()[-1])
         contacts, reason = end.get("contacts", -1), end.get("reason", "?")
     else:

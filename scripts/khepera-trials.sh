@@ -7,6 +7,7 @@
 #   scripts/khepera-trials.sh                      # the arenas of datasets/arenas, seeds 1-5
 #   SEEDS="1 2" scripts/khepera-trials.sh khepera_l_shape
 #   KEEP=dir scripts/khepera-trials.sh             # keep each trial's files in dir
+#   KHEPERA_ARGS="--wall-gap 4" scripts/khepera-trials.sh  # more flags for `topocover khepera`
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$root/build/apps/topocover"
@@ -32,7 +33,7 @@ trial() {  # name seed
   for _ in $(seq 100); do [[ -e "$dir/kh" ]] && break; sleep 0.05; done
   local t0=$SECONDS
   "$bin" khepera --port "$dir/kh" --baud 115200 --timeout 2 --retries 10 \
-    --log "$dir/trial.jsonl" --json > "$dir/summary.json" || true
+    --log "$dir/trial.jsonl" --json ${KHEPERA_ARGS:-} > "$dir/summary.json" || true
   kill -INT "$emulator"; wait "$emulator" || true
   "$bin" metrics --truth "$dir/truth.csv" --arena "$arena" --json > "$dir/metrics.json"
   echo "khepera-trials: $1 seed $2 done" >&2

@@ -136,6 +136,8 @@ topocover_add_test(evaluation/floor_geometry evaluation/floor_geometry_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/real_metrics evaluation/real_metrics_test.cc
                    LIBS topocover_evaluation)
+topocover_add_test(evaluation/floor_oracle evaluation/floor_oracle_test.cc
+                   LIBS topocover_evaluation)
 topocover_add_test(evaluation/path_shape evaluation/path_shape_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(evaluation/path_turns evaluation/path_turns_test.cc

@@ -171,6 +171,17 @@ FloorRegion FloorRegion::UnionOf(const std::vector<FloorRegion>& regions) {
       GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
       "collection");
   GEOSGeometry* out = GEOSUnaryUnion_r(h, coll);
+  if (!out) {
+    // A sweep along a path that doubles back on itself within floating-point noise
+    // can come out of GEOS's buffer as an invalid polygon, on which the overlay gives
+    // up ("unable to assign free hole to a shell"): the parts made valid first, then
+    // united, on a 1 nm precision grid if need be.
+    if (GEOSGeometry* valid = GEOSMakeValid_r(h, coll)) {
+      out = GEOSUnaryUnion_r(h, valid);
+      if (!out) out = GEOSUnaryUnionPrec_r(h, valid, 1e-6);
+      GEOSGeom_destroy_r(h, valid);
+    }
+  }
   GEOSGeom_destroy_r(h, coll);
   return FloorRegion(std::make_shared<const Geometry>(Check(out, "union")));
 }
