@@ -46,6 +46,7 @@ nlohmann::json ToJson(const Tried& t) {
           {"strips", t.plan.strips},
           {"strip_mm", t.plan.strip_mm},
           {"join_mm", t.plan.join_mm},
+          {"perimeter_mm", t.plan.perimeter_mm},
           {"contour_joins", t.plan.contour_joins},
           {"straight_joins", t.plan.straight_joins},
           {"planned_travels", t.plan.planned_travels}};
@@ -118,6 +119,7 @@ int RunOracle(const OracleArgs& a) {
     nlohmann::json j = ToJson(b);
     j["arena"] = a.arena.file;
     j["gap_mm"] = a.oracle.gap_mm;
+    j["perimeter_first"] = a.oracle.perimeter_first;
     j["tried"] = nlohmann::json::array();
     for (const Tried& t : tried) j["tried"].push_back(ToJson(t));
     std::cout << JsonText(j, 2) << "\n";
@@ -169,6 +171,8 @@ Runner AddOracleCommand(CLI::App& app) {
                   "The travel planner's raster")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 20.0));
+  cmd->add_flag("--perimeter-first", a->oracle.perimeter_first,
+                "Before the strips, once round the outline and every obstacle");
   cmd->add_option("--truth-out", a->truth_out,
                   "The best path as a truth CSV (t_s, x_mm, y_mm, theta_rad), for "
                   "`metrics --truth` or `render`");

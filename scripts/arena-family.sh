@@ -45,6 +45,10 @@ run() {  # seed
   else
     "$bin" sim --arena "$dir/arena.env" --sensor ir --json > "$dir/metrics.json" || true
   fi
+  # The known-map reference with the strips the controller lays (north, its start
+  # heading) and its strip ends' 3 mm gap.
+  [[ -n "${ORACLE:-}" ]] ||
+    "$bin" floor-oracle --arena "$dir/arena.env" --json > "$dir/oracle.json" || true
   echo "arena-family: seed $1 done" >&2
 }
 
@@ -57,16 +61,22 @@ done
 python3 - "$work" "$n" "${EMULATE:-}" "${ORACLE:-}" <<'PY'
 import json, os, statistics, sys
 work, n, emulate, oracle = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
-print("| seed | kind | C | L | contacts | ended |")
-print("| --- | --- | --- | --- | --- | --- |")
-rows = []
+print("| seed | kind | C | L | contacts | ended | oracle C | oracle L |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+rows, ratios = [], []
 for s in range(1, n + 1):
     d = os.path.join(work, "arena_%d" % s)
     kind = open(os.path.join(d, "arena.env")).readline().rsplit(": ", 1)[-1].strip()
     try:
         m = json.load(open(os.path.join(d, "metrics.json")))
     except (OSError, ValueError):
-        print("| %d | %s | n/a | n/a | n/a | no metrics |" % (s, kind)); continue
+        print("| %d | %s | n/a | n/a | n/a | no metrics | | |" % (s, kind)); continue
+    try:
+        o = json.load(open(os.path.join(d, "oracle.json")))
+        oc, ol = "%.3f" % o["C"], "%.3f" % o["L"]
+        ratios.append(m["C"] / o["C"])
+    except (OSError, ValueError, KeyError, TypeError):
+        oc, ol = "n/a", "n/a"
     if oracle:
         contacts, reason = 0, "oracle, strips at %g deg" % m["strip_angle_deg"]
     elif emulate:
@@ -75,13 +85,16 @@ for s in range(1, n + 1):
     else:
         contacts, reason = m.get("contacts", -1), m.get("reason", "?")
     rows.append((kind, m["C"], m["L"], contacts))
-    print("| %d | %s | %.3f | %s | %d | %s |" % (s, kind, m["C"],
-          "%.3f" % m["L"] if m["L"] is not None else "n/a", contacts, reason))
+    print("| %d | %s | %.3f | %s | %d | %s | %s | %s |" % (s, kind, m["C"],
+          "%.3f" % m["L"] if m["L"] is not None else "n/a", contacts, reason, oc, ol))
 print()
 goal = sum(1 for _, c, l, _ in rows if c >= 0.95 and l is not None and l <= 1.2)
 print("%d of %d arenas meet C >= 0.95 and L <= 1.2; median C %.3f, median L %.3f, contacts %d" % (
     goal, len(rows), statistics.median(r[1] for r in rows),
     statistics.median(r[2] for r in rows if r[2] is not None), sum(r[3] for r in rows)))
+if ratios:
+    print("C over the known-map oracle's (strips north, 3 mm gap): median %.3f, %.3f to %.3f" % (
+        statistics.median(ratios), min(ratios), max(ratios)))
 print()
 print("| kind | arenas | median C | min C | median L | meeting the goal |")
 print("| --- | --- | --- | --- | --- | --- |")

@@ -150,6 +150,7 @@ topocover_add_test(evaluation/same_run evaluation/same_run_test.cc LIBS topocove
 topocover_add_test(evaluation/intervals evaluation/intervals_test.cc
                    LIBS topocover_evaluation)
 topocover_add_test(apps/metrics_cli apps/metrics_cli_test.cc LIBS nlohmann_json::nlohmann_json KIND command)
+topocover_add_test(apps/floor_oracle_cli apps/floor_oracle_cli_test.cc LIBS nlohmann_json::nlohmann_json KIND command)
 topocover_add_test(apps/evaluate_cli apps/evaluate_cli_test.cc LIBS nlohmann_json::nlohmann_json KIND command)
 topocover_add_test(apps/fidelity apps/fidelity_cli_test.cc LIBS nlohmann_json::nlohmann_json
                    LABELS fidelity KIND command)

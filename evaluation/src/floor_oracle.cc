@@ -348,7 +348,49 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
     for (const Point2d& p : pts)
       if (Distance(p, plan.path_mm.back()) > 1e-6) plan.path_mm.push_back(p);
   };
-  for (bool first = true;; first = false) {
+  auto travel_to = [&](const Point2d& to) {
+    const Point2d here = plan.path_mm.back();
+    if (travel.StraightFree(here, to)) {
+      append({to});
+      return;
+    }
+    std::vector<std::vector<Target>> one(targets.size());
+    const std::vector<Chord> goal{{to, to}};
+    if (const cv::Point px = travel.NearestFree(to); px.x >= 0)
+      one[px.y * travel.Width() + px.x].push_back({0, true});
+    Found f = NearestTarget(travel, here, one, goal, o.travel_mm_per_px);
+    f.way.insert(f.way.begin(), here);
+    f.way.push_back(to);
+    append(CutCorners(travel, f.way));
+  };
+  bool on_ring = false;
+  if (o.perimeter_first) {
+    // Each ring once round, nearest first: the outline's and every obstacle's.
+    std::vector<bool> walked(rings.size(), false);
+    for (std::size_t n = 0; n < rings.size(); ++n) {
+      int best = -1, vertex = 0;
+      double d = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < static_cast<int>(rings.size()); ++k) {
+        if (walked[k]) continue;
+        for (int i = 0; i < static_cast<int>(rings[k].points.size()); ++i)
+          if (const double e = Distance(plan.path_mm.back(), rings[k].points[i]); e < d) {
+            d = e;
+            best = k;
+            vertex = i;
+          }
+      }
+      if (best < 0) break;
+      walked[best] = true;
+      const double before = PolylineLength(plan.path_mm);
+      travel_to(rings[best].points[vertex]);
+      const auto& pts = rings[best].points;
+      for (std::size_t i = 1; i <= pts.size(); ++i)
+        append({pts[(vertex + i) % pts.size()]});
+      plan.perimeter_mm += PolylineLength(plan.path_mm) - before;
+      on_ring = true;
+    }
+  }
+  for (bool first = !on_ring;; first = false) {
     const Point2d here = plan.path_mm.back();
     Found f = NearestTarget(travel, here, targets, chords, o.travel_mm_per_px);
     if (f.target.chord < 0) break;  // every chord the raster reaches is driven

@@ -89,6 +89,20 @@ TEST(FloorOracle, StripsAcrossTheRectangleAreFewerAndLeaveFewerCusps) {
   EXPECT_NEAR(*m.metrics.l, z.L(660 - 2 * kR, 55.0), 2e-4);
 }
 
+TEST(FloorOracle, APerimeterFirstSweepsTheCuspsTheZigzagLeaves) {
+  const ArenaFloor f = FloorOf("units mm\nsize 660 440\nstart 27.5 27.5 N\n");
+  FloorOracleOptions o;
+  o.gap_mm = 0;
+  o.perimeter_first = true;
+  Result<FloorOraclePlan> plan = PlanFloorOracle(f, {kR, kR}, o);
+  ASSERT_TRUE(plan.ok()) << plan.error().ToString();
+  // Once round the centres' rectangle, 605 x 385 mm, from its corner at the start.
+  EXPECT_NEAR(plan->perimeter_mm, 2 * (605 + 385), 0.1);
+  EXPECT_EQ(plan->strips, 12);
+  const RealRunMetrics m = MetricsOf(f, plan->path_mm);
+  EXPECT_NEAR(m.metrics.coverage, 1.0, 1e-4);  // every cusp lies along a wall
+}
+
 TEST(FloorOracle, TheGapIsKeptFromEveryWallAndDisc) {
   const ArenaFloor f = FloorOf(
       "units mm\nsize 600 600\nline 150 380 260 380\nline 260 380 260 450\n"

@@ -36,6 +36,9 @@ struct FloorOracleOptions {
   double contour_ratio = 2.0;
   double travel_mm_per_px = 2.0;  // the travel planner's raster
   double speed_mm_s = 40.0;       // the times given to the path's points
+  // Before the strips, once round every ring of the space (the outline's and each
+  // obstacle's, nearest first): the floor along every surface swept, at a longer path.
+  bool perimeter_first = false;
 
   bool IsValid(std::string* error) const;
 };
@@ -48,6 +51,7 @@ struct FloorOraclePlan {
   int straight_joins = 0;            // joins by a straight line
   int planned_travels = 0;           // joins by the raster's shortest path
   double strip_mm = 0, join_mm = 0;  // the path's length on strips and between them
+  double perimeter_mm = 0;           // on the rings, with perimeter_first
 };
 
 // Errors: invalid options, a body (with its gap) that does not fit at the start.
