@@ -48,7 +48,7 @@ for c in "${configs[@]}"; do labels+=("${c%%|*}"); done
 names=()
 for a in "${arenas[@]}"; do names+=("${a%%|*}"); done
 python3 - "$work" "${#configs[@]}" "${labels[@]}" -- "${names[@]}" <<'PY'
-import json, os, sys
+import json, os, statistics, sys
 work, nc = sys.argv[1], int(sys.argv[2])
 labels = sys.argv[3:3 + nc]
 names = sys.argv[sys.argv.index("--") + 1:]
@@ -75,6 +75,10 @@ for title, group in (("datasets/arenas", [x for x in names if not x.startswith("
             cells.append("n/a" if j is None else "%.3f / %.3f%s (%g deg)" % (
                 j["C"], j["L"], " *" if meets(j) else "", j["strip_angle_deg"]))
         print("| %s | %s |" % (name, " | ".join(cells)))
+    def med(k, key):
+        v = [load(x, k)[key] for x in group if load(x, k) is not None and load(x, k)[key] is not None]
+        return statistics.median(v) if v else float("nan")
+    print("| median | %s |" % " | ".join("%.3f / %.3f" % (med(k, "C"), med(k, "L")) for k in range(nc)))
     print("| meeting C >= 0.95 and L <= 1.2 (*) | %s |" % " | ".join(
         "%d of %d" % (sum(meets(load(x, k)) for x in group), len(group)) for k in range(nc)))
     print()
