@@ -8,7 +8,10 @@
 // passage arena at least 0.8 (both rooms entered: seeds 2 and 9, covering one of
 // their two rooms alone, ended at 0.569 and 0.667); and the sample's median C of at
 // least 0.875 (0.880; 0.868 before strips entered from the side closed in on the
-// obstacle behind them). The contacts of each run are printed.
+// obstacle behind them). The contacts of each run are printed, and beside each run the
+// known-map oracle's C and L (`topocover floor-oracle`, strips north as the
+// controller's, 3 mm kept from the walls): each run's C is at least 0.88 of the
+// oracle's (0.895 to 1.008 on the sample, 0.894 the least of the 40).
 #include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -46,8 +49,8 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
   int meeting = 0;
   std::vector<double> coverage;
   std::printf(
-      "| seed | kind | C | L | contacts | goal |\n| --- | --- | --- | --- | --- | --- "
-      "|\n");
+      "| seed | kind | C | L | contacts | goal | oracle C | oracle L |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const Sample& s : kSample) {
     const CliRun env = Topocover("env --random-arena " + std::to_string(s.seed), false);
     ASSERT_EQ(env.exit_code, 0) << env.out;
@@ -64,8 +67,15 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
     const bool goal = c >= 0.95 && l <= 1.2;
     meeting += goal ? 1 : 0;
     coverage.push_back(c);
-    std::printf("| %d | %s | %.3f | %.3f | %d | %s |\n", s.seed, s.kind, c, l,
-                j["contacts"].get<int>(), goal ? "met" : "not met");
+    const CliRun oracle =
+        Topocover("floor-oracle --arena " + arena.string() + " --json", false);
+    ASSERT_EQ(oracle.exit_code, 0) << "seed " << s.seed << ": " << oracle.out;
+    const nlohmann::json o = nlohmann::json::parse(oracle.out);
+    const double oc = o["C"].get<double>();
+    std::printf("| %d | %s | %.3f | %.3f | %d | %s | %.3f | %.3f |\n", s.seed, s.kind, c,
+                l, j["contacts"].get<int>(), goal ? "met" : "not met", oc,
+                o["L"].get<double>());
+    EXPECT_GE(c, 0.88 * oc) << "seed " << s.seed << ": against a known map's zigzag";
     EXPECT_EQ(j["reason"], "coverage complete") << "seed " << s.seed;
     EXPECT_GE(c, 0.75) << "seed " << s.seed;
     if (std::string(s.kind) == "passage") {
