@@ -49,7 +49,8 @@ nlohmann::json ToJson(const Tried& t) {
           {"perimeter_mm", t.plan.perimeter_mm},
           {"contour_joins", t.plan.contour_joins},
           {"straight_joins", t.plan.straight_joins},
-          {"planned_travels", t.plan.planned_travels}};
+          {"planned_travels", t.plan.planned_travels},
+          {"unreached_strips", t.plan.unreached_strips}};
 }
 
 // The better of two: meeting C >= 0.95 and L <= 1.2 first, then the higher C, then the

@@ -421,6 +421,7 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
     chord.driven = true;
     ++plan.strips;
   }
+  for (const Chord& c : chords) plan.unreached_strips += c.driven ? 0 : 1;
   double t = 0;
   plan.times_s.push_back(0);
   for (std::size_t i = 1; i < plan.path_mm.size(); ++i) {

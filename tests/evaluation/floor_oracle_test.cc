@@ -58,49 +58,52 @@ struct RectangleZigzag {
   }
 };
 
-TEST(FloorOracle, ARectangleIsAZigzagOfStripsTouchingItsWalls) {
-  const ArenaFloor f = FloorOf("units mm\nsize 660 440\nstart 27.5 27.5 N\n");
+// The oracle on a 660 x 440 mm room, touching its walls, from its south-west corner.
+struct RectangleRun {
+  ArenaFloor floor = FloorOf("units mm\nsize 660 440\nstart 27.5 27.5 N\n");
+  FloorOraclePlan plan;
+  RealRunMetrics metrics;
+};
+RectangleRun RunOnRectangle(double strip_angle_deg, bool perimeter_first) {
+  RectangleRun r;
   FloorOracleOptions o;
   o.gap_mm = 0;
-  Result<FloorOraclePlan> plan = PlanFloorOracle(f, {kR, kR}, o);
-  ASSERT_TRUE(plan.ok()) << plan.error().ToString();
+  o.strip_angle_deg = strip_angle_deg;
+  o.perimeter_first = perimeter_first;
+  Result<FloorOraclePlan> plan = PlanFloorOracle(r.floor, {kR, kR}, o);
+  EXPECT_TRUE(plan.ok()) << plan.error().ToString();
+  if (!plan.ok()) return r;
+  r.plan = *plan;
+  r.metrics = MetricsOf(r.floor, r.plan.path_mm);
+  return r;
+}
+
+TEST(FloorOracle, ARectangleIsAZigzagOfStripsTouchingItsWalls) {
+  const RectangleRun r = RunOnRectangle(90, false);
   // 660 mm across: strip centres from 27.5 to 632.5, 55 mm apart, 12 strips.
-  EXPECT_EQ(plan->strips, 12);
-  EXPECT_EQ(plan->contour_joins, 11);
-  EXPECT_NEAR(plan->strip_mm, 12 * (440 - 2 * kR), 0.1);
-  EXPECT_NEAR(plan->join_mm, 11 * 55.0, 0.1);
+  EXPECT_EQ(r.plan.strips, 12);
+  EXPECT_EQ(r.plan.contour_joins, 11);
+  EXPECT_NEAR(r.plan.strip_mm, 12 * (440 - 2 * kR), 0.1);
+  EXPECT_NEAR(r.plan.join_mm, 11 * 55.0, 0.1);
   const RectangleZigzag z{660, 440, 12};
-  const RealRunMetrics m = MetricsOf(f, plan->path_mm);
-  EXPECT_NEAR(m.metrics.coverage, z.C(), 2e-4);  // 0.98768
-  EXPECT_NEAR(*m.metrics.l, z.L(440 - 2 * kR, 55.0), 2e-4);
+  EXPECT_NEAR(r.metrics.metrics.coverage, z.C(), 2e-4);  // 0.98768
+  EXPECT_NEAR(*r.metrics.metrics.l, z.L(440 - 2 * kR, 55.0), 2e-4);
 }
 
 TEST(FloorOracle, StripsAcrossTheRectangleAreFewerAndLeaveFewerCusps) {
-  const ArenaFloor f = FloorOf("units mm\nsize 660 440\nstart 27.5 27.5 N\n");
-  FloorOracleOptions o;
-  o.gap_mm = 0;
-  o.strip_angle_deg = 0;
-  Result<FloorOraclePlan> plan = PlanFloorOracle(f, {kR, kR}, o);
-  ASSERT_TRUE(plan.ok()) << plan.error().ToString();
-  EXPECT_EQ(plan->strips, 8);
+  const RectangleRun r = RunOnRectangle(0, false);
+  EXPECT_EQ(r.plan.strips, 8);
   const RectangleZigzag z{440, 660, 8};
-  const RealRunMetrics m = MetricsOf(f, plan->path_mm);
-  EXPECT_NEAR(m.metrics.coverage, z.C(), 2e-4);  // 0.99216
-  EXPECT_NEAR(*m.metrics.l, z.L(660 - 2 * kR, 55.0), 2e-4);
+  EXPECT_NEAR(r.metrics.metrics.coverage, z.C(), 2e-4);  // 0.99216
+  EXPECT_NEAR(*r.metrics.metrics.l, z.L(660 - 2 * kR, 55.0), 2e-4);
 }
 
 TEST(FloorOracle, APerimeterFirstSweepsTheCuspsTheZigzagLeaves) {
-  const ArenaFloor f = FloorOf("units mm\nsize 660 440\nstart 27.5 27.5 N\n");
-  FloorOracleOptions o;
-  o.gap_mm = 0;
-  o.perimeter_first = true;
-  Result<FloorOraclePlan> plan = PlanFloorOracle(f, {kR, kR}, o);
-  ASSERT_TRUE(plan.ok()) << plan.error().ToString();
+  const RectangleRun r = RunOnRectangle(90, true);
   // Once round the centres' rectangle, 605 x 385 mm, from its corner at the start.
-  EXPECT_NEAR(plan->perimeter_mm, 2 * (605 + 385), 0.1);
-  EXPECT_EQ(plan->strips, 12);
-  const RealRunMetrics m = MetricsOf(f, plan->path_mm);
-  EXPECT_NEAR(m.metrics.coverage, 1.0, 1e-4);  // every cusp lies along a wall
+  EXPECT_NEAR(r.plan.perimeter_mm, 2 * (605 + 385), 0.1);
+  EXPECT_EQ(r.plan.strips, 12);
+  EXPECT_NEAR(r.metrics.metrics.coverage, 1.0, 1e-4);  // every cusp lies along a wall
 }
 
 TEST(FloorOracle, TheGapIsKeptFromEveryWallAndDisc) {

@@ -50,6 +50,7 @@ struct FloorOraclePlan {
   int contour_joins = 0;             // joins along the space's boundary
   int straight_joins = 0;            // joins by a straight line
   int planned_travels = 0;           // joins by the raster's shortest path
+  int unreached_strips = 0;          // chords the travel raster has no way to
   double strip_mm = 0, join_mm = 0;  // the path's length on strips and between them
   double perimeter_mm = 0;           // on the rings, with perimeter_first
 };
