@@ -206,7 +206,7 @@ Runner AddKheperaCommand(CLI::App& app) {
   cmd->add_option("--approach-gap", o.motion.approach_gap,
                   "Gap left to a wall crept up to, mm (0 to 20; under about 7 mm by "
                   "odometry from a reading where the sensors still resolve distance)")
-      ->check(CLI::Range(0, 20))
+      ->check(CLI::Range(0.0, 20.0))
       ->capture_default_str();
   cmd->add_option("--bypass", o.motion.bypass_obstacles,
                   "Pass an obstacle that blocks a strip on one side of it, the strip "
@@ -220,7 +220,7 @@ Runner AddKheperaCommand(CLI::App& app) {
   cmd->add_option("--wall-gap", o.motion.wall_gap,
                   "Gap kept between the body and a wall it follows, mm (0 to 45: the "
                   "side sensors see about 45 mm past the body)")
-      ->check(CLI::Range(0, 45))
+      ->check(CLI::Range(0.0, 45.0))
       ->capture_default_str();
   cmd->add_option("--max-steps", o.max_steps, "Safety cap on controller steps")
       ->capture_default_str()

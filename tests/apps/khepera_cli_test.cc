@@ -404,6 +404,12 @@ TEST(KheperaTrial, ABadPortIsNamed) {
   const auto gap = Topocover("khepera --port /dev/null --wall-gap -3");
   EXPECT_EQ(gap.exit_code, 2);
   EXPECT_NE(gap.out.find("--wall-gap"), std::string::npos) << gap.out;
+  // The gaps are lengths: a fraction of a millimetre is one (the refusal is the port's).
+  const auto fraction =
+      Topocover("khepera --port /nonexistent/tty --wall-gap 4.5 --approach-gap 1.5");
+  EXPECT_EQ(fraction.exit_code, 2);
+  EXPECT_EQ(fraction.out.find("not in range"), std::string::npos) << fraction.out;
+  EXPECT_NE(fraction.out.find("/nonexistent/tty"), std::string::npos) << fraction.out;
   // An arena the odometry cannot be placed in is refused before the robot moves.
   const fs::path no_start = fs::temp_directory_path() / "topocover_khepera_no_start.env";
   {
