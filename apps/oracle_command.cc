@@ -78,7 +78,8 @@ int RunOracle(const OracleArgs& a) {
     FloorOracleOptions o = a.oracle;
     o.strip_angle_deg = angle;
     Result<FloorOraclePlan> plan = PlanFloorOracle(*floor, start, o);
-    if (!plan) return Fail(kExitBadInput, plan.error().ToString());
+    if (!plan)
+      return Fail(kExitBadInput, "--arena " + a.arena.file + ": " + plan.error().message);
     PathRunInputs in;
     in.path_source = "floor oracle";
     in.path_kind = "truth";

@@ -319,13 +319,14 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
       }
     return std::pair{best, d};
   };
-  auto [centres, off] = nearest_part(floor.centres);
+  const auto [centres, off] = nearest_part(floor.centres);
   if (centres.Empty() || off > 0.5 * floor.robot_diameter_mm)
-    return Error{"the body does not fit at the start", "--arena"};
-  auto [space, off_gap] =
-      nearest_part(o.gap_mm > 0 ? centres.Buffer(-o.gap_mm, kArcTolerance) : centres);
+    return Error{"the body does not fit at the start", "floor oracle"};
+  const FloorRegion space =
+      nearest_part(o.gap_mm > 0 ? centres.Buffer(-o.gap_mm, kArcTolerance) : centres)
+          .first;
   if (space.Empty())
-    return Error{"the body with its gap fits nowhere near the start", "--arena"};
+    return Error{"the body with its gap fits nowhere near the start", "floor oracle"};
 
   const double a = DegToRad(o.strip_angle_deg);
   std::vector<Chord> chords = ChordsOf(space, {std::cos(a), std::sin(a)}, step);
@@ -334,6 +335,11 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
   Result<RectifyOptions> raster = ArenaRasterOptions(floor, o.travel_mm_per_px);
   if (!raster) return raster.error();
   const TravelRaster travel(space, *raster);
+  if (travel.NearestFree(start_mm).x < 0)
+    return Error{
+        "the start is more than 8 raster pixels from where the body keeps its "
+        "gap",
+        "floor oracle"};
   std::vector<std::vector<Target>> targets(static_cast<std::size_t>(travel.Width()) *
                                            travel.Height());
   for (int k = 0; k < static_cast<int>(chords.size()); ++k)

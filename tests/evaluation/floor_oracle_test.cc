@@ -189,6 +189,9 @@ TEST(FloorOracle, BadOptionsAndABodyThatDoesNotFitAreErrors) {
   o.gap_mm = 300;
   EXPECT_FALSE(PlanFloorOracle(f, {60, 60}, o).ok());
   EXPECT_FALSE(PlanFloorOracle(f, {-200, 60}, {}).ok());  // outside the arena
+  o.gap_mm = 40;  // the start 53 mm from where the body keeps 40 mm from the walls
+  EXPECT_FALSE(PlanFloorOracle(f, {30, 30}, o).ok());
+  EXPECT_TRUE(PlanFloorOracle(f, {60, 60}, o).ok());  // 11 mm from it
 }
 
 }  // namespace
