@@ -58,35 +58,28 @@ for ((s = 1; s <= n; s += 2)); do
   wait
 done
 
-python3 - "$work" "$n" "${EMULATE:-}" "${ORACLE:-}" <<'PY'
-import json, os, statistics, sys
-work, n, emulate, oracle = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+python3 - "$root/scripts" "$work" "$n" <<'PY'
+import statistics, sys
+sys.path.insert(0, sys.argv[1])
+import arena_runs
+work, n = sys.argv[2], int(sys.argv[3])
 print("| seed | kind | C | L | contacts | ended | oracle C | oracle L |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- |")
 rows, ratios = [], []
+fmt = lambda v: "n/a" if v is None else "%.3f" % v
 for s in range(1, n + 1):
-    d = os.path.join(work, "arena_%d" % s)
-    kind = open(os.path.join(d, "arena.env")).readline().rsplit(": ", 1)[-1].strip()
     try:
-        m = json.load(open(os.path.join(d, "metrics.json")))
-    except (OSError, ValueError):
-        print("| %d | %s | n/a | n/a | n/a | no metrics | | |" % (s, kind)); continue
-    try:
-        o = json.load(open(os.path.join(d, "oracle.json")))
-        oc, ol = "%.3f" % o["C"], "%.3f" % o["L"]
-        ratios.append(m["C"] / o["C"])
-    except (OSError, ValueError, KeyError, TypeError):
-        oc, ol = "n/a", "n/a"
-    if oracle:
-        contacts, reason = 0, "oracle, strips at %g deg" % m["strip_angle_deg"]
-    elif emulate:
-        end = json.loads(open(os.path.join(d, "trial.jsonl")).read().splitlines()[-1])
-        contacts, reason = end.get("contacts", -1), end.get("reason", "?")
-    else:
-        contacts, reason = m.get("contacts", -1), m.get("reason", "?")
-    rows.append((kind, m["C"], m["L"], contacts))
-    print("| %d | %s | %.3f | %s | %d | %s | %s | %s |" % (s, kind, m["C"],
-          "%.3f" % m["L"] if m["L"] is not None else "n/a", contacts, reason, oc, ol))
+        r = arena_runs.read_run(work, s)
+    except arena_runs.RunError as e:  # the table goes on; the run is named
+        print("| %d | | n/a | n/a | n/a | %s | | |" % (s, e)); continue
+    if r is None or r["C"] is None:
+        print("| %d | %s | n/a | n/a | n/a | no metrics | | |" % (s, r["kind"] if r else "")); continue
+    if r["oracle_C"]:
+        ratios.append(r["C"] / r["oracle_C"])
+    contacts = r["contacts"] if r["contacts"] is not None else -1
+    rows.append((r["kind"], r["C"], r["L"], contacts))
+    print("| %d | %s | %.3f | %s | %d | %s | %s | %s |" % (s, r["kind"], r["C"], fmt(r["L"]),
+          contacts, r["reason"] or "?", fmt(r["oracle_C"]), fmt(r["oracle_L"])))
 print()
 goal = sum(1 for _, c, l, _ in rows if c >= 0.95 and l is not None and l <= 1.2)
 print("%d of %d arenas meet C >= 0.95 and L <= 1.2; median C %.3f, median L %.3f, contacts %d" % (

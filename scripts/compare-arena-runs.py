@@ -12,11 +12,12 @@ of each, the contacts, and how many arenas came out better or worse by 0.005 of 
 more (the change table of docs/khepera.md). Exits 2 naming the folder or file it cannot
 read.
 """
-import json
 import os
-import re
 import statistics
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import arena_runs  # noqa: E402
 
 
 def fail(message):
@@ -25,50 +26,19 @@ def fail(message):
 
 
 def read_run(folder, seed):
-    d = os.path.join(folder, "arena_%d" % seed)
-    path = os.path.join(d, "metrics.json")
+    """The run, or None when it gave no C or L (reported as skipped)."""
     try:
-        with open(path) as f:
-            m = json.load(f)
-    except OSError:
-        return None
-    except ValueError as e:
-        fail("%s: not JSON (%s)" % (path, e))
-    for key in ("C", "L"):
-        if key not in m:
-            fail("%s: no key '%s'" % (path, key))
-    if m["C"] is None or m["L"] is None:
-        return None  # the run gave no C or L: reported as skipped
-    contacts = m.get("contacts")
-    log = os.path.join(d, "trial.jsonl")
-    if os.path.exists(log):
-        try:
-            with open(log) as f:
-                lines = f.read().splitlines()
-            end = json.loads(lines[-1]) if lines else {}
-        except (OSError, ValueError) as e:
-            fail("%s: its last line is not a JSON record (%s)" % (log, e))
-        if end.get("type") != "end":
-            fail("%s: the last record is not the trial's end" % log)
-        contacts = end.get("contacts")
-    arena = os.path.join(d, "arena.env")
-    try:
-        with open(arena) as f:
-            kind = f.readline().rsplit(": ", 1)[-1].strip()
-    except OSError as e:
-        fail("%s: cannot read it (%s)" % (arena, e.strerror))
-    return {"kind": kind, "C": m["C"], "L": m["L"], "contacts": contacts}
+        r = arena_runs.read_run(folder, seed)
+    except arena_runs.RunError as e:
+        fail(str(e))
+    return None if r is None or r["C"] is None or r["L"] is None else r
 
 
 def seeds_in(folder):
-    if not os.path.isdir(folder):
-        fail("%s: not a folder" % folder)
-    seeds = {int(m.group(1)) for n in os.listdir(folder)
-             if (m := re.fullmatch(r"arena_(\d+)", n))}
-    if not seeds:
-        fail("%s: no arena_SEED folders (made by KEEP=%s scripts/arena-family.sh)" %
-             (folder, folder))
-    return seeds
+    try:
+        return arena_runs.seeds_in(folder)
+    except arena_runs.RunError as e:
+        fail(str(e))
 
 
 def main(argv):
