@@ -39,18 +39,20 @@ struct Tried {
 
 nlohmann::json ToJson(const Tried& t) {
   const PathMetrics& m = t.evaluation.metrics.metrics;
-  return {{"strip_angle_deg", t.angle_deg},
-          {"C", m.coverage},
-          {"L", m.l ? nlohmann::json(*m.l) : nlohmann::json()},
-          {"path_length_mm", t.evaluation.path_length_mm},
-          {"strips", t.plan.strips},
-          {"strip_mm", t.plan.strip_mm},
-          {"join_mm", t.plan.join_mm},
-          {"perimeter_mm", t.plan.perimeter_mm},
-          {"contour_joins", t.plan.contour_joins},
-          {"straight_joins", t.plan.straight_joins},
-          {"planned_travels", t.plan.planned_travels},
-          {"unreached_strips", t.plan.unreached_strips}};
+  return {
+      {"strip_angle_deg", t.angle_deg},
+      {"C", m.coverage},
+      {"L", m.l ? nlohmann::json(*m.l) : nlohmann::json()},
+      {"path_length_mm", t.evaluation.path_length_mm},
+      {"strips", t.plan.strips},
+      {"strip_mm", t.plan.strip_mm},
+      {"join_mm", t.plan.join_mm},
+      {"perimeter_mm", t.plan.perimeter_mm},
+      {"contour_joins", t.plan.contour_joins},
+      {"straight_joins", t.plan.straight_joins},
+      {"planned_travels", t.plan.planned_travels},
+      {"unreached_strips", t.plan.unreached_strips},
+      {"uncovered_by_wall_distance", UncoveredBandsJson(t.evaluation.uncovered_bands)}};
 }
 
 // The better of two: meeting C >= 0.95 and L <= 1.2 first, then the higher C, then the

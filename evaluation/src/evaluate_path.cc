@@ -132,13 +132,15 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
   e.coverage_source = in.composite ? "composite" : in.path_kind;
   e.encoders = in.encoders;
   e.dx_mm = o.dx_mm;
-  e.metrics =
-      in.composite
-          ? ComputeRealRunMetricsFromImage(floor, *raster, image, e.path_length_mm,
-                                           o.dx_mm)
-          : ComputeRealRunMetrics(
-                floor, SweptRegion(path, o.footprint, floor.options.arc_tolerance_mm),
-                e.path_length_mm, o.dx_mm);
+  if (in.composite) {
+    e.metrics =
+        ComputeRealRunMetricsFromImage(floor, *raster, image, e.path_length_mm, o.dx_mm);
+  } else {
+    const FloorRegion swept =
+        SweptRegion(path, o.footprint, floor.options.arc_tolerance_mm);
+    e.metrics = ComputeRealRunMetrics(floor, swept, e.path_length_mm, o.dx_mm);
+    e.uncovered_bands = UncoveredByEdgeDistance(floor, swept);
+  }
   if (path.size() > 1 && !in.times_s.empty()) {
     // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.
     cv::Mat passes;
@@ -151,6 +153,16 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
   if (path.size() > 1) e.turns = CountTurns(path, o.turns);
   e.composite = ShadeComposite(image, *raster);
   return e;
+}
+
+nlohmann::json UncoveredBandsJson(const std::vector<UncoveredBand>& bands) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const UncoveredBand& b : bands)
+    j.push_back(
+        {{"from_mm", b.from_mm},
+         {"to_mm", std::isfinite(b.to_mm) ? nlohmann::json(b.to_mm) : nlohmann::json()},
+         {"area_mm2", b.area_mm2}});
+  return j;
 }
 
 nlohmann::json PathRunEvaluation::ToJson() const {
@@ -177,6 +189,8 @@ nlohmann::json PathRunEvaluation::ToJson() const {
   j["minimal_path_mm"] = metrics.metrics.minimal_path_length;
   j["covered_mm2"] = metrics.covered_mm2;
   j["coverable_mm2"] = metrics.coverable_mm2;
+  if (!uncovered_bands.empty())
+    j["uncovered_by_wall_distance"] = UncoveredBandsJson(uncovered_bands);
   j["dx_mm"] = dx_mm;
   if (coverage) j.update(CoverageJson(*coverage, "_mm"));
   if (turns) {
@@ -209,6 +223,14 @@ std::string PathRunEvaluation::BriefReport() const {
   }
   out += fmt::format("  covered {:.0f} of {:.0f} mm^2\n", metrics.covered_mm2,
                      metrics.coverable_mm2);
+  if (!uncovered_bands.empty()) {
+    out += "  uncovered by distance from the walls:";
+    for (const UncoveredBand& b : uncovered_bands)
+      out += std::isfinite(b.to_mm)
+                 ? fmt::format(" {:.0f} mm^2 at {:g} to {:g} mm,", b.area_mm2, b.from_mm,
+                               b.to_mm)
+                 : fmt::format(" {:.0f} mm^2 beyond {:g} mm\n", b.area_mm2, b.from_mm);
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace topocover {
@@ -31,6 +32,24 @@ RealRunMetrics ComputeRealRunMetrics(const ArenaFloor& f, const FloorRegion& cov
   m.metrics = ComputePathMetrics(m.covered_mm2, m.coverable_mm2, path_length_mm,
                                  StripMinimalPath(m.coverable_mm2, dx_mm));
   return m;
+}
+
+std::vector<UncoveredBand> UncoveredByEdgeDistance(const ArenaFloor& f,
+                                                   const FloorRegion& covered,
+                                                   const std::vector<double>& bounds) {
+  const FloorRegion uncovered = f.coverable.Difference(covered);
+  std::vector<UncoveredBand> bands;
+  double from = 0, inside = uncovered.AreaMm2();  // the area at least `from` in
+  for (double to : bounds) {
+    const double deeper =
+        uncovered.Intersection(f.coverable.Buffer(-to, f.options.arc_tolerance_mm))
+            .AreaMm2();
+    bands.push_back({from, to, inside - deeper});
+    from = to;
+    inside = deeper;
+  }
+  bands.push_back({from, std::numeric_limits<double>::infinity(), inside});
+  return bands;
 }
 
 cv::Mat RasteriseRegion(const FloorRegion& region, const RectifyOptions& r) {

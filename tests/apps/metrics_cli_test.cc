@@ -40,6 +40,15 @@ TEST(MetricsCli, AZigzagTruthOverASquareArena) {
   }
   EXPECT_GT(j["C"].get<double>(), 0.95);
   EXPECT_NEAR(j["L"].get<double>(), 1.0, 0.1);
+  // The uncovered floor by distance from the walls adds up to all of it; strips ending
+  // 2 to 3 mm short of the walls leave most of it within 5 mm of them.
+  double uncovered = 0;
+  for (const auto& band : j["uncovered_by_wall_distance"])
+    uncovered += band["area_mm2"].get<double>();
+  const double all = j["coverable_mm2"].get<double>() - j["covered_mm2"].get<double>();
+  EXPECT_NEAR(uncovered, all, 1e-6 * j["coverable_mm2"].get<double>());
+  EXPECT_GT(j["uncovered_by_wall_distance"][0]["area_mm2"].get<double>(), 0.5 * all);
+  EXPECT_TRUE(j["uncovered_by_wall_distance"].back()["to_mm"].is_null());
   EXPECT_TRUE(fs::exists(dir / "path_composite.png"));
   EXPECT_TRUE(fs::exists(dir / "heat_map.png"));
   // A zigzag of touching strips: all but the joins' overlap productive, C(t) ending at

@@ -239,6 +239,29 @@ TEST(FloorGeometry, TheRasterIsADrawingOfTheRegion) {
   EXPECT_FALSE(DrawArena(f, 0.01).ok());  // 2.9 gigapixels
 }
 
+TEST(FloorGeometry, TheUncoveredFloorIsBandedByItsDistanceFromTheWall) {
+  // A round arena of radius 430 mm covered but for a ring 30 mm wide along its wall:
+  // the bands are rings, pi (R_out^2 - R_in^2) each, and nothing is farther in.
+  const ArenaFloor f = Build(RoundArena(430, 360), {480, 480});
+  const FloorRegion covered = FloorRegion::Disc({480, 480}, 400, 0.001);
+  // To 0.2%: the wall is a 360-gon, its edge up to 0.016 mm inside the circle, and
+  // the disc of 400 mm bulges past the band's inner 360-gon by as much.
+  const auto ring = [](double out, double in) { return kPi * (out * out - in * in); };
+  const auto near = [](double got, double want) { EXPECT_NEAR(got, want, 2e-3 * want); };
+  const std::vector<UncoveredBand> b = UncoveredByEdgeDistance(f, covered);
+  ASSERT_EQ(b.size(), 4u);
+  near(b[0].area_mm2, ring(430, 425));
+  near(b[1].area_mm2, ring(425, 415));
+  near(b[2].area_mm2, ring(415, 400));
+  EXPECT_LT(b[3].area_mm2, 1.0);
+  EXPECT_EQ(b[3].from_mm, 30.0);
+  EXPECT_FALSE(std::isfinite(b[3].to_mm));
+  // Covered to 350 mm: the band beyond 30 mm is the ring from 400 mm in.
+  const auto deeper =
+      UncoveredByEdgeDistance(f, FloorRegion::Disc({480, 480}, 350, 0.001));
+  near(deeper[3].area_mm2, ring(400, 350));
+}
+
 TEST(FloorGeometry, OptionsAreChecked) {
   std::string why;
   FloorGeometryOptions o;

@@ -59,6 +59,9 @@ struct PathRunOptions {
 
 struct PathRunEvaluation {
   RealRunMetrics metrics;
+  // The uncovered floor by distance from the walls (UncoveredByEdgeDistance), where C
+  // comes from the path; empty with a composite.
+  std::vector<UncoveredBand> uncovered_bands;
   double path_length_mm = 0;    // ||Pa|| used: the encoders' when given
   double floor_path_mm = 0;     // the path's own length on the floor
   std::string path_source;      // "encoders", "path" or "truth"
@@ -80,6 +83,9 @@ struct PathRunEvaluation {
   nlohmann::json ToJson() const;  // docs/metrics.md
   std::string BriefReport() const;
 };
+
+// The bands as JSON (docs/metrics.md): [{from_mm, to_mm (null: no end), area_mm2}].
+nlohmann::json UncoveredBandsJson(const std::vector<UncoveredBand>& bands);
 
 // Errors: a path whose first position is not where the robot fits in the arena, a
 // path mostly outside it, a composite of another size than the arena's raster, a

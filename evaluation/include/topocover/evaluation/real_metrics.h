@@ -34,6 +34,19 @@ struct RealRunMetrics {
 RealRunMetrics ComputeRealRunMetrics(const ArenaFloor& floor, const FloorRegion& covered,
                                      double path_length_mm, double dx_mm);
 
+// Where the floor left uncovered lies: its area by distance from the coverable
+// floor's edge (where the body touches a wall or an obstacle), in bands [from, to)
+// mm; the last band has no end (to_mm infinite). A gap kept along the walls falls in
+// the first bands, a region never entered in the last.
+struct UncoveredBand {
+  double from_mm = 0, to_mm = 0;
+  double area_mm2 = 0;
+};
+// Bands between consecutive `bounds_mm` (increasing, positive), from 0 and to no end.
+std::vector<UncoveredBand> UncoveredByEdgeDistance(
+    const ArenaFloor& floor, const FloorRegion& covered,
+    const std::vector<double>& bounds_mm = {5.0, 15.0, 30.0});
+
 // The arena drawn on a raster of the floor: a pixel is set when its centre lies in
 // the region.
 struct ArenaRaster {
