@@ -65,7 +65,7 @@ import arena_runs
 work, n = sys.argv[2], int(sys.argv[3])
 print("| seed | kind | C | L | contacts | ended | oracle C | oracle L |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-rows, ratios = [], []
+rows, ratios, bands = [], [], {"bands": [], "oracle_bands": []}
 fmt = lambda v: "n/a" if v is None else "%.3f" % v
 for s in range(1, n + 1):
     try:
@@ -78,6 +78,7 @@ for s in range(1, n + 1):
         ratios.append(r["C"] / r["oracle_C"])
     contacts = r["contacts"] if r["contacts"] is not None else -1
     rows.append((r["kind"], r["C"], r["L"], contacts))
+    bands["bands"].append(r["bands"]); bands["oracle_bands"].append(r["oracle_bands"])
     print("| %d | %s | %.3f | %s | %d | %s | %s | %s |" % (s, r["kind"], r["C"], fmt(r["L"]),
           contacts, r["reason"] or "?", fmt(r["oracle_C"]), fmt(r["oracle_L"])))
 print()
@@ -88,6 +89,13 @@ print("%d of %d arenas meet C >= 0.95 and L <= 1.2; median C %.3f, median L %.3f
 if ratios:
     print("C over the known-map oracle's (strips north, 3 mm gap): median %.3f, %.3f to %.3f" % (
         statistics.median(ratios), min(ratios), max(ratios)))
+for key, who in (("bands", "the runs"), ("oracle_bands", "the oracle")):
+    got = [b for b in bands[key] if b is not None]
+    if len(got) == len(rows) and got:
+        print("uncovered floor by distance from the walls, summed over %s: %s" % (who, ", ".join(
+            "%.0f mm^2 %s" % (sum(b[k][2] for b in got), ("at %g to %g mm" % got[0][k][:2])
+                              if got[0][k][1] is not None else "beyond %g mm" % got[0][k][0])
+            for k in range(len(got[0])))))
 print()
 print("| kind | arenas | median C | min C | median L | meeting the goal |")
 print("| --- | --- | --- | --- | --- | --- |")

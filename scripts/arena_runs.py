@@ -51,10 +51,17 @@ def _end_record(d):
     return end
 
 
+def _bands(m):
+    """The uncovered floor's bands by distance from the walls, [(from_mm, to_mm or None,
+    area_mm2)], or None where the JSON has none."""
+    b = m.get("uncovered_by_wall_distance")
+    return None if b is None else [(x["from_mm"], x["to_mm"], x["area_mm2"]) for x in b]
+
+
 def read_run(folder, seed):
     """The run of `seed` in `folder`: a dict of kind, C and L (None where the run gave
-    none), contacts, reason (why it ended), oracle_C and oracle_L (None without
-    oracle.json); None when the run left no metrics.json. Raises RunError naming a file
+    none), contacts, reason (why it ended), bands (the uncovered floor by distance from
+    the walls), oracle_C, oracle_L and oracle_bands (None without oracle.json); None when the run left no metrics.json. Raises RunError naming a file
     that is there but cannot be read."""
     d = os.path.join(folder, "arena_%d" % seed)
     kind = _kind(d)
@@ -66,7 +73,8 @@ def read_run(folder, seed):
         if key not in m:
             raise RunError("%s: no key '%s'" % (path, key))
     run = {"kind": kind, "C": m["C"], "L": m["L"], "contacts": m.get("contacts"),
-           "reason": m.get("reason"), "oracle_C": None, "oracle_L": None}
+           "reason": m.get("reason"), "oracle_C": None, "oracle_L": None,
+           "bands": _bands(m), "oracle_bands": None}
     if "strip_angle_deg" in m:  # the oracle alone: no robot, no contact
         run["contacts"], run["reason"] = 0, "oracle, strips at %g deg" % m["strip_angle_deg"]
     end = _end_record(d)
@@ -75,6 +83,7 @@ def read_run(folder, seed):
     o = _load_json(os.path.join(d, "oracle.json"))
     if o is not None:
         run["oracle_C"], run["oracle_L"] = o.get("C"), o.get("L")
+        run["oracle_bands"] = _bands(o)
     return run
 
 
