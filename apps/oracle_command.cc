@@ -75,6 +75,11 @@ int RunOracle(const OracleArgs& a) {
   if (!floor->arena.start)
     return Fail(kExitBadInput, "--arena: " + a.arena.file + " names no start pose");
   const Point2d start{floor->arena.start->x, floor->arena.start->y};
+  // Swept and measured as `metrics --robot-diameter-mm D --dx-mm D` would: the body
+  // the plan kept off the walls, strips of ||Pm|| as wide.
+  PathRunOptions measure;
+  measure.footprint.diameter_mm = a.diameter_mm;
+  measure.dx_mm = a.diameter_mm;
   std::vector<Tried> tried;
   for (double angle : a.angles_deg) {
     FloorOracleOptions o = a.oracle;
@@ -87,7 +92,7 @@ int RunOracle(const OracleArgs& a) {
     in.path_kind = "truth";
     for (const Point2d& p : plan->path_mm) in.path_mm.push_back(p);
     in.times_s = plan->times_s;
-    Result<PathRunEvaluation> e = EvaluatePathRun(*floor, a.arena.file, in, {});
+    Result<PathRunEvaluation> e = EvaluatePathRun(*floor, a.arena.file, in, measure);
     if (!e) return Fail(kExitBadInput, e.error().ToString());
     tried.push_back({angle, std::move(*plan), std::move(*e)});
   }

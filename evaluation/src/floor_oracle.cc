@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 namespace topocover {
@@ -182,59 +183,81 @@ struct Target {
   bool at_a = true;
 };
 
-// Dijkstra on the raster from `from` to the nearest pixel holding a target of an
-// undriven chord: the target, the way there (floor points, from's pixel first) and
-// its length, mm. No target reachable: chord -1.
+// The result of a search: the target reached, the way there (floor points, the start's
+// pixel first) and its length, mm. Nothing reachable: chord -1.
 struct Found {
   Target target;
   std::vector<Point2d> way;
   double length_mm = 0;
 };
 
-Found NearestTarget(const TravelRaster& t, const Point2d& from,
-                    const std::vector<std::vector<Target>>& targets,
-                    const std::vector<Chord>& chords, double mm_per_px) {
-  Found found;
-  const cv::Point s = t.NearestFree(from);
-  if (s.x < 0) return found;
-  const int w = t.Width(), h = t.Height();
-  std::vector<float> dist(static_cast<std::size_t>(w) * h,
-                          std::numeric_limits<float>::infinity());
-  std::vector<int> parent(dist.size(), -1);
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const int start = s.y * w + s.x;
-  dist[start] = 0;
-  open.push({0.f, start});
-  static constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!open.empty()) {
-    const auto [d, i] = open.top();
-    open.pop();
-    if (d > dist[i]) continue;
-    for (const Target& tg : targets[i]) {
-      if (chords[tg.chord].driven) continue;
-      found.target = tg;
-      found.length_mm = d * mm_per_px;
-      for (int k = i; k >= 0; k = parent[k]) found.way.push_back(t.FloorOf(k % w, k / w));
-      std::reverse(found.way.begin(), found.way.end());
-      return found;
-    }
-    const int c = i % w, r = i / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nc = c + kDc[k], nr = r + kDr[k];
-      if (!t.Free(nc, nr)) continue;
-      const float nd = d + (k < 4 ? 1.f : static_cast<float>(std::numbers::sqrt2));
-      const int j = nr * w + nc;
-      if (nd < dist[j]) {
-        dist[j] = nd;
-        parent[j] = i;
-        open.push({nd, j});
+// Dijkstra on the raster (8 neighbours), its buffers kept from one search to the next
+// and only the pixels a search touched reset after it.
+class RasterSearch {
+ public:
+  explicit RasterSearch(const TravelRaster& t)
+      : t_(t),
+        dist_(static_cast<std::size_t>(t.Width()) * t.Height(),
+              std::numeric_limits<float>::infinity()),
+        parent_(dist_.size(), -1) {}
+
+  int PixelIndex(const cv::Point& px) const { return px.y * t_.Width() + px.x; }
+
+  // From `from` to the nearest pixel i for which `pick(i)` names a target
+  // (std::optional<Target>).
+  template <class Pick>
+  Found Nearest(const Point2d& from, Pick pick, double mm_per_px) {
+    Found found;
+    const cv::Point s = t_.NearestFree(from);
+    if (s.x < 0) return found;
+    const int w = t_.Width();
+    using Item = std::pair<float, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    Relax(PixelIndex(s), 0.f, -1, open);
+    static constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    static constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    while (!open.empty()) {
+      const auto [d, i] = open.top();
+      open.pop();
+      if (d > dist_[i]) continue;
+      if (const std::optional<Target> tg = pick(i)) {
+        found.target = *tg;
+        found.length_mm = d * mm_per_px;
+        for (int k = i; k >= 0; k = parent_[k])
+          found.way.push_back(t_.FloorOf(k % w, k / w));
+        std::reverse(found.way.begin(), found.way.end());
+        break;
+      }
+      const int c = i % w, r = i / w;
+      for (int k = 0; k < 8; ++k) {
+        if (!t_.Free(c + kDc[k], r + kDr[k])) continue;
+        Relax((r + kDr[k]) * w + c + kDc[k],
+              d + (k < 4 ? 1.f : static_cast<float>(std::numbers::sqrt2)), i, open);
       }
     }
+    for (int k : touched_) {
+      dist_[k] = std::numeric_limits<float>::infinity();
+      parent_[k] = -1;
+    }
+    touched_.clear();
+    return found;
   }
-  return found;
-}
+
+ private:
+  template <class Queue>
+  void Relax(int j, float d, int from, Queue& open) {
+    if (!(d < dist_[j])) return;
+    if (std::isinf(dist_[j])) touched_.push_back(j);
+    dist_[j] = d;
+    parent_[j] = from;
+    open.push({d, j});
+  }
+
+  const TravelRaster& t_;
+  std::vector<float> dist_;
+  std::vector<int> parent_;
+  std::vector<int> touched_;
+};
 
 // The raster's way with its corners cut: from each kept point, on to the farthest
 // point of the way that a straight line still reaches.
@@ -253,12 +276,6 @@ std::vector<Point2d> CutCorners(const TravelRaster& t, const std::vector<Point2d
     i = j;
   }
   return out;
-}
-
-double PolylineLength(const std::vector<Point2d>& p) {
-  double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) l += Distance(p[i - 1], p[i]);
-  return l;
 }
 
 // The chords of `space` along lines in direction u, `step` apart across them.
@@ -340,36 +357,51 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
         "the start is more than 8 raster pixels from where the body keeps its "
         "gap",
         "floor oracle"};
+  RasterSearch search(travel);
+  // The chords' ends by the pixel they fall in.
   std::vector<std::vector<Target>> targets(static_cast<std::size_t>(travel.Width()) *
                                            travel.Height());
   for (int k = 0; k < static_cast<int>(chords.size()); ++k)
     for (bool at_a : {true, false}) {
       const cv::Point px = travel.NearestFree(at_a ? chords[k].a : chords[k].b);
-      if (px.x >= 0) targets[px.y * travel.Width() + px.x].push_back({k, at_a});
+      if (px.x >= 0) targets[search.PixelIndex(px)].push_back({k, at_a});
     }
+  auto undriven_end = [&](int i) -> std::optional<Target> {
+    for (const Target& tg : targets[i])
+      if (!chords[tg.chord].driven) return tg;
+    return std::nullopt;
+  };
 
   FloorOraclePlan plan;
   plan.path_mm.push_back(start_mm);
+  // Appends the points not already where the path ends; the length added.
   auto append = [&](const std::vector<Point2d>& pts) {
+    double added = 0;
     for (const Point2d& p : pts)
-      if (Distance(p, plan.path_mm.back()) > 1e-6) plan.path_mm.push_back(p);
+      if (const double d = Distance(p, plan.path_mm.back()); d > 1e-6) {
+        added += d;
+        plan.path_mm.push_back(p);
+      }
+    return added;
+  };
+  // The raster's way from where the path ends to `to`, its corners cut.
+  auto planned_way = [&](Found f, const Point2d& to) {
+    f.way.insert(f.way.begin(), plan.path_mm.back());
+    f.way.push_back(to);
+    return CutCorners(travel, f.way);
   };
   auto travel_to = [&](const Point2d& to) {
-    const Point2d here = plan.path_mm.back();
-    if (travel.StraightFree(here, to)) {
-      append({to});
-      return;
-    }
-    std::vector<std::vector<Target>> one(targets.size());
-    const std::vector<Chord> goal{{to, to}};
-    if (const cv::Point px = travel.NearestFree(to); px.x >= 0)
-      one[px.y * travel.Width() + px.x].push_back({0, true});
-    Found f = NearestTarget(travel, here, one, goal, o.travel_mm_per_px);
-    f.way.insert(f.way.begin(), here);
-    f.way.push_back(to);
-    append(CutCorners(travel, f.way));
+    if (travel.StraightFree(plan.path_mm.back(), to)) return append({to});
+    const cv::Point px = travel.NearestFree(to);
+    const int goal = px.x >= 0 ? search.PixelIndex(px) : -1;
+    const Found f = search.Nearest(
+        plan.path_mm.back(),
+        [goal](int i) {
+          return i == goal ? std::optional<Target>(Target{}) : std::nullopt;
+        },
+        o.travel_mm_per_px);
+    return append(planned_way(f, to));
   };
-  bool on_ring = false;
   if (o.perimeter_first) {
     // Each ring once round, nearest first: the outline's and every obstacle's.
     std::vector<bool> walked(rings.size(), false);
@@ -387,43 +419,36 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
       }
       if (best < 0) break;
       walked[best] = true;
-      const double before = PolylineLength(plan.path_mm);
-      travel_to(rings[best].points[vertex]);
+      plan.perimeter_mm += travel_to(rings[best].points[vertex]);
       const auto& pts = rings[best].points;
       for (std::size_t i = 1; i <= pts.size(); ++i)
-        append({pts[(vertex + i) % pts.size()]});
-      plan.perimeter_mm += PolylineLength(plan.path_mm) - before;
-      on_ring = true;
+        plan.perimeter_mm += append({pts[(vertex + i) % pts.size()]});
     }
   }
-  for (bool first = !on_ring;; first = false) {
+  for (;;) {
     const Point2d here = plan.path_mm.back();
-    Found f = NearestTarget(travel, here, targets, chords, o.travel_mm_per_px);
+    const Found f = search.Nearest(here, undriven_end, o.travel_mm_per_px);
     if (f.target.chord < 0) break;  // every chord the raster reaches is driven
     Chord& chord = chords[f.target.chord];
     const Point2d to = f.target.at_a ? chord.a : chord.b;
     const Point2d end = f.target.at_a ? chord.b : chord.a;
-    const double before = PolylineLength(plan.path_mm);
     const RingPosition p = Locate(rings, here), q = Locate(rings, to);
     double walk_mm = std::numeric_limits<double>::infinity();
     std::vector<Point2d> walk;
-    if (!first && p.ring >= 0 && p.ring == q.ring)
+    // Between strips (or from the rings walked first), not from the start.
+    if ((plan.strips > 0 || o.perimeter_first) && p.ring >= 0 && p.ring == q.ring)
       walk = RingWalk(rings[p.ring], p, q, here, to, &walk_mm);
     if (walk_mm <= o.contour_ratio * std::max(f.length_mm, Distance(here, to))) {
-      append(walk);
+      plan.join_mm += append(walk);
       ++plan.contour_joins;
     } else if (travel.StraightFree(here, to)) {
-      append({to});
+      plan.join_mm += append({to});
       ++plan.straight_joins;
     } else {
-      f.way.insert(f.way.begin(), here);
-      f.way.push_back(to);
-      append(CutCorners(travel, f.way));
+      plan.join_mm += append(planned_way(f, to));
       ++plan.planned_travels;
     }
-    plan.join_mm += PolylineLength(plan.path_mm) - before;
-    append({end});
-    plan.strip_mm += Distance(to, end);
+    plan.strip_mm += append({end});
     chord.driven = true;
     ++plan.strips;
   }

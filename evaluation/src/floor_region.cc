@@ -38,6 +38,56 @@ GEOSGeometry* Check(GEOSGeometry* g, const char* what) {
   return g;
 }
 
+// Floating-point noise can make GEOS's exact overlay give up (a TopologyException,
+// "unable to assign free hole to a shell"), most often on an invalid polygon: GEOS's
+// buffer of a path that doubles back on itself within that noise can come out as one.
+// Then the operands are made valid and the operation tried again, on a 1 nm
+// precision grid if need be (areas move by far less than the arcs' chords move them).
+// Null only when that fails too.
+// A polygon's rings read as the boundaries of areas and their overlaps united (GEOS's
+// "structure" method): the area a buffer meant, where the "linework" method would
+// toggle overlapping parts into holes.
+GEOSGeometry* MakeValidAreas(const GEOSGeometry* g) {
+  GEOSContextHandle_t h = Context();
+  GEOSMakeValidParams* p = GEOSMakeValidParams_create_r(h);
+  GEOSMakeValidParams_setMethod_r(h, p, GEOS_MAKE_VALID_STRUCTURE);
+  GEOSMakeValidParams_setKeepCollapsed_r(h, p, 0);
+  GEOSGeometry* out = GEOSMakeValidWithParams_r(h, g, p);
+  GEOSMakeValidParams_destroy_r(h, p);
+  return out;
+}
+
+using Overlay = GEOSGeometry* (*)(GEOSContextHandle_t, const GEOSGeometry*,
+                                  const GEOSGeometry*);
+using PrecOverlay = GEOSGeometry* (*)(GEOSContextHandle_t, const GEOSGeometry*,
+                                      const GEOSGeometry*, double);
+GEOSGeometry* RobustOverlay(Overlay op, PrecOverlay prec, const GEOSGeometry* a,
+                            const GEOSGeometry* b) {
+  GEOSContextHandle_t h = Context();
+  if (GEOSGeometry* out = op(h, a, b)) return out;
+  GEOSGeometry* va = MakeValidAreas(a);
+  GEOSGeometry* vb = MakeValidAreas(b);
+  GEOSGeometry* out = nullptr;
+  if (va && vb) {
+    out = op(h, va, vb);
+    if (!out) out = prec(h, va, vb, 1e-6);
+  }
+  if (va) GEOSGeom_destroy_r(h, va);
+  if (vb) GEOSGeom_destroy_r(h, vb);
+  return out;
+}
+// The same for the union of a collection's parts.
+GEOSGeometry* RobustUnaryUnion(const GEOSGeometry* g) {
+  GEOSContextHandle_t h = Context();
+  if (GEOSGeometry* out = GEOSUnaryUnion_r(h, g)) return out;
+  GEOSGeometry* valid = MakeValidAreas(g);
+  if (!valid) return nullptr;
+  GEOSGeometry* out = GEOSUnaryUnion_r(h, valid);
+  if (!out) out = GEOSUnaryUnionPrec_r(h, valid, 1e-6);
+  GEOSGeom_destroy_r(h, valid);
+  return out;
+}
+
 GEOSGeometry* Ring(const std::vector<Point2d>& pts) {
   GEOSContextHandle_t h = Context();
   std::vector<double> xy;
@@ -140,10 +190,17 @@ FloorRegion FloorRegion::PolylineSweep(const std::vector<Point2d>& pts, double r
   GEOSBufferParams_setEndCapStyle_r(h, bp, GEOSBUF_CAP_ROUND);
   GEOSBufferParams_setJoinStyle_r(h, bp, GEOSBUF_JOIN_ROUND);
   GEOSBufferParams_setQuadrantSegments_r(h, bp, QuadrantSegments(r, tol));
-  GEOSGeometry* out = GEOSBufferWithParams_r(h, src, bp, r);
+  GEOSGeometry* out = Check(GEOSBufferWithParams_r(h, src, bp, r), "sweep");
   GEOSBufferParams_destroy_r(h, bp);
   GEOSGeom_destroy_r(h, src);
-  return FloorRegion(std::make_shared<const Geometry>(Check(out, "sweep")));
+  if (GEOSisValid_r(h, out) != 1) {
+    // A path doubling back on itself within floating-point noise can come out of the
+    // buffer as an invalid polygon, on which later overlays give up.
+    GEOSGeometry* valid = Check(MakeValidAreas(out), "sweep made valid");
+    GEOSGeom_destroy_r(h, out);
+    out = valid;
+  }
+  return FloorRegion(std::make_shared<const Geometry>(out));
 }
 
 FloorRegion FloorRegion::SegmentBody(const Point2d& a, const Point2d& b, double hw) {
@@ -170,18 +227,7 @@ FloorRegion FloorRegion::UnionOf(const std::vector<FloorRegion>& regions) {
   GEOSGeometry* coll = Check(
       GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
       "collection");
-  GEOSGeometry* out = GEOSUnaryUnion_r(h, coll);
-  if (!out) {
-    // A sweep along a path that doubles back on itself within floating-point noise
-    // can come out of GEOS's buffer as an invalid polygon, on which the overlay gives
-    // up ("unable to assign free hole to a shell"): the parts made valid first, then
-    // united, on a 1 nm precision grid if need be.
-    if (GEOSGeometry* valid = GEOSMakeValid_r(h, coll)) {
-      out = GEOSUnaryUnion_r(h, valid);
-      if (!out) out = GEOSUnaryUnionPrec_r(h, valid, 1e-6);
-      GEOSGeom_destroy_r(h, valid);
-    }
-  }
+  GEOSGeometry* out = RobustUnaryUnion(coll);
   GEOSGeom_destroy_r(h, coll);
   return FloorRegion(std::make_shared<const Geometry>(Check(out, "union")));
 }
@@ -201,17 +247,19 @@ FloorRegion FloorRegion::ConvexHull(const std::vector<Point2d>& pts) {
 
 FloorRegion FloorRegion::Union(const FloorRegion& o) const {
   return FloorRegion(std::make_shared<const Geometry>(
-      Check(GEOSUnion_r(Context(), g_->g, o.g_->g), "union")));
+      Check(RobustOverlay(GEOSUnion_r, GEOSUnionPrec_r, g_->g, o.g_->g), "union")));
 }
 
 FloorRegion FloorRegion::Intersection(const FloorRegion& o) const {
   return FloorRegion(std::make_shared<const Geometry>(
-      Check(GEOSIntersection_r(Context(), g_->g, o.g_->g), "intersection")));
+      Check(RobustOverlay(GEOSIntersection_r, GEOSIntersectionPrec_r, g_->g, o.g_->g),
+            "intersection")));
 }
 
 FloorRegion FloorRegion::Difference(const FloorRegion& o) const {
   return FloorRegion(std::make_shared<const Geometry>(
-      Check(GEOSDifference_r(Context(), g_->g, o.g_->g), "difference")));
+      Check(RobustOverlay(GEOSDifference_r, GEOSDifferencePrec_r, g_->g, o.g_->g),
+            "difference")));
 }
 
 FloorRegion FloorRegion::Buffer(double d, double tol) const {

@@ -31,14 +31,35 @@ TEST(FloorOracleCli, TheBestOfTheDirectionsTriedIsKeptAndItsPathReadsBack) {
     EXPECT_GT(t["strips"].get<int>(), 5);
     // The kept one is no worse in C than any tried (neither meets C >= 0.95 with
     // L <= 1.2 ahead of the other here unless both do).
-    if (j["C"].get<double>() < 0.95 || j["L"].get<double>() > 1.2)
+    if (j["C"].get<double>() < 0.95 || j["L"].get<double>() > 1.2) {
       EXPECT_GE(j["C"].get<double>(), t["C"].get<double>());
+    }
   }
   EXPECT_TRUE(fs::exists(dir / "path_composite.png"));
   // The truth CSV is the kept path: `metrics` finds the same C and L on it.
   const auto m = Topocover(
       "metrics --truth " + (dir / "truth.csv").string() + " --arena " + arena + " --json",
       false);
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const nlohmann::json k = nlohmann::json::parse(m.out);
+  EXPECT_NEAR(k["C"].get<double>(), j["C"].get<double>(), 1e-4);
+  EXPECT_NEAR(k["L"].get<double>(), j["L"].get<double>(), 1e-3);
+}
+
+TEST(FloorOracleCli, ALargerBodyIsSweptAndMeasuredAsLarge) {
+  // Its path, read back by `metrics` with the same body and strips, gives the same C
+  // and L: the plan keeps a 70 mm body off the walls, and the sweep is 70 mm wide.
+  const fs::path truth = fs::temp_directory_path() / "topocover_floor_oracle_70.csv";
+  const std::string arena = (kArenas / "khepera_box_cylinder.env").string();
+  const auto r =
+      Topocover("floor-oracle --arena " + arena +
+                    " --robot-diameter-mm 70 --json --truth-out " + truth.string(),
+                false);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto m = Topocover("metrics --truth " + truth.string() + " --arena " + arena +
+                               " --robot-diameter-mm 70 --dx-mm 70 --json",
+                           false);
   ASSERT_EQ(m.exit_code, 0) << m.out;
   const nlohmann::json k = nlohmann::json::parse(m.out);
   EXPECT_NEAR(k["C"].get<double>(), j["C"].get<double>(), 1e-4);

@@ -180,6 +180,33 @@ TEST(FloorOracle, EveryStripDirectionOnARoomWithBoxesIsPlannedAndSwept) {
   }
 }
 
+TEST(FloorOracle, ItsSweepAtAnyAngleIsMeasuredToTheWallsToo) {
+  // The embedded arena (datasets/arenas/khepera_box_cylinder.env, its origin at the
+  // centre) touching its walls: at 60 and 105 degrees the path's sweep is one GEOS's
+  // exact difference gives up on unless its operands are made valid first.
+  ArenaFloor f = FloorOf(
+      "units mm\nsize 600 600\norigin -300 -300\nline 150 380 260 380\n"
+      "line 260 380 260 450\nline 260 450 150 450\nline 150 450 150 380\n"
+      "circle 420 200 40\nstart 60 60 N\n");
+  const Point2d start{-240, -240};
+  ASSERT_TRUE(RestrictToReachable(&f, start));
+  for (double angle : {60.0, 105.0}) {
+    FloorOracleOptions o;
+    o.gap_mm = 0;
+    o.strip_angle_deg = angle;
+    Result<FloorOraclePlan> plan = PlanFloorOracle(f, start, o);
+    ASSERT_TRUE(plan.ok()) << plan.error().ToString();
+    std::vector<std::optional<Point2d>> p(plan->path_mm.begin(), plan->path_mm.end());
+    const FloorRegion swept = SweptRegion(p, Footprint{}, 0.001);
+    double uncovered = 0;
+    for (const UncoveredBand& b : UncoveredByEdgeDistance(f, swept))
+      uncovered += b.area_mm2;
+    const double covered = swept.Intersection(f.coverable).AreaMm2();
+    EXPECT_NEAR(uncovered, f.coverable.AreaMm2() - covered, 1.0) << angle << " degrees";
+    EXPECT_GT(covered, 0.9 * f.coverable.AreaMm2()) << angle << " degrees";
+  }
+}
+
 TEST(FloorOracle, BadOptionsAndABodyThatDoesNotFitAreErrors) {
   const ArenaFloor f = FloorOf("units mm\nsize 600 600\nstart 60 60 N\n");
   FloorOracleOptions o;
