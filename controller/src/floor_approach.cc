@@ -117,7 +117,8 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c, bool flank_needed) {
       c.off_centre = true;
     }
   } else if (options_.approach_round_obstacles &&
-             !(flank_needed && !floor::FlankSeen(c.sensors, c.readings))) {
+             !(flank_needed && !floor::FlankSeen(c.sensors, c.readings) &&
+               floor::NearestSeen(c.sensors, c.readings, floor::LooksAhead))) {
     RoundApproach(robot, c);
   }
 }

@@ -201,6 +201,26 @@ TEST_F(FloorMotionTest, AStripEnteredFromTheSideApproachesAWallAtAnAngleItsFlank
   EXPECT_EQ(motion.summary().approaches, 1);
 }
 
+TEST_F(FloorMotionTest, AStripEnteredFromTheSideApproachesAnObstacleNoSensorReachesYet) {
+  // The belief holds the cell behind blocked, but no sensor sees anything from the
+  // cell's centre: no wall's end stands before the body's front (a forward field
+  // would reach it), so the robot goes as far as the forward sensors' reach leaves
+  // room for, in steps, and comes back.
+  belief_.SetState({-1, 0}, CellState::kObstacle);
+  c_.pose = c_.planned = {{0, 0}, 3};
+  robot_.pose.theta = -std::numbers::pi / 2;
+  Script({{}, {}});
+  FloorMotion motion;
+  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
+  RunMoves(motion, 1);
+  host_.Sense(robot_);
+  RunQueue(motion);
+  ASSERT_GE(robot_.commands.size(), 2u);
+  EXPECT_EQ(robot_.commands[0], "right");
+  EXPECT_EQ(robot_.commands[1].substr(0, 8), "forward ");
+  EXPECT_EQ(motion.summary().approaches, 1);
+}
+
 TEST_F(FloorMotionTest, AStripWithNothingToDriveIsNotClosedInOnUnlessTravelledTo) {
   // After a next-strip move the next move is sideways again: closing in first would
   // set it out off the row's line. After a travel the robot closes in as before.

@@ -45,8 +45,9 @@ struct Move {
   int side = 0;
   double distance = 0.0;  // kShiftAcross
   // kCloseIn: anything but a face across the strip is approached only where the 45
-  // degree sensor on the side of the nearer forward reading sees it too (a strip
-  // entered from the side may stand beside the end of a wall seen edge on).
+  // degree sensor on the side of the nearer forward reading sees it too, or where no
+  // forward sensor sees anything (a strip entered from the side may stand beside the
+  // end of a wall seen edge on, whose face the forward sensors see farther on).
   bool flank_needed = false;
 };
 
