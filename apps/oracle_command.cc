@@ -1,5 +1,6 @@
 // topocover floor-oracle: the known-map boustrophedon on an arena (floor_oracle.h),
 // with its C and L computed as `topocover metrics` computes a trial's.
+#include "topocover/core/coverage_goal.h"
 #include "topocover/core/json_text.h"
 #include "topocover/evaluation/evaluate_path.h"
 #include "topocover/evaluation/floor_oracle.h"
@@ -22,6 +23,8 @@ struct OracleArgs {
   double diameter_mm = 55.0;
   std::vector<double> angles_deg{90.0};
   FloorOracleOptions oracle;
+  CoverageGoal goal;
+  double speed_mm_s = 40.0;
   std::string truth_out, out;
   bool json = false;
 };
@@ -37,12 +40,13 @@ struct Tried {
   PathRunEvaluation evaluation;
 };
 
-nlohmann::json ToJson(const Tried& t) {
+nlohmann::json ToJson(const Tried& t, const CoverageGoal& goal) {
   const PathMetrics& m = t.evaluation.metrics.metrics;
   return {
       {"strip_angle_deg", t.angle_deg},
       {"C", m.coverage},
       {"L", m.l ? nlohmann::json(*m.l) : nlohmann::json()},
+      {"meets_goal", goal.MetBy(m.coverage, m.l)},
       {"path_length_mm", t.evaluation.path_length_mm},
       {"strips", t.plan.strips},
       {"strip_mm", t.plan.strip_mm},
@@ -55,21 +59,39 @@ nlohmann::json ToJson(const Tried& t) {
       {"uncovered_by_wall_distance", UncoveredBandsJson(t.evaluation.uncovered_bands)}};
 }
 
-// The better of two: meeting C >= 0.95 and L <= 1.2 first, then the higher C, then the
-// shorter L.
-bool Better(const Tried& a, const Tried& b) {
+// The better of two: meeting the goal first, then the higher C, then the shorter L.
+bool Better(const Tried& a, const Tried& b, const CoverageGoal& goal) {
   const PathMetrics &x = a.evaluation.metrics.metrics, &y = b.evaluation.metrics.metrics;
   const double lx = x.l.value_or(HUGE_VAL), ly = y.l.value_or(HUGE_VAL);
-  const bool gx = x.coverage >= 0.95 && lx <= 1.2;
-  const bool gy = y.coverage >= 0.95 && ly <= 1.2;
+  const bool gx = goal.MetBy(x.coverage, x.l), gy = goal.MetBy(y.coverage, y.l);
   if (gx != gy) return gx;
   if (std::abs(x.coverage - y.coverage) > 1e-9) return x.coverage > y.coverage;
   return lx < ly;
 }
 
+// The path's times at a constant speed along it (the truth CSV's, and C(t)'s).
+std::vector<double> TimesAlong(const std::vector<Point2d>& path, double speed_mm_s) {
+  std::vector<double> t;
+  t.reserve(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+    t.push_back(i == 0 ? 0.0 : t.back() + Distance(path[i - 1], path[i]) / speed_mm_s);
+  return t;
+}
+
+PathRunInputs OracleInputs(const FloorOraclePlan& plan, double speed_mm_s) {
+  PathRunInputs in;
+  in.path_source = "floor oracle";
+  in.path_kind = "truth";
+  for (const Point2d& p : plan.path_mm) in.path_mm.push_back(p);
+  in.times_s = TimesAlong(plan.path_mm, speed_mm_s);
+  return in;
+}
+
 int RunOracle(const OracleArgs& a) {
   std::string why;
   if (!a.oracle.IsValid(&why)) return Fail(kExitBadInput, why);
+  if (!a.goal.IsValid(&why))
+    return Fail(kExitBadInput, "--goal-coverage/--goal-l: " + why);
   Result<ArenaFloor> floor = ArenaFloorFrom(a.arena, a.diameter_mm);
   if (!floor) return Fail(kExitBadInput, "--arena: " + floor.error().ToString());
   if (!floor->arena.start)
@@ -80,6 +102,10 @@ int RunOracle(const OracleArgs& a) {
   PathRunOptions measure;
   measure.footprint.diameter_mm = a.diameter_mm;
   measure.dx_mm = a.diameter_mm;
+  // Each direction is measured alone (C, L, the bands); the pictures are drawn for the
+  // one kept.
+  PathRunOptions measure_only = measure;
+  measure_only.pictures = false;
   std::vector<Tried> tried;
   for (double angle : a.angles_deg) {
     FloorOracleOptions o = a.oracle;
@@ -87,27 +113,24 @@ int RunOracle(const OracleArgs& a) {
     Result<FloorOraclePlan> plan = PlanFloorOracle(*floor, start, o);
     if (!plan)
       return Fail(kExitBadInput, "--arena " + a.arena.file + ": " + plan.error().message);
-    PathRunInputs in;
-    in.path_source = "floor oracle";
-    in.path_kind = "truth";
-    for (const Point2d& p : plan->path_mm) in.path_mm.push_back(p);
-    in.times_s = plan->times_s;
-    Result<PathRunEvaluation> e = EvaluatePathRun(*floor, a.arena.file, in, measure);
+    Result<PathRunEvaluation> e = EvaluatePathRun(
+        *floor, a.arena.file, OracleInputs(*plan, a.speed_mm_s), measure_only);
     if (!e) return Fail(kExitBadInput, e.error().ToString());
     tried.push_back({angle, std::move(*plan), std::move(*e)});
   }
   std::size_t best = 0;
   for (std::size_t i = 1; i < tried.size(); ++i)
-    if (Better(tried[i], tried[best])) best = i;
+    if (Better(tried[i], tried[best], a.goal)) best = i;
   const Tried& b = tried[best];
   if (!a.truth_out.empty()) {
     std::vector<TruthPose> truth;
     const auto& p = b.plan.path_mm;
+    const std::vector<double> times = TimesAlong(p, a.speed_mm_s);
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Point2d& to = p[std::min(i + 1, p.size() - 1)];
       const Point2d& from = i + 1 < p.size() ? p[i] : p[i > 0 ? i - 1 : 0];
       truth.push_back(
-          {b.plan.times_s[i], p[i].x, p[i].y, std::atan2(to.y - from.y, to.x - from.x)});
+          {times[i], p[i].x, p[i].y, std::atan2(to.y - from.y, to.x - from.x)});
     }
     if (const auto dir = std::filesystem::path(a.truth_out).parent_path(); !dir.empty()) {
       std::error_code ec;
@@ -117,20 +140,24 @@ int RunOracle(const OracleArgs& a) {
       return Fail(kExitFailure, w.error().ToString());
   }
   if (!a.out.empty()) {
+    Result<PathRunEvaluation> pictured = EvaluatePathRun(
+        *floor, a.arena.file, OracleInputs(b.plan, a.speed_mm_s), measure);
+    if (!pictured) return Fail(kExitBadInput, pictured.error().ToString());
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     const std::string png =
         (std::filesystem::path(a.out) / "path_composite.png").string();
-    if (Status w = WriteImageFile(png, b.evaluation.composite); !w)
+    if (Status w = WriteImageFile(png, pictured->composite); !w)
       return Fail(kExitFailure, w.error().ToString());
   }
   if (a.json) {
-    nlohmann::json j = ToJson(b);
+    nlohmann::json j = ToJson(b, a.goal);
+    j["goal"] = {{"C", a.goal.min_coverage}, {"L", a.goal.max_l}};
     j["arena"] = a.arena.file;
     j["gap_mm"] = a.oracle.gap_mm;
     j["perimeter_first"] = a.oracle.perimeter_first;
     j["tried"] = nlohmann::json::array();
-    for (const Tried& t : tried) j["tried"].push_back(ToJson(t));
+    for (const Tried& t : tried) j["tried"].push_back(ToJson(t, a.goal));
     std::cout << JsonText(j, 2) << "\n";
   } else {
     for (const Tried& t : tried) {
@@ -161,7 +188,7 @@ Runner AddOracleCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--strip-angle-deg", a->angles_deg,
                   "The strips' direction, counter-clockwise from +x; several: each "
-                  "tried, the best kept (meeting C >= 0.95 and L <= 1.2, then C, then L)")
+                  "tried, the best kept (meeting the goal, then C, then L)")
       ->capture_default_str()
       ->check(CLI::Range(-360.0, 360.0));
   cmd->add_option("--strip-step-mm", a->oracle.strip_step_mm,
@@ -180,6 +207,17 @@ Runner AddOracleCommand(CLI::App& app) {
                   "The travel planner's raster")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 20.0));
+  cmd->add_option("--goal-coverage", a->goal.min_coverage,
+                  "The goal's least C (a fraction), by which directions are ranked")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--goal-l", a->goal.max_l, "The goal's greatest L")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--speed-mm-s", a->speed_mm_s,
+                  "The constant speed the path's times are given at (the truth CSV's)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10000.0));
   cmd->add_flag("--perimeter-first", a->oracle.perimeter_first,
                 "Before the strips, once round the outline and every obstacle");
   cmd->add_option("--truth-out", a->truth_out,

@@ -1,5 +1,6 @@
 topocover_add_library(topocover_core SOURCES
   src/clearance.cc
+  src/coverage_goal.cc
   src/coverage_metrics.cc
   src/coverage_timeline.cc
   src/csv_table.cc

@@ -82,9 +82,9 @@ for s in range(1, n + 1):
     print("| %d | %s | %.3f | %s | %d | %s | %s | %s |" % (s, r["kind"], r["C"], fmt(r["L"]),
           contacts, r["reason"] or "?", fmt(r["oracle_C"]), fmt(r["oracle_L"])))
 print()
-goal = sum(1 for _, c, l, _ in rows if c >= 0.95 and l is not None and l <= 1.2)
-print("%d of %d arenas meet C >= 0.95 and L <= 1.2; median C %.3f, median L %.3f, contacts %d" % (
-    goal, len(rows), statistics.median(r[1] for r in rows),
+goal = sum(1 for _, c, l, _ in rows if arena_runs.meets_goal(c, l))
+print("%d of %d arenas meet %s; median C %.3f, median L %.3f, contacts %d" % (
+    goal, len(rows), arena_runs.GOAL, statistics.median(r[1] for r in rows),
     statistics.median(r[2] for r in rows if r[2] is not None), sum(r[3] for r in rows)))
 if ratios:
     print("C over the known-map oracle's (strips north, 3 mm gap): median %.3f, %.3f to %.3f" % (
@@ -104,5 +104,5 @@ for k in ["convex", "concave", "regular", "boxes", "passage"]:
     if not rk: continue
     print("| %s | %d | %.3f | %.3f | %.3f | %d |" % (k, len(rk), statistics.median(r[1] for r in rk),
           min(r[1] for r in rk), statistics.median(r[2] for r in rk if r[2] is not None),
-          sum(1 for r in rk if r[1] >= 0.95 and r[2] is not None and r[2] <= 1.2)))
+          sum(1 for r in rk if arena_runs.meets_goal(r[1], r[2]))))
 PY

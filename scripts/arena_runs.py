@@ -13,6 +13,16 @@ import os
 import re
 
 
+# Issue 18's goal, as CoverageGoal (core/coverage_goal.h) holds it.
+GOAL_C, GOAL_L = 0.95, 1.2
+GOAL = "C >= %g and L <= %g" % (GOAL_C, GOAL_L)
+
+
+def meets_goal(c, l):
+    """Whether a run of C `c` and L `l` (None: nothing covered) meets the goal."""
+    return c is not None and l is not None and c >= GOAL_C and l <= GOAL_L
+
+
 class RunError(Exception):
     """A file of a run folder that is there but cannot be read; names it."""
 

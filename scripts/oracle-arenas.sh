@@ -59,8 +59,8 @@ def load(name, k):
     except (OSError, ValueError):
         return None
 
-def meets(j):
-    return j is not None and j["L"] is not None and j["C"] >= 0.95 and j["L"] <= 1.2
+def meets(j):  # as floor-oracle's JSON says, by its goal
+    return j is not None and j["meets_goal"]
 
 head = "| arena | " + " | ".join("gap %s mm, strips %s: C / L" % tuple(l.split()) for l in labels) + " |"
 for title, group in (("datasets/arenas", [x for x in names if not x.startswith("arena_")]),
@@ -79,7 +79,9 @@ for title, group in (("datasets/arenas", [x for x in names if not x.startswith("
         v = [load(x, k)[key] for x in group if load(x, k) is not None and load(x, k)[key] is not None]
         return statistics.median(v) if v else float("nan")
     print("| median | %s |" % " | ".join("%.3f / %.3f" % (med(k, "C"), med(k, "L")) for k in range(nc)))
-    print("| meeting C >= 0.95 and L <= 1.2 (*) | %s |" % " | ".join(
-        "%d of %d" % (sum(meets(load(x, k)) for x in group), len(group)) for k in range(nc)))
+    goal = next((load(x, 0)["goal"] for x in group if load(x, 0) is not None), None)
+    said = "C >= %g and L <= %g" % (goal["C"], goal["L"]) if goal else "the goal"
+    counts = ["%d of %d" % (sum(meets(load(x, k)) for x in group), len(group)) for k in range(nc)]
+    print("| meeting %s (*) | %s |" % (said, " | ".join(counts)))
     print()
 PY

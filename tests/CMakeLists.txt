@@ -98,7 +98,7 @@ topocover_add_test(apps/local_server apps/local_server_test.cc
                    LIBS topocover_local_server Boost::headers)
 topocover_add_test(apps/sim_cli apps/sim_cli_test.cc LIBS nlohmann_json::nlohmann_json KIND command)
 topocover_add_test(apps/floor_sim_cli apps/floor_sim_cli_test.cc LIBS nlohmann_json::nlohmann_json KIND command)
-topocover_add_test(apps/arenas apps/arenas_cli_test.cc LIBS nlohmann_json::nlohmann_json
+topocover_add_test(apps/arenas apps/arenas_cli_test.cc LIBS topocover_core nlohmann_json::nlohmann_json
                    LABELS arenas KIND command)
 topocover_add_test(apps/run_record apps/run_record_test.cc LIBS topocover_runs)
 topocover_add_test(apps/run_comparison apps/run_comparison_test.cc LIBS topocover_runs)

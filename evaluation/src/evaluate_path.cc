@@ -82,8 +82,13 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
                              outside, path.size(), arena_source),
                  in.path_source};
   }
-  Result<ArenaRaster> raster = DrawArena(floor, o.mm_per_px);
-  if (!raster) return raster.error();
+  // The arena's raster, for a composite given or the pictures drawn.
+  std::optional<ArenaRaster> raster;
+  if (in.composite || o.pictures) {
+    Result<ArenaRaster> drawn = DrawArena(floor, o.mm_per_px);
+    if (!drawn) return drawn.error();
+    raster = std::move(*drawn);
+  }
   cv::Mat image;  // the covered floor as a picture (and C's source with a composite)
   if (in.composite) {
     const cv::Mat& img = *in.composite;
@@ -95,7 +100,7 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
                    in.composite_source};
     }
     image = img < 250;
-  } else {
+  } else if (raster) {
     image = PathComposite(path, o.footprint, raster->raster);
   }
   PathRunEvaluation e;
@@ -141,7 +146,7 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
     e.metrics = ComputeRealRunMetrics(floor, swept, e.path_length_mm, o.dx_mm);
     e.uncovered_bands = UncoveredByEdgeDistance(floor, swept);
   }
-  if (path.size() > 1 && !in.times_s.empty()) {
+  if (raster && path.size() > 1 && !in.times_s.empty()) {
     // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.
     cv::Mat passes;
     Result<RunCoverage> c =
@@ -151,7 +156,7 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
     e.coverage = ScaledTo(std::move(*c), e.metrics.metrics.coverage);
   }
   if (path.size() > 1) e.turns = CountTurns(path, o.turns);
-  e.composite = ShadeComposite(image, *raster);
+  if (raster) e.composite = ShadeComposite(image, *raster);
   return e;
 }
 

@@ -27,8 +27,6 @@ bool FloorOracleOptions::IsValid(std::string* error) const {
     return fail("the contour ratio must be at least 1");
   if (!(travel_mm_per_px > 0.0 && travel_mm_per_px <= 20.0))
     return fail("the travel raster must be in (0, 20] mm per pixel");
-  if (!(speed_mm_s > 0.0) || !std::isfinite(speed_mm_s))
-    return fail("the speed must be positive");
   return true;
 }
 
@@ -453,12 +451,6 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
     ++plan.strips;
   }
   for (const Chord& c : chords) plan.unreached_strips += c.driven ? 0 : 1;
-  double t = 0;
-  plan.times_s.push_back(0);
-  for (std::size_t i = 1; i < plan.path_mm.size(); ++i) {
-    t += Distance(plan.path_mm[i - 1], plan.path_mm[i]) / o.speed_mm_s;
-    plan.times_s.push_back(t);
-  }
   return plan;
 }
 

@@ -1,17 +1,19 @@
 // CTest label `arenas`: a fixed sample of the generated Khepera-scale arenas
 // (`topocover env --random-arena SEED`, every kind: passages, boxes, convex, regular
 // and concave polygons), each covered by the floor robot carrying the Khepera's
-// infra-red sensors (`topocover sim --arena A --sensor ir`). Issue 18's goal, C >= 0.95
-// and L <= 1.2, is met by none of the 40 of docs/khepera.md ("Generated arenas"), so it
-// is printed per arena and counted, not asserted. What is asserted is what every run
-// of the 40 reaches: the run ends "coverage complete", C at least 0.75, and on a
-// passage arena at least 0.8 (both rooms entered: seeds 2 and 9, covering one of
-// their two rooms alone, ended at 0.569 and 0.667); and the sample's median C of at
-// least 0.875 (0.880; 0.868 before strips entered from the side closed in on the
-// obstacle behind them). The contacts of each run are printed, and beside each run the
-// known-map oracle's C and L (`topocover floor-oracle`, strips north as the
+// infra-red sensors (`topocover sim --arena A --sensor ir`). Issue 18's goal
+// (CoverageGoal: C >= 0.95 and L <= 1.2) is met by none of the 40 of docs/khepera.md
+// ("Generated arenas"), so it is printed per arena and counted, not asserted. What is
+// asserted is what every run of the 40 reaches: the run ends "coverage complete", C at
+// least 0.75, and on a passage arena at least 0.8 (both rooms entered: seeds 2 and 9,
+// covering one of their two rooms alone, ended at 0.569 and 0.667); and the sample's
+// median C of at least 0.875 (0.880; 0.868 before strips entered from the side closed in
+// on the obstacle behind them). The contacts of each run are printed, and beside each run
+// the known-map oracle's C and L (`topocover floor-oracle`, strips north as the
 // controller's, 3 mm kept from the walls): each run's C is at least 0.88 of the
-// oracle's (0.895 to 1.008 on the sample, 0.894 the least of the 40).
+// oracle's (0.895 to 1.002 on the sample, 0.896 the least of the 40).
+#include "topocover/core/coverage_goal.h"
+
 #include "cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -64,7 +66,7 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
     ASSERT_EQ(run.exit_code, 0) << "seed " << s.seed << ": " << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     const double c = j["C"].get<double>(), l = j["L"].get<double>();
-    const bool goal = c >= 0.95 && l <= 1.2;
+    const bool goal = topocover::CoverageGoal{}.MetBy(c, l);
     meeting += goal ? 1 : 0;
     coverage.push_back(c);
     const CliRun oracle =
@@ -82,8 +84,8 @@ TEST(Arenas, EveryRunOfTheSampleCoversItsArenaAndReportsItsContacts) {
       EXPECT_GE(c, 0.8) << "seed " << s.seed << ": a room never entered";
     }
   }
-  std::printf("%d of %zu arenas meet C >= 0.95 and L <= 1.2\n", meeting,
-              std::size(kSample));
+  std::printf("%d of %zu arenas meet %s\n", meeting, std::size(kSample),
+              topocover::CoverageGoal{}.Describe().c_str());
   ASSERT_EQ(coverage.size(), std::size(kSample));
   std::nth_element(coverage.begin(), coverage.begin() + coverage.size() / 2,
                    coverage.end());

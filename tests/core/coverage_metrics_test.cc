@@ -1,6 +1,11 @@
 #include "topocover/core/coverage_metrics.h"
 
+#include "topocover/core/coverage_goal.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
 
 namespace topocover {
 namespace {
@@ -36,6 +41,34 @@ TEST(CoverageMetrics, UndefinedRatiosAreAbsentNotInfinite) {
   EXPECT_TRUE(nothing.l0.has_value());
   EXPECT_FALSE(nothing.l.has_value());
   EXPECT_EQ(GridMinimalPathLength(0), 0.0);
+}
+
+}  // namespace
+}  // namespace topocover
+
+namespace topocover {
+namespace {
+
+TEST(CoverageGoal, IsMetAtItsBoundsAndNotPastThem) {
+  const CoverageGoal goal;  // C >= 0.95 and L <= 1.2
+  EXPECT_TRUE(goal.MetBy(0.95, 1.2));
+  EXPECT_TRUE(goal.MetBy(1.0, 1.0));
+  EXPECT_FALSE(goal.MetBy(0.9499, 1.0));
+  EXPECT_FALSE(goal.MetBy(0.99, 1.2001));
+  EXPECT_FALSE(goal.MetBy(0.99, std::nullopt));  // nothing covered: no L
+  EXPECT_EQ(goal.Describe(), "C >= 0.95 and L <= 1.2");
+  EXPECT_EQ((CoverageGoal{0.98, 1.05}).Describe(), "C >= 0.98 and L <= 1.05");
+}
+
+TEST(CoverageGoal, RefusesBoundsNoRunCouldMeanWithANamedReason) {
+  std::string why;
+  EXPECT_TRUE(CoverageGoal{}.IsValid(&why));
+  EXPECT_FALSE((CoverageGoal{1.5, 1.2}).IsValid(&why));
+  EXPECT_NE(why.find("C"), std::string::npos);
+  EXPECT_FALSE((CoverageGoal{0.95, 0.0}).IsValid(&why));
+  EXPECT_NE(why.find("L"), std::string::npos);
+  EXPECT_FALSE((CoverageGoal{0.95, std::nan("")}).IsValid(&why));
+  EXPECT_FALSE((CoverageGoal{std::nan(""), 1.2}).IsValid(&why));
 }
 
 }  // namespace

@@ -53,6 +53,9 @@ struct PathRunOptions {
   double mm_per_px = 2.0;   // the composite's raster
   PathTurnsOptions turns;   // how the path's turns are counted
   SameRunOptions same_run;  // how far a trial log may be from the run it is given with
+  // The composite, the heat map and C(t) (false, with a path and no composite: C, L,
+  // the bands and the turns alone; `composite` and `heat_map` stay empty).
+  bool pictures = true;
 
   bool IsValid(std::string* error) const;
 };

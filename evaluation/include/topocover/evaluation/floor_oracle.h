@@ -35,7 +35,6 @@ struct FloorOracleOptions {
   // A join follows the boundary when that is at most this many times the shortest way.
   double contour_ratio = 2.0;
   double travel_mm_per_px = 2.0;  // the travel planner's raster
-  double speed_mm_s = 40.0;       // the times given to the path's points
   // Before the strips, once round every ring of the space (the outline's and each
   // obstacle's, nearest first): the floor along every surface swept, at a longer path.
   bool perimeter_first = false;
@@ -45,7 +44,6 @@ struct FloorOracleOptions {
 
 struct FloorOraclePlan {
   std::vector<Point2d> path_mm;      // from the start, floor mm
-  std::vector<double> times_s;       // at speed_mm_s along the path
   int strips = 0;                    // strip chords driven
   int contour_joins = 0;             // joins along the space's boundary
   int straight_joins = 0;            // joins by a straight line
