@@ -105,18 +105,15 @@ TEST(FloorOracleCli, BadInputIsNamed) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("no start pose"), std::string::npos) << r.out;
   const std::string arena = (kArenas / "khepera_l_shape.env").string();
-  r = Topocover("floor-oracle --arena " + arena + " --gap-mm 300");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("fits nowhere"), std::string::npos) << r.out;
-  r = Topocover("floor-oracle --arena " + arena + " --contour-ratio 0.5");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("--contour-ratio"), std::string::npos) << r.out;
-  r = Topocover("floor-oracle --arena " + arena + " --goal-coverage 1.5");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("--goal-coverage"), std::string::npos) << r.out;
-  r = Topocover("floor-oracle --arena " + arena + " --goal-l 0");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("--goal-l"), std::string::npos) << r.out;
+  // Each flag a user can get wrong, and what the error then names.
+  for (const auto& [flags, named] : {std::pair{"--gap-mm 300", "fits nowhere"},
+                                     {"--contour-ratio 0.5", "--contour-ratio"},
+                                     {"--goal-coverage 1.5", "--goal-coverage"},
+                                     {"--goal-l 0", "--goal-l"}}) {
+    r = Topocover("floor-oracle --arena " + arena + " " + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags;
+    EXPECT_NE(r.out.find(named), std::string::npos) << flags << ": " << r.out;
+  }
 }
 
 }  // namespace

@@ -197,6 +197,20 @@ class FloorMotionTest : public ::testing::Test {
     robot_.stop_after = 10.0;
     robot_.stop_once = true;
   }
+  // A strip entered from the side by a next-strip move to the right (facing -v) at
+  // its cell's centre, three cells to drive along +u, the cell along -u held blocked:
+  // its start is queued, the turn to face that cell runs, the controller senses
+  // `seen` there and the rest runs.
+  void EnterStripFromTheSideFacingBack(FloorMotion& motion, const Seen& seen) {
+    belief_.SetState({-1, 0}, CellState::kObstacle);
+    c_.pose = c_.planned = {{0, 0}, 3};
+    robot_.pose.theta = -std::numbers::pi / 2;
+    Script({{}, seen});
+    motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
+    RunMoves(motion, 1);
+    host_.Sense(robot_);
+    RunQueue(motion);
+  }
   std::vector<MoveKind> Queued() const {
     std::vector<MoveKind> k;
     for (const Move& m : c_.queue) k.push_back(m.kind);

@@ -170,15 +170,8 @@ TEST_F(FloorMotionTest,
   // on: the left forward sensor reads its face 54 mm off, the left 45 degree sensor
   // nothing (the wall's end stands beside the body's front, where no field reaches).
   // The robot turns to it and stays.
-  belief_.SetState({-1, 0}, CellState::kObstacle);
-  c_.pose = c_.planned = {{0, 0}, 3};
-  robot_.pose.theta = -std::numbers::pi / 2;
-  Script({{}, {.ahead_left = 54.0, .ahead_right = 83.0}});
   FloorMotion motion;
-  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
-  RunMoves(motion, 1);
-  host_.Sense(robot_);
-  RunQueue(motion);
+  EnterStripFromTheSideFacingBack(motion, {.ahead_left = 54.0, .ahead_right = 83.0});
   EXPECT_EQ(robot_.commands, (Commands{"right"}));
   EXPECT_EQ(motion.summary().approaches, 0);
 }
@@ -186,15 +179,9 @@ TEST_F(FloorMotionTest,
 TEST_F(FloorMotionTest, AStripEnteredFromTheSideApproachesAWallAtAnAngleItsFlankSees) {
   // The same, but the left 45 degree sensor sees the obstacle too: a wall at an
   // angle, approached as at a strip's far end.
-  belief_.SetState({-1, 0}, CellState::kObstacle);
-  c_.pose = c_.planned = {{0, 0}, 3};
-  robot_.pose.theta = -std::numbers::pi / 2;
-  Script({{}, {.diag_left = 60.0, .ahead_left = 54.0, .ahead_right = 83.0}});
   FloorMotion motion;
-  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
-  RunMoves(motion, 1);
-  host_.Sense(robot_);
-  RunQueue(motion);
+  EnterStripFromTheSideFacingBack(
+      motion, {.diag_left = 60.0, .ahead_left = 54.0, .ahead_right = 83.0});
   ASSERT_GE(robot_.commands.size(), 2u);
   EXPECT_EQ(robot_.commands[0], "right");
   EXPECT_EQ(robot_.commands[1].substr(0, 8), "forward ");
@@ -206,15 +193,8 @@ TEST_F(FloorMotionTest, AStripEnteredFromTheSideApproachesAnObstacleNoSensorReac
   // cell's centre: no wall's end stands before the body's front (a forward field
   // would reach it), so the robot goes as far as the forward sensors' reach leaves
   // room for, in steps, and comes back.
-  belief_.SetState({-1, 0}, CellState::kObstacle);
-  c_.pose = c_.planned = {{0, 0}, 3};
-  robot_.pose.theta = -std::numbers::pi / 2;
-  Script({{}, {}});
   FloorMotion motion;
-  motion.QueueStripStart(c_, 3, 0, /*after_travel=*/false);
-  RunMoves(motion, 1);
-  host_.Sense(robot_);
-  RunQueue(motion);
+  EnterStripFromTheSideFacingBack(motion, {});
   ASSERT_GE(robot_.commands.size(), 2u);
   EXPECT_EQ(robot_.commands[0], "right");
   EXPECT_EQ(robot_.commands[1].substr(0, 8), "forward ");
