@@ -71,8 +71,9 @@ def _bands(m):
 def read_run(folder, seed):
     """The run of `seed` in `folder`: a dict of kind, C and L (None where the run gave
     none), contacts, reason (why it ended), bands (the uncovered floor by distance from
-    the walls), oracle_C, oracle_L and oracle_bands (None without oracle.json); None when the run left no metrics.json. Raises RunError naming a file
-    that is there but cannot be read."""
+    the walls), oracle_C, oracle_L and oracle_bands (None without oracle.json); None
+    when the run left no metrics.json. Raises RunError naming a file that is there but
+    cannot be read."""
     d = os.path.join(folder, "arena_%d" % seed)
     kind = _kind(d)
     path = os.path.join(d, "metrics.json")

@@ -4,7 +4,7 @@
 # default 40), for gaps of 0, 3 and 8 mm, with the controller's strips (north) and
 # with the best of twelve directions (docs/khepera.md, "What a known map reaches").
 # Prints one table per set: C and L per arena and configuration, and how many meet
-# C >= 0.95 and L <= 1.2. About a minute on two cores.
+# C >= 0.95 and L <= 1.2. About a minute and a half on two cores.
 #
 #   scripts/oracle-arenas.sh        # datasets/arenas and 40 generated arenas
 #   scripts/oracle-arenas.sh 10     # 10 generated arenas
@@ -48,11 +48,12 @@ for c in "${configs[@]}"; do labels+=("${c%%|*}"); done
 names=()
 for a in "${arenas[@]}"; do names+=("${a%%|*}"); done
 python3 - "$work" "${#configs[@]}" "${labels[@]}" -- "${names[@]}" <<'PY'
-import json, os, statistics, sys
+import functools, json, os, statistics, sys
 work, nc = sys.argv[1], int(sys.argv[2])
 labels = sys.argv[3:3 + nc]
 names = sys.argv[sys.argv.index("--") + 1:]
 
+@functools.lru_cache(maxsize=None)  # each run's JSON read once
 def load(name, k):
     try:
         return json.load(open(os.path.join(work, "%s.%d.json" % (name, k))))

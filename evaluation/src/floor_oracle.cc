@@ -3,6 +3,7 @@
 
 #include "topocover/evaluation/real_metrics.h"
 
+#include <fmt/core.h>
 #include <opencv2/core.hpp>
 
 #include <algorithm>
@@ -145,13 +146,15 @@ class TravelRaster {
   Point2d FloorOf(int c, int r) const {
     return RectifiedToFloor(raster_, {double(c), double(r)});
   }
-  // The free pixel nearest `p`'s, within 8 pixels; {-1, -1} when none.
+  // How far NearestFree looks, pixels.
+  static constexpr int kSnapPx = 8;
+  // The free pixel nearest `p`'s, within kSnapPx pixels; {-1, -1} when none.
   cv::Point NearestFree(const Point2d& p) const {
     const cv::Point c = PixelOf(p);
     cv::Point best{-1, -1};
     double d = std::numeric_limits<double>::infinity();
-    for (int dr = -8; dr <= 8; ++dr)
-      for (int dc = -8; dc <= 8; ++dc)
+    for (int dr = -kSnapPx; dr <= kSnapPx; ++dr)
+      for (int dc = -kSnapPx; dc <= kSnapPx; ++dc)
         if (Free(c.x + dc, c.y + dr) && std::hypot(dc, dr) < d) {
           d = std::hypot(dc, dr);
           best = {c.x + dc, c.y + dr};
@@ -351,10 +354,10 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
   if (!raster) return raster.error();
   const TravelRaster travel(space, *raster);
   if (travel.NearestFree(start_mm).x < 0)
-    return Error{
-        "the start is more than 8 raster pixels from where the body keeps its "
-        "gap",
-        "floor oracle"};
+    return Error{fmt::format("the start is more than {:g} mm from where the body keeps "
+                             "its gap",
+                             TravelRaster::kSnapPx * o.travel_mm_per_px),
+                 "floor oracle"};
   RasterSearch search(travel);
   // The chords' ends by the pixel they fall in.
   std::vector<std::vector<Target>> targets(static_cast<std::size_t>(travel.Width()) *

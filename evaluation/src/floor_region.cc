@@ -3,6 +3,7 @@
 #include <geos_c.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -38,12 +39,6 @@ GEOSGeometry* Check(GEOSGeometry* g, const char* what) {
   return g;
 }
 
-// Floating-point noise can make GEOS's exact overlay give up (a TopologyException,
-// "unable to assign free hole to a shell"), most often on an invalid polygon: GEOS's
-// buffer of a path that doubles back on itself within that noise can come out as one.
-// Then the operands are made valid and the operation tried again, on a 1 nm
-// precision grid if need be (areas move by far less than the arcs' chords move them).
-// Null only when that fails too.
 // A polygon's rings read as the boundaries of areas and their overlaps united (GEOS's
 // "structure" method): the area a buffer meant, where the "linework" method would
 // toggle overlapping parts into holes.
@@ -57,35 +52,46 @@ GEOSGeometry* MakeValidAreas(const GEOSGeometry* g) {
   return out;
 }
 
+// Floating-point noise can make GEOS's exact overlay give up (a TopologyException,
+// "unable to assign free hole to a shell"), most often on an invalid polygon: GEOS's
+// buffer of a path that doubles back on itself within that noise can come out as one.
+// Then the operands are made valid (MakeValidAreas) and the operation tried again,
+// on a 1 nm precision grid if need be (areas move by far less than the arcs' chords
+// move them). `op(operands, grid)` runs the overlay, exactly where `grid` is 0. Null
+// only when every try fails.
+template <std::size_t N, class Op>
+GEOSGeometry* RobustOverlay(const std::array<const GEOSGeometry*, N>& in, Op op) {
+  if (GEOSGeometry* out = op(in, 0.0)) return out;
+  GEOSContextHandle_t h = Context();
+  std::array<GEOSGeometry*, N> made{};
+  std::array<const GEOSGeometry*, N> valid{};
+  bool all = true;
+  for (std::size_t k = 0; k < N; ++k) {
+    made[k] = MakeValidAreas(in[k]);
+    valid[k] = made[k];
+    all = all && made[k];
+  }
+  GEOSGeometry* out = nullptr;
+  if (all) {
+    out = op(valid, 0.0);
+    if (!out) out = op(valid, 1e-6);
+  }
+  for (GEOSGeometry* g : made)
+    if (g) GEOSGeom_destroy_r(h, g);
+  return out;
+}
+
 using Overlay = GEOSGeometry* (*)(GEOSContextHandle_t, const GEOSGeometry*,
                                   const GEOSGeometry*);
 using PrecOverlay = GEOSGeometry* (*)(GEOSContextHandle_t, const GEOSGeometry*,
                                       const GEOSGeometry*, double);
-GEOSGeometry* RobustOverlay(Overlay op, PrecOverlay prec, const GEOSGeometry* a,
-                            const GEOSGeometry* b) {
+// A two-operand overlay (union, intersection, difference) by RobustOverlay.
+GEOSGeometry* RobustBinary(Overlay exact, PrecOverlay on_grid, const GEOSGeometry* a,
+                           const GEOSGeometry* b) {
   GEOSContextHandle_t h = Context();
-  if (GEOSGeometry* out = op(h, a, b)) return out;
-  GEOSGeometry* va = MakeValidAreas(a);
-  GEOSGeometry* vb = MakeValidAreas(b);
-  GEOSGeometry* out = nullptr;
-  if (va && vb) {
-    out = op(h, va, vb);
-    if (!out) out = prec(h, va, vb, 1e-6);
-  }
-  if (va) GEOSGeom_destroy_r(h, va);
-  if (vb) GEOSGeom_destroy_r(h, vb);
-  return out;
-}
-// The same for the union of a collection's parts.
-GEOSGeometry* RobustUnaryUnion(const GEOSGeometry* g) {
-  GEOSContextHandle_t h = Context();
-  if (GEOSGeometry* out = GEOSUnaryUnion_r(h, g)) return out;
-  GEOSGeometry* valid = MakeValidAreas(g);
-  if (!valid) return nullptr;
-  GEOSGeometry* out = GEOSUnaryUnion_r(h, valid);
-  if (!out) out = GEOSUnaryUnionPrec_r(h, valid, 1e-6);
-  GEOSGeom_destroy_r(h, valid);
-  return out;
+  return RobustOverlay<2>({a, b}, [&](const auto& g, double grid) {
+    return grid > 0 ? on_grid(h, g[0], g[1], grid) : exact(h, g[0], g[1]);
+  });
 }
 
 GEOSGeometry* Ring(const std::vector<Point2d>& pts) {
@@ -227,7 +233,9 @@ FloorRegion FloorRegion::UnionOf(const std::vector<FloorRegion>& regions) {
   GEOSGeometry* coll = Check(
       GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
       "collection");
-  GEOSGeometry* out = RobustUnaryUnion(coll);
+  GEOSGeometry* out = RobustOverlay<1>({coll}, [h](const auto& g, double grid) {
+    return grid > 0 ? GEOSUnaryUnionPrec_r(h, g[0], grid) : GEOSUnaryUnion_r(h, g[0]);
+  });
   GEOSGeom_destroy_r(h, coll);
   return FloorRegion(std::make_shared<const Geometry>(Check(out, "union")));
 }
@@ -247,18 +255,18 @@ FloorRegion FloorRegion::ConvexHull(const std::vector<Point2d>& pts) {
 
 FloorRegion FloorRegion::Union(const FloorRegion& o) const {
   return FloorRegion(std::make_shared<const Geometry>(
-      Check(RobustOverlay(GEOSUnion_r, GEOSUnionPrec_r, g_->g, o.g_->g), "union")));
+      Check(RobustBinary(GEOSUnion_r, GEOSUnionPrec_r, g_->g, o.g_->g), "union")));
 }
 
 FloorRegion FloorRegion::Intersection(const FloorRegion& o) const {
   return FloorRegion(std::make_shared<const Geometry>(
-      Check(RobustOverlay(GEOSIntersection_r, GEOSIntersectionPrec_r, g_->g, o.g_->g),
+      Check(RobustBinary(GEOSIntersection_r, GEOSIntersectionPrec_r, g_->g, o.g_->g),
             "intersection")));
 }
 
 FloorRegion FloorRegion::Difference(const FloorRegion& o) const {
   return FloorRegion(std::make_shared<const Geometry>(
-      Check(RobustOverlay(GEOSDifference_r, GEOSDifferencePrec_r, g_->g, o.g_->g),
+      Check(RobustBinary(GEOSDifference_r, GEOSDifferencePrec_r, g_->g, o.g_->g),
             "difference")));
 }
 

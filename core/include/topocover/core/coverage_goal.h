@@ -1,7 +1,7 @@
 // A goal a run's percentage coverage C and normalised path length L are held to:
 // C at least `min_coverage` and L at most `max_l` (issue 18's, the defaults: C >= 0.95
-// and L <= 1.2). The arena family's table, the arenas test and floor-oracle's choice
-// among strip directions all read it from here.
+// and L <= 1.2). floor-oracle's choice among strip directions and the arenas test read
+// it from here; scripts/arena_runs.py holds the same two numbers for the scripts' tables.
 #pragma once
 
 #include <optional>
