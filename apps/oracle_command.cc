@@ -56,6 +56,7 @@ nlohmann::json ToJson(const Tried& t, const CoverageGoal& goal) {
       {"straight_joins", t.plan.straight_joins},
       {"planned_travels", t.plan.planned_travels},
       {"unreached_strips", t.plan.unreached_strips},
+      {"unreached_rings", t.plan.unreached_rings},
       {"uncovered_by_wall_distance", UncoveredBandsJson(t.evaluation.uncovered_bands)}};
 }
 

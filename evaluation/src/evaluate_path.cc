@@ -144,7 +144,9 @@ Result<PathRunEvaluation> EvaluatePathRun(ArenaFloor floor,
     const FloorRegion swept =
         SweptRegion(path, o.footprint, floor.options.arc_tolerance_mm);
     e.metrics = ComputeRealRunMetrics(floor, swept, e.path_length_mm, o.dx_mm);
-    e.uncovered_bands = UncoveredByEdgeDistance(floor, swept);
+    Result<std::vector<UncoveredBand>> bands = UncoveredByEdgeDistance(floor, swept);
+    if (!bands) return bands.error();
+    e.uncovered_bands = std::move(bands).value();
   }
   if (raster && path.size() > 1 && !in.times_s.empty()) {
     // Over the course of the run (docs/metrics.md), C(t) ending at the exact C.

@@ -391,16 +391,20 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
     f.way.push_back(to);
     return CutCorners(travel, f.way);
   };
-  auto travel_to = [&](const Point2d& to) {
+  // The way from where the path ends to `to`, straight or the raster's; its length,
+  // or nullopt when the raster has no way there (nothing appended).
+  auto travel_to = [&](const Point2d& to) -> std::optional<double> {
     if (travel.StraightFree(plan.path_mm.back(), to)) return append({to});
     const cv::Point px = travel.NearestFree(to);
-    const int goal = px.x >= 0 ? search.PixelIndex(px) : -1;
+    if (px.x < 0) return std::nullopt;
+    const int goal = search.PixelIndex(px);
     const Found f = search.Nearest(
         plan.path_mm.back(),
         [goal](int i) {
           return i == goal ? std::optional<Target>(Target{}) : std::nullopt;
         },
         o.travel_mm_per_px);
+    if (f.way.empty()) return std::nullopt;
     return append(planned_way(f, to));
   };
   if (o.perimeter_first) {
@@ -420,7 +424,12 @@ Result<FloorOraclePlan> PlanFloorOracle(const ArenaFloor& floor, const Point2d& 
       }
       if (best < 0) break;
       walked[best] = true;
-      plan.perimeter_mm += travel_to(rings[best].points[vertex]);
+      const std::optional<double> there = travel_to(rings[best].points[vertex]);
+      if (!there) {
+        ++plan.unreached_rings;
+        continue;
+      }
+      plan.perimeter_mm += *there;
       const auto& pts = rings[best].points;
       for (std::size_t i = 1; i <= pts.size(); ++i)
         plan.perimeter_mm += append({pts[(vertex + i) % pts.size()]});

@@ -34,9 +34,14 @@ RealRunMetrics ComputeRealRunMetrics(const ArenaFloor& f, const FloorRegion& cov
   return m;
 }
 
-std::vector<UncoveredBand> UncoveredByEdgeDistance(const ArenaFloor& f,
-                                                   const FloorRegion& covered,
-                                                   const std::vector<double>& bounds) {
+Result<std::vector<UncoveredBand>> UncoveredByEdgeDistance(
+    const ArenaFloor& f, const FloorRegion& covered, const std::vector<double>& bounds) {
+  for (std::size_t k = 0; k < bounds.size(); ++k)
+    if (!(std::isfinite(bounds[k]) && bounds[k] > (k == 0 ? 0.0 : bounds[k - 1])))
+      return Error{fmt::format("band bound {} ({:g} mm) must be finite, positive and "
+                               "more than the one before",
+                               k + 1, bounds[k]),
+                   "uncovered floor bands"};
   const FloorRegion uncovered = f.coverable.Difference(covered);
   std::vector<UncoveredBand> bands;
   double from = 0, inside = uncovered.AreaMm2();  // the area at least `from` in

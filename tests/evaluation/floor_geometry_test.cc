@@ -248,7 +248,7 @@ TEST(FloorGeometry, TheUncoveredFloorIsBandedByItsDistanceFromTheWall) {
   // the disc of 400 mm bulges past the band's inner 360-gon by as much.
   const auto ring = [](double out, double in) { return kPi * (out * out - in * in); };
   const auto near = [](double got, double want) { EXPECT_NEAR(got, want, 2e-3 * want); };
-  const std::vector<UncoveredBand> b = UncoveredByEdgeDistance(f, covered);
+  const std::vector<UncoveredBand> b = UncoveredByEdgeDistance(f, covered).value();
   ASSERT_EQ(b.size(), 4u);
   near(b[0].area_mm2, ring(430, 425));
   near(b[1].area_mm2, ring(425, 415));
@@ -258,8 +258,21 @@ TEST(FloorGeometry, TheUncoveredFloorIsBandedByItsDistanceFromTheWall) {
   EXPECT_FALSE(std::isfinite(b[3].to_mm));
   // Covered to 350 mm: the band beyond 30 mm is the ring from 400 mm in.
   const auto deeper =
-      UncoveredByEdgeDistance(f, FloorRegion::Disc({480, 480}, 350, 0.001));
+      UncoveredByEdgeDistance(f, FloorRegion::Disc({480, 480}, 350, 0.001)).value();
   near(deeper[3].area_mm2, ring(400, 350));
+}
+
+TEST(FloorGeometry, TheBandsBoundsMustBePositiveAndIncrease) {
+  const ArenaFloor f = Build(RoundArena(430, 360), {480, 480});
+  const FloorRegion covered = FloorRegion::Disc({480, 480}, 400, 0.001);
+  EXPECT_EQ(UncoveredByEdgeDistance(f, covered, {10.0}).value().size(), 2u);
+  EXPECT_EQ(UncoveredByEdgeDistance(f, covered, {}).value().size(), 1u);
+  for (const std::vector<double>& bad : std::vector<std::vector<double>>{
+           {0.0}, {-5.0}, {5.0, 5.0}, {15.0, 5.0}, {5.0, NAN}, {5.0, INFINITY}}) {
+    const auto b = UncoveredByEdgeDistance(f, covered, bad);
+    ASSERT_FALSE(b.ok()) << bad.size() << " bounds, the last " << bad.back();
+    EXPECT_NE(b.error().ToString().find("band bound"), std::string::npos);
+  }
 }
 
 TEST(FloorGeometry, OptionsAreChecked) {

@@ -199,8 +199,8 @@ TEST(FloorOracle, ItsSweepAtAnyAngleIsMeasuredToTheWallsToo) {
     std::vector<std::optional<Point2d>> p(plan->path_mm.begin(), plan->path_mm.end());
     const FloorRegion swept = SweptRegion(p, Footprint{}, 0.001);
     double uncovered = 0;
-    for (const UncoveredBand& b : UncoveredByEdgeDistance(f, swept))
-      uncovered += b.area_mm2;
+    const std::vector<UncoveredBand> bands = UncoveredByEdgeDistance(f, swept).value();
+    for (const UncoveredBand& b : bands) uncovered += b.area_mm2;
     const double covered = swept.Intersection(f.coverable).AreaMm2();
     EXPECT_NEAR(uncovered, f.coverable.AreaMm2() - covered, 1.0) << angle << " degrees";
     EXPECT_GT(covered, 0.9 * f.coverable.AreaMm2()) << angle << " degrees";

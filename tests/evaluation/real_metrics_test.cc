@@ -1,8 +1,8 @@
 // C and L on the floor from an arena file, and the composites' pictures.
 #include "topocover/evaluation/real_metrics.h"
 
-#include "topocover/evaluation/swept_region.h"
 #include "topocover/environment/environment_format.h"
+#include "topocover/evaluation/swept_region.h"
 
 #include <gtest/gtest.h>
 

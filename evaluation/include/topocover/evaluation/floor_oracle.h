@@ -49,6 +49,7 @@ struct FloorOraclePlan {
   int straight_joins = 0;            // joins by a straight line
   int planned_travels = 0;           // joins by the raster's shortest path
   int unreached_strips = 0;          // chords the travel raster has no way to
+  int unreached_rings = 0;           // with perimeter_first: rings it has no way to
   double strip_mm = 0, join_mm = 0;  // the path's length on strips and between them
   double perimeter_mm = 0;           // on the rings, with perimeter_first
 };

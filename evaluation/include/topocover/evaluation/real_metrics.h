@@ -42,8 +42,9 @@ struct UncoveredBand {
   double from_mm = 0, to_mm = 0;
   double area_mm2 = 0;
 };
-// Bands between consecutive `bounds_mm` (increasing, positive), from 0 and to no end.
-std::vector<UncoveredBand> UncoveredByEdgeDistance(
+// Bands between consecutive `bounds_mm`, from 0 and to no end; an error unless the
+// bounds are finite, positive and increasing.
+Result<std::vector<UncoveredBand>> UncoveredByEdgeDistance(
     const ArenaFloor& floor, const FloorRegion& covered,
     const std::vector<double>& bounds_mm = {5.0, 15.0, 30.0});
 
