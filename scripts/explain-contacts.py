@@ -2,6 +2,7 @@
 """Where each contact of a Khepera trial happened (docs/khepera.md, "Contacts").
 
     scripts/explain-contacts.py TRIAL.jsonl ARENA.env [--body-mm 55]
+    scripts/explain-contacts.py --family DIR   # EMULATE=1 KEEP=DIR scripts/arena-family.sh
 
 For every `state` record of the trial log whose note is a contact, the robot's pose
 from the last `sample` before it (its odometry in the start frame, placed at the
@@ -12,10 +13,22 @@ of that sample (mm from the robot's centre; none: no sensor saw anything). A
 clearance of a few millimetres with a reading there is the driver's contact stop by
 a surface the sensors saw; a clearance of 0 where no sensor read anything is a wall
 nobody saw. Prints a Markdown table; exit 2 on a file it cannot read.
+
+With --family DIR (a folder of emulated trials kept by `EMULATE=1 KEEP=DIR
+scripts/arena-family.sh`: DIR/arena_SEED/trial.jsonl and arena.env), one row per
+arena (its contacts, how many with no reading, the least and greatest clearance, and
+how far the last odometry sample ends from the emulator's truth.csv: a collision no
+contact stop caught leaves the body while the wheels slip, and that grows), then the
+family's: how many contacts, how many with a reading, the clearance's median and how
+many within 12 mm of a surface. The pose is the last sample's before the contact:
+a contact inside a compound move (a bypass, a band pass, a travel) is placed where
+that move's last sample was taken, which may be a cell back.
 """
 import argparse
 import json
 import math
+import os
+import statistics
 import sys
 
 
@@ -75,48 +88,152 @@ def nearest_point(p, segments, circles):
     return best
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("log")
-    parser.add_argument("arena")
-    parser.add_argument("--body-mm", type=float, default=55.0)
-    args = parser.parse_args()
-    start, segments, circles = read_arena(args.arena)
+def read_log(path):
+    """The log's sensor samples and its contact notes."""
     samples, contacts = [], []
     try:
-        with open(args.log) as f:
+        with open(path) as f:
             for number, line in enumerate(f, 1):
                 try:
                     record = json.loads(line)
                 except json.JSONDecodeError:
-                    fail(f"{args.log}:{number}: not a JSON record")
+                    fail(f"{path}:{number}: not a JSON record")
                 kind = record.get("type")
                 if kind == "sample":
                     samples.append(record)
                 elif kind == "state" and "contact" in record.get("note", ""):
                     contacts.append(record)
     except OSError as e:
-        fail(f"{args.log}: {e.strerror}")
-    print("| step | state | behaviour | at (x, y), mm | heading, deg | clearance, mm | "
-          "bearing, deg | nearest reading, mm |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        fail(f"{path}: {e.strerror}")
+    return samples, contacts
+
+
+def explain(log, arena, body_mm):
+    """One row per contact of the log: where, the clearance, the nearest reading."""
+    start, segments, circles = read_arena(arena)
+    samples, contacts = read_log(log)
+    rows = []
     sx, sy, sh = start
+    k = 0  # samples[:k] were taken before the contact
     for c in contacts:
-        before = [s for s in samples if s["t"] <= c["t"]]
-        if not before:
+        while k < len(samples) and samples[k]["t"] <= c["t"]:
+            k += 1
+        if k == 0:
             continue
-        o = before[-1]["odometry"]
+        last = samples[k - 1]
+        o = last["odometry"]
         x = sx + o["x_mm"] * math.cos(sh) - o["y_mm"] * math.sin(sh)
         y = sy + o["x_mm"] * math.sin(sh) + o["y_mm"] * math.cos(sh)
         heading = sh + o["theta_rad"]
         d, q = nearest_point((x, y), segments, circles)
         bearing = math.degrees(math.remainder(math.atan2(q[1] - y, q[0] - x) - heading,
                                               2 * math.pi))
-        seen = [r for r in before[-1]["distance_mm"] if r is not None]
-        reading = f"{min(seen):.0f}" if seen else "none"
-        print(f"| {c['step']} | {c['state']} | {c['behaviour']} | {x:.0f}, {y:.0f} | "
-              f"{math.degrees(heading) % 360:.0f} | {d - args.body_mm / 2:.1f} | "
-              f"{bearing:+.0f} | {reading} |")
+        seen = [r for r in last["distance_mm"] if r is not None]
+        rows.append({"step": c["step"], "state": c["state"], "behaviour": c["behaviour"],
+                     "x": x, "y": y, "heading": math.degrees(heading) % 360,
+                     "clearance": d - body_mm / 2, "bearing": bearing,
+                     "reading": min(seen) if seen else None})
+    return rows
+
+
+def print_table(rows):
+    print("| step | state | behaviour | at (x, y), mm | heading, deg | clearance, mm | "
+          "bearing, deg | nearest reading, mm |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        reading = "none" if r["reading"] is None else f"{r['reading']:.0f}"
+        print(f"| {r['step']} | {r['state']} | {r['behaviour']} | {r['x']:.0f}, {r['y']:.0f} | "
+              f"{r['heading']:.0f} | {r['clearance']:.1f} | {r['bearing']:+.0f} | {reading} |")
+
+
+def end_drift(folder, arena):
+    """How far the trial's last odometry sample ends from the emulator's truth
+    (truth.csv's last pose), mm; None without a truth file. A collision no contact
+    stop caught leaves the body where it was while the wheels slip: the odometry
+    runs on and this grows."""
+    truth_path = os.path.join(folder, "truth.csv")
+    if not os.path.exists(truth_path):
+        return None
+    (sx, sy, sh), _, _ = read_arena(arena)
+    samples, _ = read_log(os.path.join(folder, "trial.jsonl"))
+    try:
+        rows = open(truth_path).read().strip().splitlines()
+        columns = rows[0].split(",")
+        last = dict(zip(columns, rows[-1].split(",")))
+        tx, ty = float(last["x_mm"]), float(last["y_mm"])
+    except (OSError, IndexError, KeyError, ValueError):
+        fail(f"{truth_path}: not a truth CSV with x_mm and y_mm")
+    if not samples:
+        return None
+    o = samples[-1]["odometry"]
+    x = sx + o["x_mm"] * math.cos(sh) - o["y_mm"] * math.sin(sh)
+    y = sy + o["x_mm"] * math.sin(sh) + o["y_mm"] * math.cos(sh)
+    return math.dist((x, y), (tx, ty))
+
+
+def print_family(folder, body_mm):
+    try:
+        names = sorted((n for n in os.listdir(folder) if n.startswith("arena_")),
+                       key=lambda n: int(n.split("_", 1)[1]) if n.split("_", 1)[1].isdigit() else 0)
+    except OSError as e:
+        fail(f"{folder}: {e.strerror}")
+    if not names:
+        fail(f"{folder}: no arena_SEED folders (EMULATE=1 KEEP={folder} scripts/arena-family.sh)")
+    print("| arena | contacts | with no reading | least clearance, mm | greatest, mm | "
+          "odometry off the truth at the end, mm |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    everything, drifts = [], []
+    for name in names:
+        log, arena = (os.path.join(folder, name, f) for f in ("trial.jsonl", "arena.env"))
+        rows = explain(log, arena, body_mm)
+        everything += rows
+        drift = end_drift(os.path.join(folder, name), arena)
+        if drift is not None:
+            drifts.append((drift, name.split("_", 1)[1]))
+        blind = sum(1 for r in rows if r["reading"] is None)
+        least = f"{min(r['clearance'] for r in rows):.1f}" if rows else "-"
+        most = f"{max(r['clearance'] for r in rows):.1f}" if rows else "-"
+        off = "-" if drift is None else f"{drift:.1f}"
+        print(f"| {name.split('_', 1)[1]} | {len(rows)} | {blind} | {least} | {most} | {off} |")
+    print()
+    if drifts:
+        worst = max(drifts)
+        print(f"odometry off the truth at the end: median "
+              f"{statistics.median(d for d, _ in drifts):.1f} mm, over 5 mm on "
+              f"{sum(1 for d, _ in drifts if d > 5.0)} of {len(drifts)} arenas "
+              f"(most {worst[0]:.1f} mm, arena {worst[1]})")
+    if not everything:
+        print(f"{len(names)} arenas: no contacts")
+        return
+    read = sum(1 for r in everything if r["reading"] is not None)
+    near = sum(1 for r in everything if r["clearance"] <= 12.0)
+    beside = sum(1 for r in everything if abs(r["bearing"]) >= 60.0)
+    print(f"{len(names)} arenas: {len(everything)} contacts, {read} with a reading, "
+          f"{near} within 12 mm of a surface; clearance median "
+          f"{statistics.median(r['clearance'] for r in everything):.1f} mm "
+          f"({min(r['clearance'] for r in everything):.1f} to "
+          f"{max(r['clearance'] for r in everything):.1f}); the surface 60 degrees or more "
+          f"off the heading (beside the way) for {beside}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("log", nargs="?")
+    parser.add_argument("arena", nargs="?")
+    parser.add_argument("--family", metavar="DIR",
+                        help="a folder of emulated trials (arena_SEED/trial.jsonl, arena.env)")
+    parser.add_argument("--body-mm", type=float, default=55.0)
+    args = parser.parse_args()
+    if not (args.body_mm > 0 and math.isfinite(args.body_mm)):
+        fail(f"--body-mm must be a positive length, got {args.body_mm}")
+    if args.family:
+        if args.log or args.arena:
+            fail("give either TRIAL.jsonl ARENA.env or --family DIR, not both")
+        print_family(args.family, args.body_mm)
+    elif args.log and args.arena:
+        print_table(explain(args.log, args.arena, args.body_mm))
+    else:
+        fail("give TRIAL.jsonl ARENA.env, or --family DIR")
 
 
 if __name__ == "__main__":

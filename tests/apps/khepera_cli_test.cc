@@ -328,6 +328,26 @@ TEST(KheperaTrial, FourPillars) {
     ++contacts;
   }
   EXPECT_EQ(contacts, t.summary["contacts"].get<long long>()) << out;
+
+  // The same trial as a family of one (--family DIR: DIR/arena_SEED/...): its summary
+  // counts each contact, each with a reading and within 12 mm of a surface.
+  const fs::path family = t.dir / "family";
+  fs::create_directories(family / "arena_1");
+  fs::copy_file(t.dir / "trial.jsonl", family / "arena_1" / "trial.jsonl",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(kArenas / "khepera_pillars.env", family / "arena_1" / "arena.env",
+                fs::copy_options::overwrite_existing);
+  pipe = popen(("python3 " + script.string() + " --family " + family.string()).c_str(),
+               "r");
+  ASSERT_NE(pipe, nullptr);
+  out.clear();
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  ASSERT_EQ(pclose(pipe), 0) << out;
+  const std::string n = std::to_string(contacts);
+  EXPECT_NE(out.find("1 arenas: " + n + " contacts, " + n + " with a reading, " + n +
+                     " within 12 mm of a surface"),
+            std::string::npos)
+      << out;
 }
 
 TEST(KheperaTrial, CompletesThroughDroppedAndGarbledReplies) {
