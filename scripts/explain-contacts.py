@@ -20,9 +20,9 @@ arena (its contacts, how many with no reading, the least and greatest clearance,
 how far the last odometry sample ends from the emulator's truth.csv: a collision no
 contact stop caught leaves the body while the wheels slip, and that grows), then the
 family's: how many contacts, how many with a reading, the clearance's median and how
-many within 12 mm of a surface. The pose is the last sample's before the contact:
-a contact inside a compound move (a bypass, a band pass, a travel) is placed where
-that move's last sample was taken, which may be a cell back.
+many within 12 mm of a surface. The pose is the last sample's before the contact's
+note: the notes of a compound move (a bypass, a band pass) are written when it ends,
+so a contact inside one is placed where the move ended.
 """
 import argparse
 import json
