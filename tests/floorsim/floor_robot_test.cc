@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 namespace topocover::floorsim {
@@ -58,6 +59,43 @@ TEST(FloorRobot, TurnsAQuarterAndTheOdometryFollows) {
   robot.TurnRight();
   robot.TurnRight();
   EXPECT_NEAR(robot.Odometry().theta, -kPi / 2, 1e-12);
+}
+
+TEST(FloorRobot, TurnsByAnyAngleAndTheOdometryFollows) {
+  const FloorWorld w = Box(600, 600);
+  FloorRobot robot(w, {300, 300, kPi / 2}, ExactLaser());
+  EXPECT_TRUE(robot.Description().turns_any_angle);
+  EXPECT_NEAR(robot.TurnBy(kPi / 6).achieved, kPi / 6, 1e-12);
+  EXPECT_NEAR(robot.pose().theta, kPi / 2 + kPi / 6, 1e-12);
+  robot.Forward(100);  // along the new heading, 30 degrees left of the start's
+  EXPECT_NEAR(robot.pose().x, 300 - 50, 1e-9);
+  EXPECT_NEAR(robot.pose().y, 300 + 100 * std::cos(kPi / 6), 1e-9);
+  EXPECT_NEAR(robot.Odometry().y, 50, 1e-9);
+  // Past half a turn: the shorter way the other way.
+  EXPECT_NEAR(robot.TurnBy(3 * kPi / 2).achieved, -kPi / 2, 1e-12);
+  EXPECT_NEAR(robot.Odometry().theta, kPi / 6 - kPi / 2, 1e-12);
+}
+
+TEST(FloorRobot, TurnNoiseScalesWithTheAngleTurned) {
+  // Each quarter turn's error is 2 degrees (one standard deviation); a turn by a
+  // tenth of a quarter's angle errs by a tenth of that.
+  const FloorWorld w = Box(600, 600);
+  FloorRobotOptions o;
+  o.turn_noise_deg = 2;
+  FloorRobot robot(w, {300, 300, 0}, ExactLaser(), o);
+  constexpr int kTurns = 4000;
+  double sum = 0, sum2 = 0;
+  for (int k = 0; k < kTurns; ++k) {
+    const double before = robot.pose().theta;
+    robot.TurnBy(kPi / 20);
+    robot.TurnBy(-kPi / 20);  // the odometry back where it was; the truth off by two errors
+    const double e = std::remainder(robot.pose().theta - before, 2 * kPi);
+    sum += e;
+    sum2 += e * e;
+  }
+  const double sd = std::sqrt(sum2 / kTurns - (sum / kTurns) * (sum / kTurns));
+  // Two independent errors of 0.2 degrees each: sqrt(2) * 0.2 degrees, to 5%.
+  EXPECT_NEAR(sd, std::sqrt(2.0) * DegToRad(0.2), 0.05 * std::sqrt(2.0) * DegToRad(0.2));
 }
 
 TEST(FloorRobot, ClosesInToTheGapItsSensorsMeasure) {

@@ -117,6 +117,28 @@ TEST(KheperaRobot, FollowsAWallBesideItToTheGap) {
   EXPECT_FALSE(rig.robot->link_error().has_value());
 }
 
+// A turn by 30 degrees and one back by 100: the body turns by each, the truth says so
+// (the emulator's pose), to the driver's turn tolerance; then a quarter turn left ends
+// on the start frame's quarter (snap_turns).
+TEST(KheperaRobot, TurnsByAnyAngle) {
+  const std::string truth = TruthFile("turn_by");
+  Rig rig = Connect({300, 300, std::numbers::pi / 2}, truth);
+  EXPECT_TRUE(rig.robot->Description().turns_any_angle);
+  const double tolerance = DegToRad(KheperaRobotOptions{}.turn_tolerance_deg) + 0.005;
+  const MotionOutcome a = rig.robot->TurnBy(DegToRad(30));
+  EXPECT_NEAR(a.achieved, DegToRad(30), tolerance);
+  EXPECT_NEAR(rig.robot->Odometry().theta, DegToRad(30), tolerance);
+  const MotionOutcome b = rig.robot->TurnBy(DegToRad(-100));
+  EXPECT_NEAR(b.achieved, DegToRad(-100), tolerance);
+  EXPECT_NEAR(rig.robot->Odometry().theta, DegToRad(-70), 2 * tolerance);
+  rig.robot->TurnLeft();  // to the nearest quarter past -70 + 90: 0
+  EXPECT_NEAR(rig.robot->Odometry().theta, 0.0, tolerance);
+  rig.emulator->Stop();
+  EXPECT_NEAR(LastTruth(truth).theta, std::numbers::pi / 2, tolerance);
+  EXPECT_NEAR(LastTruth(truth).x, 300, 1.0);  // in place
+  EXPECT_FALSE(rig.robot->link_error().has_value());
+}
+
 // It never goes farther sideways than it is allowed, and with no room allowed it
 // keeps its line, on either side.
 TEST(KheperaRobot, FollowingAWallKeepsToTheAllowedShift) {

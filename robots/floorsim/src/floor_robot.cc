@@ -41,6 +41,7 @@ FloorRobot::FloorRobot(const FloorWorld& world, Pose2d start,
   description_.length_unit = "mm";
   description_.body_diameter = options.body_diameter_mm;
   description_.sensors = sensors_->Specs();
+  description_.turns_any_angle = true;
   trace_.poses.push_back(pose_);
 }
 
@@ -191,15 +192,17 @@ MotionOutcome FloorRobot::FollowWall(double distance, int side, double gap,
   return {done, last_bumped_};
 }
 
-MotionOutcome FloorRobot::Turn(int direction) {
+MotionOutcome FloorRobot::Rotate(double angle) {
   last_bumped_ = false;
-  double turn = direction * std::numbers::pi / 2;
-  odometry_.theta = WrapAngle(odometry_.theta + turn);
-  if (options_.turn_noise_deg > 0)
-    turn += DegToRad(std::normal_distribution<double>(0, options_.turn_noise_deg)(rng_));
+  odometry_.theta = WrapAngle(odometry_.theta + angle);
+  double turn = angle;
+  if (options_.turn_noise_deg > 0) {
+    const double sigma = options_.turn_noise_deg * std::abs(angle) / (std::numbers::pi / 2);
+    if (sigma > 0) turn += DegToRad(std::normal_distribution<double>(0, sigma)(rng_));
+  }
   pose_.theta = WrapAngle(pose_.theta + turn);
   trace_.poses.push_back(pose_);
-  return {std::numbers::pi / 2, false};
+  return {angle, false};
 }
 
 }  // namespace topocover::floorsim

@@ -65,6 +65,7 @@ KheperaRobot::KheperaRobot(SerialTransport* t, const KheperaRobotOptions& o)
   description_.body_diameter = o.body_diameter_mm;
   description_.sensors =
       floorsim::InfraredModel::KheperaSpecs(o.sensor_half_width_deg, o.sensor_range_mm);
+  description_.turns_any_angle = true;
 }
 
 Result<std::unique_ptr<KheperaRobot>> KheperaRobot::Connect(
@@ -433,6 +434,19 @@ bool KheperaRobot::RotateTo(double target) {
 
 MotionOutcome KheperaRobot::TurnLeft() { return Turn(1); }
 MotionOutcome KheperaRobot::TurnRight() { return Turn(-1); }
+
+MotionOutcome KheperaRobot::TurnBy(double radians) {
+  MotionOutcome out;
+  last_bumped_ = false;
+  if (Cancelled()) return out;
+  const double start = pose_.theta;
+  if (!RotateTo(start + std::remainder(radians, 2 * std::numbers::pi))) {
+    static_cast<void>(Stop());  // the link error is what the caller sees
+    return out;
+  }
+  out.achieved = WrapAngle(pose_.theta - start);
+  return out;
+}
 
 Status KheperaRobot::Stop() {
   Result<std::string> s = transport_->Exchange(*FormatSetSpeed(0, 0));

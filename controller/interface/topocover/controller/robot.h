@@ -7,6 +7,8 @@
 
 #include "topocover/core/geometry.h"
 
+#include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +34,9 @@ struct RobotDescription {
   // Body diameter in length units (1 cell on the grid, 55 mm on a Khepera).
   double body_diameter = 1.0;
   std::vector<RangeSensorSpec> sensors;
+  // Whether TurnBy turns by any angle (a Khepera, a robot on a continuous floor);
+  // false: by the nearest multiple of 90 degrees (the grid).
+  bool turns_any_angle = false;
 };
 
 struct RangeReading {
@@ -89,6 +94,23 @@ class Robot {
   // Turns in place by 90 degrees.
   virtual MotionOutcome TurnLeft() = 0;
   virtual MotionOutcome TurnRight() = 0;
+  // Turns in place by `radians` (+ counter-clockwise), taken in [-pi, pi] (a turn by
+  // more than half a turn ends where the shorter one the other way does);
+  // `achieved` is the angle turned, signed, as the odometry measures it. Robots
+  // that turn only by quarter turns (Description().turns_any_angle false) turn by
+  // the nearest multiple of 90 degrees.
+  virtual MotionOutcome TurnBy(double radians) {
+    const double half = std::numbers::pi / 2;
+    const long quarters = std::lround(std::remainder(radians, 2 * std::numbers::pi) / half);
+    MotionOutcome out;
+    for (long k = 0; k < std::abs(quarters); ++k) {
+      const double before = Odometry().theta;
+      const MotionOutcome turned = quarters > 0 ? TurnLeft() : TurnRight();
+      out.achieved += std::remainder(Odometry().theta - before, 2 * std::numbers::pi);
+      out.bumped = out.bumped || turned.bumped;
+    }
+    return out;
+  }
 
   // Whether the last motion command ended in a bump.
   virtual bool LastMoveBumped() const = 0;

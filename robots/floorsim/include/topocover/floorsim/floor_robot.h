@@ -9,7 +9,9 @@
 #include "topocover/floorsim/range_sensor_model.h"
 
 #include <cstdint>
+#include <cmath>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -52,8 +54,16 @@ class FloorRobot final : public Robot {
   MotionOutcome CloseIn(double distance_mm, double gap_mm) override;
   MotionOutcome FollowWall(double distance_mm, int side, double gap_mm,
                            double max_shift_mm) override;
-  MotionOutcome TurnLeft() override { return Turn(+1); }
-  MotionOutcome TurnRight() override { return Turn(-1); }
+  // Quarter turns report the angle's size (as the grid does); TurnBy its sign too.
+  MotionOutcome TurnLeft() override { return Rotate(std::numbers::pi / 2); }
+  MotionOutcome TurnRight() override {
+    MotionOutcome out = Rotate(-std::numbers::pi / 2);
+    out.achieved = -out.achieved;
+    return out;
+  }
+  MotionOutcome TurnBy(double radians) override {
+    return Rotate(std::remainder(radians, 2 * std::numbers::pi));
+  }
   bool LastMoveBumped() const override { return last_bumped_; }
 
   // Ground truth, for the simulator's records (never for a controller).
@@ -70,7 +80,9 @@ class FloorRobot final : public Robot {
   // Moves the body by `along` on its heading and `across` to its left (one step,
   // no contact check); the odometry follows with its noise.
   void Step(double along, double across);
-  MotionOutcome Turn(int direction);
+  // Turns by `angle` (radians, + counter-clockwise); the truth by that and the turn
+  // noise, scaled by the angle's share of a quarter turn.
+  MotionOutcome Rotate(double angle);
   // The nearest reading of the sensors in `in_field` (nullopt: none saw anything).
   template <typename InField>
   std::optional<double> Nearest(InField in_field);

@@ -95,6 +95,9 @@ class KheperaRobot final : public Robot {
                            double max_shift_mm) override;
   MotionOutcome TurnLeft() override;
   MotionOutcome TurnRight() override;
+  // By any angle, to the turn tolerance, unsnapped. With snap_turns the next quarter
+  // turn, and a wall following's heading, come back to the start frame's quarters.
+  MotionOutcome TurnBy(double radians) override;
   bool LastMoveBumped() const override { return last_bumped_; }
 
   // Stops the motors (D,0,0); safe to call at any time.
