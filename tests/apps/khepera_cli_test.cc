@@ -337,8 +337,8 @@ TEST(KheperaTrial, FourPillars) {
                 fs::copy_options::overwrite_existing);
   fs::copy_file(kArenas / "khepera_pillars.env", family / "arena_1" / "arena.env",
                 fs::copy_options::overwrite_existing);
-  pipe = popen(("python3 " + script.string() + " --family " + family.string()).c_str(),
-               "r");
+  pipe =
+      popen(("python3 " + script.string() + " --family " + family.string()).c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   out.clear();
   while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);

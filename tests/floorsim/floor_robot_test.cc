@@ -88,7 +88,8 @@ TEST(FloorRobot, TurnNoiseScalesWithTheAngleTurned) {
   for (int k = 0; k < kTurns; ++k) {
     const double before = robot.pose().theta;
     robot.TurnBy(kPi / 20);
-    robot.TurnBy(-kPi / 20);  // the odometry back where it was; the truth off by two errors
+    robot.TurnBy(-kPi /
+                 20);  // the odometry back where it was; the truth off by two errors
     const double e = std::remainder(robot.pose().theta - before, 2 * kPi);
     sum += e;
     sum2 += e * e;

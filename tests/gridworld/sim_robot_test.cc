@@ -40,9 +40,11 @@ TEST(SimRobot, TurnsByTheNearestQuarterOfAnyAngle) {
   const GridWorld w = Room("size 10 10\nstart 3 3 N\n");
   SimRobot r(w);
   EXPECT_FALSE(r.Description().turns_any_angle);
-  EXPECT_NEAR(r.TurnBy(1.2).achieved, std::numbers::pi / 2, 1e-12);  // 69 degrees: one left
+  EXPECT_NEAR(r.TurnBy(1.2).achieved, std::numbers::pi / 2,
+              1e-12);  // 69 degrees: one left
   EXPECT_EQ(r.heading(), Heading::kWest);
-  EXPECT_NEAR(r.TurnBy(-2.5).achieved, -std::numbers::pi, 1e-12);  // 143 degrees: two right
+  EXPECT_NEAR(r.TurnBy(-2.5).achieved, -std::numbers::pi,
+              1e-12);  // 143 degrees: two right
   EXPECT_EQ(r.heading(), Heading::kEast);
   EXPECT_NEAR(r.TurnBy(0.7).achieved, 0.0, 1e-12);  // 40 degrees: none
   EXPECT_EQ(r.heading(), Heading::kEast);

@@ -197,7 +197,8 @@ MotionOutcome FloorRobot::Rotate(double angle) {
   odometry_.theta = WrapAngle(odometry_.theta + angle);
   double turn = angle;
   if (options_.turn_noise_deg > 0) {
-    const double sigma = options_.turn_noise_deg * std::abs(angle) / (std::numbers::pi / 2);
+    const double sigma =
+        options_.turn_noise_deg * std::abs(angle) / (std::numbers::pi / 2);
     if (sigma > 0) turn += DegToRad(std::normal_distribution<double>(0, sigma)(rng_));
   }
   pose_.theta = WrapAngle(pose_.theta + turn);

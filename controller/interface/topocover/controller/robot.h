@@ -101,7 +101,8 @@ class Robot {
   // the nearest multiple of 90 degrees.
   virtual MotionOutcome TurnBy(double radians) {
     const double half = std::numbers::pi / 2;
-    const long quarters = std::lround(std::remainder(radians, 2 * std::numbers::pi) / half);
+    const long quarters =
+        std::lround(std::remainder(radians, 2 * std::numbers::pi) / half);
     MotionOutcome out;
     for (long k = 0; k < std::abs(quarters); ++k) {
       const double before = Odometry().theta;

@@ -8,8 +8,8 @@
 #include "topocover/floorsim/floor_world.h"
 #include "topocover/floorsim/range_sensor_model.h"
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <random>
