@@ -121,7 +121,13 @@ Runner AddSimCommand(CLI::App& app) {
           ->capture_default_str()
           ->check(CLI::Range(0.0, 0.5)));
   need_arena(sim->add_option("--turn-noise-deg", f.robot.turn_noise_deg,
-                             "Error of each 90 degree turn, one standard deviation")
+                             "Error of each 90 degree turn, one standard deviation (of a "
+                             "turn by another angle, in proportion)")
+                 ->capture_default_str()
+                 ->check(CLI::Range(0.0, 45.0)));
+  need_arena(sim->add_option("--wall-gap", f.motion.wall_gap,
+                             "With --arena, the gap kept between the body and a wall "
+                             "it follows, mm (the Khepera trials' 8 by default)")
                  ->capture_default_str()
                  ->check(CLI::Range(0.0, 45.0)));
   need_arena(sim->add_option("--noise-seed", f.robot.seed,

@@ -11,6 +11,7 @@
 #   EMULATE=1 scripts/arena-family.sh  # the emulated Khepera (a few minutes)
 #   KEEP=dir scripts/arena-family.sh 10
 #   EMULATE=1 KHEPERA_ARGS="--wall-gap 4" scripts/arena-family.sh  # more flags for `topocover khepera`
+#   SIM_ARGS="--wall-gap 3" scripts/arena-family.sh  # more flags for `topocover sim`
 #   ORACLE=1 scripts/arena-family.sh   # the known-map boustrophedon (`topocover floor-oracle`)
 #   ORACLE=1 ORACLE_ARGS="--strip-angle-deg 0 45 90 135" scripts/arena-family.sh
 set -euo pipefail
@@ -43,7 +44,7 @@ run() {  # seed
     kill -INT "$emulator"; wait "$emulator" || true
     "$bin" metrics --truth "$dir/truth.csv" --arena "$dir/arena.env" --json > "$dir/metrics.json" || true
   else
-    "$bin" sim --arena "$dir/arena.env" --sensor ir --json > "$dir/metrics.json" || true
+    "$bin" sim --arena "$dir/arena.env" --sensor ir --json ${SIM_ARGS:-} > "$dir/metrics.json" || true
   fi
   # The known-map reference with the strips the controller lays (north, its start
   # heading) and its strip ends' 3 mm gap.

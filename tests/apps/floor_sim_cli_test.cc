@@ -111,6 +111,21 @@ TEST_F(FloorSimCli, TheInfraRedRobotCoversAnEmptyBoxAsTheZigzagDoes) {
   EXPECT_LE(j["L"].get<double>(), 1.2);
 }
 
+TEST_F(FloorSimCli, TheWallGapIsTheOneAskedFor) {
+  // The box's first and last strips follow its side walls: kept 3 mm from them
+  // rather than the trials' 8, they sweep a band about 5 mm wider along each, up to
+  // 2 x 5 x 345 mm^2 of the 159,351 the body can cover: C up by 0.02 at most
+  // (measured 0.927 and 0.946).
+  const std::string box = Write("box.env", kBox);
+  auto coverage = [&](const std::string& extra) {
+    const CliRun r =
+        Topocover("sim --arena " + box + " --sensor ir --json" + extra, false);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return nlohmann::json::parse(r.out)["C"].get<double>();
+  };
+  EXPECT_GT(coverage(" --wall-gap 3") - coverage(""), 0.01);
+}
+
 TEST_F(FloorSimCli, ACellEnvironmentRunsAtTheScaleGiven) {
   const std::string cells = Write("cells.env", "size 8 8\nstart 1 1 N\n");
   const CliRun no_scale = Topocover("sim --arena " + cells);
@@ -173,6 +188,7 @@ TEST_F(FloorSimCli, RefusesWhatItCannotRunNamingTheCause) {
       {"sim --arena " + (dir_ / "missing.env").string(), "missing.env"},
       {"sim --arena " + box + " --laser-resolution-deg 0", "resolution"},
       {"sim --arena " + box + " --laser-range-mm 1e6", "laser-range-mm"},
+      {"sim --arena " + box + " --wall-gap 50", "wall-gap"},
       {"landmarks --runs 0", "runs"},
       {"landmarks --sensor radar", "radar"},
   };
