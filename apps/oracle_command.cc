@@ -123,10 +123,12 @@ int RunOracle(const OracleArgs& a) {
   for (std::size_t i = 1; i < tried.size(); ++i)
     if (Better(tried[i], tried[best], a.goal)) best = i;
   const Tried& b = tried[best];
+  // The kept path with its times, for the truth CSV and the pictures.
+  const PathRunInputs kept = OracleInputs(b.plan, a.speed_mm_s);
   if (!a.truth_out.empty()) {
     std::vector<TruthPose> truth;
     const auto& p = b.plan.path_mm;
-    const std::vector<double> times = TimesAlong(p, a.speed_mm_s);
+    const std::vector<double>& times = kept.times_s;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Point2d& to = p[std::min(i + 1, p.size() - 1)];
       const Point2d& from = i + 1 < p.size() ? p[i] : p[i > 0 ? i - 1 : 0];
@@ -141,8 +143,8 @@ int RunOracle(const OracleArgs& a) {
       return Fail(kExitFailure, w.error().ToString());
   }
   if (!a.out.empty()) {
-    Result<PathRunEvaluation> pictured = EvaluatePathRun(
-        *floor, a.arena.file, OracleInputs(b.plan, a.speed_mm_s), measure);
+    Result<PathRunEvaluation> pictured =
+        EvaluatePathRun(*floor, a.arena.file, kept, measure);
     if (!pictured) return Fail(kExitBadInput, pictured.error().ToString());
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);

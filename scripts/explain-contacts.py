@@ -108,24 +108,35 @@ def read_log(path):
     return samples, contacts
 
 
-def explain(log, arena, body_mm):
-    """One row per contact of the log: where, the clearance, the nearest reading."""
+def to_arena(start, odometry):
+    """An odometry pose (the start frame) in arena coordinates: x, y, heading."""
+    sx, sy, sh = start
+    o = odometry
+    return (sx + o["x_mm"] * math.cos(sh) - o["y_mm"] * math.sin(sh),
+            sy + o["x_mm"] * math.sin(sh) + o["y_mm"] * math.cos(sh), sh + o["theta_rad"])
+
+
+def load_trial(log, arena):
+    """The arena's start and surfaces and the log's samples and contact notes."""
     start, segments, circles = read_arena(arena)
     samples, contacts = read_log(log)
+    return {"start": start, "segments": segments, "circles": circles,
+            "samples": samples, "contacts": contacts}
+
+
+def explain(trial, body_mm):
+    """One row per contact of the trial: where, the clearance, the nearest reading."""
+    samples = trial["samples"]
     rows = []
-    sx, sy, sh = start
     k = 0  # samples[:k] were taken before the contact
-    for c in contacts:
+    for c in trial["contacts"]:
         while k < len(samples) and samples[k]["t"] <= c["t"]:
             k += 1
         if k == 0:
             continue
         last = samples[k - 1]
-        o = last["odometry"]
-        x = sx + o["x_mm"] * math.cos(sh) - o["y_mm"] * math.sin(sh)
-        y = sy + o["x_mm"] * math.sin(sh) + o["y_mm"] * math.cos(sh)
-        heading = sh + o["theta_rad"]
-        d, q = nearest_point((x, y), segments, circles)
+        x, y, heading = to_arena(trial["start"], last["odometry"])
+        d, q = nearest_point((x, y), trial["segments"], trial["circles"])
         bearing = math.degrees(math.remainder(math.atan2(q[1] - y, q[0] - x) - heading,
                                               2 * math.pi))
         seen = [r for r in last["distance_mm"] if r is not None]
@@ -146,28 +157,25 @@ def print_table(rows):
               f"{r['heading']:.0f} | {r['clearance']:.1f} | {r['bearing']:+.0f} | {reading} |")
 
 
-def end_drift(folder, arena):
+def end_drift(trial, truth_path):
     """How far the trial's last odometry sample ends from the emulator's truth
-    (truth.csv's last pose), mm; None without a truth file. A collision no contact
-    stop caught leaves the body where it was while the wheels slip: the odometry
-    runs on and this grows."""
-    truth_path = os.path.join(folder, "truth.csv")
-    if not os.path.exists(truth_path):
+    (the truth CSV's last pose), mm; None without a truth file or a sample. A
+    collision no contact stop caught leaves the body where it was while the wheels
+    slip: the odometry runs on and this grows."""
+    if not os.path.exists(truth_path) or not trial["samples"]:
         return None
-    (sx, sy, sh), _, _ = read_arena(arena)
-    samples, _ = read_log(os.path.join(folder, "trial.jsonl"))
     try:
-        rows = open(truth_path).read().strip().splitlines()
-        columns = rows[0].split(",")
-        last = dict(zip(columns, rows[-1].split(",")))
-        tx, ty = float(last["x_mm"]), float(last["y_mm"])
-    except (OSError, IndexError, KeyError, ValueError):
-        fail(f"{truth_path}: not a truth CSV with x_mm and y_mm")
-    if not samples:
-        return None
-    o = samples[-1]["odometry"]
-    x = sx + o["x_mm"] * math.cos(sh) - o["y_mm"] * math.sin(sh)
-    y = sy + o["x_mm"] * math.sin(sh) + o["y_mm"] * math.cos(sh)
+        with open(truth_path) as f:
+            columns = f.readline().strip().split(",")
+            last = None
+            for line in f:
+                if line.strip():
+                    last = line
+        pose = dict(zip(columns, last.strip().split(",")))
+        tx, ty = float(pose["x_mm"]), float(pose["y_mm"])
+    except (OSError, AttributeError, KeyError, ValueError):
+        fail(f"{truth_path}: not a truth CSV with x_mm and y_mm and a row")
+    x, y, _ = to_arena(trial["start"], trial["samples"][-1]["odometry"])
     return math.dist((x, y), (tx, ty))
 
 
@@ -184,10 +192,10 @@ def print_family(folder, body_mm):
     print("| --- | --- | --- | --- | --- | --- |")
     everything, drifts = [], []
     for name in names:
-        log, arena = (os.path.join(folder, name, f) for f in ("trial.jsonl", "arena.env"))
-        rows = explain(log, arena, body_mm)
+        trial = load_trial(*(os.path.join(folder, name, f) for f in ("trial.jsonl", "arena.env")))
+        rows = explain(trial, body_mm)
         everything += rows
-        drift = end_drift(os.path.join(folder, name), arena)
+        drift = end_drift(trial, os.path.join(folder, name, "truth.csv"))
         if drift is not None:
             drifts.append((drift, name.split("_", 1)[1]))
         blind = sum(1 for r in rows if r["reading"] is None)
@@ -231,7 +239,7 @@ def main():
             fail("give either TRIAL.jsonl ARENA.env or --family DIR, not both")
         print_family(args.family, args.body_mm)
     elif args.log and args.arena:
-        print_table(explain(args.log, args.arena, args.body_mm))
+        print_table(explain(load_trial(args.log, args.arena), args.body_mm))
     else:
         fail("give TRIAL.jsonl ARENA.env, or --family DIR")
 
