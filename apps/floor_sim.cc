@@ -314,6 +314,8 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   r.json["contour_moves"] = r.motion.contour_moves;
   r.json["contour_contacts"] = r.motion.contour_contacts;
   r.json["off_line_contacts"] = r.motion.off_line_contacts;
+  r.json["joins"] = r.motion.joins;
+  r.json["join_contacts"] = r.motion.join_contacts;
   r.json["run_seconds"] = r.seconds;
 
   if (controller.belief()) {

@@ -213,6 +213,11 @@ Runner AddKheperaCommand(CLI::App& app) {
                   "shifted half a step, rather than end the strip there (true/false; "
                   "with --approach)")
       ->capture_default_str();
+  cmd->add_option("--join-walls", o.motion.join_along_walls,
+                  "Reach the next strip along a wall the strip ends step back along, "
+                  "driven straight along the line through the last two (true/false; "
+                  "with --approach)")
+      ->capture_default_str();
   cmd->add_option("--follow-walls", o.motion.follow_side_walls,
                   "Follow obstacles beside a strip with the side sensors, up to "
                   "--wall-gap of them (true/false)")

@@ -224,6 +224,8 @@ nlohmann::json KheperaTrialSummary::ToJson() const {
           {"contour_moves", motion.contour_moves},
           {"contour_contacts", motion.contour_contacts},
           {"off_line_contacts", motion.off_line_contacts},
+          {"joins", motion.joins},
+          {"join_contacts", motion.join_contacts},
           {"obstacles_cleared", obstacles_cleared},
           {"state", state},
           {"map_nodes", map_nodes},

@@ -130,6 +130,10 @@ Runner AddSimCommand(CLI::App& app) {
                              "it follows, mm (the Khepera trials' 8 by default)")
                  ->capture_default_str()
                  ->check(CLI::Range(0.0, 45.0)));
+  need_arena(sim->add_option("--join-walls", f.motion.join_along_walls,
+                             "With --arena, reach the next strip along a wall the strip "
+                             "ends step back along (true/false)")
+                 ->capture_default_str());
   need_arena(sim->add_option("--noise-seed", f.robot.seed,
                              "Seed of the sensor and odometry noise")
                  ->capture_default_str()

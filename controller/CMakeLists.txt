@@ -27,6 +27,7 @@ topocover_add_library(topocover_controller SOURCES
   src/floor_approach.cc
   src/floor_bypass.cc
   src/floor_wall_follow.cc
+  src/floor_join.cc
   src/floor_band_pass.cc
   src/boustrophedon_oracle.cc
   src/planner_factory.cc

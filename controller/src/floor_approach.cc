@@ -108,19 +108,50 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c, bool flank_needed) {
     // standing in it (the fixed row) until it moves along the strips again.
     const double go =
         std::min(floor::RoomBefore(c.body, *ahead, options_.approach_gap), 0.9 * dx);
+    if (!(go > 0.02 * dx)) RecordTouch(robot, c, options_.approach_gap);  // there
     if (go > 0.02 * dx) {
       ++summary_.approaches;
       c.lattice.fixed_row = c.pose.cell.i;
       c.lattice.fixed_row_heading = c.pose.dir;
       contour_end_ = !SquareAcross(c, *ahead);
-      robot.CloseIn(go, options_.approach_gap);  // a contact stop ends it early
+      // A contact stop ends it early.
+      const MotionOutcome in = robot.CloseIn(go, options_.approach_gap);
       c.off_centre = true;
+      if (!in.bumped && go < 0.9 * dx) RecordTouch(robot, c, options_.approach_gap);
+      JoinNext(robot, c);
     }
   } else if (options_.approach_round_obstacles &&
              !(flank_needed && !floor::FlankSeen(c.sensors, c.readings) &&
                floor::NearestSeen(c.sensors, c.readings, floor::LooksAhead))) {
     RoundApproach(robot, c);
   }
+}
+
+FloorMotion::Approached FloorMotion::ApproachInSteps(Robot& robot, MotionContext& c,
+                                                     std::vector<RangeReading>& now,
+                                                     double most) {
+  const double dx = c.lattice.step();
+  const double gap = options_.round_approach_gap;
+  Approached a;
+  for (int k = 0; k < 4 && !a.bumped; ++k) {
+    const std::optional<double> room = floor::ApproachRoom(c.sensors, now, c.body, gap);
+    if (!room) break;
+    const double go = std::min(*room, most - a.advanced);
+    if (!(go > 0.02 * dx)) break;
+    ++c.commands;
+    const MotionOutcome in = robot.Forward(go);
+    a.advanced += in.achieved;
+    a.bumped = in.bumped;
+    robot.Sense(&now);
+  }
+  // Stopped by the wall, not by the cap or a contact: where the body stands `gap`
+  // from it, for a join along it.
+  if (!a.bumped) {
+    const std::optional<double> left = floor::ApproachRoom(c.sensors, now, c.body, gap);
+    a.at_wall = left && *left <= 0.05 * dx;
+    if (a.at_wall) RecordTouch(robot, c, gap);
+  }
+  return a;
 }
 
 void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
@@ -131,21 +162,8 @@ void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
   // too far).
   const double dx = c.lattice.step();
   const double body_r = 0.5 * c.body;
-  const double gap = options_.round_approach_gap;
   std::vector<RangeReading> now = c.readings;
-  double advanced = 0.0;
-  bool bumped = false;
-  for (int k = 0; k < 4 && !bumped; ++k) {
-    const std::optional<double> room = floor::ApproachRoom(c.sensors, now, c.body, gap);
-    if (!room) break;
-    const double go = std::min(*room, 0.9 * dx - advanced);
-    if (!(go > 0.02 * dx)) break;
-    ++c.commands;
-    const MotionOutcome in = robot.Forward(go);
-    advanced += in.achieved;
-    bumped = in.bumped;
-    robot.Sense(&now);
-  }
+  const double advanced = ApproachInSteps(robot, c, now, 0.9 * dx).advanced;
   if (!(advanced > 0.1 * dx)) {
     // No room worth the move: back where it stood, sensed again only if it moved.
     if (advanced > 0) {
@@ -156,6 +174,14 @@ void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
     return;
   }
   ++summary_.approaches;
+  // Staying there when a join along the wall comes next: it sets out from here.
+  if (JoinNext(robot, c)) {
+    c.lattice.fixed_row = c.pose.cell.i;
+    c.lattice.fixed_row_heading = c.pose.dir;
+    contour_end_ = true;
+    c.off_centre = true;
+    return;
+  }
   // Staying there, as at a wall, when the next move runs sideways (the next strip),
   // backed out only as far as that move needs to pass what the sensors on its side
   // see (a wall closing in towards that side, a round obstacle bulging there).

@@ -88,6 +88,9 @@ StripMotion::Executed FloorMotion::Execute(Robot& robot, const Move& move,
     case MoveKind::kBackToLine:
       BackToLine(robot, c, move.side);
       break;
+    case MoveKind::kJoinAlongWall:
+      JoinAlongWall(robot, move, c);
+      break;
   }
   return Executed::Complete();
 }

@@ -116,6 +116,7 @@ void TopologicalCoverage::Start(Robot& robot) {
   const RobotDescription& d = robot.Description();
   ctx_.sensors = d.sensors;
   ctx_.body = d.body_diameter;
+  ctx_.turns_any_angle = d.turns_any_angle;
   const double dx = options_.strip_step > 0.0 ? options_.strip_step : d.body_diameter;
   std::string why;
   if (!options_.IsValid(&why) || !motion_->IsValid(&why) || !(dx > 0.0)) {
@@ -358,6 +359,7 @@ void TopologicalCoverage::OnStripComplete() {
   const CellRun next = topo.sweep_side[*topo.continuation];
   const int lo = std::max(strip.lo, next.lo), hi = std::min(strip.hi, next.hi);
   const int u_entry = std::clamp(u, lo, hi);
+  motion_->QueueNextStripJoin(ctx_, {u_entry, next.column});
   if (u_entry != u) {
     // Slide along the strip, the obstacle on the sweep side, to the opening.
     const int sign = u_entry > u ? 1 : -1;

@@ -7,10 +7,10 @@
 // asserted is what every run of the 40 reaches: the run ends "coverage complete", C at
 // least 0.75, and on a passage arena at least 0.8 (both rooms entered: seeds 2 and 9,
 // covering one of their two rooms alone, ended at 0.569 and 0.667); and the sample's
-// median C of at least 0.875 (measured 0.880). The contacts of each run are printed, and
+// median C of at least 0.875 (measured 0.890). The contacts of each run are printed, and
 // beside each run the known-map oracle's C and L (`topocover floor-oracle`, strips north
 // as the controller's, 3 mm kept from the walls): each run's C is at least 0.88 of the
-// oracle's (0.895 to 1.002 on the sample, 0.896 the least of the 40).
+// oracle's (0.895 to 1.009 on the sample, 0.896 the least of the 40).
 #include "topocover/core/coverage_goal.h"
 
 #include "cli_runner.h"

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,6 +126,90 @@ TEST_F(FloorSimCli, TheWallGapIsTheOneAskedFor) {
     return nlohmann::json::parse(r.out)["C"].get<double>();
   };
   EXPECT_GT(coverage(" --wall-gap 3") - coverage(""), 0.01);
+}
+
+// A room whose top wall falls 30 degrees below the sweep's direction (east) from
+// the start's corner: each strip end up there lies about 32 mm below the last.
+constexpr const char* kFallingWall =
+    "units mm\nsize 620 620\nline 10 10 610 10\nline 610 10 610 260\n"
+    "line 610 260 10 606.4\nline 10 606.4 10 10\nstart 45 45 N\n";
+
+// The straight runs of a truth CSV (read by its column names) at least `least` mm
+// long, by the direction each runs in (radians).
+std::vector<double> StraightRuns(const fs::path& truth, double least) {
+  std::ifstream in(truth);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const auto column = [&](const char* name) {
+    return std::find(names.begin(), names.end(), name) - names.begin();
+  };
+  const auto xi = column("x_mm"), yi = column("y_mm");
+  std::vector<std::pair<double, double>> points;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    const double x = std::stod(cells.at(xi)), y = std::stod(cells.at(yi));
+    if (points.empty() ||
+        std::hypot(x - points.back().first, y - points.back().second) > 0.5)
+      points.emplace_back(x, y);
+  }
+  std::vector<double> runs;
+  double direction = 0, length = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    const double dx = points[k].first - points[k - 1].first,
+                 dy = points[k].second - points[k - 1].second;
+    const double a = std::atan2(dy, dx);
+    if (length > 0 &&
+        std::abs(std::remainder(a - direction, 2 * std::numbers::pi)) > 0.02) {
+      if (length >= least) runs.push_back(direction);
+      length = 0;
+    }
+    direction = a;
+    length += std::hypot(dx, dy);
+  }
+  if (length >= least) runs.push_back(direction);
+  return runs;
+}
+
+TEST_F(FloorSimCli, StripEndsAtAWallAtAnAngleAreJoinedAlongIt) {
+  const std::string room = Write("falling.env", kFallingWall);
+  auto run = [&](const std::string& joins) {
+    const fs::path out = dir_ / joins;
+    const CliRun r =
+        Topocover("sim --arena " + room + " --sensor ir --json --join-walls " + joins +
+                      " --out " + out.string(),
+                  false);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return std::pair{nlohmann::json::parse(r.out), StraightRuns(out / "truth.csv", 45)};
+  };
+  const auto [joined, joined_runs] = run("true");
+  const auto [plain, plain_runs] = run("false");
+  // The robot drives from strip end to strip end along the wall: runs of about the
+  // 63.5 mm between two strip ends (55 mm across at 30 degrees), from the 3 mm an
+  // approach leaves to the 8 mm wall gap (5 degrees steeper than the wall) on the
+  // line through the last two strip ends (as they scatter, measured 36 to 39
+  // degrees below the sweep's direction).
+  const double wall = -std::numbers::pi / 6;
+  auto along_wall = [&](const std::vector<double>& runs) {
+    return std::count_if(runs.begin(), runs.end(), [&](double a) {
+      return std::abs(std::remainder(a - wall, 2 * std::numbers::pi)) <
+             10 * std::numbers::pi / 180;
+    });
+  };
+  EXPECT_GE(joined["joins"].get<int>(), 3) << joined.dump();
+  EXPECT_EQ(joined["join_contacts"].get<int>(), 0);
+  EXPECT_GE(along_wall(joined_runs), 3);
+  EXPECT_EQ(plain["joins"].get<int>(), 0);
+  EXPECT_EQ(along_wall(plain_runs), 0);
+  // Each join saves the slide back along the strip, the step across and the next
+  // strip start's close-in, and closes in on the wall itself (measured L 1.220
+  // without, 1.210 with); the floor swept is no less (C 0.9157 and 0.9171).
+  EXPECT_LT(joined["L"].get<double>(), plain["L"].get<double>() - 0.005);
+  EXPECT_GE(joined["C"].get<double>(), plain["C"].get<double>() - 0.002);
 }
 
 TEST_F(FloorSimCli, ACellEnvironmentRunsAtTheScaleGiven) {

@@ -9,12 +9,15 @@
 //   bypass (floor_bypass.cc): an obstacle to one side of a strip passed;
 //   wall following (floor_wall_follow.cc): the obstacle beside a strip followed,
 //     and the wall at an angle a strip end closed in on, to the next strip;
-//   band pass (floor_band_pass.cc): the band a strip leaves by a wall driven back.
+//   band pass (floor_band_pass.cc): the band a strip leaves by a wall driven back;
+//   join (floor_join.cc): the next strip reached along a wall the strip ends step
+//     back along.
 // docs/topological-controller.md ("On a continuous floor") says why each is there.
 #pragma once
 
 #include "topocover/controller/strip_motion.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +82,25 @@ struct FloorMotionOptions {
   // stretch back along the obstacle, up to 0.9 strip steps off its centre line (its
   // map cell held meanwhile, readings not folded in), then returns to the line.
   bool band_passes = true;
+  // With approach_obstacles, on a robot that turns by any angle: the next-strip
+  // move from a strip end closed in on a wall at an angle, where the strip end in
+  // the column before, closed in on along the same heading, lies a strip step
+  // across and 0.1 to 2 strip steps along from this one (a straight wall assumed
+  // through the two). The robot stays at the strip end and drives straight on to
+  // where that line crosses the next column's centre line, held back to `wall_gap`
+  // from it, in the cell the controller enters the next strip at (where the wall
+  // falls back along the sweep, rows back along the strip) or, where it rises, in
+  // the last free unvisited cell on from there (the strip is then driven back from
+  // it alone); no farther than 0.9 strip steps past that cell's centre. There it
+  // closes in on the wall in steps as a round approach does and comes back to the
+  // cell's centre, facing along the strip. The wedge between the two strip ends is
+  // swept; the slide back along the strip, the step across and the close-in at the
+  // next strip's start, or the drive up to the next strip's end and back, are not
+  // driven. Where the line lies short of that cell's centre by more than 0.3 strip
+  // steps or past it by more than 1.2, or the forward sensors see something on the
+  // way, the plain moves run instead; a contact on the way brings the robot back to
+  // the strip end and they run from there.
+  bool join_along_walls = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -95,6 +117,8 @@ struct FloorMotionSummary {
   // Next-strip moves from a strip end closed in on, stopped by a contact and tried
   // again from the row's centre line.
   int off_line_contacts = 0;
+  int joins = 0;          // next strips reached along the wall (join_along_walls)
+  int join_contacts = 0;  // ... cut short by a bump, the plain moves run instead
 };
 
 class FloorMotion final : public StripMotion {
@@ -112,6 +136,7 @@ class FloorMotion final : public StripMotion {
   void QueueStripMove(MotionContext& c, CellIndex next, int heading) override;
   bool QueueStripEnd(MotionContext& c, CellIndex next) override;
   bool QueueStripDone(MotionContext& c) override;
+  bool QueueNextStripJoin(MotionContext& c, CellIndex entry) override;
   bool QueueLeaveStrip(MotionContext& c) override;
   bool QueueAfterContact(MotionContext& c) override;
   Executed Execute(Robot& robot, const Move& move, MotionContext& c) override;
@@ -123,6 +148,17 @@ class FloorMotion final : public StripMotion {
   // Approach.
   void CloseIn(Robot& robot, MotionContext& c, bool flank_needed);
   void RoundApproach(Robot& robot, MotionContext& c);
+  // Straight on in up to four steps, each as far as the readings `now` (taken
+  // where the robot stands, facing its heading; the last ones once it stops) leave
+  // room for to the round approach's gap, `most` in all; where it stops at the
+  // wall, a touch is recorded.
+  struct Approached {
+    double advanced = 0.0;
+    bool bumped = false;
+    bool at_wall = false;  // stopped `gap` from what the readings see
+  };
+  Approached ApproachInSteps(Robot& robot, MotionContext& c,
+                             std::vector<RangeReading>& now, double most);
   void BackToCellCentre(Robot& robot, MotionContext& c);
   // Which way the queue's next move goes after its turns: +1 to the left of the
   // heading now, -1 to the right, 0 ahead, behind or not a move.
@@ -152,6 +188,34 @@ class FloorMotion final : public StripMotion {
   // closed in on.
   static double Depth(const Robot& robot, const MotionContext& c);
 
+  // Join along the wall: where a strip end closed in on a wall stood, remembered
+  // by map column and the heading closed in along: `at`, where the body's centre
+  // (odometry) stands the round approach's gap from the wall (a face closed in on
+  // farther off is taken as near square across); `gap`, the gap it closed in to.
+  struct WallTouch {
+    Point2d at;
+    double gap = 0.0;
+  };
+  void RecordTouch(const Robot& robot, const MotionContext& c, double gap);
+  // Where a join from the strip end the robot stands at (its heading the one it
+  // closed in along) to the next strip, entered at `entry` by the controller's
+  // moves, ends: on that column's centre line, on the line through the last two
+  // touches; nullopt where it does not apply.
+  struct JoinPlan {
+    CellIndex target;  // the cell it ends in
+    Point2d end;
+    // The touch it stands for at the strip end's gap (not when the end was held
+    // back from the wall).
+    std::optional<Point2d> touch;
+    double gap = 0.0;  // the strip end's
+  };
+  std::optional<JoinPlan> PlanJoin(const Robot& robot, const MotionContext& c,
+                                   CellIndex entry) const;
+  // At a strip end just closed in on: whether a join queued next will be driven
+  // (else it is taken off the queue).
+  bool JoinNext(const Robot& robot, MotionContext& c);
+  void JoinAlongWall(Robot& robot, const Move& move, MotionContext& c);
+
   // Band pass: queues the band pass of the strip just finished when it is due.
   bool QueueBandPass(MotionContext& c);
   void BandMove(Robot& robot, MotionContext& c, int side);
@@ -179,6 +243,7 @@ class FloorMotion final : public StripMotion {
   bool contour_end_ = false;
   // Where the last move stopped off the row's line was tried again from: once.
   std::optional<MapPose> retried_from_;
+  std::map<std::pair<int, int>, WallTouch> touches_;  // by (column, heading)
 };
 
 }  // namespace topocover

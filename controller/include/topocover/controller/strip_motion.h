@@ -36,6 +36,10 @@ enum class MoveKind {
   kShiftAcross,       // sideways by `distance` towards `side` (a band pass's start)
   kBandMove,          // a cell back along the strip, the obstacle on `side` followed
   kBackToLine,        // sideways back onto the cells' centre line, away from `side`
+  // To the next strip's first cell along the wall a strip end was closed in on, in
+  // place of the moves queued after it up to the next-strip move (those run where
+  // it cannot be driven): a wall at an angle the strip ends step back along.
+  kJoinAlongWall,
 };
 
 struct Move {
@@ -44,6 +48,7 @@ struct Move {
   // +1 the left of the heading, -1 the right (see MoveKind).
   int side = 0;
   double distance = 0.0;  // kShiftAcross
+  CellIndex target{};     // kJoinAlongWall: the next strip's first cell
   // kCloseIn: anything but a face across the strip is approached only where the 45
   // degree sensor on the side of the nearer forward reading sees it too, or where no
   // forward sensor sees anything (a strip entered from the side may stand beside the
@@ -93,6 +98,8 @@ struct MotionContext {
   // The robot stands off its cell's centre: readings are not folded into the
   // belief until a move brings it back.
   bool off_centre = false;
+  // The robot turns by any angle (RobotDescription::turns_any_angle).
+  bool turns_any_angle = false;
   std::deque<Move> queue;
   long long commands = 0;  // motion commands issued
   StripProgress strip;
@@ -140,6 +147,14 @@ class StripMotion {
   // The strip is done; whether moves were queued before it closes.
   virtual bool QueueStripDone(MotionContext& c) {
     static_cast<void>(c);
+    return false;
+  }
+  // The next strip is entered at `entry`, in the next column, rows back along the
+  // strip just done: the moves queued after this hook slide the robot back along the
+  // strip and across. A motion may queue one move before them that reaches `entry`
+  // its own way and takes them off the queue where it does; whether it queued one.
+  virtual bool QueueNextStripJoin(MotionContext& c, CellIndex entry) {
+    static_cast<void>(c), static_cast<void>(entry);
     return false;
   }
   // The strip had nothing to drive; whether moves were queued before the move to
