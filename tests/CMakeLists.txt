@@ -67,6 +67,8 @@ topocover_add_test(controller/floor_motion controller/floor_motion_test.cc
                    LIBS topocover_controller)
 topocover_add_test(controller/floor_motion_sides controller/floor_motion_sides_test.cc
                    LIBS topocover_controller)
+topocover_add_test(controller/floor_join controller/floor_join_test.cc
+                   LIBS topocover_controller)
 topocover_add_test(controller/run_loop controller/run_loop_test.cc
                    LIBS topocover_robot_interface)
 topocover_add_test(controller/random_environments controller/random_environments_test.cc

@@ -275,6 +275,8 @@ TEST_F(FloorSimCli, RefusesWhatItCannotRunNamingTheCause) {
       {"sim --arena " + box + " --laser-resolution-deg 0", "resolution"},
       {"sim --arena " + box + " --laser-range-mm 1e6", "laser-range-mm"},
       {"sim --arena " + box + " --wall-gap 50", "wall-gap"},
+      {"sim --arena " + box + " --join-walls maybe", "join-walls"},
+      {"sim --join-walls false", "--arena"},
       {"landmarks --runs 0", "runs"},
       {"landmarks --sensor radar", "radar"},
   };

@@ -88,6 +88,12 @@ class ScriptedRobot final : public Robot {
   }
   MotionOutcome TurnLeft() override { return Turn(+1, "left"); }
   MotionOutcome TurnRight() override { return Turn(-1, "right"); }
+  MotionOutcome TurnBy(double radians) override {
+    commands.push_back("turn by " + Mm(radians * 180.0 / std::numbers::pi));
+    pose.theta += radians;
+    bumped_ = false;
+    return {radians, false};
+  }
   bool LastMoveBumped() const override { return bumped_; }
 
  private:
