@@ -125,6 +125,10 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c, bool flank_needed) {
                floor::NearestSeen(c.sensors, c.readings, floor::LooksAhead))) {
     RoundApproach(robot, c);
   }
+  // A join queued next sets out only from a strip end closed in on.
+  if (!c.lattice.fixed_row && !c.queue.empty() &&
+      c.queue.front().kind == MoveKind::kJoinAlongWall)
+    c.queue.pop_front();
 }
 
 FloorMotion::Approached FloorMotion::ApproachInSteps(Robot& robot, MotionContext& c,
