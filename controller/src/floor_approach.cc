@@ -108,8 +108,9 @@ void FloorMotion::CloseIn(Robot& robot, MotionContext& c, bool flank_needed) {
     // standing in it (the fixed row) until it moves along the strips again.
     const double go =
         std::min(floor::RoomBefore(c.body, *ahead, options_.approach_gap), 0.9 * dx);
-    if (!(go > 0.02 * dx)) RecordTouch(robot, c, options_.approach_gap);  // there
-    if (go > 0.02 * dx) {
+    if (!(go > 0.02 * dx)) {
+      RecordTouch(robot, c, options_.approach_gap);  // at the gap already
+    } else {
       ++summary_.approaches;
       c.lattice.fixed_row = c.pose.cell.i;
       c.lattice.fixed_row_heading = c.pose.dir;
@@ -137,9 +138,9 @@ FloorMotion::Approached FloorMotion::ApproachInSteps(Robot& robot, MotionContext
   const double dx = c.lattice.step();
   const double gap = options_.round_approach_gap;
   Approached a;
-  for (int k = 0; k < 4 && !a.bumped; ++k) {
-    const std::optional<double> room = floor::ApproachRoom(c.sensors, now, c.body, gap);
-    if (!room) break;
+  // The room the readings `now` leave, worked out once for each set of them.
+  std::optional<double> room = floor::ApproachRoom(c.sensors, now, c.body, gap);
+  for (int k = 0; k < 4 && !a.bumped && room; ++k) {
     const double go = std::min(*room, most - a.advanced);
     if (!(go > 0.02 * dx)) break;
     ++c.commands;
@@ -147,14 +148,12 @@ FloorMotion::Approached FloorMotion::ApproachInSteps(Robot& robot, MotionContext
     a.advanced += in.achieved;
     a.bumped = in.bumped;
     robot.Sense(&now);
+    room = floor::ApproachRoom(c.sensors, now, c.body, gap);
   }
   // Stopped by the wall, not by the cap or a contact: where the body stands `gap`
   // from it, for a join along it.
-  if (!a.bumped) {
-    const std::optional<double> left = floor::ApproachRoom(c.sensors, now, c.body, gap);
-    a.at_wall = left && *left <= 0.05 * dx;
-    if (a.at_wall) RecordTouch(robot, c, gap);
-  }
+  a.at_wall = !a.bumped && room && *room <= 0.05 * dx;
+  if (a.at_wall) RecordTouch(robot, c, gap);
   return a;
 }
 
@@ -178,12 +177,17 @@ void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
     return;
   }
   ++summary_.approaches;
-  // Staying there when a join along the wall comes next: it sets out from here.
-  if (JoinNext(robot, c)) {
+  // Staying there, backed out by `back`, counted in its cell off its centre.
+  auto stay = [&](double back) {
+    if (back > 0) BackOut(robot, c, back);
     c.lattice.fixed_row = c.pose.cell.i;
     c.lattice.fixed_row_heading = c.pose.dir;
     contour_end_ = true;
     c.off_centre = true;
+  };
+  // When a join along the wall comes next: it sets out from here.
+  if (JoinNext(robot, c)) {
+    stay(0.0);
     return;
   }
   // Staying there, as at a wall, when the next move runs sideways (the next strip),
@@ -199,11 +203,7 @@ void FloorMotion::RoundApproach(Robot& robot, MotionContext& c) {
       if (y > 0.0 && y < dx + body_r) back = std::max(back, body_r + 1.0 - x);
     }
     if (back < advanced - 0.1 * dx) {
-      if (back > 0) BackOut(robot, c, back);
-      c.lattice.fixed_row = c.pose.cell.i;
-      c.lattice.fixed_row_heading = c.pose.dir;
-      contour_end_ = true;
-      c.off_centre = true;
+      stay(back);
       return;
     }
   }

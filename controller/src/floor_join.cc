@@ -17,13 +17,11 @@ Point2d Unit(int dir) {
   const CellIndex s = DirStep(dir);
   return {static_cast<double>(s.i), static_cast<double>(s.j)};
 }
-double Dot(Point2d a, Point2d b) { return a.x * b.x + a.y * b.y; }
-Point2d Plus(Point2d a, Point2d b, double k) { return {a.x + k * b.x, a.y + k * b.y}; }
-Point2d Minus(Point2d a, Point2d b) { return {a.x - b.x, a.y - b.y}; }
+Point2d Minus(Point2d a, Point2d b) { return Add(a, b, -1.0); }
 
-// The turn that faces map direction `dir` from heading `theta`, in [-pi, pi].
+// The turn that faces map direction `dir` from heading `theta`, in (-pi, pi].
 double TurnTo(int dir, double theta) {
-  return std::remainder(dir * std::numbers::pi / 2 - theta, 2 * std::numbers::pi);
+  return WrapAngle(dir * std::numbers::pi / 2 - theta);
 }
 
 }  // namespace
@@ -55,7 +53,7 @@ void FloorMotion::RecordTouch(const Robot& robot, const MotionContext& c, double
   // (along the heading: a face closed in on is near square across).
   const Pose2d at = robot.Odometry();
   touches_[{c.pose.cell.j, c.pose.dir}] = {
-      Plus({at.x, at.y}, Unit(c.pose.dir), gap - options_.round_approach_gap), gap};
+      Add({at.x, at.y}, Unit(c.pose.dir), gap - options_.round_approach_gap), gap};
 }
 
 std::optional<FloorMotion::JoinPlan> FloorMotion::PlanJoin(const Robot& robot,
@@ -74,7 +72,7 @@ std::optional<FloorMotion::JoinPlan> FloorMotion::PlanJoin(const Robot& robot,
   // The strip end is where the robot stands; the one before it in the last column
   // along the same wall (not more than two strip steps away along the strips).
   const Point2d stands =
-      Plus({odo.x, odo.y}, Unit(heading), here->second.gap - options_.round_approach_gap);
+      Add({odo.x, odo.y}, Unit(heading), here->second.gap - options_.round_approach_gap);
   if (Distance(p, stands) > 0.05 * dx) return std::nullopt;
   const Point2d along = Unit(heading), across = Unit(sweep > 0 ? 1 : 3);
   const Point2d d = Minus(p, q);
@@ -83,17 +81,16 @@ std::optional<FloorMotion::JoinPlan> FloorMotion::PlanJoin(const Robot& robot,
       std::abs(step_along) < 0.1 * dx)
     return std::nullopt;
   JoinPlan plan;
-  plan.gap = options_.round_approach_gap;
   // On the line through the two, on the next column's centre line; held back from
   // the wall to the wall gap (the line moved across itself by the difference, along
   // the column).
   const Point2d column = c.lattice.CentreOf(entry);
   const double to_column = Dot(Minus(column, p), across);
   const Point2d touch =
-      Plus(Plus(p, across, to_column), along, step_along * to_column / step_across);
-  const double back = std::max(0.0, options_.wall_gap - plan.gap) *
+      Add(Add(p, across, to_column), along, step_along * to_column / step_across);
+  const double back = std::max(0.0, options_.wall_gap - options_.round_approach_gap) *
                       std::hypot(step_across, step_along) / step_across;
-  plan.end = Plus(touch, along, -back);
+  plan.end = Add(touch, along, -back);
   // The next strip's end cell: where the controller enters it, or, where the wall
   // rises along the sweep, the last of the free cells on from there the end lies in
   // (the strip is driven back from it).
@@ -120,7 +117,7 @@ std::optional<FloorMotion::JoinPlan> FloorMotion::PlanJoin(const Robot& robot,
   if (depth < -0.3 * dx || depth > 1.2 * dx) return std::nullopt;
   plan.touch = touch;
   if (depth > 0.9 * dx) {
-    plan.end = Plus(plan.end, along, 0.9 * dx - depth);
+    plan.end = Add(plan.end, along, 0.9 * dx - depth);
     plan.touch.reset();
   }
   return plan;
@@ -139,8 +136,7 @@ void FloorMotion::JoinAlongWall(Robot& robot, const Move& move, MotionContext& c
   const Pose2d from = robot.Odometry();
   const double length = Distance({from.x, from.y}, plan->end);
   const double turn =
-      std::remainder(std::atan2(plan->end.y - from.y, plan->end.x - from.x) - from.theta,
-                     2 * std::numbers::pi);
+      WrapAngle(std::atan2(plan->end.y - from.y, plan->end.x - from.x) - from.theta);
   const int heading = c.pose.dir;
   ++c.commands;
   robot.TurnBy(turn);
@@ -180,24 +176,19 @@ void FloorMotion::JoinAlongWall(Robot& robot, const Move& move, MotionContext& c
   robot.TurnBy(TurnTo(heading, robot.Odometry().theta));
   c.pose = {plan->target, heading};
   robot.Sense(&now);
-  const Pose2d end = robot.Odometry();
-  const double depth =
-      Dot(Minus({end.x, end.y}, c.lattice.CentreOf(plan->target)), Unit(heading));
   const bool at_wall =
-      ApproachInSteps(robot, c, now, std::max(0.0, 0.9 * c.lattice.step() - depth))
+      ApproachInSteps(robot, c, now,
+                      std::max(0.0, 0.9 * c.lattice.step() - Depth(robot, c)))
           .at_wall;
   // Where the readings did not say the wall is there, the line's point stands for it.
   if (plan->touch && !at_wall)
-    touches_[{plan->target.j, heading}] = {*plan->touch, plan->gap};
+    touches_[{plan->target.j, heading}] = {*plan->touch, options_.round_approach_gap};
   // Back along the strip to the cell's centre (the way the strip goes on), where
   // the readings are taken: from as far off it they would be referred to it wrong.
   const int back = (heading + 2) % 4;
   ++c.commands;
   robot.TurnBy(TurnTo(back, robot.Odometry().theta));
-  const Pose2d closed_in = robot.Odometry();
-  const double past = Dot(
-      Minus({closed_in.x, closed_in.y}, c.lattice.CentreOf(plan->target)), Unit(heading));
-  if (past > 0.05 * c.lattice.step()) {
+  if (const double past = Depth(robot, c); past > 0.05 * c.lattice.step()) {
     ++c.commands;
     robot.Forward(past);
   }

@@ -36,11 +36,6 @@ namespace {
 constexpr double kArcTolerance = 0.01;  // mm: the planning geometry's chords
 constexpr double kOnRing = 0.5;         // mm: a point this near a ring lies on it
 
-Point2d Add(const Point2d& a, const Point2d& b, double k) {
-  return {a.x + k * b.x, a.y + k * b.y};
-}
-double Dot(const Point2d& a, const Point2d& b) { return a.x * b.x + a.y * b.y; }
-
 // A strip's chord of the space.
 struct Chord {
   Point2d a, b;

@@ -204,10 +204,9 @@ class FloorMotion final : public StripMotion {
   struct JoinPlan {
     CellIndex target;  // the cell it ends in
     Point2d end;
-    // The touch it stands for at the strip end's gap (not when the end was held
-    // back from the wall).
+    // The touch it stands for, at the round approach's gap (not when the end was
+    // held back from the wall).
     std::optional<Point2d> touch;
-    double gap = 0.0;  // the strip end's
   };
   std::optional<JoinPlan> PlanJoin(const Robot& robot, const MotionContext& c,
                                    CellIndex entry) const;

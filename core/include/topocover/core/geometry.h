@@ -31,6 +31,12 @@ struct CellIndex {
   friend auto operator<=>(const CellIndex&, const CellIndex&) = default;
 };
 
+// Points taken as vectors: a + k b, and the dot product.
+inline Point2d Add(const Point2d& a, const Point2d& b, double k = 1.0) {
+  return {a.x + k * b.x, a.y + k * b.y};
+}
+inline double Dot(const Point2d& a, const Point2d& b) { return a.x * b.x + a.y * b.y; }
+
 inline double Distance(const Point2d& a, const Point2d& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
