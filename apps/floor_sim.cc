@@ -316,6 +316,7 @@ Result<FloorSimResult> RunFloorSim(const FloorSimOptions& o) {
   r.json["off_line_contacts"] = r.motion.off_line_contacts;
   r.json["joins"] = r.motion.joins;
   r.json["join_contacts"] = r.motion.join_contacts;
+  r.json["path_by_part_mm"] = PathPartsJson(r.controller.path);
   r.json["run_seconds"] = r.seconds;
 
   if (controller.belief()) {

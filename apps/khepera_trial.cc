@@ -226,6 +226,7 @@ nlohmann::json KheperaTrialSummary::ToJson() const {
           {"off_line_contacts", motion.off_line_contacts},
           {"joins", motion.joins},
           {"join_contacts", motion.join_contacts},
+          {"path_by_part_mm", PathPartsJson(controller.path)},
           {"obstacles_cleared", obstacles_cleared},
           {"state", state},
           {"map_nodes", map_nodes},

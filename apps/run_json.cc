@@ -166,6 +166,7 @@ RunRecord SimRunRecord(const RunInfo& info, const GridWorld& world,
                                {"travels", sum.travels},
                                {"frontier_recoveries", sum.frontier_recoveries},
                                {"probes", sum.probes}};
+  run.summary["path_by_part"] = PathPartsJson(sum.path);
   return run;
 }
 
@@ -254,6 +255,15 @@ TraceEntry TraceEntryAt(const TopologicalCoverage& controller, const Pose2d& p, 
       static_cast<int>(((q % 4) + 4) % 4),
       std::string(controller.State()),
       std::string(controller.Behaviour())};
+}
+
+nlohmann::json PathPartsJson(const PathBreakdown& path) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < kPathPartCount; ++k) {
+    j[std::string(ToString(static_cast<PathPart>(k)))] = path.length[k];
+  }
+  j["total"] = path.Total();
+  return j;
 }
 
 std::string RunEndReason(const RunLoopResult& end, long long max_steps) {

@@ -61,6 +61,9 @@ RunRecord BeliefRunRecord(const TopologicalCoverage& controller,
 // `dx` across), its heading to the nearest quarter turn, the controller's state.
 TraceEntry TraceEntryAt(const TopologicalCoverage& controller, const Pose2d& odometry,
                         double dx, long long step);
+// The controller's path by part (path_parts.h): {"strips": length, ...}, each in
+// the robot's length unit, with "total".
+nlohmann::json PathPartsJson(const PathBreakdown& path);
 // Why a run of the controller ended, in words ("coverage complete", ...).
 std::string RunEndReason(const RunLoopResult& end, long long max_steps);
 

@@ -64,7 +64,11 @@ int RunSim(SimArgs a) {
     return kExitBadInput;
   }
   if (a.json) {
-    std::cout << JsonText(SummaryJson(job->info, job->world, job->result), 2) << "\n";
+    nlohmann::json j = SummaryJson(job->info, job->world, job->result);
+    if (const TopologicalCoverage* controller = job->controller()) {
+      j["path_by_part"] = PathPartsJson(controller->summary().path);
+    }
+    std::cout << JsonText(j, 2) << "\n";
   } else {
     std::cout << job->BriefReport();
   }

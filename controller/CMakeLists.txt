@@ -16,6 +16,7 @@ topocover_add_library(topocover_controller SOURCES
   src/safe_path.cc
   src/free_space_belief.cc
   src/coverage_log.cc
+  src/path_parts.cc
   src/cell_lattice.cc
   src/coverage_map.cc
   src/travel.cc

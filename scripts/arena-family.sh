@@ -67,6 +67,7 @@ work, n = sys.argv[2], int(sys.argv[3])
 print("| seed | kind | C | L | contacts | ended | oracle C | oracle L |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- |")
 rows, ratios, bands = [], [], {"bands": [], "oracle_bands": []}
+parts, truth_mm = {"parts": [], "oracle_parts": []}, []
 fmt = lambda v: "n/a" if v is None else "%.3f" % v
 for s in range(1, n + 1):
     try:
@@ -80,6 +81,8 @@ for s in range(1, n + 1):
     contacts = r["contacts"] if r["contacts"] is not None else -1
     rows.append((r["kind"], r["C"], r["L"], contacts))
     bands["bands"].append(r["bands"]); bands["oracle_bands"].append(r["oracle_bands"])
+    parts["parts"].append(r["parts"]); parts["oracle_parts"].append(r["oracle_parts"])
+    truth_mm.append(r["path_mm"])
     print("| %d | %s | %.3f | %s | %d | %s | %s | %s |" % (s, r["kind"], r["C"], fmt(r["L"]),
           contacts, r["reason"] or "?", fmt(r["oracle_C"]), fmt(r["oracle_L"])))
 print()
@@ -97,6 +100,17 @@ for key, who in (("bands", "the runs"), ("oracle_bands", "the oracle")):
             "%.0f mm^2 %s" % (sum(b[k][2] for b in got), ("at %g to %g mm" % got[0][k][:2])
                               if got[0][k][1] is not None else "beyond %g mm" % got[0][k][0])
             for k in range(len(got[0])))))
+# The path by part (docs/metrics.md, "The controller's path by part"), summed.
+for key, who in (("parts", "the runs"), ("oracle_parts", "the oracle")):
+    got = [p for p in parts[key] if p is not None]
+    if len(got) == len(rows) and got:
+        total = sum(p["total"] for p in got)
+        names = sorted((k for k in got[0] if k != "total"), key=lambda k: -sum(p[k] for p in got))
+        print("path by part, summed over %s: %.1f m; %s" % (who, total / 1000, ", ".join(
+            "%s %.1f m (%.1f%%)" % (k, sum(p[k] for p in got) / 1000, 100 * sum(p[k] for p in got) / total)
+            for k in names if sum(p[k] for p in got) > 0)))
+if truth_mm and all(t is not None for t in truth_mm):
+    print("true path, summed over the runs: %.1f m" % (sum(truth_mm) / 1000))
 print()
 print("| kind | arenas | median C | min C | median L | meeting the goal |")
 print("| --- | --- | --- | --- | --- | --- |")

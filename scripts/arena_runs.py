@@ -71,7 +71,10 @@ def _bands(m):
 def read_run(folder, seed):
     """The run of `seed` in `folder`: a dict of kind, C and L (None where the run gave
     none), contacts, reason (why it ended), bands (the uncovered floor by distance from
-    the walls), oracle_C, oracle_L and oracle_bands (None without oracle.json); None
+    the walls), parts (the controller's path by part, mm, with "total"; None where the
+    run has none), path_mm (the true path's length), oracle_C, oracle_L, oracle_bands
+    and oracle_parts (its strips and the moves between them; None without
+    oracle.json); None
     when the run left no metrics.json. Raises RunError naming a file that is there but
     cannot be read."""
     d = os.path.join(folder, "arena_%d" % seed)
@@ -85,16 +88,21 @@ def read_run(folder, seed):
             raise RunError("%s: no key '%s'" % (path, key))
     run = {"kind": kind, "C": m["C"], "L": m["L"], "contacts": m.get("contacts"),
            "reason": m.get("reason"), "oracle_C": None, "oracle_L": None,
-           "bands": _bands(m), "oracle_bands": None}
+           "bands": _bands(m), "oracle_bands": None, "parts": m.get("path_by_part_mm"),
+           "path_mm": m.get("path_length_mm"), "oracle_parts": None}
     if "strip_angle_deg" in m:  # the oracle alone: no robot, no contact
         run["contacts"], run["reason"] = 0, "oracle, strips at %g deg" % m["strip_angle_deg"]
     end = _end_record(d)
     if end is not None:
         run["contacts"], run["reason"] = end.get("contacts"), end.get("reason")
+        run["parts"] = end.get("path_by_part_mm")
     o = _load_json(os.path.join(d, "oracle.json"))
     if o is not None:
         run["oracle_C"], run["oracle_L"] = o.get("C"), o.get("L")
         run["oracle_bands"] = _bands(o)
+        if "strip_mm" in o and "join_mm" in o:
+            run["oracle_parts"] = {"strips": o["strip_mm"], "between strips": o["join_mm"],
+                                   "total": o["strip_mm"] + o["join_mm"]}
     return run
 
 

@@ -212,6 +212,36 @@ TEST_F(FloorSimCli, StripEndsAtAWallAtAnAngleAreJoinedAlongIt) {
   EXPECT_GE(joined["C"].get<double>(), plain["C"].get<double>() - 0.002);
 }
 
+TEST_F(FloorSimCli, ThePathByPartAddsUpToTheBodysTruePath) {
+  const std::string room = Write("falling.env", kFallingWall);
+  for (const std::string joins : {"true", "false"}) {
+    const CliRun r = Topocover(
+        "sim --arena " + room + " --sensor ir --json --join-walls " + joins, false);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const nlohmann::json& parts = j["path_by_part_mm"];
+    double sum = 0;
+    for (const auto& [name, mm] : parts.items()) {
+      if (name != "total") sum += mm.get<double>();
+    }
+    EXPECT_NEAR(parts["total"].get<double>(), sum, 1e-6);
+    // The parts are the odometry's straight lines from each command's start to its
+    // end (no odometry noise here); the truth polyline bends where a move along a
+    // wall steers sideways, so it is a little longer.
+    const double truth = j["path_length_mm"].get<double>();
+    EXPECT_LE(sum, truth + 1e-6) << joins;
+    EXPECT_GT(sum, 0.99 * truth) << joins;
+    EXPECT_GT(parts["strips"].get<double>(), 0.5 * truth) << joins;
+    EXPECT_GT(parts["strip_ends"].get<double>(), 0.0) << joins;
+    // Each join drives at least 45 mm along the wall (the test above).
+    if (joins == "true") {
+      EXPECT_GE(parts["joins"].get<double>(), 45.0 * j["joins"].get<int>());
+    } else {
+      EXPECT_EQ(parts["joins"].get<double>(), 0.0);
+    }
+  }
+}
+
 TEST_F(FloorSimCli, ACellEnvironmentRunsAtTheScaleGiven) {
   const std::string cells = Write("cells.env", "size 8 8\nstart 1 1 N\n");
   const CliRun no_scale = Topocover("sim --arena " + cells);

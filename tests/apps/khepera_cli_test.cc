@@ -159,6 +159,16 @@ void ExpectCompleteTrial(const Trial& t) {
   EXPECT_NEAR(t.summary["encoder_path_mm"].get<double>(),
               t.metrics["path_length_mm"].get<double>(),
               0.02 * t.metrics["path_length_mm"].get<double>());
+  // So does the controller's path by part, each command's straight line by the
+  // encoders' odometry (docs/metrics.md), with every part counted.
+  const nlohmann::json& parts = t.summary["path_by_part_mm"];
+  double sum = 0;
+  for (const auto& [name, mm] : parts.items()) {
+    if (name != "total") sum += mm.get<double>();
+  }
+  EXPECT_NEAR(parts["total"].get<double>(), sum, 1e-6);
+  EXPECT_NEAR(sum, t.metrics["path_length_mm"].get<double>(),
+              0.02 * t.metrics["path_length_mm"].get<double>());
 }
 
 // A lockstep trial's numbers are its recorded ones (docs/khepera.md, "Measured"),

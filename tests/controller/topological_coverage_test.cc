@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 namespace topocover {
 namespace {
@@ -158,6 +159,43 @@ TEST(TopologicalCoverage, AnObstacleInTheMiddleGivesASplitAMergeAndATravel) {
       });
   EXPECT_TRUE(arrived);
   EXPECT_GT(run.nodes, 4u);
+}
+
+// The path by part, against zigzags worked out by hand. A 10 x 7 grid with its
+// border and one cell of clearance leaves the cells (2..7, 2..4) to stand on: 6
+// along x, 3 along y.
+void ExpectParts(const CoverRun& run, const std::map<PathPart, double>& expected,
+                 const std::string& name) {
+  const PathBreakdown& path = run.summary.path;
+  for (int k = 0; k < kPathPartCount; ++k) {
+    const PathPart part = static_cast<PathPart>(k);
+    const auto it = expected.find(part);
+    EXPECT_DOUBLE_EQ(path[part], it == expected.end() ? 0.0 : it->second)
+        << name << ": " << ToString(part);
+  }
+  EXPECT_DOUBLE_EQ(path.Total(), run.result.stats.metrics.path_length) << name;
+}
+
+TEST(TopologicalCoverage, ThePathOfAZigzagFromACornerIsItsStripsAndTheStepsAcross) {
+  // Strips along the start heading: 3 strips of 6 cells (5 moves each) and 2 steps
+  // across; facing north, 6 strips of 3 cells and 5 steps across.
+  ExpectParts(Cover(FromText("size 10 7\nstart 2 2 E\n")),
+              {{PathPart::kStrip, 15.0}, {PathPart::kNextStrip, 2.0}}, "east");
+  ExpectParts(Cover(FromText("size 10 7\nstart 2 2 N\n")),
+              {{PathPart::kStrip, 12.0}, {PathPart::kNextStrip, 5.0}}, "north");
+}
+
+TEST(TopologicalCoverage, ThePathFromTheMiddleCountsTheSideDrivenBackAndTheTravel) {
+  // From (4, 3) facing east: the shorter side first (west, 2 cells), back over it
+  // (2 cells visited before) and on east (3); a step across to row 2 (the sweep
+  // turns right of the start heading) and along it (5); then travel back up to row
+  // 4 (2 cells) and along it (5).
+  ExpectParts(Cover(FromText("size 10 7\nstart 4 3 E\n")),
+              {{PathPart::kStrip, 15.0},
+               {PathPart::kStripAgain, 2.0},
+               {PathPart::kNextStrip, 1.0},
+               {PathPart::kTravel, 2.0}},
+              "middle");
 }
 
 // The same grid robot, seen through millimetres: every length times 55. The

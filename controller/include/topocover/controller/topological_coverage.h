@@ -14,6 +14,7 @@
 
 #include "topocover/controller/coverage_log.h"
 #include "topocover/controller/free_space_belief.h"
+#include "topocover/controller/path_parts.h"
 #include "topocover/controller/planner.h"
 #include "topocover/controller/strip_motion.h"
 #include "topocover/controller/topological_map.h"
@@ -59,6 +60,7 @@ struct TopologicalCoverageSummary {
   int probes = 0;               // trips to look closer at cells that may be safe
   int shortcuts = 0;            // travels that left the map path for a direct route
   int contacts = 0;             // moves into the next cell the robot stopped short
+  PathBreakdown path;           // the motion commands' lengths by part (path_parts.h)
 };
 
 class CoverageMap;
