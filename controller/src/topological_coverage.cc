@@ -102,7 +102,8 @@ PlannerStatus TopologicalCoverage::Step(Robot& robot) {
   const Move move = ctx_.queue.front();
   ctx_.queue.pop_front();
   SetBehaviour(move.behaviour);
-  const bool along = move.kind == MoveKind::kForward || move.kind == MoveKind::kFollowWall;
+  const bool along =
+      move.kind == MoveKind::kForward || move.kind == MoveKind::kFollowWall;
   const CellIndex ahead{ctx_.pose.cell.i + DirStep(ctx_.pose.dir).i,
                         ctx_.pose.cell.j + DirStep(ctx_.pose.dir).j};
   PathMeter meter(robot, &summary_.path[PartOf(state_, move.behaviour, move.kind,
