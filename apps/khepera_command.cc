@@ -222,6 +222,11 @@ Runner AddKheperaCommand(CLI::App& app) {
                   "Follow obstacles beside a strip with the side sensors, up to "
                   "--wall-gap of them (true/false)")
       ->capture_default_str();
+  cmd->add_option("--band-passes", o.motion.band_passes,
+                  "Drive back along the obstacle beside a strip where the side sensor "
+                  "says the band between them is wider than a tenth of a strip step "
+                  "(true/false; with --follow-walls)")
+      ->capture_default_str();
   cmd->add_option("--wall-gap", o.motion.wall_gap,
                   "Gap kept between the body and a wall it follows, mm (0 to 45: the "
                   "side sensors see about 45 mm past the body)")

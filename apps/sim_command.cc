@@ -134,6 +134,11 @@ Runner AddSimCommand(CLI::App& app) {
                              "it follows, mm (the Khepera trials' 8 by default)")
                  ->capture_default_str()
                  ->check(CLI::Range(0.0, 45.0)));
+  need_arena(sim->add_option("--band-passes", f.motion.band_passes,
+                             "With --arena, drive back along the obstacle beside a strip "
+                             "where the side sensor says the band between them is wider "
+                             "than a tenth of a strip step (true/false)")
+                 ->capture_default_str());
   need_arena(sim->add_option("--join-walls", f.motion.join_along_walls,
                              "With --arena, reach the next strip along a wall the strip "
                              "ends step back along (true/false)")

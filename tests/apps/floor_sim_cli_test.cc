@@ -307,6 +307,8 @@ TEST_F(FloorSimCli, RefusesWhatItCannotRunNamingTheCause) {
       {"sim --arena " + box + " --wall-gap 50", "wall-gap"},
       {"sim --arena " + box + " --join-walls maybe", "join-walls"},
       {"sim --join-walls false", "--arena"},
+      {"sim --arena " + box + " --band-passes often", "band-passes"},
+      {"sim --band-passes false", "--arena"},
       {"landmarks --runs 0", "runs"},
       {"landmarks --sensor radar", "radar"},
   };
