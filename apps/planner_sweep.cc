@@ -45,8 +45,9 @@ SweepRow RunOne(const Case& c, const GridWorld& world, std::string_view planner_
   so.record_trace = false;
   const SimulationResult r = RunSimulation(world, *planner, robot, so);
   if (summary) {
-    *summary = SummaryJson(RunInfo{c.name, std::string(planner_name), 1, sensor_range},
-                           world, r);
+    *summary =
+        SummaryJson(RunInfo{c.name, std::string(planner_name), 1, sensor_range}, world, r,
+                    dynamic_cast<const TopologicalCoverage*>(planner.get()));
     (*summary)["group"] = c.group;
   }
   SweepRow row;

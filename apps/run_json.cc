@@ -37,7 +37,8 @@ std::vector<char> WorldCellClasses(const GridWorld& world) {
 }  // namespace
 
 nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
-                           const SimulationResult& result) {
+                           const SimulationResult& result,
+                           const TopologicalCoverage* controller) {
   const CoverageStats& s = result.stats;
   nlohmann::json j;
   j["env"] = info.env;
@@ -72,6 +73,7 @@ nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
   j["finished"] = result.finished;
   j["failed"] = result.failed;
   j["failure"] = result.failure;
+  if (controller) j["path_by_part"] = PathPartsJson(controller->summary().path);
   return j;
 }
 
@@ -123,7 +125,7 @@ RunRecord SimRunRecord(const RunInfo& info, const GridWorld& world,
                        const SimulationResult& result,
                        const TopologicalCoverage* controller) {
   RunRecord run;
-  run.summary = SummaryJson(info, world, result);
+  run.summary = SummaryJson(info, world, result, controller);
   run.env = info.env;
   run.planner = info.planner;
   run.sensor_range = info.sensor_range;
@@ -166,7 +168,6 @@ RunRecord SimRunRecord(const RunInfo& info, const GridWorld& world,
                                {"travels", sum.travels},
                                {"frontier_recoveries", sum.frontier_recoveries},
                                {"probes", sum.probes}};
-  run.summary["path_by_part"] = PathPartsJson(sum.path);
   return run;
 }
 

@@ -26,8 +26,11 @@ struct RunInfo {
   double sensor_range = 0;
 };
 
+// The run's summary (docs/run-json.md); for the topological controller (`controller`
+// not null) with its path by part.
 nlohmann::json SummaryJson(const RunInfo& info, const GridWorld& world,
-                           const SimulationResult& result);
+                           const SimulationResult& result,
+                           const TopologicalCoverage* controller = nullptr);
 // The summary with the path, the trace and the world, and for the topological
 // controller its map, log, map events and summary ("controller").
 RunRecord SimRunRecord(const RunInfo& info, const GridWorld& world,

@@ -64,11 +64,10 @@ int RunSim(SimArgs a) {
     return kExitBadInput;
   }
   if (a.json) {
-    nlohmann::json j = SummaryJson(job->info, job->world, job->result);
-    if (const TopologicalCoverage* controller = job->controller()) {
-      j["path_by_part"] = PathPartsJson(controller->summary().path);
-    }
-    std::cout << JsonText(j, 2) << "\n";
+    std::cout << JsonText(
+                     SummaryJson(job->info, job->world, job->result, job->controller()),
+                     2)
+              << "\n";
   } else {
     std::cout << job->BriefReport();
   }

@@ -1,6 +1,5 @@
 #include "topocover/controller/path_parts.h"
 
-#include <cmath>
 #include <numeric>
 
 namespace topocover {
@@ -67,43 +66,6 @@ PathPart PartOf(ControllerState state, ControllerBehaviour behaviour, MoveKind k
 
 double PathBreakdown::Total() const {
   return std::accumulate(length.begin(), length.end(), 0.0);
-}
-
-MotionOutcome PathMeter::Count(const Pose2d& from, MotionOutcome outcome) {
-  const Pose2d to = robot_.Odometry();
-  *into_ += std::hypot(to.x - from.x, to.y - from.y);
-  return outcome;
-}
-
-MotionOutcome PathMeter::Forward(double distance) {
-  const Pose2d from = robot_.Odometry();
-  return Count(from, robot_.Forward(distance));
-}
-
-MotionOutcome PathMeter::FollowWall(double distance, int side, double gap,
-                                    double max_shift) {
-  const Pose2d from = robot_.Odometry();
-  return Count(from, robot_.FollowWall(distance, side, gap, max_shift));
-}
-
-MotionOutcome PathMeter::CloseIn(double distance, double gap) {
-  const Pose2d from = robot_.Odometry();
-  return Count(from, robot_.CloseIn(distance, gap));
-}
-
-MotionOutcome PathMeter::TurnLeft() {
-  const Pose2d from = robot_.Odometry();
-  return Count(from, robot_.TurnLeft());
-}
-
-MotionOutcome PathMeter::TurnRight() {
-  const Pose2d from = robot_.Odometry();
-  return Count(from, robot_.TurnRight());
-}
-
-MotionOutcome PathMeter::TurnBy(double radians) {
-  const Pose2d from = robot_.Odometry();
-  return Count(from, robot_.TurnBy(radians));
 }
 
 }  // namespace topocover

@@ -102,12 +102,15 @@ PlannerStatus TopologicalCoverage::Step(Robot& robot) {
   const Move move = ctx_.queue.front();
   ctx_.queue.pop_front();
   SetBehaviour(move.behaviour);
-  const bool along =
-      move.kind == MoveKind::kForward || move.kind == MoveKind::kFollowWall;
-  const CellIndex ahead{ctx_.pose.cell.i + DirStep(ctx_.pose.dir).i,
-                        ctx_.pose.cell.j + DirStep(ctx_.pose.dir).j};
-  PathMeter meter(robot, &summary_.path[PartOf(state_, move.behaviour, move.kind,
-                                               along && belief_->Visits(ahead) > 0)]);
+  // The move's length counts to its part; a move along into a cell visited before
+  // is a strip driven again.
+  bool revisit = false;
+  if (move.kind == MoveKind::kForward || move.kind == MoveKind::kFollowWall) {
+    const CellIndex step = DirStep(ctx_.pose.dir);
+    revisit = belief_->Visits({ctx_.pose.cell.i + step.i, ctx_.pose.cell.j + step.j}) > 0;
+  }
+  PathMeter meter(robot,
+                  &summary_.path[PartOf(state_, move.behaviour, move.kind, revisit)]);
   const StripMotion::Executed done = motion_->Execute(meter, move, ctx_);
   if (!done.failure.empty()) {
     failure_ = done.failure;

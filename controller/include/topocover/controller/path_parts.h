@@ -10,6 +10,7 @@
 #include "topocover/controller/strip_motion.h"
 
 #include <array>
+#include <cmath>
 #include <string_view>
 
 namespace topocover {
@@ -52,18 +53,37 @@ class PathMeter final : public Robot {
   const RobotDescription& Description() const override { return robot_.Description(); }
   void Sense(std::vector<RangeReading>* readings) override { robot_.Sense(readings); }
   Pose2d Odometry() const override { return robot_.Odometry(); }
-  MotionOutcome Forward(double distance) override;
+  MotionOutcome Forward(double distance) override {
+    return Measured([&] { return robot_.Forward(distance); });
+  }
   MotionOutcome FollowWall(double distance, int side, double gap,
-                           double max_shift) override;
-  MotionOutcome CloseIn(double distance, double gap) override;
-  MotionOutcome TurnLeft() override;
-  MotionOutcome TurnRight() override;
-  MotionOutcome TurnBy(double radians) override;
+                           double max_shift) override {
+    return Measured([&] { return robot_.FollowWall(distance, side, gap, max_shift); });
+  }
+  MotionOutcome CloseIn(double distance, double gap) override {
+    return Measured([&] { return robot_.CloseIn(distance, gap); });
+  }
+  MotionOutcome TurnLeft() override {
+    return Measured([&] { return robot_.TurnLeft(); });
+  }
+  MotionOutcome TurnRight() override {
+    return Measured([&] { return robot_.TurnRight(); });
+  }
+  MotionOutcome TurnBy(double radians) override {
+    return Measured([&] { return robot_.TurnBy(radians); });
+  }
   bool LastMoveBumped() const override { return robot_.LastMoveBumped(); }
 
  private:
-  // Adds how far the odometry moved since `from`; passes `outcome` on.
-  MotionOutcome Count(const Pose2d& from, MotionOutcome outcome);
+  // Runs `command` on the robot and adds how far the odometry moved over it.
+  template <typename Command>
+  MotionOutcome Measured(Command command) {
+    const Pose2d from = robot_.Odometry();
+    const MotionOutcome outcome = command();
+    const Pose2d to = robot_.Odometry();
+    *into_ += std::hypot(to.x - from.x, to.y - from.y);
+    return outcome;
+  }
 
   Robot& robot_;
   double* into_;
